@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+project(terrace VERSION 0.1.0 LANGUAGES C CXX)
+
+# Determinism rules (docs/ARCHITECTURE.md): no fast-math, no FMA contraction,
+# no -march=native. Baseline x86-64 code so every machine with the same
+# fingerprint computes the same bits.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(TERRACE_FUZZ "Build only the libFuzzer targets (clang, ASan/UBSan)" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(yaml-cpp REQUIRED)
+
+enable_testing()
+find_package(GTest REQUIRED)
+
+# terrace_test(NAME SOURCES... LIBS ...): one gtest binary registered with ctest.
+function(terrace_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    TERRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TERRACE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+add_subdirectory(logs/mcap)
+if(NOT TERRACE_FUZZ)
+  add_subdirectory(engine/msgs)
+  add_subdirectory(engine/core)
+  add_subdirectory(engine/robot)
+  add_subdirectory(engine/sim)
+  add_subdirectory(engine/sensors)
+  add_subdirectory(engine/control)
+  add_subdirectory(fault_injection)
+  add_subdirectory(engine/harness)
+endif()
+add_subdirectory(engine/scenario)
+
+if(NOT TERRACE_FUZZ)
+  terrace_test(test_simulation SOURCES tests/harness/test_simulation.cpp LIBS terrace_harness PkgConfig::XXHASH)
+endif()

@@ -1,0 +1,3 @@
+add_library(terrace_control STATIC stand_controller.cpp)
+target_include_directories(terrace_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(terrace_control PUBLIC terrace_core terrace_robot terrace_scenario)

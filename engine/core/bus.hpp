@@ -1,0 +1,102 @@
+#pragma once
+// The message bus: latest-value channels on the logical clock.
+//
+// A task publishes at its start time; the message becomes visible to readers
+// (and is recorded) at start + modelled latency. Readers always see the newest
+// delivered message — the seed's double buffer (perception → MPC) and triple
+// buffer (MPC → MRT) are both "newest complete value", which is what this gives.
+// Delivery order is (visible time, publish order), so it never depends on
+// container iteration or pointers.
+#include <google/protobuf/message.h>
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/time.hpp"
+
+namespace terrace {
+
+class ArchiveWriter;
+class ArchiveReader;
+
+using TopicId = std::uint16_t;  // 1-based, in declaration order (= MCAP channel id)
+
+struct Topic {
+  std::string name;
+  const google::protobuf::Descriptor* type = nullptr;
+  bool recorded = true;
+};
+
+// Where delivered messages go (the recorder). The bus calls it in delivery order.
+class RecordSink {
+ public:
+  virtual ~RecordSink() = default;
+  virtual void declare(TopicId id, const Topic& topic) = 0;
+  virtual void record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) = 0;
+};
+
+std::string serializeDeterministic(const google::protobuf::Message& m);
+
+class Bus {
+ public:
+  template <class T>
+  TopicId declare(const std::string& name, bool recorded = true) {
+    return declareTopic(name, T::descriptor(), recorded);
+  }
+  TopicId declareTopic(const std::string& name, const google::protobuf::Descriptor* type, bool recorded);
+  TopicId find(const std::string& name) const;  // 0 when absent
+  const std::vector<Topic>& topics() const { return topics_; }
+  const Topic& topic(TopicId id) const { return topics_.at(id - 1); }
+
+  void setSink(RecordSink* sink);
+  void setNow(Time t) { now_ = t; }
+  Time now() const { return now_; }
+
+  // Publishes `msg` started at `start`, visible at `visible` (>= start).
+  void publish(TopicId id, const google::protobuf::Message& msg, Time start, Time visible);
+  // Delivers an already-serialized message (open-loop replay feeds recorded inputs this way).
+  void deliverBytes(TopicId id, const std::string& bytes, Time start, Time visible);
+
+  // Newest delivered message on `id`, or nullptr before the first one.
+  template <class T>
+  const T* latest(TopicId id) const {
+    return static_cast<const T*>(slot(id).latest.get());
+  }
+  Time latestTime(TopicId id) const { return slot(id).latest_time; }
+  std::uint64_t deliveredCount(TopicId id) const { return slot(id).count; }
+
+  // Earliest visible time of a message in flight, or INT64_MAX.
+  Time nextPending() const;
+  void deliverUpTo(Time t);
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  struct Slot {
+    std::unique_ptr<google::protobuf::Message> latest;
+    Time latest_time = -1;
+    std::uint64_t count = 0;
+  };
+  struct Pending {
+    Time visible;
+    std::uint64_t order;
+    TopicId id;
+    Time start;
+    std::string bytes;
+  };
+  const Slot& slot(TopicId id) const { return slots_.at(id - 1); }
+  void deliver(TopicId id, const std::string& bytes, Time start, Time visible);
+
+  std::vector<Topic> topics_;
+  std::vector<Slot> slots_;
+  std::deque<Pending> pending_;  // sorted by (visible, order)
+  std::uint64_t next_order_ = 0;
+  Time now_ = 0;
+  RecordSink* sink_ = nullptr;
+};
+
+}  // namespace terrace

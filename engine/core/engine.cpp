@@ -1,0 +1,99 @@
+#include "engine/core/engine.hpp"
+
+#include <stdexcept>
+
+#include "engine/core/archive.hpp"
+#include "engine/core/profiler.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+
+namespace terrace {
+
+Engine::Engine(Bus& bus) : bus_(bus) {
+  task_events_ = bus_.find("/engine/task_events");
+  if (task_events_ == 0) task_events_ = bus_.declare<TaskEvent>("/engine/task_events");
+}
+
+int Engine::addTask(const TaskSpec& spec, TaskFn fn) {
+  if (spec.period <= 0) throw std::invalid_argument("task " + spec.name + ": period must be positive");
+  if (spec.phase < 0 || spec.latency < 0) throw std::invalid_argument("task " + spec.name + ": negative phase or latency");
+  specs_.push_back(spec);
+  fns_.push_back(std::move(fn));
+  next_release_.push_back(spec.phase);
+  sequence_.push_back(0);
+  profile_ids_.push_back(profiler_ ? profiler_->id(spec.name) : -1);
+  return static_cast<int>(specs_.size()) - 1;
+}
+
+Time Engine::nextInstant() const {
+  Time t = bus_.nextPending();
+  for (Time r : next_release_) t = std::min(t, r);
+  return t;
+}
+
+bool Engine::step(Time end) {
+  const Time t = nextInstant();
+  if (t >= end) return false;
+  if (t < now_) throw std::logic_error("engine: time went backwards");
+  now_ = t;
+  bus_.setNow(t);
+  if (observer_) observer_->beginInstant(t);
+  bus_.deliverUpTo(t);
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    if (next_release_[i] != t) continue;
+    const TaskSpec& spec = specs_[i];
+    const Time visible = t + spec.latency;
+    if (spec.record_event) {
+      TaskEvent ev;
+      ev.set_task(spec.name);
+      ev.set_start_ns(t);
+      ev.set_latency_ns(spec.latency);
+      ev.set_sequence(sequence_[i]);
+      bus_.publish(task_events_, ev, t, t);
+    }
+    ++sequence_[i];
+    TaskContext ctx(bus_, t, visible);
+    if (profiler_ && profile_ids_[i] < 0) profile_ids_[i] = profiler_->id(spec.name);
+    {
+      ScopedTimer timer(profiler_, profile_ids_[i]);
+      fns_[i](ctx);
+    }
+    next_release_[i] = t + spec.period;
+  }
+  return true;
+}
+
+void Engine::runUntil(Time end) {
+  while (step(end)) {
+  }
+  now_ = std::max(now_, end);
+}
+
+void Engine::save(ArchiveWriter& out) const {
+  out.tag("engine");
+  out.i64(now_);
+  out.u64(specs_.size());
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    out.str(specs_[i].name);
+    out.i64(specs_[i].period);
+    out.i64(specs_[i].latency);
+    out.i64(next_release_[i]);
+    out.u64(sequence_[i]);
+  }
+}
+
+void Engine::load(ArchiveReader& in) {
+  in.tag("engine");
+  now_ = in.i64();
+  if (in.u64() != specs_.size()) throw ArchiveError("snapshot: task count differs from this build's stack");
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    const std::string name = in.str();
+    if (name != specs_[i].name) throw ArchiveError("snapshot: task " + name + " where " + specs_[i].name + " expected");
+    specs_[i].period = in.i64();
+    specs_[i].latency = in.i64();
+    next_release_[i] = in.i64();
+    sequence_[i] = in.u64();
+  }
+  bus_.setNow(now_);
+}
+
+}  // namespace terrace

@@ -1,0 +1,90 @@
+#pragma once
+// The logical-clock engine: periodic tasks with period, phase and modelled
+// latency, run single-threaded in one fixed order at every instant.
+//
+// At each instant t the engine (1) tells the clock observers, (2) delivers the
+// messages that became visible at or before t, (3) runs the tasks due at t in
+// the order they were added. The next instant is the earliest of the next task
+// release and the next message delivery. Output published by a task started at
+// t is visible at t + latency; with zero latency, to the tasks after it at t.
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "engine/core/bus.hpp"
+#include "engine/core/time.hpp"
+
+namespace terrace {
+
+class Profiler;
+
+struct TaskSpec {
+  std::string name;
+  Time period = 0;
+  Time phase = 0;
+  Time latency = 0;
+  bool record_event = false;  // publish a TaskEvent on /engine/task_events at each start
+};
+
+class TaskContext {
+ public:
+  TaskContext(Bus& bus, Time now, Time visible) : bus_(bus), now_(now), visible_(visible) {}
+  Time now() const { return now_; }
+  Time visibleAt() const { return visible_; }
+  Bus& bus() { return bus_; }
+  void publish(TopicId id, const google::protobuf::Message& msg) { bus_.publish(id, msg, now_, visible_); }
+
+ private:
+  Bus& bus_;
+  Time now_;
+  Time visible_;
+};
+
+// Called at the start of every instant, before delivery (the recorder closes
+// hash-chain checkpoints here).
+class ClockObserver {
+ public:
+  virtual ~ClockObserver() = default;
+  virtual void beginInstant(Time t) = 0;
+};
+
+class Engine {
+ public:
+  using TaskFn = std::function<void(TaskContext&)>;
+
+  explicit Engine(Bus& bus);
+  int addTask(const TaskSpec& spec, TaskFn fn);
+  void setObserver(ClockObserver* obs) { observer_ = obs; }
+  void setProfiler(Profiler* p) { profiler_ = p; }
+
+  // Runs every instant t with now() <= t < end. Returns the time reached (= end).
+  void runUntil(Time end);
+  // Runs the single next instant (< end). False when none remains before end.
+  bool step(Time end);
+  Time now() const { return now_; }
+  Time nextInstant() const;
+
+  const std::vector<TaskSpec>& tasks() const { return specs_; }
+  // Timing faults change these; the change applies from the next release.
+  void setTaskLatency(int task, Time latency) { specs_.at(task).latency = latency; }
+  void setTaskPeriod(int task, Time period) { specs_.at(task).period = period; }
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  Bus& bus_;
+  std::vector<TaskSpec> specs_;
+  std::vector<TaskFn> fns_;
+  std::vector<Time> next_release_;
+  std::vector<std::uint64_t> sequence_;
+  std::vector<int> profile_ids_;
+  TopicId task_events_ = 0;
+  Time now_ = 0;
+  bool started_ = false;
+  ClockObserver* observer_ = nullptr;
+  Profiler* profiler_ = nullptr;
+};
+
+}  // namespace terrace

@@ -1,0 +1,156 @@
+#include "engine/harness/simulation.hpp"
+
+#include <cmath>
+
+#include "engine/core/archive.hpp"
+
+namespace terrace {
+
+Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler)
+    : scenario_(scenario),
+      model_(model),
+      engine_(bus_),
+      stack_topics_(declareStackTopics(bus_)),
+      ground_truth_(bus_.declare<GroundTruth>("/sim/ground_truth")),
+      fault_events_(bus_.declare<FaultEvent>("/faults/events")),
+      world_(std::make_unique<World>(model, scenario)),
+      sensors_(scenario.noise, scenario.seed),
+      faults_(scenario.faults),
+      stack_(model, scenario, stack_topics_) {
+  engine_.setProfiler(profiler);
+  const Timing& tm = scenario.timing;
+  physics_dt_ = periodFromRate(tm.physics.rate_hz);
+
+  engine_.addTask({"faults", physics_dt_}, [this](TaskContext& ctx) {
+    std::vector<FaultEvent> events;
+    effects_ = faults_.update(ctx.now(), events);
+    for (const FaultEvent& e : events) ctx.publish(fault_events_, e);
+  });
+  engine_.addTask({"commands", periodFromRate(tm.commands.rate_hz), 0, fromSeconds(tm.commands.latency_ms * 1e-3)},
+                  [this](TaskContext& ctx) {
+                    // Publish each schedule point once, at the first release at or after its time.
+                    if (next_command_ < scenario_.commands.size() && scenario_.commands[next_command_].t <= ctx.now()) {
+                      while (next_command_ + 1 < scenario_.commands.size() && scenario_.commands[next_command_ + 1].t <= ctx.now())
+                        ++next_command_;
+                      BaseCommand c;
+                      c.set_base_height(scenario_.commands[next_command_].base_height);
+                      ctx.publish(stack_topics_.command, c);
+                      ++next_command_;
+                    }
+                  });
+  engine_.addTask({"sensors", periodFromRate(tm.sensors.rate_hz), 0, fromSeconds(tm.sensors.latency_ms * 1e-3)},
+                  [this](TaskContext& ctx) {
+                    ImuReading imu;
+                    JointState js;
+                    FootContact fc;
+                    sensors_.sample(*world_, ctx.now(), imu, js, fc);
+                    ctx.publish(stack_topics_.imu, imu);
+                    ctx.publish(stack_topics_.joint_state, js);
+                    ctx.publish(stack_topics_.foot_contact, fc);
+                  });
+  engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
+                  [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
+  for (const TaskSpec& spec : stack_.taskSpecs())
+    engine_.addTask(spec, [this, name = spec.name](TaskContext& ctx) { stack_.run(name, ctx); });
+  engine_.addTask({"physics", physics_dt_}, [this](TaskContext& ctx) {
+    DriveCommand d;
+    if (const JointCommand* c = bus_.latest<JointCommand>(stack_topics_.joint_command); c && c->kp_size() == kNumJoints) {
+      for (int i = 0; i < kNumJoints; ++i) {
+        d.position[i] = c->position_target(i);
+        d.velocity[i] = c->velocity_target(i);
+        d.torque[i] = c->torque_feedforward(i);
+        d.kp[i] = c->kp(i);
+        d.kd[i] = c->kd(i);
+      }
+    }
+    world_->step(d, Eigen::Vector3d(effects_.base_force[0], effects_.base_force[1], effects_.base_force[2]), physics_dt_);
+    if (world_->trunkContact() && !monitor_.fell) {
+      monitor_.fell = true;
+      monitor_.fell_at = ctx.now();
+      monitor_.fell_reason = "trunk touched the ground";
+    }
+  });
+}
+
+void Simulation::sampleGroundTruth(TaskContext& ctx) {
+  const BaseState b = world_->base();
+  const JointVector q = world_->jointPositions(), qd = world_->jointVelocities();
+  GroundTruth g;
+  for (int i = 0; i < 3; ++i) g.add_base_position(b.position[i]);
+  g.add_base_orientation(b.orientation.w());
+  g.add_base_orientation(b.orientation.x());
+  g.add_base_orientation(b.orientation.y());
+  g.add_base_orientation(b.orientation.z());
+  for (int i = 0; i < 3; ++i) g.add_base_linear_velocity(b.linear_velocity[i]);
+  for (int i = 0; i < 3; ++i) g.add_base_angular_velocity(b.angular_velocity[i]);
+  for (int i = 0; i < kNumJoints; ++i) {
+    g.add_joint_position(q[i]);
+    g.add_joint_velocity(qd[i]);
+    g.add_joint_torque(world_->appliedTorques()[i]);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    g.add_foot_contact(world_->footContact()[leg]);
+    g.add_foot_normal_force(world_->footNormalForce()[leg]);
+  }
+  g.set_trunk_contact(world_->trunkContact());
+  const double ground = world_->terrain().heightAt(b.position.x(), b.position.y());
+  const double height = b.position.z() - ground;
+  g.set_base_height_above_terrain(height);
+  ctx.publish(ground_truth_, g);
+
+  // Falls: trunk too low or too tilted (trunk contact is checked every physics step).
+  const double tilt_deg = std::acos(std::clamp(b.orientation.toRotationMatrix()(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+  if (!monitor_.fell && (height < scenario_.limits.min_base_height || tilt_deg > scenario_.limits.max_tilt_deg)) {
+    monitor_.fell = true;
+    monitor_.fell_at = ctx.now();
+    monitor_.fell_reason = height < scenario_.limits.min_base_height ? "trunk below min_base_height" : "trunk tilt above max_tilt_deg";
+  }
+  // Height tracking during holds: from stand_up_duration after each command.
+  const CommandPoint* active = nullptr;
+  for (const CommandPoint& c : scenario_.commands)
+    if (c.t <= ctx.now()) active = &c;
+  if (active && ctx.now() >= active->t + fromSeconds(scenario_.controller.stand_up_duration)) {
+    const double err = height - active->base_height;
+    monitor_.height_sq_error_sum += err * err;
+    ++monitor_.height_samples;
+    monitor_.max_height_error = std::max(monitor_.max_height_error, std::fabs(err));
+  }
+}
+
+void Simulation::save(ArchiveWriter& out) const {
+  out.tag("simulation");
+  engine_.save(out);
+  bus_.save(out);
+  world_->save(out);
+  sensors_.save(out);
+  faults_.save(out);
+  stack_.save(out);
+  for (double f : effects_.base_force) out.f64(f);
+  out.u64(next_command_);
+  out.boolean(monitor_.fell);
+  out.i64(monitor_.fell_at);
+  out.str(monitor_.fell_reason);
+  out.f64(monitor_.height_sq_error_sum);
+  out.u64(monitor_.height_samples);
+  out.f64(monitor_.max_height_error);
+}
+
+void Simulation::load(ArchiveReader& in) {
+  in.tag("simulation");
+  engine_.load(in);
+  bus_.load(in);
+  world_->load(in);
+  sensors_.load(in);
+  faults_.load(in);
+  stack_.load(in);
+  for (double& f : effects_.base_force) f = in.f64();
+  next_command_ = in.u64();
+  monitor_.fell = in.boolean();
+  monitor_.fell_at = in.i64();
+  monitor_.fell_reason = in.str();
+  monitor_.height_sq_error_sum = in.f64();
+  monitor_.height_samples = in.u64();
+  monitor_.max_height_error = in.f64();
+}
+
+}  // namespace terrace

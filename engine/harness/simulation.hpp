@@ -1,0 +1,63 @@
+#pragma once
+// One closed-loop run: the world (ODE + sensors + operator commands + fault
+// injection) and the stack on one bus, driven by the logical-clock engine.
+//
+// Task order at a shared instant (documented in docs/ARCHITECTURE.md):
+//   faults → commands → sensors → ground_truth → stack tasks → physics
+// so sensors sample the state at t, the stack sees this instant's readings, and
+// physics integrates [t, t + dt) with the newest visible drive command.
+#include <memory>
+
+#include "engine/core/engine.hpp"
+#include "engine/harness/stack.hpp"
+#include "engine/sensors/sensors.hpp"
+#include "engine/sim/world.hpp"
+#include "fault_injection/fault_injector.hpp"
+
+namespace terrace {
+
+// Figures of merit, accumulated at the ground-truth rate (part of the state).
+struct RunMonitor {
+  bool fell = false;
+  Time fell_at = -1;
+  std::string fell_reason;
+  double height_sq_error_sum = 0.0;  // over the hold phase
+  std::uint64_t height_samples = 0;
+  double max_height_error = 0.0;
+};
+
+class Simulation {
+ public:
+  Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler = nullptr);
+
+  Bus& bus() { return bus_; }
+  Engine& engine() { return engine_; }
+  const World& world() const { return *world_; }
+  const Scenario& scenario() const { return scenario_; }
+  const RunMonitor& monitor() const { return monitor_; }
+
+  void runUntil(Time t) { engine_.runUntil(t); }
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  void sampleGroundTruth(TaskContext& ctx);
+
+  const Scenario& scenario_;
+  const RobotModel& model_;
+  Bus bus_;
+  Engine engine_;
+  StackTopics stack_topics_;
+  TopicId ground_truth_ = 0, fault_events_ = 0;
+  std::unique_ptr<World> world_;
+  SensorSuite sensors_;
+  FaultInjector faults_;
+  Stack stack_;
+  FaultEffects effects_;
+  std::size_t next_command_ = 0;
+  Time physics_dt_ = 0;
+  RunMonitor monitor_;
+};
+
+}  // namespace terrace

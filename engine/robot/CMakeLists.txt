@@ -1,0 +1,5 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+add_library(terrace_robot STATIC robot_model.cpp kinematics.cpp)
+target_include_directories(terrace_robot PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(terrace_robot PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES})

@@ -1,0 +1,127 @@
+#pragma once
+// A scenario file, parsed and validated. Everything a run needs besides the
+// seed override lives here; the raw text is also stored in every log so a log
+// replays without its scenario file.
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/core/time.hpp"
+
+namespace terrace {
+
+// Bad input: names the file, the line (1-based, 0 if unknown) and the key path.
+struct ScenarioError : std::runtime_error {
+  ScenarioError(const std::string& file, int line, const std::string& key, const std::string& what);
+  std::string file, key;
+  int line;
+};
+
+struct TerrainFeature {
+  enum class Type { Plane, Box, Ramp, Heightfield };
+  Type type = Type::Plane;
+  // plane
+  double height = 0.0;
+  // box: centre, size, yaw; ramp: top surface through `origin`, rising at
+  // slope_deg along direction_deg, footprint length x width centred on origin
+  std::array<double, 3> center{0, 0, 0};
+  std::array<double, 3> size{1, 1, 1};
+  double yaw_deg = 0.0;
+  std::array<double, 3> origin{0, 0, 0};
+  double slope_deg = 0.0, direction_deg = 0.0, length = 4.0, width = 4.0;
+  // heightfield: rows x cols samples, row-major, x along columns
+  std::array<double, 2> hf_origin{0, 0};  // corner (min x, min y)
+  double resolution = 0.04;
+  int rows = 0, cols = 0;
+  std::vector<double> heights;
+};
+
+struct Terrain {
+  double friction = 0.8;
+  double contact_erp = 0.2;
+  double contact_cfm = 1e-5;
+  std::vector<TerrainFeature> features;
+};
+
+struct InitialState {
+  std::array<double, 3> base_position{0, 0, 0.3};
+  std::array<double, 3> base_rpy_deg{0, 0, 0};
+  std::string posture = "crouch";                 // crouch | stand | explicit
+  std::array<double, 12> joint_positions{};       // used when posture == explicit
+};
+
+struct CommandPoint {
+  Time t = 0;
+  double base_height = 0.48;
+};
+
+struct ControllerConfig {
+  std::string type = "stand";
+  double kp = 300.0;            // joint impedance [N m / rad]
+  double kd = 8.0;              // [N m s / rad]
+  double stand_up_duration = 2.0;  // [s]
+};
+
+struct TaskTiming {
+  double rate_hz = 0.0;
+  double latency_ms = 0.0;
+};
+
+struct Timing {
+  TaskTiming physics{2000.0, 0.0};
+  TaskTiming sensors{400.0, 0.0};
+  TaskTiming controller{400.0, 0.5};
+  TaskTiming commands{100.0, 0.0};
+};
+
+struct SensorNoise {
+  double imu_gyro_stddev = 0.002;     // rad/s
+  double imu_accel_stddev = 0.02;     // m/s^2
+  double imu_orientation_stddev = 0.001;  // rad
+  double encoder_position_stddev = 1e-4;  // rad
+  double encoder_velocity_stddev = 0.01;  // rad/s
+};
+
+struct FaultSpec {
+  std::string type;    // push
+  std::string target;  // base
+  Time start = 0;
+  Time duration = 0;
+  std::array<double, 3> force{0, 0, 0};  // push: world-frame force [N]
+  int line = 0;        // where it was declared, for messages
+};
+
+struct Limits {
+  double min_base_height = 0.18;  // trunk origin above the terrain under it [m]
+  double max_tilt_deg = 60.0;
+};
+
+struct Scenario {
+  std::string path;  // as given
+  std::string text;  // the file's bytes
+  std::string name;
+  std::string description;
+  std::string robot;  // resolved path to the URDF
+  std::string robot_ref;  // as written in the file
+  Time duration = 0;
+  std::uint64_t seed = 0;
+  Terrain terrain;
+  InitialState initial;
+  std::vector<CommandPoint> commands;
+  ControllerConfig controller;
+  Timing timing;
+  SensorNoise noise;
+  std::vector<FaultSpec> faults;
+  Limits limits;
+  double ground_truth_rate_hz = 100.0;
+};
+
+// Parses and validates. `text_override` parses given bytes as if they were the
+// file (replay and resume read the scenario stored in a log or snapshot); the
+// robot path still resolves relative to `path`'s directory.
+Scenario loadScenario(const std::string& path);
+Scenario parseScenario(const std::string& path, const std::string& text);
+
+}  // namespace terrace

@@ -1,0 +1,104 @@
+#pragma once
+// The simulated world: ODE (double precision) with the quadruped built from
+// the robot model and the scenario's terrain.
+//
+// Determinism: one world per run, single-threaded, dWorldStep at a fixed step,
+// auto-disable off, collisions tested pairwise in a fixed order (no spaces, so no
+// container or pointer order can leak in), and ODE's process-global random seed
+// set from this world's state before every step and saved in snapshots.
+#include <ode/ode.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "engine/core/time.hpp"
+#include "engine/robot/robot_model.hpp"
+#include "engine/sim/terrain.hpp"
+
+namespace terrace {
+
+class ArchiveWriter;
+class ArchiveReader;
+
+// What the drives are told: the impedance law's references and gains.
+struct DriveCommand {
+  JointVector position = JointVector::Zero();
+  JointVector velocity = JointVector::Zero();
+  JointVector torque = JointVector::Zero();
+  JointVector kp = JointVector::Zero();
+  JointVector kd = JointVector::Zero();
+};
+
+struct BaseState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // world <- base
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();        // world
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // world
+};
+
+class World {
+ public:
+  World(const RobotModel& model, const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // One physics step of `dt`: drive law → torques (clamped), external force on
+  // the base, contacts, dWorldStep.
+  void step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Time dt);
+
+  BaseState base() const;
+  JointVector jointPositions() const;
+  JointVector jointVelocities() const;
+  const JointVector& appliedTorques() const { return applied_; }
+  const std::array<bool, kNumLegs>& footContact() const { return foot_contact_; }
+  const std::array<double, kNumLegs>& footNormalForce() const { return foot_force_; }
+  bool trunkContact() const { return trunk_contact_; }
+  // Base acceleration over the last step (world frame), for the IMU.
+  const Eigen::Vector3d& baseAcceleration() const { return base_accel_; }
+  const TerrainModel& terrain() const { return terrain_; }
+  const RobotModel& model() const { return model_; }
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  struct Body {
+    dBodyID id = nullptr;
+    int link = -1;                                         // representative link
+    Eigen::Isometry3d link_in_body = Eigen::Isometry3d::Identity();  // link frame in the body (COM) frame
+  };
+  struct Collider {
+    dGeomID geom = nullptr;
+    int leg = -1;  // foot of this leg, or -1
+    bool trunk = false;
+  };
+
+  void buildRobot();
+  void buildTerrain(const Terrain& t);
+  void setPose(const Eigen::Isometry3d& base_pose, const JointVector& q);
+
+  const RobotModel& model_;
+  TerrainModel terrain_;
+  double friction_, soft_erp_, soft_cfm_;
+  dWorldID world_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  std::vector<Body> bodies_;
+  std::vector<int> link_body_;             // link -> body index
+  std::array<dJointID, kNumJoints> hinges_{};
+  std::vector<Collider> colliders_;
+  std::vector<dGeomID> terrain_geoms_;
+  std::vector<dHeightfieldDataID> heightfields_;
+  std::vector<std::vector<double>> heightfield_samples_;
+  std::vector<dJointFeedback> feedback_;
+  std::vector<int> feedback_leg_;
+  unsigned long ode_seed_ = 0;
+  JointVector applied_ = JointVector::Zero();
+  std::array<bool, kNumLegs> foot_contact_{};
+  std::array<double, kNumLegs> foot_force_{};
+  bool trunk_contact_ = false;
+  Eigen::Vector3d base_accel_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace terrace

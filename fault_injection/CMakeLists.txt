@@ -1,0 +1,3 @@
+add_library(terrace_faults STATIC fault_injector.cpp)
+target_include_directories(terrace_faults PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(terrace_faults PUBLIC terrace_msgs terrace_scenario)

@@ -1,0 +1,22 @@
+# Stand up from a crouch on flat ground and hold the nominal height for 10 s.
+name: stand
+description: Stand up from a crouch (2 s quintic blend) and hold 0.48 m for 10 s on flat ground.
+robot: robots/quadruped.urdf
+duration: 12.0
+seed: 1
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.252]
+  base_rpy_deg: [0, 0, 0]
+  posture: crouch
+commands:
+  - {t: 0.0, base_height: 0.48}
+controller:
+  type: stand
+  kp: 300
+  kd: 8
+  stand_up_duration: 2.0
+faults: []

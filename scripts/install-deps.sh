@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages terrace needs, only those that are missing.
+# Idempotent: a machine that has everything does nothing and asks no registry.
+set -euo pipefail
+
+PKGS=(
+  build-essential cmake ninja-build ccache pkg-config git
+  clang libclang-rt-14-dev
+  libeigen3-dev libode-dev libopencv-dev liburdfdom-dev libceres-dev libsundials-dev
+  libosmesa6-dev libyaml-cpp-dev libxxhash-dev libzstd-dev zlib1g-dev libcli11-dev
+  libprotobuf-dev protobuf-compiler libgtest-dev
+  nodejs
+)
+
+missing=()
+for p in "${PKGS[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
