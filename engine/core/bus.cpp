@@ -78,11 +78,12 @@ void Bus::deliverUpTo(Time t) {
 
 void Bus::deliver(TopicId id, const std::string& bytes, Time start, Time visible) {
   Slot& s = slots_.at(id - 1);
-  if (!s.latest) s.latest.reset(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topic(id).type)->New());
-  if (!s.latest->ParseFromString(bytes)) throw std::runtime_error("bus: undecodable message on " + topic(id).name);
   s.latest_time = visible;
   ++s.count;
   if (sink_ && topic(id).recorded) sink_->record(id, visible, start, bytes);
+  if (!topic(id).type) return;  // pass-through topic (replay of a type this build does not know)
+  if (!s.latest) s.latest.reset(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topic(id).type)->New());
+  if (!s.latest->ParseFromString(bytes)) throw std::runtime_error("bus: undecodable message on " + topic(id).name);
 }
 
 void Bus::save(ArchiveWriter& out) const {
@@ -91,7 +92,7 @@ void Bus::save(ArchiveWriter& out) const {
   for (std::size_t i = 0; i < topics_.size(); ++i) {
     out.str(topics_[i].name);
     const Slot& s = slots_[i];
-    out.boolean(s.latest != nullptr);
+    out.boolean(s.latest != nullptr);  // pass-through topics never have one
     if (s.latest) out.str(serializeDeterministic(*s.latest));
     out.i64(s.latest_time);
     out.u64(s.count);

@@ -26,7 +26,7 @@ using TopicId = std::uint16_t;  // 1-based, in declaration order (= MCAP channel
 
 struct Topic {
   std::string name;
-  const google::protobuf::Descriptor* type = nullptr;
+  const google::protobuf::Descriptor* type = nullptr;  // null: recorded as bytes, never decoded
   bool recorded = true;
 };
 

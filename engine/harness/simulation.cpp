@@ -86,7 +86,6 @@ void Simulation::sampleGroundTruth(TaskContext& ctx) {
   for (int i = 0; i < kNumJoints; ++i) {
     g.add_joint_position(q[i]);
     g.add_joint_velocity(qd[i]);
-    g.add_joint_torque(world_->appliedTorques()[i]);
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     g.add_foot_contact(world_->footContact()[leg]);

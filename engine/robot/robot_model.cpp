@@ -27,12 +27,19 @@ int RobotModel::linkIndex(const std::string& n) const {
   return -1;
 }
 
-RobotModel loadRobotModel(const std::string& path) {
-  std::ifstream in(path);
+std::string readRobotDescription(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw RobotModelError(path + ": cannot open robot description");
   std::stringstream ss;
   ss << in.rdbuf();
-  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(ss.str());
+  return ss.str();
+}
+
+RobotModel loadRobotModel(const std::string& path) { return parseRobotModel(readRobotDescription(path), path); }
+
+RobotModel parseRobotModel(const std::string& text, const std::string& path) {
+  // urdfdom prints its complaints to stderr and returns null; our message names the file.
+  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(text);
   if (!urdf) throw RobotModelError(path + ": not a valid URDF (urdfdom could not parse it)");
   const auto root = urdf->getRoot();
   if (!root) throw RobotModelError(path + ": URDF has no root link");

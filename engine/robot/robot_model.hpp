@@ -72,5 +72,9 @@ struct RobotModel {
 
 // Loads and validates; throws RobotModelError naming the file and the problem.
 RobotModel loadRobotModel(const std::string& urdf_path);
+// The same from URDF text (a log or snapshot carries its robot); `source` names it in errors.
+RobotModel parseRobotModel(const std::string& urdf_text, const std::string& source);
+// The file's bytes, for storing alongside a run.
+std::string readRobotDescription(const std::string& urdf_path);
 
 }  // namespace terrace

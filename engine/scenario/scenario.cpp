@@ -266,7 +266,9 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     z.imu_accel_stddev = n.number("imu_accel_stddev", z.imu_accel_stddev, 0.0, 100.0);
     z.imu_orientation_stddev = n.number("imu_orientation_stddev", z.imu_orientation_stddev, 0.0, 1.0);
     z.encoder_position_stddev = n.number("encoder_position_stddev", z.encoder_position_stddev, 0.0, 1.0);
+    z.encoder_resolution = n.number("encoder_resolution", z.encoder_resolution, 0.0, 0.1);
     z.encoder_velocity_stddev = n.number("encoder_velocity_stddev", z.encoder_velocity_stddev, 0.0, 10.0);
+    z.torque_resolution = n.number("torque_resolution", z.torque_resolution, 0.0, 10.0);
     n.finish();
   }
 

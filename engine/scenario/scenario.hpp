@@ -80,8 +80,10 @@ struct SensorNoise {
   double imu_gyro_stddev = 0.002;     // rad/s
   double imu_accel_stddev = 0.02;     // m/s^2
   double imu_orientation_stddev = 0.001;  // rad
-  double encoder_position_stddev = 1e-4;  // rad
-  double encoder_velocity_stddev = 0.01;  // rad/s
+  double encoder_position_stddev = 0.0;       // rad, on top of quantization
+  double encoder_resolution = 2.396844980841822e-05;  // rad: an 18-bit absolute encoder (2 pi / 2^18)
+  double encoder_velocity_stddev = 0.01;      // rad/s
+  double torque_resolution = 0.01;            // N m, the drive's torque sensing
 };
 
 struct FaultSpec {

@@ -1,8 +1,16 @@
 #include "engine/sensors/sensors.hpp"
 
+#include <cmath>
+
 #include "engine/core/archive.hpp"
 
 namespace terrace {
+namespace {
+
+// Rounds to the sensor's resolution (0: no quantization).
+double quantize(double v, double step) { return step > 0 ? std::round(v / step) * step : v; }
+
+}  // namespace
 
 SensorSuite::SensorSuite(const SensorNoise& noise, std::uint64_t run_seed)
     : noise_(noise), imu_rng_(deriveSeed(run_seed, "sensors/imu")), encoder_rng_(deriveSeed(run_seed, "sensors/encoders")) {}
@@ -32,9 +40,10 @@ void SensorSuite::sample(const World& world, Time t, ImuReading& imu, JointState
   joints.set_stamp_ns(t);
   const JointVector qj = world.jointPositions(), qd = world.jointVelocities();
   for (int i = 0; i < kNumJoints; ++i) {
-    joints.add_position(static_cast<float>(qj[i] + encoder_rng_.normal(0, noise_.encoder_position_stddev)));
+    const double q = qj[i] + encoder_rng_.normal(0, noise_.encoder_position_stddev);
+    joints.add_position(static_cast<float>(quantize(q, noise_.encoder_resolution)));
     joints.add_velocity(static_cast<float>(qd[i] + encoder_rng_.normal(0, noise_.encoder_velocity_stddev)));
-    joints.add_torque(static_cast<float>(world.appliedTorques()[i]));
+    joints.add_torque(static_cast<float>(quantize(world.appliedTorques()[i], noise_.torque_resolution)));
   }
 
   contact.Clear();

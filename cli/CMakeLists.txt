@@ -1,0 +1,6 @@
+add_library(terrace_cli STATIC run_command.cpp log_commands.cpp manifest.cpp json.cpp)
+target_include_directories(terrace_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(terrace_cli PUBLIC terrace_replay yaml-cpp)
+add_executable(terrace main.cpp)
+target_link_libraries(terrace PRIVATE terrace_cli)
+set_target_properties(terrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,352 @@
+// terrace verify · diff · info · export · replay · golden update
+#include <google/protobuf/reflection.h>
+#include <google/protobuf/text_format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/json.hpp"
+#include "cli/manifest.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "logs/compare.hpp"
+#include "logs/log_file.hpp"
+#include "replay/replay.hpp"
+
+namespace terrace {
+namespace {
+
+namespace fs = std::filesystem;
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Message;
+
+// Loads a log for a command; prints why and returns null when it cannot be
+// used at all. A truncated log loads (its complete chunks are usable).
+std::unique_ptr<LogFile> openLog(const std::string& cmd, const std::string& path) {
+  try {
+    return LogFile::load(path);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace " << cmd << ": " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
+bool reportProblem(const std::string& cmd, const LogFile& log) {
+  if (log.complete()) return false;
+  std::cerr << "terrace " << cmd << ": " << log.problem().describe(log.path()) << "\n";
+  return true;
+}
+
+// One message as (column, value) pairs: repeated fields as name[i], nested
+// messages as parent.child.
+void flatten(const Message& m, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  const auto* d = m.GetDescriptor();
+  const auto* r = m.GetReflection();
+  google::protobuf::TextFormat::Printer printer;
+  printer.SetSingleLineMode(true);
+  const auto scalar = [&](const FieldDescriptor* f, int i) -> std::string {
+    const bool rep = f->is_repeated();
+    switch (f->cpp_type()) {
+      case FieldDescriptor::CPPTYPE_DOUBLE: return jsonNumber(rep ? r->GetRepeatedDouble(m, f, i) : r->GetDouble(m, f));
+      case FieldDescriptor::CPPTYPE_FLOAT: return jsonNumber(rep ? r->GetRepeatedFloat(m, f, i) : r->GetFloat(m, f));
+      case FieldDescriptor::CPPTYPE_BOOL: return (rep ? r->GetRepeatedBool(m, f, i) : r->GetBool(m, f)) ? "true" : "false";
+      case FieldDescriptor::CPPTYPE_STRING: return jsonEscape(rep ? r->GetRepeatedString(m, f, i) : r->GetString(m, f));
+      default: {
+        std::string s;
+        printer.PrintFieldValueToString(m, f, rep ? i : -1, &s);
+        return s;
+      }
+    }
+  };
+  for (int k = 0; k < d->field_count(); ++k) {
+    const FieldDescriptor* f = d->field(k);
+    const std::string name = prefix + f->name();
+    if (f->is_repeated()) {
+      for (int i = 0; i < r->FieldSize(m, f); ++i) {
+        const std::string n = name + "[" + std::to_string(i) + "]";
+        if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) flatten(r->GetRepeatedMessage(m, f, i), n + ".", out);
+        else out.emplace_back(n, scalar(f, i));
+      }
+    } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      flatten(r->GetMessage(m, f), name + ".", out);
+    } else {
+      out.emplace_back(name, scalar(f, 0));
+    }
+  }
+}
+
+std::string csvCell(const std::string& v) {
+  // Strings arrive JSON-quoted; CSV wants "" for an inner quote.
+  if (v.size() >= 2 && v.front() == '"') {
+    std::string s = "\"";
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) s += v[i] == '"' ? "\"\"" : std::string(1, v[i]);
+    return s + "\"";
+  }
+  return v == "null" ? "" : v;
+}
+
+int compareAndReport(const std::string& cmd, const LogFile& a, const LogFile& b, const std::string& name_a,
+                     const std::string& name_b, const Tolerances& tol) {
+  const std::vector<std::string> diffs = platformDifferences(a.platformKey(), b.platformKey());
+  const bool exact = diffs.empty();
+  if (!exact) {
+    std::cout << cmd << ": build fingerprints differ, so bit-exactness is not promised; comparing within per-channel tolerances:\n";
+    for (const auto& d : diffs) std::cout << "  " << d << "\n";
+  }
+  const Divergence d = compareLogs(a, b, exact, tol);
+  if (d.found) {
+    std::cout << cmd << ": FAILED — " << formatDivergence(d, name_a, name_b) << "\n";
+    return kExitDiffers;
+  }
+  std::cout << cmd << ": OK — " << a.path() << " matches " << b.path()
+            << (exact ? " bit for bit" : " within tolerances") << " (hash " << a.hash() << ", " << a.messages().size()
+            << " messages)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int verifyCommand(const std::string& log_path, const std::string& golden_path, const std::string& manifest_path) {
+  const auto log = openLog("verify", log_path);
+  const auto golden = openLog("verify", golden_path);
+  if (!log || !golden) return kExitBadLog;
+  if (reportProblem("verify", *log) | reportProblem("verify", *golden)) return kExitBadLog;
+  Tolerances tol = defaultTolerances();
+  const std::string mpath = manifest_path.empty() ? (fs::path(golden_path).parent_path() / "MANIFEST.yaml").string() : manifest_path;
+  try {
+    const Manifest m = loadManifest(mpath);
+    if (const GoldenEntry* e = m.find(fs::path(golden_path).filename().string())) tol = e->tolerances;
+  } catch (const std::exception& e) {
+    std::cerr << "terrace verify: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return compareAndReport("verify", *log, *golden, "log", "golden", tol);
+}
+
+int diffCommand(const std::string& a_path, const std::string& b_path) {
+  const auto a = openLog("diff", a_path);
+  const auto b = openLog("diff", b_path);
+  if (!a || !b) return kExitBadLog;
+  if (reportProblem("diff", *a) | reportProblem("diff", *b)) return kExitBadLog;
+  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances());
+}
+
+int infoCommand(const std::string& path, bool json) {
+  const auto log = openLog("info", path);
+  if (!log) return kExitBadLog;
+  const double t0 = toSeconds(log->messages().empty() ? 0 : log->messages().front().log_time);
+  const double t1 = toSeconds(log->messages().empty() ? 0 : log->messages().back().log_time);
+  if (json) {
+    JsonWriter j;
+    j.begin();
+    j.field("path", path);
+    j.field("status", std::string(toString(log->problem().status)));
+    if (!log->complete()) j.field("problem", log->problem().describe(path));
+    j.field("messages", static_cast<std::uint64_t>(log->messages().size()));
+    j.field("chunks", log->chunkCount());
+    j.field("start_s", t0);
+    j.field("end_s", t1);
+    j.field("hash", log->hash());
+    j.key("channels");
+    j.begin();
+    for (const LogChannel& c : log->channels()) j.field(c.topic, c.count);
+    j.end();
+    j.key("fingerprint");
+    j.begin();
+    if (const KeyValues* fp = log->metadata("terrace.fingerprint"))
+      for (const auto& [k, v] : *fp) j.field(k, v);
+    j.end();
+    j.end();
+    std::cout << j.str() << "\n";
+  } else {
+    std::printf("log:        %s\n", path.c_str());
+    std::printf("status:     %s\n", log->complete() ? "complete" : log->problem().describe(path).c_str());
+    std::printf("scenario:   %s (%s), seed %s, origin %s\n", log->metadataValue("terrace.run", "scenario_name").c_str(),
+                log->metadataValue("terrace.run", "scenario_path").c_str(), log->metadataValue("terrace.run", "seed").c_str(),
+                log->metadataValue("terrace.run", "origin").c_str());
+    std::printf("time span:  %.6f s .. %.6f s (%.3f s)\n", t0, t1, t1 - t0);
+    std::printf("messages:   %zu (%zu hash checkpoints)\n", log->messages().size(), log->checkpoints().size());
+    std::printf("hash:       %s%s\n", log->hash().c_str(), log->complete() ? "" : " (last complete checkpoint)");
+    std::printf("channels:\n");
+    for (const LogChannel& c : log->channels())
+      std::printf("  %5u  %-28s %-24s %10llu\n", c.id, c.topic.c_str(), c.schema_name.c_str(), static_cast<unsigned long long>(c.count));
+    std::printf("fingerprint:\n");
+    if (const KeyValues* fp = log->metadata("terrace.fingerprint"))
+      for (const auto& [k, v] : *fp) std::printf("  %-20s %s\n", k.c_str(), v.c_str());
+  }
+  if (!log->complete()) {
+    std::cerr << "terrace info: " << log->problem().describe(path) << "\n";
+    return kExitBadLog;
+  }
+  return kExitOk;
+}
+
+int exportCommand(const std::string& path, const std::string& channel, const std::string& format, const std::string& output) {
+  if (format != "csv" && format != "jsonl") {
+    std::cerr << "terrace export: --format must be csv or jsonl\n";
+    return kExitBadInput;
+  }
+  const auto log = openLog("export", path);
+  if (!log) return kExitBadLog;
+  const LogChannel* ch = log->channelByTopic(channel);
+  if (!ch) {
+    std::cerr << "terrace export: " << path << " has no channel '" << channel << "'; it has:";
+    for (const auto& c : log->channels()) std::cerr << " " << c.topic;
+    std::cerr << "\n";
+    return log->complete() ? kExitBadInput : kExitBadLog;
+  }
+  std::ofstream file;
+  if (!output.empty()) {
+    file.open(output, std::ios::trunc);
+    if (!file) {
+      std::cerr << "terrace export: cannot write " << output << "\n";
+      return kExitBadInput;
+    }
+  }
+  std::ostream& os = output.empty() ? std::cout : file;
+  std::vector<std::string> columns;
+  std::map<std::string, std::size_t> column_index;
+  std::vector<std::vector<std::pair<std::string, std::string>>> rows;
+  std::vector<const LogMessage*> metas;
+  for (const LogMessage& m : log->messages()) {
+    if (m.channel != ch->id) continue;
+    auto msg = log->decode(m);
+    if (!msg) {
+      std::cerr << "terrace export: cannot decode message " << m.sequence << " of " << channel << "\n";
+      return kExitBadLog;
+    }
+    std::vector<std::pair<std::string, std::string>> cells;
+    flatten(*msg, "", cells);
+    for (const auto& [k, v] : cells)
+      if (column_index.emplace(k, columns.size()).second) columns.push_back(k);
+    rows.push_back(std::move(cells));
+    metas.push_back(&m);
+  }
+  if (format == "csv") {
+    os << "log_time_ns,publish_time_ns,sequence";
+    for (const auto& c : columns) os << "," << c;
+    os << "\n";
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const LogMessage& m = *metas[r];
+    if (format == "csv") {
+      std::vector<std::string> line(columns.size());
+      for (const auto& [k, v] : rows[r]) line[column_index[k]] = csvCell(v);
+      os << m.log_time << "," << m.publish_time << "," << m.sequence;
+      for (const auto& v : line) os << "," << v;
+      os << "\n";
+    } else {
+      os << "{\"log_time_ns\":" << m.log_time << ",\"publish_time_ns\":" << m.publish_time << ",\"sequence\":" << m.sequence;
+      for (const auto& [k, v] : rows[r]) os << "," << jsonEscape(k) << ":" << v;
+      os << "}\n";
+    }
+  }
+  if (reportProblem("export", *log)) return kExitBadLog;
+  return kExitOk;
+}
+
+int replayCommand(const std::string& path, const std::string& record) {
+  const auto log = openLog("replay", path);
+  if (!log) return kExitBadLog;
+  if (reportProblem("replay", *log)) return kExitBadLog;
+  try {
+    const ReplayResult r = replayLog(*log, record);
+    if (r.divergence.found) {
+      std::cout << "replay: FAILED after " << r.outputs_checked << " matching outputs — "
+                << formatDivergence(r.divergence, "recorded", "replayed") << "\n";
+      return kExitDiffers;
+    }
+    std::cout << "replay: OK — " << r.outputs_checked << " stack outputs from " << r.tasks_run
+              << " task runs reproduced bit for bit (hash " << r.hash << (record.empty() ? "" : ", log " + record) << ")\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "terrace replay: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+int goldenUpdateCommand(const std::vector<std::string>& scenarios_in, const std::string& reason, const std::string& dir) {
+  if (reason.empty()) {
+    std::cerr << "terrace golden update: --reason is required (say why behaviour changed)\n";
+    return kExitBadInput;
+  }
+  Manifest manifest;
+  try {
+    manifest = loadManifest((fs::path(dir) / "MANIFEST.yaml").string());
+  } catch (const std::exception& e) {
+    std::cerr << "terrace golden update: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::vector<std::string> scenarios = scenarios_in;
+  if (scenarios.empty())
+    for (const auto& e : manifest.entries) scenarios.push_back(e.scenario);
+  if (scenarios.empty()) {
+    std::cerr << "terrace golden update: no scenarios given and " << manifest.path << " lists none\n";
+    return kExitBadInput;
+  }
+  // Validate every scenario before touching any golden file.
+  std::vector<Scenario> parsed;
+  for (const auto& s : scenarios) {
+    try {
+      parsed.push_back(loadScenario(s));
+    } catch (const std::exception& e) {
+      std::cerr << "terrace golden update: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  const Fingerprint fp = buildFingerprint();
+  std::string commit;
+  for (const auto& [k, v] : fp.info)
+    if (k == "git_commit") commit = v;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string name = parsed[i].name + ".mcap";
+    const std::string final_path = (fs::path(dir) / name).string();
+    const std::string tmp = final_path + ".tmp";
+    RunOptions o;
+    o.scenario = scenarios[i];
+    o.record = tmp;
+    o.quiet = true;
+    o.zstd_level = 19;
+    const RunOutcome r = runCommand(o);
+    const auto check = r.exit_code == kExitOk ? LogFile::load(tmp) : nullptr;
+    if (!check || !check->complete()) {
+      std::remove(tmp.c_str());
+      std::cerr << "terrace golden update: " << scenarios[i] << ": run failed; " << final_path << " left as it was\n";
+      return r.exit_code == kExitOk ? kExitBadLog : r.exit_code;
+    }
+    if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
+      std::cerr << "terrace golden update: cannot move " << tmp << " to " << final_path << "\n";
+      return kExitBadInput;
+    }
+    GoldenEntry* e = manifest.find(name);
+    if (!e) {
+      manifest.entries.push_back(GoldenEntry{});
+      e = &manifest.entries.back();
+      e->tolerances = defaultTolerances();
+    }
+    const bool changed = e->hash != r.hash;
+    e->scenario = scenarios[i];
+    e->log = name;
+    e->seed = r.seed;
+    e->hash = r.hash;
+    e->messages = r.messages;
+    e->commit = commit;
+    e->platform = fp.platform;
+    e->reason = reason;
+    std::cout << "golden update: " << final_path << " " << (changed ? "changed" : "unchanged") << " (hash " << r.hash << ", "
+              << r.messages << " messages)\n";
+  }
+  try {
+    saveManifest(manifest);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace golden update: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace terrace

@@ -1,0 +1,92 @@
+// terrace — deterministic record-and-replay verification for a perceptive MPC
+// locomotion stack. One binary, subcommands; exit codes in cli/commands.hpp.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace terrace;
+  CLI::App app{"terrace: deterministic record-and-replay verification harness"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario closed-loop on the logical clock");
+  run_cmd->add_option("scenario", run.scenario, "scenario YAML file");
+  run_cmd->add_option("--seed", run.seed, "override the scenario's seed");
+  run_cmd->add_option("--duration", run.duration_s, "override the duration [s]");
+  run_cmd->add_option("--record", run.record, "write the MCAP log here");
+  run_cmd->add_option("--summary-json", run.summary_json, "write the run summary as JSON here");
+  run_cmd->add_option("--snapshot-at", run.snapshot_at_s, "save the full state at this logical time [s]");
+  run_cmd->add_option("--snapshot", run.snapshot, "snapshot file for --snapshot-at");
+  run_cmd->add_option("--resume", run.resume, "continue from a snapshot file");
+  run_cmd->add_option("--compression", run.compression, "chunk compression")->check(CLI::IsMember({"zstd", "none"}));
+  run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
+  run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
+
+  std::string log, golden, manifest, other, channel, format = "csv", output, record;
+  bool json = false;
+  auto* verify_cmd = app.add_subcommand("verify", "check a log against a golden log");
+  verify_cmd->add_option("log", log)->required();
+  verify_cmd->add_option("--golden", golden, "golden log")->required();
+  verify_cmd->add_option("--manifest", manifest, "golden manifest (default: MANIFEST.yaml beside the golden log)");
+
+  auto* diff_cmd = app.add_subcommand("diff", "first tick, channel and field where two logs part");
+  diff_cmd->add_option("a", log)->required();
+  diff_cmd->add_option("b", other)->required();
+
+  auto* info_cmd = app.add_subcommand("info", "channels, counts, time span, fingerprint, hash, completeness");
+  info_cmd->add_option("log", log)->required();
+  info_cmd->add_flag("--json", json, "machine-readable output");
+
+  auto* export_cmd = app.add_subcommand("export", "one channel as CSV or JSON lines");
+  export_cmd->add_option("log", log)->required();
+  export_cmd->add_option("--channel", channel, "topic, e.g. /sim/ground_truth")->required();
+  export_cmd->add_option("--format", format, "csv or jsonl")->check(CLI::IsMember({"csv", "jsonl"}));
+  export_cmd->add_option("--output,-o", output, "file (default: standard output)");
+
+  auto* replay_cmd = app.add_subcommand("replay", "feed a log's recorded inputs and timing to the stack, check every output");
+  replay_cmd->add_option("log", log)->required();
+  replay_cmd->add_option("--record", record, "write the replayed run as a new log");
+
+  std::vector<std::string> scenarios;
+  std::string reason, golden_dir = "golden";
+  auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
+  golden_cmd->require_subcommand(1);
+  auto* update_cmd = golden_cmd->add_subcommand("update", "regenerate golden logs deliberately");
+  update_cmd->add_option("scenarios", scenarios, "scenario files (default: every one in the manifest)");
+  update_cmd->add_option("--reason", reason, "why behaviour changed (recorded in the manifest)")->required();
+  update_cmd->add_option("--dir", golden_dir, "golden folder");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*run_cmd) {
+      if (run.scenario.empty() == run.resume.empty()) {
+        std::cerr << "terrace run: give a SCENARIO or --resume FILE (one of them)\n";
+        return kExitBadInput;
+      }
+      return runCommand(run).exit_code;
+    }
+    if (*verify_cmd) return verifyCommand(log, golden, manifest);
+    if (*diff_cmd) return diffCommand(log, other);
+    if (*info_cmd) return infoCommand(log, json);
+    if (*export_cmd) return exportCommand(log, channel, format, output);
+    if (*replay_cmd) return replayCommand(log, record);
+    if (*update_cmd) return goldenUpdateCommand(scenarios, reason, golden_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitBadInput;
+}

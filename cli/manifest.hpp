@@ -1,0 +1,38 @@
+#pragma once
+// golden/MANIFEST.yaml: one entry per golden log — scenario, seed, hash,
+// message count, the platform it was made on, per-channel tolerances for
+// comparisons across platforms, and why it last changed.
+#include <string>
+#include <vector>
+
+#include "logs/compare.hpp"
+#include "logs/fingerprint.hpp"
+
+namespace terrace {
+
+struct GoldenEntry {
+  std::string scenario;  // path as given to `golden update`, relative to the repository
+  std::string log;       // file name, relative to the manifest's folder
+  std::uint64_t seed = 0;
+  std::string hash;
+  std::uint64_t messages = 0;
+  std::string reason;
+  std::string commit;
+  KeyValues platform;
+  Tolerances tolerances;
+};
+
+struct Manifest {
+  std::string path;
+  std::vector<GoldenEntry> entries;
+  GoldenEntry* find(const std::string& log_name);
+  const GoldenEntry* find(const std::string& log_name) const;
+};
+
+Tolerances defaultTolerances();
+// A missing file is an empty manifest; a malformed one throws ScenarioError-style messages (file:line: key: what).
+Manifest loadManifest(const std::string& path);
+// Atomic: temporary file, then rename.
+void saveManifest(const Manifest& m);
+
+}  // namespace terrace

@@ -1,0 +1,223 @@
+#include "logs/compare.hpp"
+
+#include <google/protobuf/reflection.h>
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace terrace {
+namespace {
+
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Message;
+using google::protobuf::Reflection;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+bool sameDouble(double x, double y, double tol) {
+  if (tol == 0.0) return std::memcmp(&x, &y, sizeof x) == 0;
+  if (std::isnan(x) || std::isnan(y)) return std::isnan(x) && std::isnan(y);
+  return std::fabs(x - y) <= tol;
+}
+
+// Compares one (possibly repeated) field element; fills values on difference.
+// fa and fb are the same field in each message's own descriptor pool (two logs
+// may carry their schemas separately).
+bool sameElement(const Message& a, const FieldDescriptor* fa, const Message& b, const FieldDescriptor* fb, int i, double tol,
+                 std::string& path, std::string& va, std::string& vb) {
+  const Reflection* ra = a.GetReflection();
+  const Reflection* rb = b.GetReflection();
+  const bool rep = fa->is_repeated();
+  const FieldDescriptor* f = fa;
+  switch (f->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE: {
+      const double x = rep ? ra->GetRepeatedDouble(a, f, i) : ra->GetDouble(a, f);
+      const double y = rep ? rb->GetRepeatedDouble(b, fb, i) : rb->GetDouble(b, fb);
+      if (sameDouble(x, y, tol)) return true;
+      va = num(x), vb = num(y);
+      return false;
+    }
+    case FieldDescriptor::CPPTYPE_FLOAT: {
+      const double x = rep ? ra->GetRepeatedFloat(a, f, i) : ra->GetFloat(a, f);
+      const double y = rep ? rb->GetRepeatedFloat(b, fb, i) : rb->GetFloat(b, fb);
+      if (sameDouble(x, y, tol)) return true;
+      va = num(x), vb = num(y);
+      return false;
+    }
+    case FieldDescriptor::CPPTYPE_MESSAGE: {
+      const Message& x = rep ? ra->GetRepeatedMessage(a, f, i) : ra->GetMessage(a, f);
+      const Message& y = rep ? rb->GetRepeatedMessage(b, fb, i) : rb->GetMessage(b, fb);
+      std::string sub;
+      if (!firstFieldDifference(x, y, tol, sub, va, vb)) return true;
+      path += "." + sub;
+      return false;
+    }
+    default: {
+      // Integers, bools, strings, enums: exact, compared through their text form.
+      std::string x, y;
+      google::protobuf::TextFormat::Printer p;
+      p.SetSingleLineMode(true);
+      p.PrintFieldValueToString(a, f, rep ? i : -1, &x);
+      p.PrintFieldValueToString(b, fb, rep ? i : -1, &y);
+      if (x == y) return true;
+      va = x, vb = y;
+      return false;
+    }
+  }
+}
+
+const LogChannel* channelOf(const LogFile& log, const LogMessage& m) { return log.channel(m.channel); }
+std::string topicOf(const LogFile& log, const LogMessage& m) {
+  const LogChannel* c = channelOf(log, m);
+  return c ? c->topic : "channel " + std::to_string(m.channel);
+}
+
+bool isHash(const LogMessage& m) { return m.channel == kHashChannelId; }
+
+}  // namespace
+
+double Tolerances::forTopic(const std::string& topic) const {
+  const auto it = per_channel.find(topic);
+  return it == per_channel.end() ? default_abs : it->second;
+}
+
+bool firstFieldDifference(const Message& a, const Message& b, double tol, std::string& path, std::string& va, std::string& vb) {
+  const auto* d = a.GetDescriptor();
+  if (d->full_name() != b.GetDescriptor()->full_name()) {
+    path = "(type)";
+    va = d->full_name(), vb = b.GetDescriptor()->full_name();
+    return true;
+  }
+  for (int k = 0; k < d->field_count(); ++k) {
+    const FieldDescriptor* fa = d->field(k);
+    const FieldDescriptor* fb = b.GetDescriptor()->FindFieldByNumber(fa->number());
+    if (!fb) continue;
+    if (fa->is_repeated()) {
+      const int na = a.GetReflection()->FieldSize(a, fa), nb = b.GetReflection()->FieldSize(b, fb);
+      const int n = std::min(na, nb);
+      for (int i = 0; i < n; ++i) {
+        path = fa->name() + "[" + std::to_string(i) + "]";
+        if (!sameElement(a, fa, b, fb, i, tol, path, va, vb)) return true;
+      }
+      if (na != nb) {
+        path = fa->name() + ".size";
+        va = std::to_string(na), vb = std::to_string(nb);
+        return true;
+      }
+    } else {
+      path = fa->name();
+      if (!sameElement(a, fa, b, fb, 0, tol, path, va, vb)) return true;
+    }
+  }
+  path.clear();
+  return false;
+}
+
+Divergence compareMessages(const LogFile& log_a, const LogMessage& a, const LogFile& log_b, const LogMessage& b, double tol) {
+  Divergence d;
+  d.log_time = a.log_time;
+  d.channel = topicOf(log_a, a);
+  const std::string tb = topicOf(log_b, b);
+  if (d.channel != tb || a.log_time != b.log_time) {
+    d.found = true;
+    d.log_time = std::min(a.log_time, b.log_time);
+    d.field = "(message)";
+    d.a = d.channel + " at " + std::to_string(a.log_time) + " ns";
+    d.b = tb + " at " + std::to_string(b.log_time) + " ns";
+    d.what = "the message sequence differs";
+    return d;
+  }
+  if (a.data == b.data && a.publish_time == b.publish_time) return d;
+  if (a.publish_time != b.publish_time) {
+    d.found = true;
+    d.field = "(publish_time)";
+    d.a = std::to_string(a.publish_time), d.b = std::to_string(b.publish_time);
+    d.what = "the message was published at a different time";
+    return d;
+  }
+  const auto ma = log_a.decode(a), mb = log_b.decode(b);
+  if (!ma || !mb) {
+    d.found = a.data != b.data;
+    d.field = "(bytes)";
+    d.a = std::to_string(a.data.size()) + " bytes", d.b = std::to_string(b.data.size()) + " bytes";
+    d.what = "payloads differ and cannot be decoded";
+    return d;
+  }
+  std::string path, va, vb;
+  if (firstFieldDifference(*ma, *mb, tol, path, va, vb)) {
+    d.found = true;
+    d.field = path, d.a = va, d.b = vb;
+    d.what = tol == 0.0 ? "values differ" : "values differ by more than the tolerance " + num(tol);
+  } else if (tol == 0.0) {
+    // Same fields, different bytes (e.g. unknown fields): still not bit-identical.
+    d.found = true;
+    d.field = "(bytes)";
+    d.a = std::to_string(a.data.size()) + " bytes", d.b = std::to_string(b.data.size()) + " bytes";
+    d.what = "encodings differ";
+  }
+  return d;
+}
+
+Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tolerances& tol) {
+  std::size_t ia = 0, ib = 0;
+  if (exact) {
+    // Skip every window whose checkpoint agrees.
+    const auto& ca = a.checkpoints();
+    const auto& cb = b.checkpoints();
+    std::size_t k = 0;
+    while (k < ca.size() && k < cb.size() && ca[k].end == cb[k].end && ca[k].chain == cb[k].chain &&
+           ca[k].message_count == cb[k].message_count)
+      ++k;
+    if (k > 0) {
+      ia = ca[k - 1].message_index;
+      ib = cb[k - 1].message_index;
+    }
+  }
+  const auto& ma = a.messages();
+  const auto& mb = b.messages();
+  while (true) {
+    while (ia < ma.size() && isHash(ma[ia])) ++ia;
+    while (ib < mb.size() && isHash(mb[ib])) ++ib;
+    if (ia == ma.size() || ib == mb.size()) break;
+    const double t = exact ? 0.0 : tol.forTopic(topicOf(a, ma[ia]));
+    Divergence d = compareMessages(a, ma[ia], b, mb[ib], t);
+    if (d.found) return d;
+    ++ia, ++ib;
+  }
+  Divergence d;
+  if (ia < ma.size() || ib < mb.size()) {
+    d.found = true;
+    const bool a_longer = ia < ma.size();
+    const LogMessage& m = a_longer ? ma[ia] : mb[ib];
+    d.log_time = m.log_time;
+    d.channel = topicOf(a_longer ? a : b, m);
+    d.field = "(message)";
+    d.a = a_longer ? "present" : "log ends";
+    d.b = a_longer ? "log ends" : "present";
+    d.what = std::string(a_longer ? "the first" : "the second") + " log has more messages";
+  } else if (exact && a.hash() != b.hash()) {
+    d.found = true;
+    d.log_time = std::max(a.endTime(), b.endTime());
+    d.channel = kHashTopic;
+    d.field = "hash";
+    d.a = a.hash(), d.b = b.hash();
+    d.what = "every message matches but the final hashes differ";
+  }
+  return d;
+}
+
+std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b) {
+  std::ostringstream os;
+  os << "first divergence at t=" << d.log_time << " ns (" << num(toSeconds(d.log_time)) << " s), channel " << d.channel
+     << ", field " << d.field << ": " << name_a << "=" << d.a << " " << name_b << "=" << d.b << " (" << d.what << ")";
+  return os.str();
+}
+
+}  // namespace terrace

@@ -1,0 +1,98 @@
+#include "logs/fingerprint.hpp"
+
+#include <google/protobuf/stubs/common.h>
+#include <xxhash.h>
+#include <zstd.h>
+
+#include <Eigen/Core>
+#include <ceres/version.h>
+#include <fstream>
+#include <map>
+#include <opencv2/core/version.hpp>
+#include <sundials/sundials_config.h>
+
+#include "logs/build_info.hpp"
+#include "logs/git_commit.hpp"
+
+namespace terrace {
+namespace {
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto c = line.find(':');
+      return c == std::string::npos ? line : line.substr(c + 2);
+    }
+  return "unknown";
+}
+
+std::string vectorFeatures() {
+  std::string out;
+  const auto add = [&](const char* name, bool has) {
+    if (has) out += (out.empty() ? "" : " ") + std::string(name);
+  };
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  add("sse4.2", __builtin_cpu_supports("sse4.2"));
+  add("avx", __builtin_cpu_supports("avx"));
+  add("avx2", __builtin_cpu_supports("avx2"));
+  add("fma", __builtin_cpu_supports("fma"));
+  add("avx512f", __builtin_cpu_supports("avx512f"));
+#else
+  out = "non-x86";
+#endif
+  return out;
+}
+
+}  // namespace
+
+KeyValues Fingerprint::all() const {
+  KeyValues kv = platform;
+  kv.insert(kv.end(), info.begin(), info.end());
+  return kv;
+}
+
+Fingerprint buildFingerprint() {
+  Fingerprint f;
+  f.platform = {
+      {"compiler", TERRACE_COMPILER},
+      {"build_type", TERRACE_BUILD_TYPE},
+      {"cxx_flags", TERRACE_CXX_FLAGS},
+      {"arch", __VERSION__ " " + std::string(sizeof(void*) == 8 ? "64-bit" : "32-bit")},
+      {"ode", TERRACE_ODE_VERSION},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                    std::to_string(EIGEN_MINOR_VERSION)},
+      {"opencv", CV_VERSION},
+      {"ceres", CERES_VERSION_STRING},
+      {"sundials", SUNDIALS_VERSION},
+      {"mesa", TERRACE_MESA_VERSION},
+      {"protobuf", google::protobuf::internal::VersionString(GOOGLE_PROTOBUF_VERSION)},
+      {"yaml-cpp", TERRACE_YAMLCPP_VERSION},
+      {"zstd", ZSTD_versionString()},
+      {"xxhash", std::to_string(XXH_versionNumber())},
+      {"cpu_vector_features", vectorFeatures()},
+  };
+  f.info = {
+      {"terrace_version", TERRACE_VERSION},
+      {"git_commit", TERRACE_GIT_COMMIT},
+      {"cpu_model", cpuModel()},
+  };
+  return f;
+}
+
+std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b) {
+  std::map<std::string, std::string> ma(a.begin(), a.end()), mb(b.begin(), b.end());
+  std::vector<std::string> out;
+  for (const auto& [k, v] : ma) {
+    const auto it = mb.find(k);
+    if (it == mb.end()) out.push_back(k + ": '" + v + "' != (absent)");
+    else if (it->second != v) out.push_back(k + ": '" + v + "' != '" + it->second + "'");
+  }
+  for (const auto& [k, v] : mb)
+    if (!ma.count(k)) out.push_back(k + ": (absent) != '" + v + "'");
+  return out;
+}
+
+}  // namespace terrace

@@ -1,0 +1,24 @@
+#pragma once
+// The build fingerprint recorded in every log: what must be equal for two runs
+// to be promised bit-identical (the platform key: compiler, flags, library
+// versions, CPU vector features), plus facts recorded for people (commit, CPU
+// model) that do not change the arithmetic.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace terrace {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+struct Fingerprint {
+  KeyValues platform;  // compared for bit-exactness
+  KeyValues info;      // recorded only
+  KeyValues all() const;
+};
+
+Fingerprint buildFingerprint();
+// Keys whose values differ between two platform keys ("key: a != b").
+std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b);
+
+}  // namespace terrace

@@ -1,0 +1,180 @@
+#include "logs/log_file.hpp"
+
+#include <google/protobuf/descriptor.pb.h>
+
+#include <algorithm>
+
+#include "engine/msgs/terrace_msgs.pb.h"
+
+namespace terrace {
+namespace {
+
+// Metadata values come from the file: a malformed number reads as `fallback`.
+Time parseTime(const std::string& s, Time fallback) {
+  try {
+    std::size_t used = 0;
+    const long long v = std::stoll(s, &used);
+    return used == s.size() ? v : fallback;
+  } catch (const std::exception&) {
+    return fallback;
+  }
+}
+
+}  // namespace
+
+const char* toString(LogStatus s) {
+  switch (s) {
+    case LogStatus::Complete: return "complete";
+    case LogStatus::Truncated: return "truncated";
+    case LogStatus::Corrupt: return "corrupt";
+    case LogStatus::UnsupportedVersion: return "unsupported format version";
+  }
+  return "?";
+}
+
+std::string LogProblem::describe(const std::string& path) const {
+  if (status == LogStatus::Complete) return path + ": complete";
+  return path + ": " + toString(status) + " at byte " + std::to_string(offset) + " (" + record + "): " + what;
+}
+
+std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
+  std::unique_ptr<LogFile> log(new LogFile());
+  log->path_ = path;
+  mcap::Reader reader(path);
+  std::map<std::uint16_t, mcap::Schema> schemas;
+  std::map<std::uint16_t, std::size_t> channel_index;
+  bool version_ok = true;
+
+  mcap::Reader::Visitor v;
+  v.schema = [&](const mcap::Schema& s) { schemas[s.id] = s; };
+  v.channel = [&](const mcap::Channel& c) {
+    LogChannel ch;
+    ch.id = c.id;
+    ch.topic = c.topic;
+    const auto it = schemas.find(c.schema_id);
+    if (it != schemas.end()) {
+      ch.schema_name = it->second.name;
+      ch.schema_encoding = it->second.encoding;
+      if (it->second.encoding == "protobuf") {
+        google::protobuf::FileDescriptorSet set;
+        if (set.ParseFromString(it->second.data)) {
+          for (const auto& f : set.file())
+            if (!log->pool_.FindFileByName(f.name())) log->pool_.BuildFile(f);
+          ch.type = log->pool_.FindMessageTypeByName(it->second.name);
+        }
+      }
+    }
+    channel_index[c.id] = log->channels_.size();
+    log->channels_.push_back(ch);
+  };
+  v.message = [&](const mcap::Message& m) {
+    if (!version_ok) return;
+    const auto it = channel_index.find(m.channel_id);
+    if (it != channel_index.end()) ++log->channels_[it->second].count;
+    if (m.channel_id == kHashChannelId) {
+      HashCheckpoint cp;
+      if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size())))
+        log->checkpoints_.push_back({cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), log->messages_.size()});
+    }
+    log->messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time),
+                              std::string(m.data)});
+  };
+  v.metadata = [&](const mcap::MetadataRecord& r) {
+    log->metadata_.emplace_back(r.name, r.entries);
+    if (r.name == "terrace.format") {
+      for (const auto& [k, val] : r.entries)
+        if (k == "format_version" && val != std::to_string(kLogFormatVersion)) {
+          version_ok = false;
+          log->problem_ = {LogStatus::UnsupportedVersion, 0, "Metadata terrace.format",
+                           "format_version " + val + " is not supported by this build (it reads version " +
+                               std::to_string(kLogFormatVersion) + ")"};
+        }
+    }
+  };
+  v.attachment = [&](const mcap::Attachment& a) { log->attachments_.emplace_back(a.name, a.data); };
+
+  const mcap::ReadError err = reader.scan(v);
+  log->chunk_count_ = reader.summary().chunk_count;
+  if (version_ok && !err.ok()) {
+    log->problem_ = {err.status == mcap::ReadStatus::Truncated ? LogStatus::Truncated : LogStatus::Corrupt, err.offset,
+                     err.record, err.what};
+  }
+  if (version_ok && err.ok() && !log->metadata("terrace.result"))
+    log->problem_ = {LogStatus::Truncated, 0, "Metadata terrace.result", "the run did not finish (no result record)"};
+  if (version_ok && err.ok() && !log->metadata("terrace.format"))
+    log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.format", "not a terrace log (no terrace.format record)"};
+  std::sort(log->channels_.begin(), log->channels_.end(), [](const LogChannel& a, const LogChannel& b) { return a.id < b.id; });
+  return log;
+}
+
+const LogChannel* LogFile::channel(std::uint16_t id) const {
+  const auto it = std::lower_bound(channels_.begin(), channels_.end(), id, [](const LogChannel& c, std::uint16_t i) { return c.id < i; });
+  return it != channels_.end() && it->id == id ? &*it : nullptr;
+}
+
+const LogChannel* LogFile::channelByTopic(const std::string& topic) const {
+  for (const auto& c : channels_)
+    if (c.topic == topic) return &c;
+  return nullptr;
+}
+
+const KeyValues* LogFile::metadata(const std::string& name) const {
+  for (const auto& [n, kv] : metadata_)
+    if (n == name) return &kv;
+  return nullptr;
+}
+
+std::string LogFile::metadataValue(const std::string& name, const std::string& key) const {
+  if (const KeyValues* kv = metadata(name))
+    for (const auto& [k, v] : *kv)
+      if (k == key) return v;
+  return "";
+}
+
+const std::string* LogFile::attachment(const std::string& name) const {
+  for (const auto& [n, d] : attachments_)
+    if (n == name) return &d;
+  return nullptr;
+}
+
+KeyValues LogFile::platformKey() const {
+  KeyValues out;
+  const KeyValues* fp = metadata("terrace.fingerprint");
+  if (!fp) return out;
+  const Fingerprint mine = buildFingerprint();
+  for (const auto& [k, v] : *fp) {
+    bool platform = false;
+    for (const auto& p : mine.platform) platform |= p.first == k;
+    if (platform) out.emplace_back(k, v);
+  }
+  return out;
+}
+
+std::string LogFile::hash() const {
+  const std::string h = metadataValue("terrace.result", "hash");
+  if (!h.empty()) return h;
+  return checkpoints_.empty() ? HashChain{}.hex() : checkpoints_.back().chain.hex();
+}
+
+Time LogFile::startTime() const {
+  const std::string s = metadataValue("terrace.run", "start_ns");
+  return parseTime(s, 0);
+}
+
+Time LogFile::endTime() const {
+  const std::string s = metadataValue("terrace.result", "end_ns");
+  const Time fallback = checkpoints_.empty() ? startTime() : checkpoints_.back().end;
+  return s.empty() ? fallback : parseTime(s, fallback);
+}
+
+std::unique_ptr<google::protobuf::Message> LogFile::decode(const LogMessage& m) const {
+  const LogChannel* c = channel(m.channel);
+  if (!c || !c->type) return nullptr;
+  const google::protobuf::Message* proto = factory_.GetPrototype(c->type);
+  if (!proto) return nullptr;
+  std::unique_ptr<google::protobuf::Message> msg(proto->New());
+  if (!msg->ParseFromString(m.data)) return nullptr;
+  return msg;
+}
+
+}  // namespace terrace

@@ -1,0 +1,96 @@
+#pragma once
+// A terrace log read back: channels with their protobuf types (built from the
+// log's own schemas, so an old log decodes with the schema it was written
+// with), every message in file order, the hash checkpoints, and the run's
+// metadata. Reading never throws on bad content; `problem` says what stopped it.
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/dynamic_message.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/time.hpp"
+#include "logs/fingerprint.hpp"
+#include "logs/mcap/mcap.hpp"
+#include "logs/recorder.hpp"
+
+namespace terrace {
+
+struct LogChannel {
+  std::uint16_t id = 0;
+  std::string topic, schema_name, schema_encoding;
+  const google::protobuf::Descriptor* type = nullptr;  // null when the schema cannot be decoded
+  std::uint64_t count = 0;
+};
+
+struct LogMessage {
+  std::uint16_t channel = 0;
+  std::uint32_t sequence = 0;
+  Time log_time = 0, publish_time = 0;
+  std::string data;
+};
+
+struct Checkpoint {
+  Time end = 0;
+  HashChain chain;
+  std::uint64_t message_count = 0;
+  std::size_t message_index = 0;  // index into messages() of the first message after it
+};
+
+enum class LogStatus { Complete, Truncated, Corrupt, UnsupportedVersion };
+const char* toString(LogStatus s);
+
+struct LogProblem {
+  LogStatus status = LogStatus::Complete;
+  std::uint64_t offset = 0;
+  std::string record, what;
+  std::string describe(const std::string& path) const;  // "LOG: truncated at byte N (Chunk): ..."
+};
+
+class LogFile {
+ public:
+  // Throws mcap::Error when the file cannot be opened or read at all.
+  static std::unique_ptr<LogFile> load(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  const LogProblem& problem() const { return problem_; }
+  bool complete() const { return problem_.status == LogStatus::Complete; }
+
+  const std::vector<LogChannel>& channels() const { return channels_; }
+  const LogChannel* channel(std::uint16_t id) const;
+  const LogChannel* channelByTopic(const std::string& topic) const;
+  const std::vector<LogMessage>& messages() const { return messages_; }
+  const std::vector<Checkpoint>& checkpoints() const { return checkpoints_; }
+
+  // Metadata records by name ("terrace.run", "terrace.fingerprint", ...).
+  const KeyValues* metadata(const std::string& name) const;
+  std::string metadataValue(const std::string& name, const std::string& key) const;  // "" when absent
+  const std::string* attachment(const std::string& name) const;
+  KeyValues platformKey() const;  // the fingerprint's platform entries
+
+  // The log's final hash: from terrace.result, or the last checkpoint when cut short.
+  std::string hash() const;
+  Time startTime() const;
+  Time endTime() const;
+  std::uint64_t chunkCount() const { return chunk_count_; }
+
+  // Decodes a message with its channel's schema; null if it cannot.
+  std::unique_ptr<google::protobuf::Message> decode(const LogMessage& m) const;
+
+ private:
+  LogFile() = default;
+  std::string path_;
+  LogProblem problem_;
+  std::vector<LogChannel> channels_;
+  std::vector<LogMessage> messages_;
+  std::vector<Checkpoint> checkpoints_;
+  std::vector<std::pair<std::string, KeyValues>> metadata_;
+  std::vector<std::pair<std::string, std::string>> attachments_;
+  std::uint64_t chunk_count_ = 0;
+  google::protobuf::DescriptorPool pool_;
+  mutable google::protobuf::DynamicMessageFactory factory_{&pool_};
+};
+
+}  // namespace terrace

@@ -1,0 +1,98 @@
+#pragma once
+// Records every delivered bus message into an MCAP file, with protobuf schemas
+// Foxglove decodes, and keeps the running hash chain:
+//
+//   tick digest  d_t = XXH3-128(messages delivered at instant t, in order:
+//                               channel id, log time, publish time, length, bytes)
+//   chain        c_t = XXH3-128(c_prev || t || d_t)            (c_0 = 0)
+//
+// At every checkpoint period boundary (10 ms logical) the chain so far goes on
+// /terrace/hash, so two logs compare by hash first and by content only inside
+// the first window whose checkpoints differ. Chunks are flushed to disk at least
+// every logical second, so a killed run keeps all but its last second.
+#include <xxhash.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/bus.hpp"
+#include "engine/core/engine.hpp"
+#include "logs/fingerprint.hpp"
+#include "logs/mcap/mcap.hpp"
+
+namespace terrace {
+
+constexpr std::uint16_t kHashChannelId = 0xFFFF;
+constexpr Time kCheckpointPeriod = 10 * kMillisecond;
+constexpr Time kFlushPeriod = kSecond;
+constexpr int kLogFormatVersion = 1;
+extern const char* const kHashTopic;  // "/terrace/hash"
+
+struct HashChain {
+  std::uint64_t high = 0, low = 0;
+  bool operator==(const HashChain&) const = default;
+  std::string hex() const;  // 32 hex digits
+};
+
+struct RecorderOptions {
+  mcap::Compression compression = mcap::Compression::Zstd;
+  int zstd_level = 3;
+  std::size_t chunk_size = 512 * 1024;
+};
+
+// What a log says about its run (metadata "terrace.run" and two attachments).
+struct RunInfo {
+  std::string scenario_name, scenario_path, scenario_text, robot_path, robot_text;
+  std::uint64_t seed = 0;
+  Time duration = 0;
+  Time start = 0;       // > 0 when resumed from a snapshot
+  std::string origin;   // "run", "resume", "replay"
+};
+
+class Recorder : public RecordSink, public ClockObserver {
+ public:
+  // An empty path keeps the hash chain without writing a file.
+  Recorder(const std::string& path, const RecorderOptions& options, const RunInfo& run, const Fingerprint& fp);
+  ~Recorder() override;
+
+  void declare(TopicId id, const Topic& topic) override;
+  void record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) override;
+  void beginInstant(Time t) override;
+
+  // Closes the last tick, writes the final checkpoint at `end` and the result
+  // metadata, then the summary. The file is complete only after this.
+  void finish(Time end);
+
+  HashChain chain() const { return chain_; }
+  std::uint64_t messageCount() const { return count_; }
+
+  // Snapshot support: the chain, counters and per-channel sequence numbers.
+  void save(ArchiveWriter& out);
+  void load(ArchiveReader& in);
+
+ private:
+  void closeTick();
+  void writeCheckpoint(Time end);
+
+  bool writing_ = false;
+  mcap::Writer writer_;
+  std::map<const google::protobuf::Descriptor*, std::uint16_t> schema_ids_;  // keyed by pointer, never iterated
+  std::vector<std::uint32_t> sequence_;  // by channel id
+  std::uint32_t hash_sequence_ = 0;
+  XXH3_state_t* tick_state_ = nullptr;
+  bool tick_open_ = false;
+  Time tick_time_ = 0;
+  HashChain chain_;
+  std::uint64_t count_ = 0;
+  Time next_checkpoint_ = kCheckpointPeriod;
+  Time next_flush_ = kFlushPeriod;
+  bool finished_ = false;
+};
+
+// The protobuf FileDescriptorSet of a message type and its dependencies, as
+// MCAP's "protobuf" schema encoding wants it.
+std::string fileDescriptorSet(const google::protobuf::Descriptor* d);
+
+}  // namespace terrace

@@ -1,0 +1,153 @@
+#include "replay/replay.hpp"
+
+#include <deque>
+#include <set>
+
+#include "engine/harness/stack.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/robot/robot_model.hpp"
+
+namespace terrace {
+namespace {
+
+// Forwards to the recorder and keeps the stack's outputs for comparison.
+class ReplaySink : public RecordSink {
+ public:
+  ReplaySink(Recorder& rec, std::set<TopicId> outputs) : rec_(rec), outputs_(std::move(outputs)) {}
+  void declare(TopicId id, const Topic& t) override { rec_.declare(id, t); }
+  void record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) override {
+    rec_.record(id, log_time, publish_time, bytes);
+    if (outputs_.count(id)) produced.push_back({id, 0, log_time, publish_time, bytes});
+  }
+  std::deque<LogMessage> produced;
+
+ private:
+  Recorder& rec_;
+  std::set<TopicId> outputs_;
+};
+
+}  // namespace
+
+ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
+  const std::string* scenario_text = log.attachment("scenario.yaml");
+  const std::string* robot_text = log.attachment("robot.urdf");
+  if (!scenario_text || !robot_text) throw ReplayError(log.path() + ": the log carries no scenario.yaml/robot.urdf attachment");
+  const std::string scenario_path = log.metadataValue("terrace.run", "scenario_path");
+  Scenario scenario;
+  RobotModel model;
+  try {
+    scenario = parseScenario(scenario_path, *scenario_text);
+    model = parseRobotModel(*robot_text, log.metadataValue("terrace.run", "robot_path"));
+  } catch (const std::exception& e) {
+    throw ReplayError(log.path() + ": stored scenario or robot rejected: " + e.what());
+  }
+  const std::string seed = log.metadataValue("terrace.run", "seed");
+  scenario.seed = seed.empty() ? scenario.seed : std::stoull(seed);
+
+  // Same topics, same ids as the original run.
+  Bus bus;
+  for (const LogChannel& c : log.channels()) {
+    if (c.id == kHashChannelId) continue;
+    if (c.id != bus.topics().size() + 1)
+      throw ReplayError(log.path() + ": channel ids are not contiguous (channel " + std::to_string(c.id) + ")");
+    const google::protobuf::Descriptor* type =
+        google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(c.schema_name);
+    bus.declareTopic(c.topic, type, true);
+  }
+  StackTopics topics;
+  const auto need = [&](const char* name) {
+    const TopicId id = bus.find(name);
+    if (!id || !bus.topic(id).type) throw ReplayError(log.path() + ": the log has no replayable channel " + name);
+    return id;
+  };
+  topics.command = need("/command/base");
+  topics.imu = need("/sensors/imu");
+  topics.joint_state = need("/sensors/joint_state");
+  topics.foot_contact = need("/sensors/foot_contact");
+  topics.joint_command = need("/control/joint_command");
+  const TopicId task_events = need("/engine/task_events");
+  Stack stack(model, scenario, topics);
+  std::set<std::string> stack_tasks;
+  for (const TaskSpec& t : stack.taskSpecs()) stack_tasks.insert(t.name);
+  const std::vector<TopicId> outs = stack.outputs();
+  const std::set<TopicId> outputs(outs.begin(), outs.end());
+
+  RunInfo info;
+  info.scenario_name = scenario.name;
+  info.scenario_path = scenario_path;
+  info.scenario_text = *scenario_text;
+  info.robot_path = log.metadataValue("terrace.run", "robot_path");
+  info.robot_text = *robot_text;
+  info.seed = scenario.seed;
+  info.duration = log.endTime();
+  info.start = log.startTime();
+  info.origin = "replay";
+  Recorder recorder(record_path, RecorderOptions{}, info, buildFingerprint());
+  ReplaySink sink(recorder, outputs);
+  bus.setSink(&sink);
+
+  ReplayResult result;
+  Time now = std::numeric_limits<Time>::min();
+  const auto advance = [&](Time t) {
+    if (t <= now) return;
+    now = t;
+    bus.setNow(t);
+    recorder.beginInstant(t);
+    bus.deliverUpTo(t);
+  };
+  const auto diverge = [&](Divergence d) {
+    result.divergence = std::move(d);
+    return result;
+  };
+  for (const LogMessage& m : log.messages()) {
+    if (m.channel == kHashChannelId) continue;
+    advance(m.log_time);
+    const TopicId id = m.channel;
+    if (outputs.count(id)) {
+      if (sink.produced.empty()) {
+        Divergence d;
+        d.found = true;
+        d.log_time = m.log_time;
+        d.channel = bus.topic(id).name;
+        d.field = "(message)";
+        d.a = "recorded";
+        d.b = "not produced";
+        d.what = "the replayed stack did not publish this output";
+        return diverge(d);
+      }
+      LogMessage mine = sink.produced.front();
+      sink.produced.pop_front();
+      Divergence d = compareMessages(log, m, log, mine, 0.0);
+      if (d.found) return diverge(d);
+      ++result.outputs_checked;
+      continue;
+    }
+    bus.deliverBytes(id, m.data, m.publish_time, m.log_time);
+    if (id == task_events) {
+      TaskEvent ev;
+      if (!ev.ParseFromString(m.data)) throw ReplayError(log.path() + ": undecodable task event at " + std::to_string(m.log_time));
+      if (!stack_tasks.count(ev.task())) continue;
+      TaskContext ctx(bus, ev.start_ns(), ev.start_ns() + ev.latency_ns());
+      stack.run(ev.task(), ctx);
+      ++result.tasks_run;
+    }
+  }
+  const Time end = log.endTime();
+  if (end > now) bus.deliverUpTo(end - 1);
+  if (!sink.produced.empty()) {
+    Divergence d;
+    d.found = true;
+    d.log_time = sink.produced.front().log_time;
+    d.channel = bus.topic(sink.produced.front().channel).name;
+    d.field = "(message)";
+    d.a = "not recorded";
+    d.b = "produced";
+    d.what = "the replayed stack published an output the log does not have";
+    return diverge(d);
+  }
+  recorder.finish(end);
+  result.hash = recorder.chain().hex();
+  return result;
+}
+
+}  // namespace terrace
