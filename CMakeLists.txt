@@ -57,5 +57,6 @@ endif()
 add_subdirectory(engine/scenario)
 
 if(NOT TERRACE_FUZZ)
+  add_subdirectory(tests/cli)
   terrace_test(test_simulation SOURCES tests/harness/test_simulation.cpp LIBS terrace_harness PkgConfig::XXHASH)
 endif()

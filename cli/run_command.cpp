@@ -16,7 +16,7 @@
 namespace terrace {
 namespace {
 
-void writeSummary(const std::string& path, const Scenario& s, const Simulation& sim, Time end, double wall_s,
+void writeSummary(const std::string& path, const Scenario& s, const Simulation& sim, Time simulated, double wall_s,
                   const std::string& hash, std::uint64_t messages, const Profiler& prof) {
   const BaseState b = sim.world().base();
   const RunMonitor& m = sim.monitor();
@@ -25,9 +25,9 @@ void writeSummary(const std::string& path, const Scenario& s, const Simulation& 
   j.field("scenario", s.name);
   j.field("scenario_path", s.path);
   j.field("seed", s.seed);
-  j.field("sim_time_s", toSeconds(end));
+  j.field("sim_time_s", toSeconds(simulated));
   j.field("wall_time_s", wall_s);
-  j.field("realtime_factor", wall_s > 0 ? toSeconds(end) / wall_s : 0.0);
+  j.field("realtime_factor", wall_s > 0 ? toSeconds(simulated) / wall_s : 0.0);
   j.field("fell", m.fell);
   if (m.fell) {
     j.field("fell_at_s", toSeconds(m.fell_at));
@@ -150,6 +150,7 @@ RunOutcome runCommand(const RunOptions& o) {
   runTo(end);
   rec->finish(end);
   const double wall_s = (Profiler::nowMs() - t0) * 1e-3;
+  const Time simulated = end - (snapshot ? snapshot->header().time : 0);
   if (progress) std::fprintf(stderr, "\n");
 
   out.hash = rec->chain().hex();
@@ -159,13 +160,14 @@ RunOutcome runCommand(const RunOptions& o) {
   const BaseState b = sim.world().base();
   if (!o.quiet) {
     std::printf("%s seed=%llu sim=%.2fs wall=%.2fs rtf=%.1fx fell=%s base=[%.3f, %.3f, %.3f] hash=%s%s%s\n", scenario.name.c_str(),
-                static_cast<unsigned long long>(scenario.seed), toSeconds(end), wall_s, wall_s > 0 ? toSeconds(end) / wall_s : 0.0,
+                static_cast<unsigned long long>(scenario.seed), toSeconds(simulated), wall_s,
+                wall_s > 0 ? toSeconds(simulated) / wall_s : 0.0,
                 sim.monitor().fell ? "yes" : "no", b.position.x(), b.position.y(), b.position.z(), out.hash.c_str(),
                 o.record.empty() ? "" : " log=", o.record.c_str());
   }
   if (!o.summary_json.empty()) {
     try {
-      writeSummary(o.summary_json, scenario, sim, end, wall_s, out.hash, out.messages, prof);
+      writeSummary(o.summary_json, scenario, sim, simulated, wall_s, out.hash, out.messages, prof);
     } catch (const std::exception& e) {
       std::cerr << "terrace run: " << e.what() << "\n";
       out.exit_code = kExitBadInput;

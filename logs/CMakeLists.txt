@@ -1,5 +1,5 @@
 # The MCAP library (logs/mcap) is added by the top-level CMakeLists.
-execute_process(COMMAND dpkg-query -W -f=${Version} libosmesa6 OUTPUT_VARIABLE TERRACE_MESA_VERSION ERROR_QUIET)
+execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6 OUTPUT_VARIABLE TERRACE_MESA_VERSION ERROR_QUIET)
 if(NOT TERRACE_MESA_VERSION)
   set(TERRACE_MESA_VERSION "unknown")
 endif()

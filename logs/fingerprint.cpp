@@ -60,7 +60,11 @@ Fingerprint buildFingerprint() {
       {"compiler", TERRACE_COMPILER},
       {"build_type", TERRACE_BUILD_TYPE},
       {"cxx_flags", TERRACE_CXX_FLAGS},
-      {"arch", __VERSION__ " " + std::string(sizeof(void*) == 8 ? "64-bit" : "32-bit")},
+#if defined(__x86_64__)
+      {"arch", "x86_64"},
+#else
+      {"arch", "other"},
+#endif
       {"ode", TERRACE_ODE_VERSION},
       {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                     std::to_string(EIGEN_MINOR_VERSION)},

@@ -1,0 +1,1 @@
+# Command-line and cross-reader tests (see tests/cli/*.sh).
