@@ -80,6 +80,7 @@ Manifest loadManifest(const std::string& path) {
 
 void saveManifest(const Manifest& m) {
   YAML::Emitter out;
+  out.SetDoublePrecision(6);
   out << YAML::Comment("Golden logs: written by `terrace golden update`. Tolerances apply only when a run's build "
                        "fingerprint differs from the golden's; the same fingerprint is compared bit for bit.");
   out << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1 << YAML::Key << "goldens" << YAML::Value << YAML::BeginSeq;

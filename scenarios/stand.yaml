@@ -20,3 +20,5 @@ controller:
   kd: 8
   stand_up_duration: 2.0
 faults: []
+recording:
+  ground_truth_rate_hz: 50   # the robot is still after 2 s; keeps the golden log under 2 MB

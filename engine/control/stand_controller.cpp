@@ -63,11 +63,11 @@ JointCommand StandController::step(Time t, const ImuReading* imu, const JointSta
   const JointVector tau = staticTorques(model_, q, g_base, push);
 
   for (int i = 0; i < kNumJoints; ++i) {
-    out.add_position_target(static_cast<float>(q_ref[i]));
+    out.add_position_target(q_ref[i]);
     out.add_velocity_target(0);
-    out.add_torque_feedforward(static_cast<float>(tau[i]));
-    out.add_kp(static_cast<float>(config_.kp));
-    out.add_kd(static_cast<float>(config_.kd));
+    out.add_torque_feedforward(tau[i]);
+    out.add_kp(config_.kp);
+    out.add_kd(config_.kd);
   }
   return out;
 }

@@ -46,7 +46,7 @@ TEST(Simulation, StandsUpFromCrouchAndHoldsHeight) {
   const Scenario s = loadScenario(scenarioPath("stand.yaml"));
   const Outcome o = run(s);
   EXPECT_FALSE(o.monitor.fell) << o.monitor.fell_reason << " at " << o.monitor.fell_at << " ns (seed=" << s.seed << ")";
-  ASSERT_GT(o.monitor.height_samples, 900u);  // 10 s hold at 100 Hz
+  ASSERT_GT(o.monitor.height_samples, 450u);  // 10 s hold at the ground-truth rate (50 Hz)
   EXPECT_LT(o.monitor.max_height_error, 0.02) << "seed=" << s.seed;
   EXPECT_NEAR(o.final_position.z(), 0.48, 0.02);
 }

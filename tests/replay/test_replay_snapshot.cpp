@@ -1,0 +1,135 @@
+// Replay and snapshots through the command line, checked with the log reader:
+// open-loop replay reproduces every stack output, a resumed run continues
+// bit-exactly, and a 1e-12 gain change is caught at its first tick.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "logs/log_file.hpp"
+
+using namespace terrace;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kTerrace = std::string(TERRACE_BINARY_DIR) + "/terrace";
+const std::string kSource = TERRACE_SOURCE_DIR;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result sh(const std::string& cmd) {
+  Result r{0, ""};
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.out += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("terrace_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+std::vector<const LogMessage*> tail(const LogFile& log, Time from) {
+  std::vector<const LogMessage*> out;
+  for (const auto& m : log.messages())
+    if (m.log_time >= from) out.push_back(&m);
+  return out;
+}
+
+}  // namespace
+
+TEST_F(Cli, ReplayReproducesEveryOutputAndTheLog) {
+  const std::string log = tmp("run.mcap"), again = tmp("replayed.mcap");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/drop_settle.yaml --duration 1.5 --quiet --record " + log).code, 0);
+  const Result r = sh(kTerrace + " replay " + log + " --record " + again);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("600 stack outputs"), std::string::npos) << r.out;  // 400 Hz x 1.5 s
+  const Result v = sh(kTerrace + " verify " + again + " --golden " + log);
+  EXPECT_EQ(v.code, 0) << v.out;
+}
+
+TEST_F(Cli, ReplayDetectsAChangedController) {
+  // Same inputs, a stack with a different gain: the first output differs.
+  const std::string log = tmp("run.mcap"), scen = tmp("drop.yaml"), changed = tmp("changed.mcap");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/drop_settle.yaml --duration 0.5 --quiet --record " + log).code, 0);
+  // Rewrite the log's stored scenario by recording a run of a changed copy,
+  // then replay the original inputs through it: verify must fail on joint_command.
+  std::ifstream in(kSource + "/scenarios/drop_settle.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = std::regex_replace(ss.str(), std::regex("kp: 300"), "kp: 301");
+  text = std::regex_replace(text, std::regex("robots/quadruped.urdf"), kSource + "/scenarios/robots/quadruped.urdf");
+  std::ofstream(scen) << text;
+  ASSERT_EQ(sh(kTerrace + " run " + scen + " --duration 0.5 --quiet --record " + changed).code, 0);
+  const Result v = sh(kTerrace + " verify " + changed + " --golden " + log);
+  EXPECT_EQ(v.code, 1) << v.out;
+  EXPECT_NE(v.out.find("/control/joint_command"), std::string::npos) << v.out;
+}
+
+TEST_F(Cli, ResumedRunContinuesBitExactly) {
+  const std::string full = tmp("full.mcap"), first = tmp("first.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
+  const std::string scenario = kSource + "/scenarios/drop_settle.yaml --duration 2";
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
+  // Not on a task boundary: mid-way between physics steps, with a drive command in flight.
+  const Result s = sh(kTerrace + " run " + scenario + " --quiet --record " + first + " --snapshot-at 1.0003 --snapshot " + snap);
+  ASSERT_EQ(s.code, 0) << s.out;
+  const Result r = sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed);
+  ASSERT_EQ(r.code, 0) << r.out;
+
+  const auto a = LogFile::load(full);
+  const auto b = LogFile::load(resumed);
+  ASSERT_TRUE(a->complete() && b->complete());
+  const Time T = 1000300000;
+  const auto ta = tail(*a, T), tb = tail(*b, T);
+  ASSERT_GT(ta.size(), 1000u);
+  ASSERT_EQ(ta.size(), tb.size());
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    ASSERT_EQ(a->channel(ta[i]->channel)->topic, b->channel(tb[i]->channel)->topic) << "message " << i;
+    ASSERT_EQ(ta[i]->log_time, tb[i]->log_time) << "message " << i;
+    ASSERT_EQ(ta[i]->sequence, tb[i]->sequence) << "message " << i;
+    ASSERT_EQ(ta[i]->data, tb[i]->data) << "message " << i << " on " << a->channel(ta[i]->channel)->topic << " at " << ta[i]->log_time;
+  }
+  EXPECT_EQ(a->hash(), b->hash());
+}
+
+TEST_F(Cli, SnapshotOfAnotherFormatIsRejected) {
+  const std::string snap = tmp("bad.snap");
+  std::ofstream(snap) << "not a snapshot";
+  const Result r = sh(kTerrace + " run --resume " + snap);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(snap), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
+  const std::string scen = tmp("stand.yaml"), log = tmp("perturbed.mcap");
+  std::ifstream in(kSource + "/scenarios/stand.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = std::regex_replace(ss.str(), std::regex("kp: 300\n"), "kp: 300.000000000001\n");  // +1e-12
+  ASSERT_NE(text, ss.str());
+  text = std::regex_replace(text, std::regex("robots/quadruped.urdf"), kSource + "/scenarios/robots/quadruped.urdf");
+  std::ofstream(scen) << text;
+  ASSERT_EQ(sh(kTerrace + " run " + scen + " --duration 1 --quiet --record " + log).code, 0);
+  const Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap");
+  EXPECT_EQ(v.code, 1) << v.out;
+  // The controller's first command becomes visible at 0.5 ms (its modelled latency).
+  EXPECT_NE(v.out.find("first divergence at t=500000 ns"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("channel /control/joint_command, field kp[0]"), std::string::npos) << v.out;
+}
