@@ -62,5 +62,15 @@ if(NOT TERRACE_FUZZ)
   terrace_test(test_replay_snapshot SOURCES tests/replay/test_replay_snapshot.cpp LIBS terrace_logs)
   add_dependencies(test_replay_snapshot terrace)
   add_test(NAME golden_logs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/verify_goldens.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+  # The fuzz targets live in a separate clang build (make fuzz-build); make test
+  # passes its folder so the suite runs each for a fixed number of inputs.
+  set(TERRACE_FUZZ_DIR "" CACHE PATH "build folder of the libFuzzer targets")
+  if(TERRACE_FUZZ_DIR)
+    file(GLOB _scenario_seeds ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+    add_test(NAME fuzz_scenario_parser COMMAND bash ${PROJECT_SOURCE_DIR}/tests/run_fuzzer.sh
+             ${TERRACE_FUZZ_DIR}/fuzz_scenario_parser 20000 ${_scenario_seeds})
+    add_test(NAME fuzz_mcap_reader COMMAND bash ${PROJECT_SOURCE_DIR}/tests/run_fuzzer.sh
+             ${TERRACE_FUZZ_DIR}/fuzz_mcap_reader 20000 ${PROJECT_SOURCE_DIR}/golden/drop_settle.mcap)
+  endif()
   add_test(NAME determinism_scan COMMAND bash ${PROJECT_SOURCE_DIR}/tests/determinism_scan.sh ${PROJECT_SOURCE_DIR})
 endif()

@@ -21,7 +21,8 @@ fuzz-build: deps
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
 
-test: build
+test: build fuzz-build
+	@cmake -S . -B $(BUILD) -DTERRACE_FUZZ_DIR=$(abspath $(FUZZ_BUILD)) >/dev/null
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build

@@ -166,7 +166,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+  } catch (const YAML::Exception& e) {
     throw ScenarioError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) throw ScenarioError(path, 0, "", "empty scenario file");
