@@ -72,5 +72,7 @@ if(NOT TERRACE_FUZZ)
     add_test(NAME fuzz_mcap_reader COMMAND bash ${PROJECT_SOURCE_DIR}/tests/run_fuzzer.sh
              ${TERRACE_FUZZ_DIR}/fuzz_mcap_reader 20000 ${PROJECT_SOURCE_DIR}/golden/drop_settle.mcap)
   endif()
+  add_executable(bench_mcap_writer bench/bench_mcap_writer.cpp)
+  target_link_libraries(bench_mcap_writer PRIVATE terrace_mcap)
   add_test(NAME determinism_scan COMMAND bash ${PROJECT_SOURCE_DIR}/tests/determinism_scan.sh ${PROJECT_SOURCE_DIR})
 endif()

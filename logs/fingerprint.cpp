@@ -31,7 +31,9 @@ std::string cpuModel() {
 std::string vectorFeatures() {
   std::string out;
   const auto add = [&](const char* name, bool has) {
-    if (has) out += (out.empty() ? "" : " ") + std::string(name);
+    if (!has) return;
+    if (!out.empty()) out += ' ';
+    out += name;
   };
 #if defined(__x86_64__)
   __builtin_cpu_init();

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Benchmarks (not part of the test suite): real-time factor of the standard
+# scenarios with recording on, and per-task compute time, as medians over
+# several runs on this machine. Usage: bench/run.sh [BUILD_DIR] [RUNS]
+set -euo pipefail
+build=${1:-build/release}
+runs=${2:-5}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores; runs per scenario: $runs"
+for scenario in scenarios/stand.yaml scenarios/stand_slope15.yaml scenarios/drop_settle.yaml; do
+  name=$(basename "$scenario" .yaml)
+  for i in $(seq "$runs"); do
+    "$build/terrace" run "$scenario" --record "$tmp/$name.mcap" --summary-json "$tmp/$name.$i.json" --quiet
+  done
+  python3 - "$tmp" "$name" "$runs" "$(stat -c %s "$tmp/$name.mcap")" <<'PY'
+import json, statistics, sys
+tmp, name, runs, size = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
+s = [json.load(open(f"{tmp}/{name}.{i}.json")) for i in range(1, runs + 1)]
+rtf = statistics.median(x["realtime_factor"] for x in s)
+print(f"\n{name}: sim {s[0]['sim_time_s']:.1f} s, real-time factor (recording, zstd-3) median {rtf:.1f}x "
+      f"[min {min(x['realtime_factor'] for x in s):.1f}, max {max(x['realtime_factor'] for x in s):.1f}], "
+      f"log {size / 1e6:.2f} MB, {s[0]['message_count']} messages")
+print(f"  {'task':<14}{'runs':>8}{'median ms':>12}{'p99 ms':>10}{'total ms':>10}")
+for task in s[0]["timing"]:
+    med = statistics.median(x["timing"][task]["median_ms"] for x in s)
+    p99 = statistics.median(x["timing"][task]["p99_ms"] for x in s)
+    tot = statistics.median(x["timing"][task]["total_ms"] for x in s)
+    print(f"  {task:<14}{s[0]['timing'][task]['count']:>8}{med:>12.4f}{p99:>10.4f}{tot:>10.1f}")
+PY
+done
+
+echo
+"$build/bench_mcap_writer"
