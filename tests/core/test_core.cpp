@@ -1,0 +1,193 @@
+// The logical clock, the bus's visibility rules, the seeded generators and the
+// snapshot archive.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/core/archive.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/rng.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+
+using namespace terrace;
+
+namespace {
+
+struct Capture : RecordSink {
+  struct Rec {
+    TopicId id;
+    Time log_time, publish_time;
+    std::string bytes;
+  };
+  std::vector<Rec> recs;
+  void declare(TopicId, const Topic&) override {}
+  void record(TopicId id, Time lt, Time pt, const std::string& b) override { recs.push_back({id, lt, pt, b}); }
+};
+
+BaseCommand cmd(double h) {
+  BaseCommand c;
+  c.set_base_height(h);
+  return c;
+}
+
+}  // namespace
+
+TEST(Rng, SameSeedSameStreamDifferentSeedsDiffer) {
+  Rng a(42), b(42), c(43);
+  for (int i = 0; i < 1000; ++i) {
+    const std::uint64_t x = a.nextU64();
+    EXPECT_EQ(x, b.nextU64());
+    (void)c;
+  }
+  Rng d(42), e(43);
+  int same = 0;
+  for (int i = 0; i < 1000; ++i) same += d.nextU64() == e.nextU64();
+  EXPECT_EQ(same, 0);
+  EXPECT_NE(deriveSeed(1, "sensors/imu"), deriveSeed(1, "sensors/encoders"));
+  EXPECT_NE(deriveSeed(1, "sensors/imu"), deriveSeed(2, "sensors/imu"));
+  EXPECT_EQ(deriveSeed(7, "x"), deriveSeed(7, "x"));
+}
+
+TEST(Rng, UniformAndNormalHaveTheRightMoments) {
+  Rng r(1);
+  constexpr int n = 2000000;  // tolerances below are about 5 standard errors
+  double su = 0, su2 = 0, sn = 0, sn2 = 0, sn4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double u = r.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    su += u, su2 += u * u;
+    const double z = r.normal();
+    sn += z, sn2 += z * z, sn4 += z * z * z * z;
+  }
+  EXPECT_NEAR(su / n, 0.5, 0.001);
+  EXPECT_NEAR(su2 / n - 0.25, 1.0 / 12, 0.0005);
+  EXPECT_NEAR(sn / n, 0.0, 0.004);
+  EXPECT_NEAR(sn2 / n, 1.0, 0.005);
+  EXPECT_NEAR(sn4 / n, 3.0, 0.035);  // Gaussian kurtosis
+}
+
+TEST(Rng, SaveLoadContinuesTheStreamIncludingTheSpareNormal) {
+  Rng r(9);
+  r.normal();  // leaves a spare
+  ArchiveWriter w;
+  r.save(w);
+  const double next = r.normal();
+  const std::uint64_t bits = r.nextU64();
+  Rng s(0);
+  ArchiveReader in(w.bytes());
+  s.load(in);
+  EXPECT_EQ(s.normal(), next);
+  EXPECT_EQ(s.nextU64(), bits);
+}
+
+TEST(Archive, TruncatedAndMismatchedSectionsAreReported) {
+  ArchiveWriter w;
+  w.tag("a");
+  w.f64(1.5);
+  ArchiveReader r(w.bytes());
+  EXPECT_THROW(r.tag("b"), ArchiveError);
+  ArchiveReader r2(std::string_view(w.bytes()).substr(0, w.bytes().size() - 3));
+  r2.tag("a");
+  EXPECT_THROW(r2.f64(), ArchiveError);
+}
+
+TEST(Bus, OutputBecomesVisibleAtStartPlusLatency) {
+  Bus bus;
+  Engine engine(bus);
+  const TopicId t = bus.declare<BaseCommand>("/command/base");
+  std::vector<std::pair<Time, double>> seen;
+  // Producer at 100 Hz with 3 ms latency; consumer at 1 kHz after it.
+  engine.addTask({"producer", 10 * kMillisecond, 0, 3 * kMillisecond},
+                 [&](TaskContext& ctx) { ctx.publish(t, cmd(toSeconds(ctx.now()))); });
+  engine.addTask({"consumer", kMillisecond}, [&](TaskContext& ctx) {
+    const BaseCommand* c = ctx.bus().latest<BaseCommand>(t);
+    seen.emplace_back(ctx.now(), c ? c->base_height() : -1.0);
+  });
+  engine.runUntil(25 * kMillisecond);
+  ASSERT_EQ(seen.size(), 25u);
+  EXPECT_EQ(seen[2].second, -1.0);   // t = 2 ms: nothing yet
+  EXPECT_EQ(seen[3].second, 0.0);    // t = 3 ms: the 0 ms output
+  EXPECT_EQ(seen[12].second, 0.0);   // t = 12 ms: the 10 ms output is still in flight
+  EXPECT_EQ(seen[13].second, 0.01);  // t = 13 ms
+  EXPECT_EQ(seen[24].second, 0.02);
+}
+
+TEST(Bus, ZeroLatencyIsVisibleToLaterTasksOfTheSameInstantOnly) {
+  Bus bus;
+  Engine engine(bus);
+  const TopicId t = bus.declare<BaseCommand>("/command/base");
+  std::vector<double> before, after;
+  engine.addTask({"reader_before", kMillisecond}, [&](TaskContext& ctx) {
+    const auto* c = ctx.bus().latest<BaseCommand>(t);
+    before.push_back(c ? c->base_height() : -1);
+  });
+  engine.addTask({"writer", kMillisecond}, [&](TaskContext& ctx) { ctx.publish(t, cmd(toSeconds(ctx.now()))); });
+  engine.addTask({"reader_after", kMillisecond}, [&](TaskContext& ctx) {
+    const auto* c = ctx.bus().latest<BaseCommand>(t);
+    after.push_back(c ? c->base_height() : -1);
+  });
+  engine.runUntil(3 * kMillisecond);
+  EXPECT_EQ(before, (std::vector<double>{-1, 0.0, 0.001}));
+  EXPECT_EQ(after, (std::vector<double>{0.0, 0.001, 0.002}));
+}
+
+TEST(Bus, RecordsInDeliveryOrderWithLogAndPublishTimes) {
+  Bus bus;
+  Capture cap;
+  Engine engine(bus);
+  bus.setSink(&cap);
+  const TopicId slow = bus.declare<BaseCommand>("/slow");
+  const TopicId fast = bus.declare<BaseCommand>("/fast");
+  engine.addTask({"slow", 10 * kMillisecond, 0, 5 * kMillisecond, true}, [&](TaskContext& ctx) { ctx.publish(slow, cmd(1)); });
+  engine.addTask({"fast", 2 * kMillisecond}, [&](TaskContext& ctx) { ctx.publish(fast, cmd(2)); });
+  engine.runUntil(10 * kMillisecond);
+  // Log times never decrease, even though /slow was published before /fast messages.
+  for (std::size_t i = 1; i < cap.recs.size(); ++i) EXPECT_LE(cap.recs[i - 1].log_time, cap.recs[i].log_time);
+  int slow_count = 0;
+  for (const auto& r : cap.recs)
+    if (r.id == slow) {
+      ++slow_count;
+      EXPECT_EQ(r.log_time, 5 * kMillisecond);
+      EXPECT_EQ(r.publish_time, 0);
+    }
+  EXPECT_EQ(slow_count, 1);
+  // The task event of "slow" is recorded at its start.
+  EXPECT_EQ(cap.recs.front().id, bus.find("/engine/task_events"));
+  EXPECT_EQ(cap.recs.front().log_time, 0);
+}
+
+TEST(Engine, SaveLoadResumesReleasesAndMessagesInFlight) {
+  const auto build = [](Bus& bus, Engine& engine, std::vector<std::pair<Time, double>>& seen) {
+    const TopicId t = bus.declare<BaseCommand>("/c");
+    engine.addTask({"p", 7 * kMillisecond, kMillisecond, 4 * kMillisecond},
+                   [t](TaskContext& ctx) { ctx.publish(t, cmd(toSeconds(ctx.now()))); });
+    engine.addTask({"r", 3 * kMillisecond}, [t, &seen](TaskContext& ctx) {
+      const auto* c = ctx.bus().latest<BaseCommand>(t);
+      seen.emplace_back(ctx.now(), c ? c->base_height() : -1);
+    });
+  };
+  Bus b1;
+  Engine e1(b1);
+  std::vector<std::pair<Time, double>> s1;
+  build(b1, e1, s1);
+  e1.runUntil(50 * kMillisecond);
+
+  Bus b2;
+  Engine e2(b2);
+  std::vector<std::pair<Time, double>> s2;
+  build(b2, e2, s2);
+  e2.runUntil(23 * kMillisecond);  // a message is in flight (published at 22 ms, visible at 26 ms)
+  ArchiveWriter w;
+  e2.save(w);
+  b2.save(w);
+  Bus b3;
+  Engine e3(b3);
+  std::vector<std::pair<Time, double>> s3 = s2;
+  build(b3, e3, s3);
+  ArchiveReader r(w.bytes());
+  e3.load(r);
+  b3.load(r);
+  e3.runUntil(50 * kMillisecond);
+  EXPECT_EQ(s1, s3);
+}
