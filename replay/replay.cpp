@@ -26,6 +26,12 @@ class ReplaySink : public RecordSink {
   std::set<TopicId> outputs_;
 };
 
+std::uint64_t parseCount(const std::string& s) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 18)
+    throw ReplayError("bad number '" + s + "' in the log's terrace.run record");
+  return std::stoull(s);
+}
+
 }  // namespace
 
 ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
@@ -42,14 +48,20 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
     throw ReplayError(log.path() + ": stored scenario or robot rejected: " + e.what());
   }
   const std::string seed = log.metadataValue("terrace.run", "seed");
-  scenario.seed = seed.empty() ? scenario.seed : std::stoull(seed);
+  if (!seed.empty()) scenario.seed = parseCount(seed);
 
-  // Same topics, same ids as the original run.
+  if (log.startTime() != 0)
+    throw ReplayError(log.path() + ": the log starts at " + std::to_string(log.startTime()) +
+                      " ns (resumed from a snapshot); the stack's inputs before that are not in it, so replay needs a log "
+                      "recorded from the start");
+
+  // Same topics, same ids as the original run. A channel that never carried a
+  // message is absent from the data section; its id is held by a placeholder.
   Bus bus;
   for (const LogChannel& c : log.channels()) {
     if (c.id == kHashChannelId) continue;
-    if (c.id != bus.topics().size() + 1)
-      throw ReplayError(log.path() + ": channel ids are not contiguous (channel " + std::to_string(c.id) + ")");
+    while (bus.topics().size() + 1 < c.id)
+      bus.declareTopic("/terrace/unused/" + std::to_string(bus.topics().size() + 1), nullptr, true);
     const google::protobuf::Descriptor* type =
         google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(c.schema_name);
     bus.declareTopic(c.topic, type, true);
