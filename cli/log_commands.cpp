@@ -194,10 +194,11 @@ int exportCommand(const std::string& path, const std::string& channel, const std
   if (!log) return kExitBadLog;
   const LogChannel* ch = log->channelByTopic(channel);
   if (!ch) {
+    if (reportProblem("export", *log)) return kExitBadLog;  // the channel may be in the part that is lost
     std::cerr << "terrace export: " << path << " has no channel '" << channel << "'; it has:";
     for (const auto& c : log->channels()) std::cerr << " " << c.topic;
     std::cerr << "\n";
-    return log->complete() ? kExitBadInput : kExitBadLog;
+    return kExitBadInput;
   }
   std::ofstream file;
   if (!output.empty()) {

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "run a scenario closed-loop on the logical clock");
   run_cmd->add_option("scenario", run.scenario, "scenario YAML file");
-  run_cmd->add_option("--seed", run.seed, "override the scenario's seed");
+  run_cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(CLI::Range(0.0, 9007199254740992.0));
   run_cmd->add_option("--duration", run.duration_s, "override the duration [s]");
   run_cmd->add_option("--record", run.record, "write the MCAP log here");
   run_cmd->add_option("--summary-json", run.summary_json, "write the run summary as JSON here");

@@ -94,7 +94,14 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
   v.attachment = [&](const mcap::Attachment& a) { log->attachments_.emplace_back(a.name, a.data); };
 
   const mcap::ReadError err = reader.scan(v);
-  log->chunk_count_ = reader.summary().chunk_count;
+  log->chunk_count_ = reader.chunksRead();
+  // A channel that never carried a message appears only in the summary.
+  for (const auto& [id, c] : reader.summary().channels)
+    if (!channel_index.count(id)) {
+      for (const auto& [sid, schema] : reader.summary().schemas)
+        if (!schemas.count(sid)) schemas[sid] = schema;
+      v.channel(c);
+    }
   if (version_ok && !err.ok()) {
     log->problem_ = {err.status == mcap::ReadStatus::Truncated ? LogStatus::Truncated : LogStatus::Corrupt, err.offset,
                      err.record, err.what};

@@ -19,6 +19,12 @@ for p in "${PKGS[@]}"; do
   fi
 done
 
+# npm ships inside NodeSource's nodejs but is a separate package for Debian's
+# own nodejs (which conflicts with the NodeSource build): ask only when absent.
+if ! command -v npm >/dev/null 2>&1; then
+  missing+=(npm)
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi

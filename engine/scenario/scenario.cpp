@@ -28,6 +28,10 @@ class Fields {
   Fields(const std::string& file, const YAML::Node& node, std::string path)
       : file_(file), node_(node), path_(std::move(path)) {
     if (!node_.IsMap()) fail(node_, path_, "expected a mapping");
+    // YAML says keys are unique; yaml-cpp keeps the first silently. Reject repeats.
+    std::set<std::string> seen;
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+      if (!seen.insert(it->first.Scalar()).second) fail(it->first, keyPath(it->first.Scalar()), "duplicate key");
   }
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {

@@ -217,6 +217,8 @@ class Reader {
   // the file is complete and every check passed.
   ReadError scan(const Visitor&);
   const Summary& summary() const { return summary_; }
+  // Chunks fully read and validated by the last scan() (a truncated log has no summary to say so).
+  uint64_t chunksRead() const;
 
   // Indexed access helper: decompresses (and CRC-checks) the Chunk record starting at
   // `chunk_offset` into `records` (the uncompressed records; MessageIndex offsets are relative

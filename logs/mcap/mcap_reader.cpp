@@ -292,6 +292,8 @@ ReadError Reader::loadChunk(uint64_t off, std::string& records) {
   return {};
 }
 
+uint64_t Reader::chunksRead() const { return st_->seen_chunks.size(); }
+
 ReadError Reader::scan(const Visitor& vis) {
   State& st = *st_;
   st.reset();

@@ -1,1 +1,19 @@
-# Command-line and cross-reader tests (see tests/cli/*.sh).
+# Command-line and cross-reader tests (see tests/cli/*.sh). Each script takes the
+# terrace binary and the source tree, works in its own mktemp -d folder, prints what
+# it checks and ends with "NAME: N passed, N failed".
+#   cd build/release && ctest -R cli_ --output-on-failure
+find_program(TERRACE_BASH bash REQUIRED)
+
+function(terrace_cli_test name script timeout)
+  add_test(NAME ${name}
+           COMMAND ${TERRACE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS cli ${ARGN})
+endfunction()
+
+# Truncation, bit-flip, format-version and not-a-log sweeps (~30 s on 2 cores; runs its
+# commands in parallel, so it asks ctest for both processors).
+terrace_cli_test(cli_bad_logs bad_logs.sh 180 PROCESSORS 2)
+terrace_cli_test(cli_sigkill sigkill.sh 90)
+terrace_cli_test(cli_exit_codes exit_codes.sh 60)
+# Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
+terrace_cli_test(cli_mcap_core mcap_core.sh 360)
