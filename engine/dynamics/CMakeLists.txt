@@ -1,0 +1,1 @@
+# terrace_dynamics (being written)

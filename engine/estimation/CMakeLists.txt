@@ -1,0 +1,1 @@
+# terrace_estimation (being written)

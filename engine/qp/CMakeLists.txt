@@ -1,0 +1,1 @@
+# terrace_qp (being written)
