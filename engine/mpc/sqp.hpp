@@ -1,0 +1,95 @@
+#pragma once
+// The NMPC: a multiple-shooting optimal control problem over the kinodynamic
+// model, solved by SQP with a Gauss–Newton Hessian in real-time iteration (one
+// iteration per MPC cycle, warm-started by shifting the previous solution).
+//
+//   min  Σ_k ½‖x_k − x_ref,k‖²_Q + ½‖u_k − u_ref,k‖²_R + Σ_stance B(h_friction) + ½‖x_N − x_ref,N‖²_Q_N
+//   s.t. x_{k+1} = F_RK2(x_k, u_k, dt),  x_0 = x̂
+//        stance foot i: v_foot,i(x_k, u_k) = 0
+//        swing foot i:  f_i = 0,  v_foot,i,z = ż_swing(t_k)
+//
+// Equalities (all involve u with full row rank) are projected out per stage
+// (u = P_x x + P_u ũ + p_0 from a QR of Dᵀ); the remaining QP is solved by a
+// Riccati recursion; a backtracking line search on the ℓ1 merit function
+// (cost + ν·(defects + equality violation)) picks the step. The friction cone
+// h = μ f_z − sqrt(f_x² + f_y² + ε²) ≥ 0 enters as OCS2's relaxed log barrier
+// with (μ_B, δ). Each cost and constraint is a term of the stage, so perceptive
+// terms of a later issue are added beside them with their own weights.
+#include <vector>
+
+#include "engine/mpc/gait.hpp"
+#include "engine/mpc/kinodynamic_model.hpp"
+
+namespace terrace {
+
+struct MpcCommand {
+  double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
+  double height = 0.48;                       // trunk height [m]
+};
+
+struct MpcSettings {
+  double horizon = 1.0;  // [s]
+  double dt = 0.015;     // [s]
+  // Diagonal weights of the state (v_W, ω_B, p_W, θ, q) and input (f, q̇) deviation.
+  double w_lin_vel = 20, w_ang_vel = 5, w_pos_xy = 50, w_height = 500, w_yaw = 50, w_tilt = 300, w_joint = 2;
+  double w_force = 1e-3, w_joint_vel = 0.05;
+  double terminal_scale = 10.0;
+  double friction = 0.7;                              // μ used by the MPC
+  double barrier_mu = 0.1, barrier_delta = 5.0, cone_eps = 5.0;  // OCS2's friction-cone barrier parameters
+  SwingProfile swing;
+  // Line search
+  double merit_penalty = 50.0;
+  double alpha_min = 1.0 / 64;
+  double armijo = 1e-4;
+  // Convergence (for the logged status): step and violations below these.
+  double converged_step = 1e-3, converged_violation = 1e-3;
+};
+
+struct Trajectory {
+  double t0 = 0.0;  // time of node 0 [s], gait clock
+  std::vector<StateVector> x;  // N + 1
+  std::vector<InputVector> u;  // N
+};
+
+struct SqpStatus {
+  double cost = 0, merit = 0;
+  double defect = 0;        // Σ ‖x_{k+1} − F(x_k, u_k)‖₁ after the step
+  double eq_violation = 0;  // Σ |equality residuals| after the step
+  double step_norm = 0;     // max ‖δu_k‖∞ of the full step
+  double alpha = 0;
+  int line_search_steps = 0;
+  bool converged = false;
+  bool qp_ok = true;  // Riccati succeeded (H positive definite after regularisation)
+};
+
+class SqpSolver {
+ public:
+  SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal_joints);
+
+  int nodes() const { return n_; }
+  // One real-time iteration at gait time t0 from the measured state.
+  SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait);
+  const Trajectory& solution() const { return traj_; }
+  // Initial guess: standing still at the measured state with weight shared by the stance feet.
+  void initialise(double t0, const StateVector& x_measured, const Gait& gait);
+
+  // The reference the costs track at gait time t0 + tau, anchored at the measured state x0.
+  void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, StateVector& xr,
+                 InputVector& ur) const;
+
+ private:
+  struct Stage;
+  // Cost, defects and equality violation of a candidate trajectory.
+  double evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
+                  double& eq) const;
+  void shift(double t0);
+
+  ModelParams model_;
+  MpcSettings s_;
+  JointVector q_nominal_;
+  int n_;
+  Trajectory traj_;
+  bool initialised_ = false;
+};
+
+}  // namespace terrace
