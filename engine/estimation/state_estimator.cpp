@@ -1,0 +1,375 @@
+#include "engine/estimation/state_estimator.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "engine/core/archive.hpp"
+#include "engine/robot/kinematics.hpp"
+
+namespace terrace {
+namespace {
+
+constexpr int kN = EstimatorState::kN;
+constexpr int kP = 0, kV = 3;
+constexpr int footIndex(int leg) { return 6 + 3 * leg; }
+// At most 4 relative foot positions + 4 stance-leg velocities.
+constexpr int kMaxRows = 3 * kNumLegs * 2;
+
+using MatH = Eigen::Matrix<double, Eigen::Dynamic, kN, 0, kMaxRows, kN>;
+using MatS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows, kMaxRows>;
+using VecM = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
+using MatK = Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kMaxRows>;
+
+bool finite3(const Vec3& v) { return v.allFinite(); }
+
+Mat3 rotation(const Eigen::Vector4d& wxyz) {
+  return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).toRotationMatrix();
+}
+
+template <class M>
+void symmetrise(M& P) {
+  P = (0.5 * (P + P.transpose())).eval();
+}
+
+}  // namespace
+
+StateEstimator::StateEstimator(const RobotModel& model, const EstimatorConfig& config) : model_(model), config_(config) {
+  for (int leg = 0; leg < kNumLegs; ++leg) foot_radius_[leg] = footRadius(model, leg);
+}
+
+EstimatedState StateEstimator::step(Time t, const ImuReading* imu, const JointState* joints, const FootContact* contact) {
+  const EstimatorState backup = state_;
+  EstimatorState& s = state_;
+  const Time max_dt_ns = fromSeconds(config_.max_dt);
+
+  // --- IMU: keep the last good value of each part.
+  if (imu) {
+    bool ok = imu->orientation_size() == 4;
+    Eigen::Vector4d qv = Eigen::Vector4d::Zero();
+    for (int i = 0; ok && i < 4; ++i) qv[i] = imu->orientation(i);
+    const double n = qv.norm();
+    if (ok && qv.allFinite() && n > 0.9 && n < 1.1) {
+      s.orientation = qv / n;
+      s.have_imu = true;
+    } else {
+      ++s.rejected_inputs;
+    }
+    Vec3 w = Vec3::Constant(NAN), f = Vec3::Constant(NAN);
+    if (imu->angular_velocity_size() == 3)
+      for (int i = 0; i < 3; ++i) w[i] = imu->angular_velocity(i);
+    if (imu->linear_acceleration_size() == 3)
+      for (int i = 0; i < 3; ++i) f[i] = imu->linear_acceleration(i);
+    if (finite3(w) && w.norm() < 1e3) s.gyro = w; else ++s.rejected_inputs;
+    if (finite3(f) && f.norm() < 1e4) s.specific_force = f; else ++s.rejected_inputs;
+  }
+
+  // --- Joints: a message is applied once; a leg with a non-finite angle gives no measurement.
+  std::array<bool, kNumLegs> leg_pos_fresh{}, leg_vel_fresh{};
+  Time joint_stamp = s.last_joint_stamp;
+  if (joints && joints->position_size() == kNumJoints) {
+    joint_stamp = joints->stamp_ns();
+    const bool fresh = !s.have_joints || joint_stamp > s.last_joint_stamp || joint_stamp < s.last_joint_stamp - max_dt_ns;
+    if (fresh) {
+      bool all = true;
+      const bool has_vel = joints->velocity_size() == kNumJoints;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        Vec3 q, qd = Vec3::Constant(NAN);
+        for (int k = 0; k < kJointsPerLeg; ++k) {
+          q[k] = joints->position(leg * kJointsPerLeg + k);
+          if (has_vel) qd[k] = joints->velocity(leg * kJointsPerLeg + k);
+        }
+        if (finite3(q) && q.cwiseAbs().maxCoeff() < 100.0) {
+          s.q.segment<3>(leg * kJointsPerLeg) = q;
+          leg_pos_fresh[leg] = true;
+        } else {
+          all = false;
+          ++s.rejected_inputs;
+        }
+        if (finite3(qd) && qd.cwiseAbs().maxCoeff() < 1e3) {
+          s.qd.segment<3>(leg * kJointsPerLeg) = qd;
+          leg_vel_fresh[leg] = leg_pos_fresh[leg];
+        } else {
+          ++s.rejected_inputs;
+        }
+      }
+      if (all) s.have_joints = true;
+      s.last_joint_stamp = joint_stamp;
+    }
+  }
+  // Until one complete message has arrived the held angles are not a posture.
+  if (!s.have_joints) leg_pos_fresh.fill(false), leg_vel_fresh.fill(false);
+
+  if (contact && contact->contact_size() == kNumLegs)
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      s.contact[leg] = contact->contact(leg);
+      if (!s.contact[leg]) s.contact_since[leg] = -1;
+      else if (s.contact_since[leg] < 0) s.contact_since[leg] = contact->stamp_ns();
+    }
+
+  // Base-frame foot positions from the held joint angles.
+  std::array<Vec3, kNumLegs> r{};
+  if (s.have_joints)
+    for (int leg = 0; leg < kNumLegs; ++leg) r[leg] = footPosition(model_, s.q, leg);
+  const Mat3 R = rotation(s.orientation);
+
+  const std::array<Vec3, kNumLegs> roll = rollingVelocity(R);
+  const Time target = imu ? imu->stamp_ns() : t;
+  if (!s.initialised) {
+    if (s.have_imu && s.have_joints) {
+      std::array<bool, kNumLegs> all{};
+      all.fill(true);
+      initialise(R, r, all);
+      s.last_stamp = target;
+    }
+  } else {
+    Time dt_ns = 0;
+    if (__builtin_sub_overflow(target, s.last_stamp, &dt_ns)) dt_ns = target > s.last_stamp ? INT64_MAX : INT64_MIN;
+    if (dt_ns > 0) {
+      predict(std::min(toSeconds(dt_ns), config_.max_dt), R, roll);
+      s.last_stamp = target;
+    } else if (dt_ns < -max_dt_ns) {
+      s.last_stamp = target;  // the sensor clock was reset: resynchronise, nothing to integrate
+    }
+    std::array<bool, kNumLegs> vel_ok{};
+    for (int leg = 0; leg < kNumLegs; ++leg) vel_ok[leg] = leg_vel_fresh[leg] && s.contact[leg];
+    update(R, r, roll, leg_pos_fresh, vel_ok);
+    if (!s.anchored) {
+      std::array<bool, kNumLegs> settled{};
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        settled[leg] = leg_pos_fresh[leg] && s.contact[leg] && s.contact_since[leg] >= 0 &&
+                       toSeconds(s.last_stamp - s.contact_since[leg]) >= config_.anchor_delay;
+      anchor(R, r, settled);
+    }
+  }
+
+  symmetrise(s.P);
+  bool finite = s.x.allFinite() && s.P.allFinite();
+  for (int i = 0; finite && i < kN; ++i) finite = s.P(i, i) >= 0.0;
+  if (!finite) {
+    const std::uint64_t rolled = s.rolled_back + 1;
+    state_ = backup;
+    state_.rolled_back = rolled;
+  }
+  ++state_.cycles;
+  return output(t, r);
+}
+
+void StateEstimator::initialise(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok) {
+  EstimatorState& s = state_;
+  // The lowest stance foot rests on the ground; with no stance foot yet, the lowest foot (provisional).
+  bool any_stance = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) any_stance = any_stance || (s.contact[leg] && leg_ok[leg]);
+  double lowest = INFINITY, lowest_radius = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!leg_ok[leg] || (any_stance && !s.contact[leg])) continue;
+    const double z = (R * r[leg]).z();
+    if (z < lowest) lowest = z, lowest_radius = foot_radius_[leg];
+  }
+  const Vec3 p(config_.initial_x, config_.initial_y, config_.ground_height + lowest_radius - lowest);
+  s.x.setZero();
+  s.x.segment<3>(kP) = p;
+  for (int leg = 0; leg < kNumLegs; ++leg) s.x.segment<3>(footIndex(leg)) = p + R * r[leg];
+  s.P.setZero();
+  for (int i = 0; i < 3; ++i) {
+    s.P(kP + i, kP + i) = config_.initial_position_stddev * config_.initial_position_stddev;
+    s.P(kV + i, kV + i) = config_.initial_velocity_stddev * config_.initial_velocity_stddev;
+  }
+  for (int i = 6; i < kN; ++i) s.P(i, i) = config_.initial_foot_stddev * config_.initial_foot_stddev;
+  s.initialised = true;
+  s.anchored = any_stance;
+}
+
+std::array<Vec3, kNumLegs> StateEstimator::rollingVelocity(const Mat3& R) const {
+  std::array<Vec3, kNumLegs> roll{};
+  for (Vec3& v : roll) v.setZero();
+  if (!config_.rolling_feet || !state_.have_joints || !state_.have_imu) return roll;
+  std::vector<Eigen::Isometry3d> T;
+  linkPoses(model_, state_.q, T);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // Shank angular velocity relative to the base, base frame: sum of axis * qdot (axis = child link frame).
+    Vec3 w_rel = Vec3::Zero();
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      const int i = leg * kJointsPerLeg + k;
+      const RobotJoint& j = model_.actuated(i);
+      w_rel += (T[j.child_link].linear() * j.axis) * state_.qd[i];
+    }
+    const Vec3 w_shank = R * (state_.gyro + w_rel);
+    roll[leg] = foot_radius_[leg] * w_shank.cross(Vec3::UnitZ());
+  }
+  return roll;
+}
+
+void StateEstimator::predict(double dt, const Mat3& R, const std::array<Vec3, kNumLegs>& roll) {
+  EstimatorState& s = state_;
+  const Vec3 a = R * s.specific_force + Vec3(0, 0, -config_.gravity);
+  s.x.segment<3>(kP) += s.x.segment<3>(kV) * dt + 0.5 * a * dt * dt;
+  s.x.segment<3>(kV) += a * dt;
+  // P = F P F^T with F = [I dt I; 0 I] on (p, v), identity on the feet.
+  s.P.middleRows<3>(kP) += dt * s.P.middleRows<3>(kV);
+  s.P.middleCols<3>(kP) += dt * s.P.middleCols<3>(kV);
+  // White acceleration noise of density q, exactly discretised.
+  const double q = config_.accel_noise_density * config_.accel_noise_density;
+  for (int i = 0; i < 3; ++i) {
+    s.P(kP + i, kP + i) += q * dt * dt * dt / 3.0;
+    s.P(kP + i, kV + i) += q * dt * dt / 2.0;
+    s.P(kV + i, kP + i) += q * dt * dt / 2.0;
+    s.P(kV + i, kV + i) += q * dt;
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (s.contact[leg]) s.x.segment<3>(footIndex(leg)) += roll[leg] * dt;
+    const double d = s.contact[leg] ? config_.stance_foot_noise_density : config_.swing_foot_noise_density;
+    for (int i = 0; i < 3; ++i) s.P(footIndex(leg) + i, footIndex(leg) + i) += d * d * dt;
+  }
+  symmetrise(s.P);
+}
+
+void StateEstimator::update(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
+                            const std::array<bool, kNumLegs>& leg_ok, const std::array<bool, kNumLegs>& vel_ok) {
+  EstimatorState& s = state_;
+  int m = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) m += (leg_ok[leg] ? 3 : 0) + (config_.use_leg_odometry && vel_ok[leg] ? 3 : 0);
+  if (m == 0) return;
+  MatH H = MatH::Zero(m, kN);
+  VecM y(m), noise(m);
+  int row = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!leg_ok[leg]) continue;
+    const Vec3 z = R * r[leg];
+    const Vec3 h = s.x.segment<3>(footIndex(leg)) - s.x.segment<3>(kP);
+    const double sd = s.contact[leg] ? config_.stance_kinematics_stddev : config_.swing_kinematics_stddev;
+    for (int i = 0; i < 3; ++i) {
+      H(row + i, kP + i) = -1.0;
+      H(row + i, footIndex(leg) + i) = 1.0;
+      y[row + i] = z[i] - h[i];
+      noise[row + i] = sd * sd;
+    }
+    row += 3;
+  }
+  if (config_.use_leg_odometry) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!vel_ok[leg]) continue;
+      const Mat3 J = footJacobian(model_, s.q, leg);
+      const Vec3 z = roll[leg] - R * (s.gyro.cross(r[leg]) + J * s.qd.segment<3>(leg * kJointsPerLeg));
+      const double sd = config_.leg_odometry_stddev;
+      for (int i = 0; i < 3; ++i) {
+        H(row + i, kV + i) = 1.0;
+        y[row + i] = z[i] - s.x[kV + i];
+        noise[row + i] = sd * sd;
+      }
+      row += 3;
+    }
+  }
+  if (!y.allFinite()) {
+    ++s.rejected_inputs;
+    return;
+  }
+  const Eigen::Matrix<double, Eigen::Dynamic, kN, 0, kMaxRows, kN> HP = H * s.P;
+  MatS S = HP * H.transpose();
+  S.diagonal() += noise;
+  const Eigen::LLT<MatS> llt(S);
+  if (llt.info() != Eigen::Success) {
+    ++s.rejected_inputs;
+    return;
+  }
+  const MatK K = llt.solve(HP).transpose();  // P H^T S^-1 (P, S symmetric)
+  s.x += K * y;
+  // Joseph form: P = (I - K H) P (I - K H)^T + K Rn K^T.
+  const Mat18 A = Mat18::Identity() - K * H;
+  s.P = A * s.P * A.transpose() + K * noise.asDiagonal() * K.transpose();
+  symmetrise(s.P);
+}
+
+void StateEstimator::anchor(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok) {
+  EstimatorState& s = state_;
+  double lowest = INFINITY, lowest_radius = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!s.contact[leg] || !leg_ok[leg]) continue;
+    const double z = s.x[kP + 2] + (R * r[leg]).z();
+    if (z < lowest) lowest = z, lowest_radius = foot_radius_[leg];
+  }
+  if (!std::isfinite(lowest)) return;
+  const double dz = config_.ground_height + lowest_radius - lowest;
+  s.x[kP + 2] += dz;
+  for (int leg = 0; leg < kNumLegs; ++leg) s.x[footIndex(leg) + 2] += dz;
+  s.anchored = true;
+}
+
+EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& r) const {
+  const EstimatorState& s = state_;
+  auto clean = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  EstimatedState e;
+  e.set_stamp_ns(s.initialised ? s.last_stamp : t);
+  for (int i = 0; i < 3; ++i) e.add_base_position(s.initialised ? clean(s.x[kP + i]) : 0.0);
+  for (int i = 0; i < 4; ++i) e.add_base_orientation(clean(s.orientation[i]));
+  for (int i = 0; i < 3; ++i) e.add_base_linear_velocity(s.initialised ? clean(s.x[kV + i]) : 0.0);
+  for (int i = 0; i < 3; ++i) e.add_base_angular_velocity(clean(s.gyro[i]));
+  for (int i = 0; i < kNumJoints; ++i) {
+    e.add_joint_position(clean(s.q[i]));
+    e.add_joint_velocity(clean(s.qd[i]));
+  }
+  const Mat3 R = rotation(s.orientation);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Vec3 f = Vec3::Zero();
+    if (s.initialised) f = s.x.segment<3>(footIndex(leg));
+    else if (s.have_imu && s.have_joints) f = R * r[leg];  // relative to an unknown base position
+    for (int i = 0; i < 3; ++i) e.add_foot_position(clean(f[i]));
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) e.add_foot_contact(s.contact[leg]);
+  for (int i = 0; i < 3; ++i) {
+    const bool known = s.initialised && (i < 2 || s.anchored);
+    const double sd = known ? std::sqrt(std::max(0.0, s.P(kP + i, kP + i))) : config_.unknown_stddev;
+    e.add_position_stddev(std::isfinite(sd) ? sd : config_.unknown_stddev);
+  }
+  return e;
+}
+
+void StateEstimator::save(ArchiveWriter& out) const {
+  const EstimatorState& s = state_;
+  out.tag("state_estimator");
+  out.boolean(s.initialised);
+  out.boolean(s.anchored);
+  out.i64(s.last_stamp);
+  out.i64(s.last_joint_stamp);
+  out.f64s(s.x.data(), kN);
+  out.f64s(s.P.data(), kN * kN);
+  out.boolean(s.have_imu);
+  out.f64s(s.orientation.data(), 4);
+  out.f64s(s.gyro.data(), 3);
+  out.f64s(s.specific_force.data(), 3);
+  out.boolean(s.have_joints);
+  out.f64s(s.q.data(), kNumJoints);
+  out.f64s(s.qd.data(), kNumJoints);
+  for (bool c : s.contact) out.boolean(c);
+  for (Time c : s.contact_since) out.i64(c);
+  out.u64(s.cycles);
+  out.u64(s.rejected_inputs);
+  out.u64(s.rolled_back);
+}
+
+void StateEstimator::load(ArchiveReader& in) {
+  EstimatorState s;
+  in.tag("state_estimator");
+  s.initialised = in.boolean();
+  s.anchored = in.boolean();
+  s.last_stamp = in.i64();
+  s.last_joint_stamp = in.i64();
+  in.f64s(s.x.data(), kN);
+  in.f64s(s.P.data(), kN * kN);
+  s.have_imu = in.boolean();
+  in.f64s(s.orientation.data(), 4);
+  in.f64s(s.gyro.data(), 3);
+  in.f64s(s.specific_force.data(), 3);
+  s.have_joints = in.boolean();
+  in.f64s(s.q.data(), kNumJoints);
+  in.f64s(s.qd.data(), kNumJoints);
+  for (bool& c : s.contact) c = in.boolean();
+  for (Time& c : s.contact_since) c = in.i64();
+  s.cycles = in.u64();
+  s.rejected_inputs = in.u64();
+  s.rolled_back = in.u64();
+  state_ = s;  // only a complete read replaces the state
+}
+
+}  // namespace terrace

@@ -1,0 +1,147 @@
+#pragma once
+// Proprioceptive base state estimator (400 Hz): a linear Kalman filter in the
+// style of Bloesch et al. 2013 ("State estimation for legged robots") as
+// simplified by Flayols et al. 2017 (orientation taken from the IMU's own
+// attitude filter, so the filter is linear).
+//
+//   orientation      the IMU's attitude output (world <- base), yaw as given
+//   angular velocity the gyro (base frame)
+//   KF state x       [p (3), v (3), p_foot_LF, p_foot_RF, p_foot_LH, p_foot_RH (3 each)], world
+//
+// Predict (dt from the IMU stamps, never a constant):
+//   a = R f + g            (f = specific force, base frame; g = (0, 0, -gravity))
+//   p += v dt + a dt^2 / 2,  v += a dt,  feet constant
+//   Q: white acceleration noise on (p, v) (the exact discrete form of a
+//      continuous density, so the tuning does not depend on the rate); a random
+//      walk on each foot, small for stance feet and large for swing feet (they
+//      float free and re-anchor where the kinematics put them at touch-down).
+// Update, every foot with valid joint angles (one batched update, Joseph form):
+//   p_foot,i - p = R r_i(q)    (r_i = footPosition, base frame)
+//   noise small for stance feet, large for swing feet.
+// Update, stance feet only (leg odometry, config.use_leg_odometry):
+//   v = -R (omega x r_i + J_i(q) qdot_i)
+// Rolling feet (config.rolling_feet): the foot frame is the centre of a sphere of
+// radius r that rolls; stance feet are predicted to move at r omega_shank x up,
+// and the leg-odometry velocity adds that term.
+// No foot-height measurement: it would assume flat ground at a known height and
+// bias the estimate on a ramp; absolute height comes from the anchoring below.
+//
+// Initialisation: the first cycle with a valid IMU orientation and valid joint
+// angles. v = 0, (x, y) = config.initial_xy, and z such that the lowest stance
+// foot (foot centre) is at ground_height + foot radius (the foot sphere of the
+// URDF). If no foot is in contact yet (released in the air), z is provisional
+// (lowest foot) and the filter is "unanchored": the first cycle with a stance
+// foot shifts p and every foot vertically so that the lowest stance foot rests
+// at ground_height + foot radius. While uninitialised or unanchored the output
+// position_stddev (z, or all three) is config.unknown_stddev. Anchoring waits
+// until a foot has been in contact for config.anchor_delay, so that a landing's
+// transient penetration of the (soft) contact does not bias the height (a foot
+// already in contact at the first cycle anchors at once: the robot is at rest).
+//
+// Robustness: non-finite or implausible inputs are skipped (last good IMU
+// orientation / gyro / specific force are held, a leg with a non-finite joint
+// angle gives no measurement), a stamp that does not advance predicts nothing
+// and a stale joint message is not applied twice (a jump back by more than
+// max_dt is taken as a sensor clock reset and resynchronised), gaps are integrated as at most
+// max_dt, P is symmetrised after every change, and a cycle whose result is not
+// finite is rolled back. The output never contains NaN.
+//
+// All mutable state is in EstimatorState and goes through save/load.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "engine/core/time.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/robot/robot_model.hpp"
+
+namespace terrace {
+
+class ArchiveWriter;
+class ArchiveReader;
+
+struct EstimatorConfig {
+  double gravity = 9.81;                   // [m/s^2], +z up
+  // Process noise (continuous-time densities).
+  double accel_noise_density = 0.05;       // [m/s^2/sqrt(Hz)]: accelerometer noise + attitude error + model error
+  double stance_foot_noise_density = 0.002;  // [m/sqrt(s)]: slip, unmodelled rolling of a stance foot
+  double swing_foot_noise_density = 10.0;    // [m/sqrt(s)]: a swing foot is free
+  // Measurement noise (1 sigma per axis).
+  double stance_kinematics_stddev = 0.003;   // [m]: encoders, link lengths, attitude error x leg length
+  double swing_kinematics_stddev = 0.05;     // [m]
+  bool use_leg_odometry = true;              // velocity measurement from stance legs
+  double leg_odometry_stddev = 0.05;         // [m/s]: joint velocity noise, slip
+  // Sphere feet roll: a stance foot's centre (the foot frame) moves at
+  // r * omega_shank x n (rolling without slip, n = world up). When on, the
+  // prediction moves stance feet by it and leg odometry includes it.
+  bool rolling_feet = true;
+  // Initial uncertainty (1 sigma per axis) at initialisation.
+  double initial_position_stddev = 0.01;     // [m]
+  double initial_velocity_stddev = 0.05;     // [m/s] (v starts at 0)
+  double initial_foot_stddev = 0.01;         // [m]
+  // Where the robot starts: base (x, y) and the height of the ground under the
+  // lowest stance foot at anchoring.
+  double initial_x = 0.0, initial_y = 0.0;   // [m]
+  double ground_height = 0.0;                // [m]
+  double anchor_delay = 0.05;                 // [s]: a foot anchors z only after this long in contact (impact transient)
+  double max_dt = 0.05;                      // [s]: longer gaps are integrated as this
+  double unknown_stddev = 1.0e3;             // [m]: position_stddev of an unknown coordinate
+};
+
+struct EstimatorState {
+  static constexpr int kN = 18;
+  bool initialised = false;
+  bool anchored = false;               // absolute z set from a stance foot
+  Time last_stamp = 0;                 // time the state x refers to (IMU stamp)
+  Time last_joint_stamp = 0;           // newest joint message applied
+  Eigen::Matrix<double, kN, 1> x = Eigen::Matrix<double, kN, 1>::Zero();
+  Eigen::Matrix<double, kN, kN> P = Eigen::Matrix<double, kN, kN>::Zero();
+  // Last good inputs (held over invalid or missing samples).
+  bool have_imu = false;
+  Eigen::Vector4d orientation = Eigen::Vector4d(1, 0, 0, 0);  // w, x, y, z; world <- base
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();             // base [rad/s]
+  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();   // base [m/s^2]
+  bool have_joints = false;
+  JointVector q = JointVector::Zero(), qd = JointVector::Zero();
+  std::array<bool, kNumLegs> contact{};  // from the last contact message
+  std::array<Time, kNumLegs> contact_since{-1, -1, -1, -1};  // stamp of touch-down, -1 in swing
+  // Diagnostics.
+  std::uint64_t cycles = 0;
+  std::uint64_t rejected_inputs = 0;     // non-finite / implausible samples skipped
+  std::uint64_t rolled_back = 0;         // cycles whose result was not finite
+};
+
+class StateEstimator {
+ public:
+  StateEstimator(const RobotModel& model, const EstimatorConfig& config = {});
+
+  // One cycle. Inputs may be missing before their first message (nullptr): then
+  // the output holds what is known, and position_stddev = config.unknown_stddev.
+  EstimatedState step(Time t, const ImuReading* imu, const JointState* joints, const FootContact* contact);
+
+  const EstimatorState& state() const { return state_; }
+  const EstimatorConfig& config() const { return config_; }
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  using Vec18 = Eigen::Matrix<double, EstimatorState::kN, 1>;
+  using Mat18 = Eigen::Matrix<double, EstimatorState::kN, EstimatorState::kN>;
+
+  void initialise(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok);
+  void predict(double dt, const Mat3& R, const std::array<Vec3, kNumLegs>& roll);
+  void update(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
+              const std::array<bool, kNumLegs>& leg_ok, const std::array<bool, kNumLegs>& velocity_ok);
+  // World-frame velocity of each foot centre from rolling (zero when config.rolling_feet is off).
+  std::array<Vec3, kNumLegs> rollingVelocity(const Mat3& R) const;
+  void anchor(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok);
+  EstimatedState output(Time t, const std::array<Vec3, kNumLegs>& r) const;
+
+  const RobotModel& model_;
+  EstimatorConfig config_;
+  std::array<double, kNumLegs> foot_radius_{};
+  EstimatorState state_;
+};
+
+}  // namespace terrace
