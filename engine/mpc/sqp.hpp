@@ -32,7 +32,7 @@ struct MpcSettings {
   double dt = 0.015;     // [s]
   // Diagonal weights of the state (v_W, ω_B, p_W, θ, q) and input (f, q̇) deviation.
   double w_lin_vel = 20, w_ang_vel = 5, w_pos_xy = 50, w_height = 500, w_yaw = 50, w_tilt = 300, w_joint = 2;
-  double w_force = 1e-3, w_joint_vel = 0.05;
+  double w_force = 1e-3, w_joint_vel = 2.0;
   double terminal_scale = 10.0;
   double friction = 0.7;                              // μ used by the MPC
   double barrier_mu = 0.1, barrier_delta = 5.0, cone_eps = 5.0;  // OCS2's friction-cone barrier parameters
