@@ -212,6 +212,12 @@ Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, in
 
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,
                                   Eigen::Matrix<double, 3, kNx>* C, Eigen::Matrix<double, 3, kNu>* D) {
+  if (!C || !D) {  // value only: no derivatives to carry
+    Eigen::Vector3d p, jqd;
+    footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg, p, jqd);
+    const Eigen::Vector3d w = x.segment<3>(sx::w);
+    return x.segment<3>(sx::v) + rotationZyx(x.segment<3>(sx::theta)) * (w.cross(p - m.com) + jqd);
+  }
   const LegTerms t = legTerms(m, leg, x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg);
   // v = v_W + R(θ) (ω × r + J q̇) over y = [θ (3), ω (3), r (3), Jq̇ (3)]
   using J12 = ceres::Jet<double, 12>;

@@ -162,6 +162,8 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   std::vector<Stage> st(n_);
   StateVector xr, xn;
   InputVector ur;
+  // The merit of the current iterate, from the same evaluations as the linearisation.
+  double cost0 = 0, defect0 = 0, eq0 = 0;
   for (int k = 0; k < n_; ++k) {
     Stage& g = st[k];
     const double tau = k * s_.dt, t = t0 + tau;
@@ -171,7 +173,9 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     InputMatrix B;
     rk2Linearization(model_, x, u, s_.dt, xn, A, B);
     const StateVector defect = xn - traj_.x[k + 1];
+    defect0 += defect.lpNorm<1>();
     reference(t0, tau, x_measured, cmd, gait, xr, ur);
+    cost0 += 0.5 * s_.dt * (wq.cwiseProduct((x - xr).cwiseAbs2()).sum() + wr.cwiseProduct((u - ur).cwiseAbs2()).sum());
 
     // Quadratic cost model (Gauss–Newton), per unit time × dt.
     StateMatrix Q = (s_.dt * wq).asDiagonal();
@@ -193,11 +197,13 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
         C.middleRows<3>(m) = Cl;
         D.middleRows<3>(m) = Dl;
         e.segment<3>(m) = v;
+        eq0 += v.lpNorm<1>();
         m += 3;
         const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + s_.cone_eps * s_.cone_eps);
         const double h = s_.friction * f.z() - n;
         const Eigen::Vector3d dh(-f.x() / n, -f.y() / n, s_.friction);
         const Barrier bar = relaxedLog(h, s_.barrier_mu, s_.barrier_delta);
+        cost0 += s_.dt * bar.value;
         r.segment<3>(su::f + 3 * leg) += s_.dt * bar.d1 * dh;
         R.block<3, 3>(su::f + 3 * leg, su::f + 3 * leg) += s_.dt * bar.d2 * dh * dh.transpose();
       } else {
@@ -208,6 +214,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
         C.row(m) = Cl.row(2);
         D.row(m) = Dl.row(2);
         e(m) = v.z() - s_.swing.zdot(sp, gait.swingDuration(leg));
+        eq0 += f.lpNorm<1>() + std::fabs(e(m));
         ++m;
       }
     }
@@ -235,6 +242,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     g.r = g.Pu.transpose() * Rp0r;
   }
   reference(t0, n_ * s_.dt, x_measured, cmd, gait, xr, ur);
+  cost0 += 0.5 * s_.terminal_scale * wq.cwiseProduct((traj_.x[n_] - xr).cwiseAbs2()).sum();
   StateMatrix P = (s_.terminal_scale * wq).asDiagonal();
   StateVector sv = s_.terminal_scale * wq.cwiseProduct(traj_.x[n_] - xr);
 
@@ -275,9 +283,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   }
 
   // Backtracking line search on the ℓ1 merit function.
-  double d0, e0;
-  const double c0 = evaluate(traj_, x_measured, cmd, gait, d0, e0);
-  const double merit0 = c0 + s_.merit_penalty * (d0 + e0);
+  const double merit0 = cost0 + s_.merit_penalty * (defect0 + eq0);
   Trajectory trial = traj_;
   double alpha = 1.0;
   for (;; alpha *= 0.5, ++status.line_search_steps) {
