@@ -37,12 +37,29 @@ void writeSummary(const std::string& path, const Scenario& s, const Simulation& 
   j.array({b.position.x(), b.position.y(), b.position.z()});
   j.field("base_height_rms_error", m.height_samples ? std::sqrt(m.height_sq_error_sum / m.height_samples) : 0.0);
   j.field("base_height_max_error", m.max_height_error);
+  j.field("mean_forward_velocity", m.velocity_samples ? m.forward_velocity_sum / m.velocity_samples : 0.0);
+  j.field("velocity_rms_error", m.velocity_samples ? std::sqrt(m.velocity_sq_error_sum / m.velocity_samples) : 0.0);
+  std::uint64_t nonconverged = 0;
+  if (const TopicId id = sim.bus().find("/mpc/status"))
+    if (const MpcStatus* st = sim.bus().latest<MpcStatus>(id)) nonconverged = st->nonconverged_count();
+  j.field("mpc_nonconverged_count", nonconverged);
   j.field("log_hash", hash);
   j.field("message_count", messages);
   j.key("timing");
   j.begin();
+  // Task names, plus the names the locomotion benchmarks use for the same tasks.
+  const auto alias = [](const std::string& task) -> std::string {
+    if (task == "mpc") return "mpc_iteration";
+    if (task == "controller") return "wbc";
+    return "";
+  };
+  std::vector<std::pair<std::string, TimingStats>> entries;
   for (const TimingStats& t : prof.stats()) {
-    j.key(t.name);
+    entries.emplace_back(t.name, t);
+    if (s.controller.type == "mpc" && !alias(t.name).empty()) entries.emplace_back(alias(t.name), t);
+  }
+  for (const auto& [name, t] : entries) {
+    j.key(name);
     j.begin();
     j.field("count", static_cast<std::uint64_t>(t.count));
     j.field("median_ms", t.median_ms);

@@ -67,17 +67,13 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
     bus.declareTopic(c.topic, type, true);
   }
   StackTopics topics;
-  const auto need = [&](const char* name) {
-    const TopicId id = bus.find(name);
-    if (!id || !bus.topic(id).type) throw ReplayError(log.path() + ": the log has no replayable channel " + name);
-    return id;
-  };
-  topics.command = need("/command/base");
-  topics.imu = need("/sensors/imu");
-  topics.joint_state = need("/sensors/joint_state");
-  topics.foot_contact = need("/sensors/foot_contact");
-  topics.joint_command = need("/control/joint_command");
-  const TopicId task_events = need("/engine/task_events");
+  try {
+    topics = findStackTopics(bus, scenario.controller);
+  } catch (const std::exception& e) {
+    throw ReplayError(log.path() + ": " + e.what());
+  }
+  const TopicId task_events = bus.find("/engine/task_events");
+  if (!task_events) throw ReplayError(log.path() + ": the log has no /engine/task_events channel");
   Stack stack(model, scenario, topics);
   std::set<std::string> stack_tasks;
   for (const TaskSpec& t : stack.taskSpecs()) stack_tasks.insert(t.name);

@@ -10,7 +10,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     : scenario_(scenario),
       model_(model),
       engine_(bus_),
-      stack_topics_(declareStackTopics(bus_)),
+      stack_topics_(declareStackTopics(bus_, scenario.controller)),
       ground_truth_(bus_.declare<GroundTruth>("/sim/ground_truth")),
       fault_events_(bus_.declare<FaultEvent>("/faults/events")),
       world_(std::make_unique<World>(model, scenario)),
@@ -32,8 +32,12 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                     if (next_command_ < scenario_.commands.size() && scenario_.commands[next_command_].t <= ctx.now()) {
                       while (next_command_ + 1 < scenario_.commands.size() && scenario_.commands[next_command_ + 1].t <= ctx.now())
                         ++next_command_;
+                      const CommandPoint& p = scenario_.commands[next_command_];
                       BaseCommand c;
-                      c.set_base_height(scenario_.commands[next_command_].base_height);
+                      c.set_base_height(p.base_height);
+                      c.set_vx(p.vx);
+                      c.set_vy(p.vy);
+                      c.set_yaw_rate(p.yaw_rate);
                       ctx.publish(stack_topics_.command, c);
                       ++next_command_;
                     }
@@ -108,6 +112,14 @@ void Simulation::sampleGroundTruth(TaskContext& ctx) {
   const CommandPoint* active = nullptr;
   for (const CommandPoint& c : scenario_.commands)
     if (c.t <= ctx.now()) active = &c;
+  if (active && ctx.now() >= active->t + 2 * kSecond) {
+    const double yaw = std::atan2(b.orientation.toRotationMatrix()(1, 0), b.orientation.toRotationMatrix()(0, 0));
+    const double vf = std::cos(yaw) * b.linear_velocity.x() + std::sin(yaw) * b.linear_velocity.y();
+    const double vl = -std::sin(yaw) * b.linear_velocity.x() + std::cos(yaw) * b.linear_velocity.y();
+    monitor_.forward_velocity_sum += vf;
+    monitor_.velocity_sq_error_sum += (vf - active->vx) * (vf - active->vx) + (vl - active->vy) * (vl - active->vy);
+    ++monitor_.velocity_samples;
+  }
   if (active && ctx.now() >= active->t + fromSeconds(scenario_.controller.stand_up_duration)) {
     const double err = height - active->base_height;
     monitor_.height_sq_error_sum += err * err;
@@ -132,6 +144,9 @@ void Simulation::save(ArchiveWriter& out) const {
   out.f64(monitor_.height_sq_error_sum);
   out.u64(monitor_.height_samples);
   out.f64(monitor_.max_height_error);
+  out.f64(monitor_.forward_velocity_sum);
+  out.f64(monitor_.velocity_sq_error_sum);
+  out.u64(monitor_.velocity_samples);
 }
 
 void Simulation::load(ArchiveReader& in) {
@@ -150,6 +165,9 @@ void Simulation::load(ArchiveReader& in) {
   monitor_.height_sq_error_sum = in.f64();
   monitor_.height_samples = in.u64();
   monitor_.max_height_error = in.f64();
+  monitor_.forward_velocity_sum = in.f64();
+  monitor_.velocity_sq_error_sum = in.f64();
+  monitor_.velocity_samples = in.u64();
 }
 
 }  // namespace terrace

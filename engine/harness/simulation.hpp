@@ -24,6 +24,10 @@ struct RunMonitor {
   double height_sq_error_sum = 0.0;  // over the hold phase
   std::uint64_t height_samples = 0;
   double max_height_error = 0.0;
+  // Velocity tracking, heading frame, from 2 s after each command change.
+  double forward_velocity_sum = 0.0;
+  double velocity_sq_error_sum = 0.0;
+  std::uint64_t velocity_samples = 0;
 };
 
 class Simulation {
@@ -31,6 +35,7 @@ class Simulation {
   Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler = nullptr);
 
   Bus& bus() { return bus_; }
+  const Bus& bus() const { return bus_; }
   Engine& engine() { return engine_; }
   const World& world() const { return *world_; }
   const Scenario& scenario() const { return scenario_; }

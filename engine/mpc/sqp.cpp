@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/core/archive.hpp"
+
 namespace terrace {
 namespace {
 
@@ -302,6 +304,30 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   status.converged = status.step_norm * alpha < s_.converged_step * std::max(1.0, status.step_norm) &&
                      status.defect < s_.converged_violation * n_ && status.eq_violation < s_.converged_violation * n_;
   return status;
+}
+
+void SqpSolver::save(ArchiveWriter& out) const {
+  out.tag("sqp");
+  out.boolean(initialised_);
+  out.f64(traj_.t0);
+  out.u64(traj_.x.size());
+  for (const auto& x : traj_.x) out.f64s(x.data(), kNx);
+  out.u64(traj_.u.size());
+  for (const auto& u : traj_.u) out.f64s(u.data(), kNu);
+}
+
+void SqpSolver::load(ArchiveReader& in) {
+  in.tag("sqp");
+  initialised_ = in.boolean();
+  traj_.t0 = in.f64();
+  const std::uint64_t nx = in.u64();
+  if (nx > 100000) throw ArchiveError("snapshot: bad MPC trajectory length");
+  traj_.x.assign(nx, StateVector::Zero());
+  for (auto& x : traj_.x) in.f64s(x.data(), kNx);
+  const std::uint64_t nu = in.u64();
+  if (nu > 100000) throw ArchiveError("snapshot: bad MPC trajectory length");
+  traj_.u.assign(nu, InputVector::Zero());
+  for (auto& u : traj_.u) in.f64s(u.data(), kNu);
 }
 
 }  // namespace terrace

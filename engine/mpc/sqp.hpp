@@ -22,6 +22,9 @@
 
 namespace terrace {
 
+class ArchiveWriter;
+class ArchiveReader;
+
 struct MpcCommand {
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
   double height = 0.48;                       // trunk height [m]
@@ -70,6 +73,9 @@ class SqpSolver {
   // One real-time iteration at gait time t0 from the measured state.
   SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait);
   const Trajectory& solution() const { return traj_; }
+  // The warm start is the solver's whole state: saved in snapshots.
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
   // Initial guess: standing still at the measured state with weight shared by the stance feet.
   void initialise(double t0, const StateVector& x_measured, const Gait& gait);
 

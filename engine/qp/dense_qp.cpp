@@ -129,7 +129,8 @@ void DenseQpSolver::polish(const QpProblem& p) {
   const int q = q_;
   if (q < n) {
     tmp2_.head(n - q).noalias() = J_.rightCols(n - q).transpose() * p.g;
-    x_.noalias() = -(J_.rightCols(n - q) * tmp2_.head(n - q));
+    x_.noalias() = J_.rightCols(n - q) * tmp2_.head(n - q);
+    x_ = -x_;  // negate in place: -(A*b) under noalias would allocate a temporary
   } else {
     x_.setZero();
   }
@@ -220,7 +221,8 @@ QpStatus DenseQpSolver::run(const QpProblem& p, const QpOptions& o, QpResult& ou
 
   // Unconstrained minimum x = −H⁻¹ g = −J Jᵀ g.
   tmp_.noalias() = J_.transpose() * p.g;
-  x_.noalias() = -(J_ * tmp_);
+  x_.noalias() = J_ * tmp_;
+  x_ = -x_;  // negate in place: -(A*b) under noalias would allocate a temporary
 
   // Computes d = Jᵀ n, z = J₂ d₂, r = R⁻¹ d₁; returns ‖d₂‖² or −1 when the
   // normal is linearly dependent on the working set.

@@ -226,6 +226,9 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
       CommandPoint p;
       p.t = fromSeconds(c.requiredNumber("t", 0.0, 3600.0));
       p.base_height = c.number("base_height", p.base_height, 0.2, 0.7);
+      p.vx = c.number("vx", p.vx, -10.0, 10.0);
+      p.vy = c.number("vy", p.vy, -10.0, 10.0);
+      p.yaw_rate = c.number("yaw_rate", p.yaw_rate, -10.0, 10.0);
       c.finish();
       if (!s.commands.empty() && p.t <= s.commands.back().t)
         c.fail(cs[i], key + ".t", "command times must increase");
@@ -237,10 +240,16 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   if (f.has("controller")) {
     Fields c(path, f.node("controller"), "controller");
     s.controller.type = c.text("type", s.controller.type);
-    if (s.controller.type != "stand") c.fail(c.node("type"), "controller.type", "unknown controller '" + s.controller.type + "' (stand)");
+    if (s.controller.type != "stand" && s.controller.type != "mpc")
+      c.fail(c.node("type"), "controller.type", "unknown controller '" + s.controller.type + "' (stand, mpc)");
     s.controller.kp = c.number("kp", s.controller.kp, 0.0, 5000.0);
     s.controller.kd = c.number("kd", s.controller.kd, 0.0, 500.0);
     s.controller.stand_up_duration = c.number("stand_up_duration", s.controller.stand_up_duration, 0.01, 60.0);
+    s.controller.gait = c.text("gait", s.controller.gait);
+    if (s.controller.gait != "trot" && s.controller.gait != "stance")
+      c.fail(c.node("gait"), "controller.gait", "unknown gait '" + s.controller.gait + "' (trot, stance)");
+    s.controller.gait_cycle = c.number("gait_cycle", s.controller.gait_cycle, 0.2, 5.0);
+    s.controller.friction = c.number("friction", s.controller.friction, 0.05, 2.0);
     c.finish();
   }
 
@@ -250,6 +259,8 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     s.timing.sensors = parseTiming(t, "sensors", s.timing.sensors, 20000.0);
     s.timing.controller = parseTiming(t, "controller", s.timing.controller, 20000.0);
     s.timing.commands = parseTiming(t, "commands", s.timing.commands, 20000.0);
+    s.timing.estimator = parseTiming(t, "estimator", s.timing.estimator, 20000.0);
+    s.timing.mpc = parseTiming(t, "mpc", s.timing.mpc, 20000.0);
     t.finish();
   }
   // Integer periods in nanoseconds, and every rate an integer divisor of physics.
@@ -262,6 +273,8 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   checkRate("sensors", s.timing.sensors);
   checkRate("controller", s.timing.controller);
   checkRate("commands", s.timing.commands);
+  checkRate("estimator", s.timing.estimator);
+  checkRate("mpc", s.timing.mpc);
 
   if (f.has("noise")) {
     Fields n(path, f.node("noise"), "noise");

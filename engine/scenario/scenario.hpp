@@ -55,13 +55,17 @@ struct InitialState {
 struct CommandPoint {
   Time t = 0;
   double base_height = 0.48;
+  double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
 };
 
 struct ControllerConfig {
-  std::string type = "stand";
-  double kp = 300.0;            // joint impedance [N m / rad]
+  std::string type = "stand";   // stand | mpc
+  double kp = 300.0;            // joint impedance [N m / rad] (mpc: PD on the planned joints, on top of the WBC)
   double kd = 8.0;              // [N m s / rad]
-  double stand_up_duration = 2.0;  // [s]
+  double stand_up_duration = 2.0;  // [s] (stand)
+  std::string gait = "trot";    // mpc: trot | stance
+  double gait_cycle = 0.8;      // [s]
+  double friction = 0.7;        // μ the MPC and WBC assume
 };
 
 struct TaskTiming {
@@ -74,6 +78,8 @@ struct Timing {
   TaskTiming sensors{400.0, 0.0};
   TaskTiming controller{400.0, 0.5};
   TaskTiming commands{100.0, 0.0};
+  TaskTiming estimator{400.0, 0.0};
+  TaskTiming mpc{100.0, 4.0};
 };
 
 struct SensorNoise {

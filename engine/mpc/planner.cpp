@@ -1,0 +1,97 @@
+#include "engine/mpc/planner.hpp"
+
+#include <cmath>
+
+#include "engine/core/archive.hpp"
+#include "engine/robot/kinematics.hpp"
+
+namespace terrace {
+namespace {
+constexpr double kNominalHeight = 0.48;
+}
+
+Gait gaitOf(const ControllerConfig& c) { return c.gait == "trot" ? Gait::trot(c.gait_cycle) : Gait::stance(); }
+
+StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints) {
+  StateVector x = StateVector::Zero();
+  const Eigen::Quaterniond q(est.base_orientation(0), est.base_orientation(1), est.base_orientation(2), est.base_orientation(3));
+  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+  const Eigen::Vector3d w(est.base_angular_velocity(0), est.base_angular_velocity(1), est.base_angular_velocity(2));
+  const Eigen::Vector3d p(est.base_position(0), est.base_position(1), est.base_position(2));
+  const Eigen::Vector3d v(est.base_linear_velocity(0), est.base_linear_velocity(1), est.base_linear_velocity(2));
+  x.segment<3>(sx::v) = v + R * w.cross(m.com);
+  x.segment<3>(sx::w) = w;
+  x.segment<3>(sx::p) = p + R * m.com;
+  x.segment<3>(sx::theta) = eulerZyx(R);
+  for (int i = 0; i < kNumJoints; ++i) x(sx::q + i) = joints.position(i);
+  return x;
+}
+
+void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector& u) {
+  const int n = static_cast<int>(p.nodes());
+  const double f = (t - p.t0()) / p.dt();
+  const int i = std::clamp(static_cast<int>(std::floor(f)), 0, n - 1);
+  const int j = std::min(i + 1, n - 1);
+  const double a = std::clamp(f - i, 0.0, 1.0);
+  for (int k = 0; k < kNx; ++k) x(k) = (1 - a) * p.state(i * kNx + k) + a * p.state(j * kNx + k);
+  for (int k = 0; k < kNu; ++k) u(k) = (1 - a) * p.input(i * kNu + k) + a * p.input(j * kNu + k);
+}
+
+MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings)
+    : params_(modelParams(model, standingJoints(model, kNominalHeight))),
+      gait_(gaitOf(config)),
+      dt_(settings.dt),
+      sqp_(params_, [&] {
+        MpcSettings s = settings;
+        s.friction = config.friction;
+        return s;
+      }(), standingJoints(model, kNominalHeight)) {}
+
+bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, MpcPolicy& policy,
+                      MpcStatus& status) {
+  if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
+      !(est.position_stddev(2) < 1.0))
+    return false;
+  MpcCommand c;
+  c.vx = cmd.vx();
+  c.vy = cmd.vy();
+  c.yaw_rate = cmd.yaw_rate();
+  c.height = cmd.base_height();
+  const SqpStatus st = sqp_.iterate(toSeconds(t), mpcState(params_, est, joints), c, gait_);
+  if (!st.converged) ++nonconverged_;
+  const Trajectory& tr = sqp_.solution();
+  policy.Clear();
+  policy.set_t0(tr.t0);
+  policy.set_dt(dt_);
+  const int n = std::min<int>(kPolicyNodes, static_cast<int>(tr.u.size()));
+  policy.set_nodes(n);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < kNx; ++i) policy.add_state(static_cast<float>(tr.x[k](i)));
+    for (int i = 0; i < kNu; ++i) policy.add_input(static_cast<float>(tr.u[k](i)));
+  }
+  status.Clear();
+  status.set_converged(st.converged);
+  status.set_qp_ok(st.qp_ok);
+  status.set_cost(st.cost);
+  status.set_defect(st.defect);
+  status.set_eq_violation(st.eq_violation);
+  status.set_step_norm(st.step_norm);
+  status.set_alpha(st.alpha);
+  status.set_line_search_steps(static_cast<std::uint32_t>(st.line_search_steps));
+  status.set_nonconverged_count(nonconverged_);
+  return true;
+}
+
+void MpcPlanner::save(ArchiveWriter& out) const {
+  out.tag("mpc_planner");
+  sqp_.save(out);
+  out.u64(nonconverged_);
+}
+
+void MpcPlanner::load(ArchiveReader& in) {
+  in.tag("mpc_planner");
+  sqp_.load(in);
+  nonconverged_ = in.u64();
+}
+
+}  // namespace terrace

@@ -1,0 +1,40 @@
+#pragma once
+// The MPC task (100 Hz): estimated state + operator command → one SQP
+// iteration → the head of the new plan as an MpcPolicy, and its status.
+// Also the conversions between the estimator's and the MPC's state that the
+// MRT shares.
+#include "engine/core/time.hpp"
+#include "engine/mpc/sqp.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/scenario/scenario.hpp"
+
+namespace terrace {
+
+constexpr int kPolicyNodes = 8;  // 105 ms of plan: covers MPC latency and one missed cycle
+
+Gait gaitOf(const ControllerConfig& c);
+// MPC state of an estimate with measured joint angles (COM from the base pose).
+StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints);
+// Linear interpolation of a policy at gait time t (held at its ends).
+void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector& u);
+
+class MpcPlanner {
+ public:
+  MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings = {});
+  // False (nothing to publish) until the estimate is usable.
+  bool plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, MpcPolicy& policy,
+            MpcStatus& status);
+  const ModelParams& params() const { return params_; }
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  ModelParams params_;
+  Gait gait_;
+  double dt_;
+  SqpSolver sqp_;
+  std::uint64_t nonconverged_ = 0;
+};
+
+}  // namespace terrace

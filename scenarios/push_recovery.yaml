@@ -1,0 +1,24 @@
+# Trot in place with the blind MPC stack (estimator → NMPC → MRT + WBC).
+name: push_recovery
+description: A 100 N lateral push for 0.2 s while trotting in place.
+robot: robots/quadruped.urdf
+duration: 10.0
+seed: 15
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+faults:
+  - {type: push, target: base, start: 4.0, duration: 0.2, parameters: {force: [0, 100, 0]}}

@@ -1,0 +1,24 @@
+# Trot in place with the blind MPC stack (estimator → NMPC → MRT + WBC).
+name: trot_flat
+description: Trot forward at 0.5 m/s for 20 s on flat ground.
+robot: robots/quadruped.urdf
+duration: 20.0
+seed: 12
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+  - {t: 1.0, base_height: 0.48, vx: 0.5}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+faults: []
