@@ -305,10 +305,6 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
   for (int i = 0; i < 4; ++i) e.add_base_orientation(clean(s.orientation[i]));
   for (int i = 0; i < 3; ++i) e.add_base_linear_velocity(s.initialised ? clean(s.x[kV + i]) : 0.0);
   for (int i = 0; i < 3; ++i) e.add_base_angular_velocity(clean(s.gyro[i]));
-  for (int i = 0; i < kNumJoints; ++i) {
-    e.add_joint_position(clean(s.q[i]));
-    e.add_joint_velocity(clean(s.qd[i]));
-  }
   const Mat3 R = rotation(s.orientation);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Vec3 f = Vec3::Zero();

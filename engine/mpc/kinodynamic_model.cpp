@@ -203,11 +203,28 @@ void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVec
   B = 0.5 * dt * (F1u + F2u + dt * F2x * F1u);
 }
 
-Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg) {
-  Eigen::Vector3d p, v;
+Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
   const double zero[3] = {0, 0, 0};
-  footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, zero, p, v);
-  return x.segment<3>(sx::p) + rotationZyx(x.segment<3>(sx::theta)) * (p - m.com);
+  if (!Jx) {
+    Eigen::Vector3d p, v;
+    footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, zero, p, v);
+    return x.segment<3>(sx::p) + rotationZyx(x.segment<3>(sx::theta)) * (p - m.com);
+  }
+  const LegTerms t = legTerms(m, leg, x.data() + sx::q + 3 * leg, zero);
+  using J3 = ceres::Jet<double, 3>;
+  const Eigen::Matrix<J3, 3, 3> R = rotationZyxT<J3>(J3(x(sx::theta), 0), J3(x(sx::theta + 1), 1), J3(x(sx::theta + 2), 2));
+  const Eigen::Matrix<J3, 3, 1> rel = R * t.r.cast<J3>();
+  Jx->setZero();
+  Jx->block<3, 3>(0, sx::p).setIdentity();
+  Eigen::Matrix3d Rd;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) (*Jx)(i, sx::theta + k) = rel(i).v(k);
+    for (int k = 0; k < 3; ++k) Rd(i, k) = R(i, k).a;
+  }
+  Jx->block<3, 3>(0, sx::q + 3 * leg) = Rd * t.J;
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) out(i) = x(sx::p + i) + rel(i).a;
+  return out;
 }
 
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,

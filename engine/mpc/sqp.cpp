@@ -44,7 +44,28 @@ struct SqpSolver::Stage {
 };
 
 SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal)
-    : model_(model), s_(settings), q_nominal_(nominal), n_(static_cast<int>(std::lround(settings.horizon / settings.dt))) {}
+    : model_(model), s_(settings), q_nominal_(nominal), n_(static_cast<int>(std::lround(settings.horizon / settings.dt))) {
+  StateVector x = StateVector::Zero();
+  x.segment<12>(sx::q) = nominal;
+  for (int leg = 0; leg < kNumLegs; ++leg) nominal_foot_[leg] = footPositionWorld(model_, x, leg);
+}
+
+bool SqpSolver::footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
+                               Eigen::Vector2d& target) const {
+  const double t = t0 + tau;
+  const double sp = gait.swingProgress(leg, t);
+  if (sp < 0 || !gait.inContact(leg, t + s_.dt)) return false;  // not the swing's last node
+  StateVector xr;
+  InputVector ur;
+  reference(t0, tau, x0, cmd, gait, xr, ur);
+  const double yaw = xr(sx::theta), c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector3d hip = nominal_foot_[leg];
+  const double stance = (1.0 - (gait.touch_down[leg] - gait.lift_off[leg])) * gait.cycle;
+  const Eigen::Vector2d v_ref = xr.segment<2>(sx::v), v = x0.segment<2>(sx::v);
+  target = xr.segment<2>(sx::p) + Eigen::Vector2d(c * hip.x() - s * hip.y(), s * hip.x() + c * hip.y()) + 0.5 * stance * v_ref +
+           s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
+  return true;
+}
 
 void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait,
                           StateVector& xr, InputVector& ur) const {
@@ -133,6 +154,9 @@ double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const Mp
         cost += s_.dt * relaxedLog(h, s_.barrier_mu, s_.barrier_delta).value;
       } else {
         const double sp = gait.swingProgress(leg, t);
+        Eigen::Vector2d target;
+        if (footholdTarget(tr.t0, tau, x0, cmd, gait, leg, target))
+          cost += 0.5 * s_.w_foothold * (footPositionWorld(model_, tr.x[k], leg).head<2>() - target).squaredNorm();
         eq += f.lpNorm<1>();
         eq += std::fabs(footVelocityWorld(model_, tr.x[k], tr.u[k], leg).z() - s_.swing.zdot(sp, gait.swingDuration(leg)));
       }
@@ -146,7 +170,11 @@ double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const Mp
 SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait) {
   if (!initialised_) initialise(t0, x_measured, gait);
   else shift(t0);
-  traj_.x[0] = x_measured;  // the initial condition holds exactly; δx_0 = 0
+  // The estimate's yaw lives in (−π, π]; the plan's is continuous. Unwrap the
+  // measurement next to the plan so a turn past ±π is not a 2π step.
+  StateVector x0 = x_measured;
+  x0(sx::theta) += 2 * M_PI * std::round((traj_.x[0](sx::theta) - x0(sx::theta)) / (2 * M_PI));
+  traj_.x[0] = x0;  // the initial condition holds exactly; δx_0 = 0
 
   // Diagonal weights.
   StateVector wq = StateVector::Zero();
@@ -176,7 +204,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     rk2Linearization(model_, x, u, s_.dt, xn, A, B);
     const StateVector defect = xn - traj_.x[k + 1];
     defect0 += defect.lpNorm<1>();
-    reference(t0, tau, x_measured, cmd, gait, xr, ur);
+    reference(t0, tau, x0, cmd, gait, xr, ur);
     cost0 += 0.5 * s_.dt * (wq.cwiseProduct((x - xr).cwiseAbs2()).sum() + wr.cwiseProduct((u - ur).cwiseAbs2()).sum());
 
     // Quadratic cost model (Gauss–Newton), per unit time × dt.
@@ -212,6 +240,14 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
         for (int i = 0; i < 3; ++i) D(m + i, su::f + 3 * leg + i) = 1.0;
         e.segment<3>(m) = f;
         m += 3;
+        Eigen::Vector2d target;
+        if (footholdTarget(t0, tau, x0, cmd, gait, leg, target)) {
+          Eigen::Matrix<double, 3, kNx> Jp;
+          const Eigen::Vector2d res = footPositionWorld(model_, x, leg, &Jp).head<2>() - target;
+          Q += s_.w_foothold * Jp.topRows<2>().transpose() * Jp.topRows<2>();
+          q += s_.w_foothold * Jp.topRows<2>().transpose() * res;
+          cost0 += 0.5 * s_.w_foothold * res.squaredNorm();
+        }
         const double sp = gait.swingProgress(leg, t);
         C.row(m) = Cl.row(2);
         D.row(m) = Dl.row(2);
@@ -243,7 +279,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     g.q = q + g.Px_full.transpose() * Rp0r;
     g.r = g.Pu.transpose() * Rp0r;
   }
-  reference(t0, n_ * s_.dt, x_measured, cmd, gait, xr, ur);
+  reference(t0, n_ * s_.dt, x0, cmd, gait, xr, ur);
   cost0 += 0.5 * s_.terminal_scale * wq.cwiseProduct((traj_.x[n_] - xr).cwiseAbs2()).sum();
   StateMatrix P = (s_.terminal_scale * wq).asDiagonal();
   StateVector sv = s_.terminal_scale * wq.cwiseProduct(traj_.x[n_] - xr);
@@ -292,7 +328,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     for (int k = 0; k <= n_; ++k) trial.x[k] = traj_.x[k] + alpha * dx[k];
     for (int k = 0; k < n_; ++k) trial.u[k] = traj_.u[k] + alpha * du[k];
     double dt, et;
-    const double ct = evaluate(trial, x_measured, cmd, gait, dt, et);
+    const double ct = evaluate(trial, x0, cmd, gait, dt, et);
     const double merit = ct + s_.merit_penalty * (dt + et);
     if (merit <= merit0 - s_.armijo * alpha * std::fabs(merit0) || alpha <= s_.alpha_min) {
       status.cost = ct, status.defect = dt, status.eq_violation = et, status.merit = merit;
@@ -301,8 +337,8 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   }
   status.alpha = alpha;
   traj_ = trial;
-  status.converged = status.step_norm * alpha < s_.converged_step * std::max(1.0, status.step_norm) &&
-                     status.defect < s_.converged_violation * n_ && status.eq_violation < s_.converged_violation * n_;
+  status.converged = status.qp_ok && alpha >= s_.converged_alpha && status.defect < s_.converged_violation * n_ &&
+                     status.eq_violation < s_.converged_violation * n_;
   return status;
 }
 

@@ -34,9 +34,12 @@ struct MpcSettings {
   double horizon = 1.0;  // [s]
   double dt = 0.015;     // [s]
   // Diagonal weights of the state (v_W, ω_B, p_W, θ, q) and input (f, q̇) deviation.
-  double w_lin_vel = 20, w_ang_vel = 5, w_pos_xy = 50, w_height = 500, w_yaw = 50, w_tilt = 300, w_joint = 2;
+  double w_lin_vel = 20, w_ang_vel = 5, w_pos_xy = 50, w_height = 500, w_yaw = 50, w_tilt = 300, w_joint = 0.5;
   double w_force = 1e-3, w_joint_vel = 2.0;
   double terminal_scale = 10.0;
+  // Foothold (Raibert / inverted pendulum): at a swing's last node the foot is
+  // pulled toward hip + v_ref T_stance / 2 + k_capture (v − v_ref) sqrt(h / g).
+  double w_foothold = 300.0, k_capture = 1.0;
   double friction = 0.7;                              // μ used by the MPC
   double barrier_mu = 0.1, barrier_delta = 5.0, cone_eps = 5.0;  // OCS2's friction-cone barrier parameters
   SwingProfile swing;
@@ -44,8 +47,11 @@ struct MpcSettings {
   double merit_penalty = 50.0;
   double alpha_min = 1.0 / 64;
   double armijo = 1e-4;
-  // Convergence (for the logged status): step and violations below these.
-  double converged_step = 1e-3, converged_violation = 1e-3;
+  // Convergence (the logged status the degradation logic uses): a usable step
+  // (α ≥ converged_alpha) and dynamics defects and equality residuals below
+  // converged_violation per node. Real-time iteration chases a moving target,
+  // so the step itself never vanishes and is not part of the test.
+  double converged_alpha = 0.25, converged_violation = 0.05;
 };
 
 struct Trajectory {
@@ -85,6 +91,9 @@ class SqpSolver {
 
  private:
   struct Stage;
+  // True and the xy target when node time t is the last node of a swing of `leg`.
+  bool footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
+                      Eigen::Vector2d& target) const;
   // Cost, defects and equality violation of a candidate trajectory.
   double evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
                   double& eq) const;
@@ -93,6 +102,7 @@ class SqpSolver {
   ModelParams model_;
   MpcSettings s_;
   JointVector q_nominal_;
+  std::array<Eigen::Vector3d, kNumLegs> nominal_foot_;  // foot under the hip at the nominal stance, base frame, from the COM
   int n_;
   Trajectory traj_;
   bool initialised_ = false;

@@ -71,12 +71,12 @@ bool allFinite(const EstimatedState& e) {
     return true;
   };
   return ok(e.base_position()) && ok(e.base_orientation()) && ok(e.base_linear_velocity()) && ok(e.base_angular_velocity()) &&
-         ok(e.joint_position()) && ok(e.joint_velocity()) && ok(e.foot_position()) && ok(e.position_stddev());
+         ok(e.foot_position()) && ok(e.position_stddev());
 }
 
 bool wellFormed(const EstimatedState& e) {
   return e.base_position_size() == 3 && e.base_orientation_size() == 4 && e.base_linear_velocity_size() == 3 &&
-         e.base_angular_velocity_size() == 3 && e.joint_position_size() == kNumJoints && e.joint_velocity_size() == kNumJoints &&
+         e.base_angular_velocity_size() == 3 &&
          e.foot_position_size() == 3 * kNumLegs && e.foot_contact_size() == kNumLegs && e.position_stddev_size() == 3;
 }
 

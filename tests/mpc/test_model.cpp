@@ -120,6 +120,14 @@ TEST(MpcModel, FootVelocityJacobiansMatchCentralDifferences) {
       const Eigen::Vector3d d = (footVelocityWorld(p, x, up, leg) - footVelocityWorld(p, x, um, leg)) / (2 * h);
       EXPECT_LT((d - D.col(k)).norm(), 1e-6) << "leg " << leg << " input " << k;
     }
+    Eigen::Matrix<double, 3, kNx> Jp;
+    footPositionWorld(p, x, leg, &Jp);
+    for (int k = 0; k < kNx; ++k) {
+      StateVector xp = x, xm = x;
+      xp(k) += h, xm(k) -= h;
+      const Eigen::Vector3d d = (footPositionWorld(p, xp, leg) - footPositionWorld(p, xm, leg)) / (2 * h);
+      EXPECT_LT((d - Jp.col(k)).norm(), 1e-6) << "foot position, leg " << leg << " state " << k;
+    }
     // The foot velocity is the time derivative of the foot position along the flow.
     StateVector xdot;
     flowMap(p, x, u, xdot);
