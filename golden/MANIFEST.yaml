@@ -6,8 +6,8 @@ goldens:
     seed: 1
     hash: "33fb20b4ebff73282756f00c825e67d0"
     messages: 24601
-    reason: "initial golden logs: standing controller on flat ground, 15° ramp and a 10 cm drop"
-    commit: bbe6691e75ea4489f1f64a739b8f51fac5ebc28b-dirty
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -25,7 +25,7 @@ goldens:
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
     tolerances:
-      default: 9.9999999999999995e-07
+      default: 1e-06
       /control/joint_command: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
@@ -36,8 +36,8 @@ goldens:
     seed: 2
     hash: "7ca33c5afb8752a9730615e718266b93"
     messages: 21001
-    reason: "initial golden logs: standing controller on flat ground, 15° ramp and a 10 cm drop"
-    commit: bbe6691e75ea4489f1f64a739b8f51fac5ebc28b-dirty
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -55,7 +55,7 @@ goldens:
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
     tolerances:
-      default: 9.9999999999999995e-07
+      default: 1e-06
       /control/joint_command: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
@@ -66,8 +66,8 @@ goldens:
     seed: 3
     hash: "04ef2537f9f06e689a01715a50209374"
     messages: 8401
-    reason: "initial golden logs: standing controller on flat ground, 15° ramp and a 10 cm drop"
-    commit: bbe6691e75ea4489f1f64a739b8f51fac5ebc28b-dirty
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -85,7 +85,157 @@ goldens:
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
     tolerances:
-      default: 9.9999999999999995e-07
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/trot_in_place.yaml
+    log: trot_in_place.mcap
+    seed: 11
+    hash: "fed29aa1885638dac279f4d52c860b35"
+    messages: 35963
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/trot_flat.yaml
+    log: trot_flat.mcap
+    seed: 12
+    hash: "ba85671b7eaf5ff9e006b921ff0f6bf6"
+    messages: 71964
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/turn_in_place.yaml
+    log: turn_in_place.mcap
+    seed: 13
+    hash: "5362646793c6bb9eaae8a3c4e6be2113"
+    messages: 35964
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/velocity_steps.yaml
+    log: velocity_steps.mcap
+    seed: 14
+    hash: "4d52ceac991c8cbf94ac5b8564545f4b"
+    messages: 53965
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/push_recovery.yaml
+    log: push_recovery.mcap
+    seed: 15
+    hash: "4887ecb1cfc73343f49ea57aa2394aa4"
+    messages: 35965
+    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
+    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
       /control/joint_command: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
