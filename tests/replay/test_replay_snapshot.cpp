@@ -65,6 +65,28 @@ TEST_F(Cli, ReplayReproducesEveryOutputAndTheLog) {
   EXPECT_EQ(v.code, 0) << v.out;
 }
 
+TEST_F(Cli, ReplayReproducesTheMpcStack) {
+  // Estimator, SQP and whole-body QP, open loop from the recorded sensors and timing.
+  const std::string log = tmp("trot.mcap"), again = tmp("replayed.mcap");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/trot_in_place.yaml --duration 1 --quiet --record " + log).code, 0);
+  const Result r = sh(kTerrace + " replay " + log + " --record " + again);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(sh(kTerrace + " verify " + again + " --golden " + log).code, 0);
+}
+
+TEST_F(Cli, ResumedMpcRunContinuesBitExactly) {
+  const std::string full = tmp("full.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
+  const std::string scenario = kSource + "/scenarios/trot_in_place.yaml --duration 1.5";
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --snapshot-at 0.7013 --snapshot " + snap).code, 0);
+  ASSERT_EQ(sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed).code, 0);
+  const auto a = LogFile::load(full);
+  const auto b = LogFile::load(resumed);
+  ASSERT_TRUE(a->complete() && b->complete());
+  EXPECT_EQ(a->hash(), b->hash());
+  EXPECT_EQ(tail(*a, 701300000).size(), b->messages().size());
+}
+
 TEST_F(Cli, ReplayDetectsAChangedController) {
   // Same inputs, a stack with a different gain: the first output differs.
   const std::string log = tmp("run.mcap"), scen = tmp("drop.yaml"), changed = tmp("changed.mcap");
