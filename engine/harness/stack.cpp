@@ -99,7 +99,7 @@ void Stack::run(const std::string& name, TaskContext& ctx) {
     MpcPolicy policy;
     MpcStatus status;
     if (est && js && planner_->plan(ctx.now(), *est, *js, cmd ? *cmd : BaseCommand{}, policy, status)) {
-      ctx.publish(topics_.policy, policy);
+      if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
       ctx.publish(topics_.mpc_status, status);
     }
     return;

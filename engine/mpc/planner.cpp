@@ -59,16 +59,6 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   c.height = cmd.base_height();
   const SqpStatus st = sqp_.iterate(toSeconds(t), mpcState(params_, est, joints), c, gait_);
   if (!st.converged) ++nonconverged_;
-  const Trajectory& tr = sqp_.solution();
-  policy.Clear();
-  policy.set_t0(tr.t0);
-  policy.set_dt(dt_);
-  const int n = std::min<int>(kPolicyNodes, static_cast<int>(tr.u.size()));
-  policy.set_nodes(n);
-  for (int k = 0; k < n; ++k) {
-    for (int i = 0; i < kNx; ++i) policy.add_state(static_cast<float>(tr.x[k](i)));
-    for (int i = 0; i < kNu; ++i) policy.add_input(static_cast<float>(tr.u[k](i)));
-  }
   status.Clear();
   status.set_converged(st.converged);
   status.set_qp_ok(st.qp_ok);
@@ -79,6 +69,20 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_alpha(st.alpha);
   status.set_line_search_steps(static_cast<std::uint32_t>(st.line_search_steps));
   status.set_nonconverged_count(nonconverged_);
+  const Trajectory& tr = sqp_.solution();
+  bool finite = st.qp_ok;
+  for (int k = 0; finite && k < kPolicyNodes && k < static_cast<int>(tr.u.size()); ++k)
+    finite = tr.x[k].allFinite() && tr.u[k].allFinite();
+  policy.Clear();
+  if (!finite) return true;  // a failed QP: the status says so and the MRT keeps the last good policy
+  policy.set_t0(tr.t0);
+  policy.set_dt(dt_);
+  const int n = std::min<int>(kPolicyNodes, static_cast<int>(tr.u.size()));
+  policy.set_nodes(n);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < kNx; ++i) policy.add_state(static_cast<float>(tr.x[k](i)));
+    for (int i = 0; i < kNu; ++i) policy.add_input(static_cast<float>(tr.u[k](i)));
+  }
   return true;
 }
 

@@ -21,7 +21,9 @@ void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector
 class MpcPlanner {
  public:
   MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings = {});
-  // False (nothing to publish) until the estimate is usable.
+  // False (nothing to publish) until the estimate is usable. When the QP fails
+  // the status is filled and the policy left empty (nodes = 0): not published,
+  // so the MRT keeps the last good one.
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, MpcPolicy& policy,
             MpcStatus& status);
   const ModelParams& params() const { return params_; }

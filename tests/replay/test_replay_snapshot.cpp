@@ -87,6 +87,28 @@ TEST_F(Cli, ResumedMpcRunContinuesBitExactly) {
   EXPECT_EQ(tail(*a, 701300000).size(), b->messages().size());
 }
 
+TEST_F(Cli, InfeasibleCommandIsReportedNotACrash) {
+  // 5 m/s is beyond this robot: the run completes, the SQP's non-convergence is
+  // logged and counted, and the log still replays bit for bit.
+  std::ifstream in(kSource + "/scenarios/trot_flat.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = std::regex_replace(ss.str(), std::regex("vx: 0.5"), "vx: 5.0");
+  text = std::regex_replace(text, std::regex("robots/quadruped.urdf"), kSource + "/scenarios/robots/quadruped.urdf");
+  const std::string scen = tmp("fast.yaml"), log = tmp("fast.mcap"), summary = tmp("fast.json");
+  std::ofstream(scen) << text;
+  const Result r = sh(kTerrace + " run " + scen + " --duration 3 --quiet --record " + log + " --summary-json " + summary);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream js(summary);
+  std::stringstream j;
+  j << js.rdbuf();
+  const std::string json = j.str();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(json, m, std::regex("\"mpc_nonconverged_count\":([0-9]+)"))) << json;
+  EXPECT_GT(std::stoi(m[1]), 10);
+  EXPECT_EQ(sh(kTerrace + " replay " + log).code, 0);
+}
+
 TEST_F(Cli, ReplayDetectsAChangedController) {
   // Same inputs, a stack with a different gain: the first output differs.
   const std::string log = tmp("run.mcap"), scen = tmp("drop.yaml"), changed = tmp("changed.mcap");
