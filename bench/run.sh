@@ -8,7 +8,8 @@ runs=${2:-5}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores; runs per scenario: $runs"
-for scenario in scenarios/stand.yaml scenarios/stand_slope15.yaml scenarios/drop_settle.yaml; do
+scenarios=${SCENARIOS:-"scenarios/stand.yaml scenarios/stand_slope15.yaml scenarios/drop_settle.yaml scenarios/trot_flat.yaml"}
+for scenario in $scenarios; do
   name=$(basename "$scenario" .yaml)
   for i in $(seq "$runs"); do
     "$build/terrace" run "$scenario" --record "$tmp/$name.mcap" --summary-json "$tmp/$name.$i.json" --quiet
@@ -21,6 +22,9 @@ rtf = statistics.median(x["realtime_factor"] for x in s)
 print(f"\n{name}: sim {s[0]['sim_time_s']:.1f} s, real-time factor (recording, zstd-3) median {rtf:.1f}x "
       f"[min {min(x['realtime_factor'] for x in s):.1f}, max {max(x['realtime_factor'] for x in s):.1f}], "
       f"log {size / 1e6:.2f} MB, {s[0]['message_count']} messages")
+for key in ("mean_forward_velocity", "velocity_rms_error", "base_height_rms_error", "mpc_nonconverged_count"):
+    if key in s[0] and s[0].get("mpc_nonconverged_count") is not None and "mpc" in s[0]["timing"]:
+        print(f"  {key}: {statistics.median(x[key] for x in s):.4f}")
 print(f"  {'task':<14}{'runs':>8}{'median ms':>12}{'p99 ms':>10}{'total ms':>10}")
 for task in s[0]["timing"]:
     med = statistics.median(x["timing"][task]["median_ms"] for x in s)
@@ -32,3 +36,6 @@ done
 
 echo
 "$build/bench_mcap_writer"
+for b in engine/dynamics/bench_dynamics engine/qp/bench_qp engine/wbc/bench_wbc engine/estimation/bench_estimation; do
+  [ -x "$build/$b" ] && { echo; echo "== $b"; "$build/$b"; }
+done

@@ -48,7 +48,12 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
   StateVector x = StateVector::Zero();
   x.segment<12>(sx::q) = nominal;
   for (int leg = 0; leg < kNumLegs; ++leg) nominal_foot_[leg] = footPositionWorld(model_, x, leg);
+  stages_.resize(n_);
+  dx_.resize(n_ + 1);
+  du_.resize(n_);
 }
+
+SqpSolver::~SqpSolver() = default;
 
 bool SqpSolver::footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
                                Eigen::Vector2d& target) const {
@@ -189,7 +194,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   wr.segment<12>(su::f).setConstant(s_.w_force);
   wr.segment<12>(su::qd).setConstant(s_.w_joint_vel);
 
-  std::vector<Stage> st(n_);
+  std::vector<Stage>& st = stages_;
   StateVector xr, xn;
   InputVector ur;
   // The merit of the current iterate, from the same evaluations as the linearisation.
@@ -309,8 +314,8 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   if (!status.qp_ok) return status;
 
   // Forward pass: the full step.
-  std::vector<StateVector> dx(n_ + 1);
-  std::vector<InputVector> du(n_);
+  std::vector<StateVector>& dx = dx_;
+  std::vector<InputVector>& du = du_;
   dx[0].setZero();
   for (int k = 0; k < n_; ++k) {
     const Stage& g = st[k];
@@ -322,7 +327,8 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
 
   // Backtracking line search on the ℓ1 merit function.
   const double merit0 = cost0 + s_.merit_penalty * (defect0 + eq0);
-  Trajectory trial = traj_;
+  Trajectory& trial = trial_;
+  trial = traj_;
   double alpha = 1.0;
   for (;; alpha *= 0.5, ++status.line_search_steps) {
     for (int k = 0; k <= n_; ++k) trial.x[k] = traj_.x[k] + alpha * dx[k];

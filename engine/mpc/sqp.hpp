@@ -74,6 +74,9 @@ struct SqpStatus {
 class SqpSolver {
  public:
   SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal_joints);
+  ~SqpSolver();
+  SqpSolver(const SqpSolver&) = delete;
+  SqpSolver& operator=(const SqpSolver&) = delete;
 
   int nodes() const { return n_; }
   // One real-time iteration at gait time t0 from the measured state.
@@ -105,6 +108,10 @@ class SqpSolver {
   std::array<Eigen::Vector3d, kNumLegs> nominal_foot_;  // foot under the hip at the nominal stance, base frame, from the COM
   int n_;
   Trajectory traj_;
+  std::vector<Stage> stages_;                     // workspace, reused every iteration
+  std::vector<StateVector> dx_;
+  std::vector<InputVector> du_;
+  Trajectory trial_;
   bool initialised_ = false;
 };
 
