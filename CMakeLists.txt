@@ -42,6 +42,18 @@ function(terrace_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
+# terrace_fuzz_target(NAME SOURCE LIB): a libFuzzer binary (clang, ASan/UBSan)
+# over LIB, which is instrumented too. Only in the TERRACE_FUZZ build.
+function(terrace_fuzz_target name source lib)
+  set(flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_compile_options(${lib} PRIVATE ${flags})
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE ${flags})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE ${lib})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
 add_subdirectory(logs/mcap)
 if(NOT TERRACE_FUZZ)
   add_subdirectory(engine/msgs)

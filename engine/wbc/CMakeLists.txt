@@ -8,5 +8,5 @@ terrace_test(test_wbc SOURCES ${PROJECT_SOURCE_DIR}/tests/wbc/test_wbc.cpp LIBS 
 
 # Timing of compute() (benchmark, not a test): build/release/bench_wbc
 add_executable(bench_wbc ${PROJECT_SOURCE_DIR}/tests/wbc/bench_wbc.cpp)
-target_link_libraries(bench_wbc PRIVATE terrace_wbc)
+target_link_libraries(bench_wbc PRIVATE terrace_wbc terrace_core)
 target_compile_definitions(bench_wbc PRIVATE TERRACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

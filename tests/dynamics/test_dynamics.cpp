@@ -5,6 +5,8 @@
 // and energy in free flight.
 #include <gtest/gtest.h>
 
+#include "engine/core/rng.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
@@ -25,15 +27,8 @@ const RobotModel& model() {
   return m;
 }
 
-// Tiny deterministic LCG (Knuth MMIX constants); uniform from the top 53 bits.
-struct Lcg {
-  std::uint64_t x;
-  explicit Lcg(std::uint64_t seed) : x(seed) {}
-  double uniform(double lo, double hi) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
+// The project's own seeded generator (engine/core/rng.hpp).
+using Lcg = terrace::Rng;
 
 RobotState randomState(Lcg& rng, double vel_scale = 1.0) {
   RobotState s;

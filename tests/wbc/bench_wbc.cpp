@@ -12,17 +12,13 @@
 #include "engine/robot/kinematics.hpp"
 #include "engine/wbc/whole_body_controller.hpp"
 
+#include "engine/core/rng.hpp"
+
 using namespace terrace;
 
 namespace {
-struct Lcg {
-  std::uint64_t x;
-  explicit Lcg(std::uint64_t seed) : x(seed) {}
-  double uniform(double lo, double hi) {
-    x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(x >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
+// The project's own seeded generator (engine/core/rng.hpp).
+using Lcg = terrace::Rng;
 }  // namespace
 
 int main(int argc, char** argv) {
