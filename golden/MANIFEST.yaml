@@ -94,10 +94,10 @@ goldens:
   - scenario: scenarios/trot_in_place.yaml
     log: trot_in_place.mcap
     seed: 11
-    hash: "fed29aa1885638dac279f4d52c860b35"
+    hash: "5683165abf81b759cda4f620b464d229"
     messages: 35963
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
+    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -124,10 +124,10 @@ goldens:
   - scenario: scenarios/trot_flat.yaml
     log: trot_flat.mcap
     seed: 12
-    hash: "ba85671b7eaf5ff9e006b921ff0f6bf6"
+    hash: "e849d514b46defe7ba860534a884b7fc"
     messages: 71964
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
+    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -154,10 +154,10 @@ goldens:
   - scenario: scenarios/turn_in_place.yaml
     log: turn_in_place.mcap
     seed: 13
-    hash: "5362646793c6bb9eaae8a3c4e6be2113"
+    hash: "c9219e98fcefb12042d6138336625434"
     messages: 35964
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
+    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -184,10 +184,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "4d52ceac991c8cbf94ac5b8564545f4b"
+    hash: "e7c2c18de7dbff5d23c64a09d182e0fc"
     messages: 53965
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
+    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -214,10 +214,10 @@ goldens:
   - scenario: scenarios/push_recovery.yaml
     log: push_recovery.mcap
     seed: 15
-    hash: "4887ecb1cfc73343f49ea57aa2394aa4"
+    hash: "1153a2174b278aa48c663b045aea36ef"
     messages: 35965
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
+    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

@@ -30,7 +30,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   const double tg = toSeconds(t);
   StateVector x;
   InputVector u;
-  interpolatePolicy(policy, tg, x, u);
+  rolloutPolicy(params_, policy, tg, x, u);
   StateVector xdot;
   flowMap(params_, x, u, xdot);
   const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));

@@ -108,6 +108,11 @@ ModelParams modelParams(const RobotModel& model, const JointVector& q) {
   }
   p.com = c;
   for (int leg = 0; leg < kNumLegs; ++leg) p.legs[leg] = legChain(model, leg);
+  for (int i = 0; i < kNumJoints; ++i) {
+    p.joint_lower[i] = model.actuated(i).lower;
+    p.joint_upper[i] = model.actuated(i).upper;
+    p.joint_velocity_limit[i] = model.actuated(i).velocity;
+  }
   return p;
 }
 
@@ -198,9 +203,19 @@ void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVec
   flowMapLinearization(m, x, u, k1, F1x, F1u);
   flowMapLinearization(m, x + dt * k1, u, k2, F2x, F2u);
   x_next = x + 0.5 * dt * (k1 + k2);
-  // x2 = x + dt k1(x, u):  ∂x2/∂x = I + dt F1x,  ∂x2/∂u = dt F1u
-  A = StateMatrix::Identity() + 0.5 * dt * (F1x + F2x + dt * F2x * F1x);
-  B = 0.5 * dt * (F1u + F2u + dt * F2x * F1u);
+  // x2 = x + dt k1(x, u):  ∂x2/∂x = I + dt F1x,  ∂x2/∂u = dt F1u.
+  // F2x · (…) only has rows ω, θ (dense blocks) and p (= the v rows of the
+  // right factor, because ∂ṗ/∂v = I); the v and q rows of Fx are zero.
+  StateMatrix F21 = StateMatrix::Zero();
+  InputMatrix F21u = InputMatrix::Zero();
+  for (const int row : {sx::w, sx::theta}) {
+    F21.middleRows<3>(row).noalias() = F2x.middleRows<3>(row) * F1x;
+    F21u.middleRows<3>(row).noalias() = F2x.middleRows<3>(row) * F1u;
+  }
+  F21.middleRows<3>(sx::p) = F1x.middleRows<3>(sx::v);
+  F21u.middleRows<3>(sx::p) = F1u.middleRows<3>(sx::v);
+  A = StateMatrix::Identity() + 0.5 * dt * (F1x + F2x + dt * F21);
+  B = 0.5 * dt * (F1u + F2u + dt * F21u);
 }
 
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {

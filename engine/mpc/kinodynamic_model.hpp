@@ -48,6 +48,8 @@ struct ModelParams {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      // COM in the base frame
   std::array<LegChain, kNumLegs> legs;
   double gravity = 9.81;
+  JointVector joint_lower = JointVector::Zero(), joint_upper = JointVector::Zero();  // URDF position limits [rad]
+  JointVector joint_velocity_limit = JointVector::Zero();                           // [rad/s]
 };
 
 // Mass properties at joint angles q_nominal, and the leg chains.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/core/archive.hpp"
+#include "engine/mpc/arkode_rollout.hpp"
 #include "engine/robot/kinematics.hpp"
 
 namespace terrace {
@@ -35,6 +36,24 @@ void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector
   const double a = std::clamp(f - i, 0.0, 1.0);
   for (int k = 0; k < kNx; ++k) x(k) = (1 - a) * p.state(i * kNx + k) + a * p.state(j * kNx + k);
   for (int k = 0; k < kNu; ++k) u(k) = (1 - a) * p.input(i * kNu + k) + a * p.input(j * kNu + k);
+}
+
+void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVector& x, InputVector& u) {
+  interpolatePolicy(p, t, x, u);
+  const int n = static_cast<int>(p.nodes());
+  const int i = std::clamp(static_cast<int>(std::floor((t - p.t0()) / p.dt())), 0, n - 1);
+  const double ti = p.t0() + i * p.dt();
+  const double span = std::min(t, p.t0() + (n - 1) * p.dt()) - ti;
+  if (!(span > 1e-9)) return;  // at (or before) a node: the node itself
+  StateVector xi;
+  for (int k = 0; k < kNx; ++k) xi(k) = p.state(i * kNx + k);
+  const auto input = [&](double tau) {
+    StateVector xs;
+    InputVector us;
+    interpolatePolicy(p, ti + tau, xs, us);
+    return us;
+  };
+  x = rolloutArkode(m, xi, input, span, RolloutOptions{0.0025});
 }
 
 MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings)

@@ -17,6 +17,10 @@ Gait gaitOf(const ControllerConfig& c);
 StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints);
 // Linear interpolation of a policy at gait time t (held at its ends).
 void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector& u);
+// The MRT's policy rollout: the state at gait time t integrated with SUNDIALS
+// ARKODE from the policy node before t under the policy's interpolated inputs
+// (OCS2's MRT rolls its policy out the same way); u is the input at t.
+void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVector& x, InputVector& u);
 
 class MpcPlanner {
  public:

@@ -55,6 +55,28 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
 
 SqpSolver::~SqpSolver() = default;
 
+double SqpSolver::jointLimitBarriers(const StateVector& x, const InputVector& u, StateVector* q, StateMatrix* Q, InputVector* r,
+                                     Eigen::Matrix<double, kNu, kNu>* R) const {
+  double value = 0;
+  for (int i = 0; i < kNumJoints; ++i) {
+    // Position: h = q − q_min ≥ 0 and q_max − q ≥ 0 (∂h/∂q = ±1).
+    const Barrier lo = relaxedLog(x(sx::q + i) - model_.joint_lower[i], s_.joint_limit_mu, s_.joint_limit_delta);
+    const Barrier hi = relaxedLog(model_.joint_upper[i] - x(sx::q + i), s_.joint_limit_mu, s_.joint_limit_delta);
+    // Velocity: q̇_max − q̇ ≥ 0 and q̇ + q̇_max ≥ 0.
+    const double vmax = model_.joint_velocity_limit[i];
+    const Barrier vhi = relaxedLog(vmax - u(su::qd + i), s_.joint_velocity_mu, s_.joint_velocity_delta);
+    const Barrier vlo = relaxedLog(u(su::qd + i) + vmax, s_.joint_velocity_mu, s_.joint_velocity_delta);
+    value += lo.value + hi.value + vhi.value + vlo.value;
+    if (q) {
+      (*q)(sx::q + i) += s_.dt * (lo.d1 - hi.d1);
+      (*Q)(sx::q + i, sx::q + i) += s_.dt * (lo.d2 + hi.d2);
+      (*r)(su::qd + i) += s_.dt * (vlo.d1 - vhi.d1);
+      (*R)(su::qd + i, su::qd + i) += s_.dt * (vlo.d2 + vhi.d2);
+    }
+  }
+  return s_.dt * value;
+}
+
 bool SqpSolver::footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
                                Eigen::Vector2d& target) const {
   const double t = t0 + tau;
@@ -149,6 +171,7 @@ double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const Mp
     const InputVector du = tr.u[k] - ur;
     cost += stateCost(tr.x[k] - xr, s_.dt);
     cost += 0.5 * s_.dt * (s_.w_force * du.segment<12>(su::f).squaredNorm() + s_.w_joint_vel * du.segment<12>(su::qd).squaredNorm());
+    cost += jointLimitBarriers(tr.x[k], tr.u[k], nullptr, nullptr, nullptr, nullptr);
     rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
     defect += (xn - tr.x[k + 1]).lpNorm<1>();
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -217,6 +240,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     StateVector q = s_.dt * wq.cwiseProduct(x - xr);
     Eigen::Matrix<double, kNu, kNu> R = (s_.dt * wr).asDiagonal();
     InputVector r = s_.dt * wr.cwiseProduct(u - ur);
+    cost0 += jointLimitBarriers(x, u, &q, &Q, &r, &R);
 
     // Equalities C δx + D δu + e = 0 and the friction barrier, leg by leg.
     Eigen::Matrix<double, 16, kNx> C = Eigen::Matrix<double, 16, kNx>::Zero();
@@ -336,7 +360,10 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     double dt, et;
     const double ct = evaluate(trial, x0, cmd, gait, dt, et);
     const double merit = ct + s_.merit_penalty * (dt + et);
-    if (merit <= merit0 - s_.armijo * alpha * std::fabs(merit0) || alpha <= s_.alpha_min) {
+    // Sufficient decrease measured on the infeasibility the step removes (the
+    // ℓ1 merit's directional derivative has that term; near a feasible optimum
+    // any decrease is accepted rather than a relative one that cannot happen).
+    if (merit <= merit0 - s_.armijo * alpha * s_.merit_penalty * (defect0 + eq0) || alpha <= s_.alpha_min) {
       status.cost = ct, status.defect = dt, status.eq_violation = et, status.merit = merit;
       break;
     }

@@ -4,6 +4,7 @@
 // iteration per MPC cycle, warm-started by shifting the previous solution).
 //
 //   min  Σ_k ½‖x_k − x_ref,k‖²_Q + ½‖u_k − u_ref,k‖²_R + Σ_stance B(h_friction) + ½‖x_N − x_ref,N‖²_Q_N
+//        + Σ_joints B(q − q_min) + B(q_max − q) + B(q̇_max − q̇) + B(q̇ + q̇_max)
 //   s.t. x_{k+1} = F_RK2(x_k, u_k, dt),  x_0 = x̂
 //        stance foot i: v_foot,i(x_k, u_k) = 0
 //        swing foot i:  f_i = 0,  v_foot,i,z = ż_swing(t_k)
@@ -42,6 +43,8 @@ struct MpcSettings {
   double w_foothold = 300.0, k_capture = 1.0;
   double friction = 0.7;                              // μ used by the MPC
   double barrier_mu = 0.1, barrier_delta = 5.0, cone_eps = 5.0;  // OCS2's friction-cone barrier parameters
+  double joint_limit_mu = 0.1, joint_limit_delta = 0.01;          // joint position limits (OCS2's values)
+  double joint_velocity_mu = 0.1, joint_velocity_delta = 0.1;     // joint velocity limits
   SwingProfile swing;
   // Line search
   double merit_penalty = 50.0;
@@ -94,6 +97,10 @@ class SqpSolver {
 
  private:
   struct Stage;
+  // Joint position and velocity limit barriers: value, and (when the pointers
+  // are given) their Gauss–Newton gradient and diagonal Hessian added in.
+  double jointLimitBarriers(const StateVector& x, const InputVector& u, StateVector* q, StateMatrix* Q, InputVector* r,
+                            Eigen::Matrix<double, kNu, kNu>* R) const;
   // True and the xy target when node time t is the last node of a swing of `leg`.
   bool footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
                       Eigen::Vector2d& target) const;
