@@ -7,7 +7,7 @@ PKGS=(
   build-essential cmake ninja-build ccache pkg-config git
   clang libclang-rt-14-dev
   libeigen3-dev libode-dev libopencv-dev liburdfdom-dev libceres-dev libsundials-dev
-  libosmesa6-dev libyaml-cpp-dev libxxhash-dev libzstd-dev zlib1g-dev libcli11-dev
+  libosmesa6-dev libgl-dev libyaml-cpp-dev libxxhash-dev libzstd-dev zlib1g-dev libcli11-dev
   libprotobuf-dev protobuf-compiler libgtest-dev
   nodejs
 )
