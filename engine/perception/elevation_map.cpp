@@ -1,0 +1,181 @@
+#include "engine/perception/elevation_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/core/archive.hpp"
+
+namespace terrace {
+
+namespace {
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr double kGateSigma = 3.0;
+}  // namespace
+
+ElevationMap::ElevationMap(const ElevationMapConfig& c) : c_(c) {
+  if (c_.size <= 0 || !(c_.resolution > 0)) throw std::invalid_argument("ElevationMap: size and resolution must be > 0");
+  const std::size_t n = static_cast<std::size_t>(c_.size) * static_cast<std::size_t>(c_.size);
+  s_.height.assign(n, kNaN);
+  s_.variance.assign(n, kNaN);
+  s_.update_time.assign(n, -1);
+  s_.center_ix = s_.center_iy = 0;
+  s_.origin = Eigen::Vector2d(0.5 * c_.resolution, 0.5 * c_.resolution);
+}
+
+bool ElevationMap::cellOf(double x, double y, int& row, int& col) const {
+  const double u = std::floor(x / c_.resolution), v = std::floor(y / c_.resolution);
+  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return false;
+  const std::int64_t lc = static_cast<std::int64_t>(u) - s_.center_ix + c_.size / 2;
+  const std::int64_t lr = static_cast<std::int64_t>(v) - s_.center_iy + c_.size / 2;
+  if (lc < 0 || lr < 0 || lc >= c_.size || lr >= c_.size) return false;
+  row = static_cast<int>(lr);
+  col = static_cast<int>(lc);
+  return true;
+}
+
+Eigen::Vector2d ElevationMap::cellCenter(int row, int col) const {
+  return Eigen::Vector2d((static_cast<double>(s_.center_ix + col - c_.size / 2) + 0.5) * c_.resolution,
+                         (static_cast<double>(s_.center_iy + row - c_.size / 2) + 0.5) * c_.resolution);
+}
+
+void ElevationMap::recenter(double x, double y) {
+  const double u = std::floor(x / c_.resolution), v = std::floor(y / c_.resolution);
+  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return;
+  const std::int64_t nix = static_cast<std::int64_t>(u), niy = static_cast<std::int64_t>(v);
+  const std::int64_t dx = nix - s_.center_ix, dy = niy - s_.center_iy;
+  if (dx == 0 && dy == 0) return;
+  const int n = c_.size;
+  const std::size_t cells = static_cast<std::size_t>(n) * n;
+  std::vector<float> h(cells, kNaN), var(cells, kNaN);
+  std::vector<std::int64_t> ut(cells, -1);
+  if (std::llabs(dx) < n && std::llabs(dy) < n) {
+    // New local (r, c) holds old local (r + dy, c + dx).
+    for (int r = 0; r < n; ++r) {
+      const std::int64_t orow = r + dy;
+      if (orow < 0 || orow >= n) continue;
+      for (int c = 0; c < n; ++c) {
+        const std::int64_t ocol = c + dx;
+        if (ocol < 0 || ocol >= n) continue;
+        const std::size_t src = static_cast<std::size_t>(orow) * n + static_cast<std::size_t>(ocol);
+        const std::size_t dst = static_cast<std::size_t>(r) * n + c;
+        h[dst] = s_.height[src];
+        var[dst] = s_.variance[src];
+        ut[dst] = s_.update_time[src];
+      }
+    }
+  }
+  s_.height.swap(h);
+  s_.variance.swap(var);
+  s_.update_time.swap(ut);
+  s_.center_ix = nix;
+  s_.center_iy = niy;
+  s_.origin = Eigen::Vector2d((static_cast<double>(nix) + 0.5) * c_.resolution,
+                              (static_cast<double>(niy) + 0.5) * c_.resolution);
+}
+
+int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
+                       const std::vector<Eigen::Vector3f>& points_camera) {
+  const Eigen::Matrix3d R = world_T_camera.linear();
+  const Eigen::Vector3d p0 = world_T_camera.translation();
+  int fused = 0;
+  for (const Eigen::Vector3f& pf : points_camera) {
+    if (!std::isfinite(pf.x()) || !std::isfinite(pf.y()) || !std::isfinite(pf.z())) continue;
+    const Eigen::Vector3d pc = pf.cast<double>();
+    const Eigen::Vector3d pw = R * pc + p0;
+    if (!pw.allFinite()) continue;
+    int row, col;
+    if (!cellOf(pw.x(), pw.y(), row, col)) continue;
+    const std::size_t i = static_cast<std::size_t>(row) * c_.size + col;
+    const double z = pw.z();
+    const double vp = std::clamp(c_.point_variance_per_m2 * pc.squaredNorm(), c_.min_variance, c_.max_variance);
+    const float hf = s_.height[i];
+    if (std::isnan(hf)) {
+      s_.height[i] = static_cast<float>(z);
+      s_.variance[i] = static_cast<float>(vp);
+    } else {
+      const double h = hf, v = s_.variance[i];
+      const double d = z - h, gate = kGateSigma * std::sqrt(v + vp);
+      if (d > gate) {
+        if (v < vp) continue;  // confident cell: outlier above, rejected
+        s_.height[i] = static_cast<float>(z);
+        s_.variance[i] = static_cast<float>(vp);
+      } else if (d < -gate) {
+        continue;  // outlier below, rejected
+      } else {
+        s_.height[i] = static_cast<float>((vp * h + v * z) / (v + vp));
+        s_.variance[i] = static_cast<float>(std::clamp(v * vp / (v + vp), c_.min_variance, c_.max_variance));
+      }
+    }
+    s_.update_time[i] = t;
+    ++fused;
+  }
+  return fused;
+}
+
+void ElevationMap::predict(Time t) {
+  if (s_.stamp < 0) {
+    s_.stamp = t;
+    return;
+  }
+  if (t <= s_.stamp) return;
+  const double add = c_.process_variance_per_s * toSeconds(t - s_.stamp);
+  for (float& v : s_.variance)
+    if (!std::isnan(v)) v = static_cast<float>(std::min(static_cast<double>(v) + add, c_.max_variance));
+  s_.stamp = t;
+}
+
+double ElevationMap::heightAt(double x, double y) const {
+  int r, c;
+  if (!cellOf(x, y, r, c)) return std::numeric_limits<double>::quiet_NaN();
+  return s_.height[static_cast<std::size_t>(r) * c_.size + c];
+}
+
+double ElevationMap::varianceAt(double x, double y) const {
+  int r, c;
+  if (!cellOf(x, y, r, c)) return std::numeric_limits<double>::quiet_NaN();
+  return s_.variance[static_cast<std::size_t>(r) * c_.size + c];
+}
+
+void ElevationMap::save(ArchiveWriter& out) const {
+  out.tag("elevation_map");
+  out.u64(static_cast<std::uint64_t>(c_.size));
+  out.f64(c_.resolution);
+  out.f64(s_.origin.x());
+  out.f64(s_.origin.y());
+  out.i64(s_.center_ix);
+  out.i64(s_.center_iy);
+  out.i64(s_.stamp);
+  // float -> double -> float is exact (NaN payloads included on x86-64/IEEE).
+  std::vector<double> buf(s_.height.begin(), s_.height.end());
+  out.f64s(buf.data(), buf.size());
+  buf.assign(s_.variance.begin(), s_.variance.end());
+  out.f64s(buf.data(), buf.size());
+  out.u64(s_.update_time.size());
+  for (std::int64_t u : s_.update_time) out.i64(u);
+}
+
+void ElevationMap::load(ArchiveReader& in) {
+  in.tag("elevation_map");
+  if (in.u64() != static_cast<std::uint64_t>(c_.size)) throw ArchiveError("snapshot: elevation map size differs");
+  if (in.f64() != c_.resolution) throw ArchiveError("snapshot: elevation map resolution differs");
+  ElevationMapState s;
+  s.origin.x() = in.f64();
+  s.origin.y() = in.f64();
+  s.center_ix = in.i64();
+  s.center_iy = in.i64();
+  s.stamp = in.i64();
+  const std::size_t n = static_cast<std::size_t>(c_.size) * c_.size;
+  std::vector<double> buf(n);
+  in.f64s(buf.data(), n);
+  s.height.assign(buf.begin(), buf.end());
+  in.f64s(buf.data(), n);
+  s.variance.assign(buf.begin(), buf.end());
+  if (in.u64() != n) throw ArchiveError("snapshot: elevation map update_time count differs");
+  s.update_time.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s.update_time[i] = in.i64();
+  s_ = std::move(s);
+}
+
+}  // namespace terrace
