@@ -36,6 +36,6 @@ done
 
 echo
 "$build/bench_mcap_writer"
-for b in engine/dynamics/bench_dynamics engine/qp/bench_qp engine/wbc/bench_wbc engine/estimation/bench_estimation engine/camera/bench_camera; do
+for b in engine/dynamics/bench_dynamics engine/qp/bench_qp engine/wbc/bench_wbc engine/estimation/bench_estimation engine/camera/bench_camera engine/perception/bench_perception; do
   [ -x "$build/$b" ] && { echo; echo "== $b"; "$build/$b"; }
 done
