@@ -14,54 +14,19 @@
 #include "engine/core/archive.hpp"
 #include "engine/sim/terrain.hpp"
 
+#include "tests/camera/scene_fixtures.hpp"
+
 using namespace terrace;
+using namespace terrace::fixtures;
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-
-// Camera pose from its position, optical axis (+z) and a hint for its +x (right).
-Eigen::Isometry3d cameraPose(const Eigen::Vector3d& pos, const Eigen::Vector3d& forward,
-                             const Eigen::Vector3d& right_hint) {
-  const Eigen::Vector3d z = forward.normalized();
-  const Eigen::Vector3d x = (right_hint - right_hint.dot(z) * z).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = pos;
-  return T;
-}
 
 Eigen::Isometry3d lookingDown(double height) {
   return cameraPose({0, 0, height}, {0, 0, -1}, {1, 0, 0});
 }
 
-// Looking along +x, pitched `pitch_deg` below the horizon.
-Eigen::Isometry3d tilted(const Eigen::Vector3d& pos, double pitch_deg) {
-  return cameraPose(pos, {std::cos(pitch_deg * kDeg), 0, -std::sin(pitch_deg * kDeg)}, {0, -1, 0});
-}
-
-TerrainFeature plane(double h) {
-  TerrainFeature f;
-  f.type = TerrainFeature::Type::Plane;
-  f.height = h;
-  return f;
-}
-
-Terrain terrainOf(std::vector<TerrainFeature> features) {
-  Terrain t;
-  t.features = std::move(features);
-  return t;
-}
-
 std::size_t countFinite(const std::vector<float>& d) {
   return static_cast<std::size_t>(std::count_if(d.begin(), d.end(), [](float z) { return std::isfinite(z); }));
-}
-
-bool bitIdentical(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
 }  // namespace

@@ -14,68 +14,17 @@
 #include "engine/perception/elevation_map.hpp"
 #include "engine/sim/terrain.hpp"
 
+#include "tests/perception/map_fixtures.hpp"
+
 using namespace terrace;
+using namespace terrace::fixtures;
 
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
-
-Eigen::Isometry3d cameraPose(const Eigen::Vector3d& pos, const Eigen::Vector3d& forward,
-                             const Eigen::Vector3d& right_hint) {
-  const Eigen::Vector3d z = forward.normalized();
-  const Eigen::Vector3d x = (right_hint - right_hint.dot(z) * z).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = y;
-  T.linear().col(2) = z;
-  T.translation() = pos;
-  return T;
-}
-
-// Looking along +x, pitched `pitch_deg` below the horizon.
-Eigen::Isometry3d tilted(const Eigen::Vector3d& pos, double pitch_deg) {
-  return cameraPose(pos, {std::cos(pitch_deg * kDeg), 0, -std::sin(pitch_deg * kDeg)}, {0, -1, 0});
-}
-
-TerrainFeature plane(double h) {
-  TerrainFeature f;
-  f.type = TerrainFeature::Type::Plane;
-  f.height = h;
-  return f;
-}
-
-Terrain terrainOf(std::vector<TerrainFeature> features) {
-  Terrain t;
-  t.features = std::move(features);
-  return t;
-}
-
-template <class T>
-bool bitIdentical(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
 
 bool sameState(const ElevationMapState& a, const ElevationMapState& b) {
   return bitIdentical(a.height, b.height) && bitIdentical(a.variance, b.variance) &&
          bitIdentical(a.update_time, b.update_time) && a.stamp == b.stamp && a.center_ix == b.center_ix &&
          a.center_iy == b.center_iy && std::memcmp(a.origin.data(), b.origin.data(), 2 * sizeof(double)) == 0;
-}
-
-// Renders `frames` noise-free frames from the poses and fuses them, one predict per frame (10 Hz).
-void mapFrames(const TerrainModel& model, ElevationMap& map, const std::vector<Eigen::Isometry3d>& poses) {
-  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{}, 1);
-  std::vector<float> depth;
-  std::vector<Eigen::Vector3f> pts;
-  Time t = 0;
-  for (const Eigen::Isometry3d& T : poses) {
-    cam.render(T, depth);
-    cam.pointCloud(depth, pts);
-    map.predict(t);
-    const int n = map.fuse(t, T, pts);
-    EXPECT_GT(n, 0);
-    t += 100 * kMillisecond;
-  }
 }
 
 struct Accuracy {
