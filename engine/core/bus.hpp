@@ -65,7 +65,6 @@ class Bus {
   const T* latest(TopicId id) const {
     return static_cast<const T*>(slot(id).latest.get());
   }
-  Time latestTime(TopicId id) const { return slot(id).latest_time; }
   std::uint64_t deliveredCount(TopicId id) const { return slot(id).count; }
 
   // Earliest visible time of a message in flight, or INT64_MAX.

@@ -66,9 +66,6 @@ class Engine {
   Time nextInstant() const;
 
   const std::vector<TaskSpec>& tasks() const { return specs_; }
-  // Timing faults change these; the change applies from the next release.
-  void setTaskLatency(int task, Time latency) { specs_.at(task).latency = latency; }
-  void setTaskPeriod(int task, Time period) { specs_.at(task).period = period; }
 
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);

@@ -28,29 +28,40 @@ StateVector mpcState(const ModelParams& m, const EstimatedState& est, const Join
   return x;
 }
 
-void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector& u) {
+namespace {
+
+// Node index before t, the next one, and the weight of the next (held at the ends).
+struct PolicyBracket {
+  int i, j;
+  double a;
+};
+PolicyBracket bracket(const MpcPolicy& p, double t) {
   const int n = static_cast<int>(p.nodes());
   const double f = (t - p.t0()) / p.dt();
   const int i = std::clamp(static_cast<int>(std::floor(f)), 0, n - 1);
-  const int j = std::min(i + 1, n - 1);
-  const double a = std::clamp(f - i, 0.0, 1.0);
-  for (int k = 0; k < kNx; ++k) x(k) = (1 - a) * p.state(i * kNx + k) + a * p.state(j * kNx + k);
-  for (int k = 0; k < kNu; ++k) u(k) = (1 - a) * p.input(i * kNu + k) + a * p.input(j * kNu + k);
+  return {i, std::min(i + 1, n - 1), std::clamp(f - i, 0.0, 1.0)};
+}
+
+}  // namespace
+
+void interpolatePolicyInput(const MpcPolicy& p, double t, InputVector& u) {
+  const PolicyBracket b = bracket(p, t);
+  for (int k = 0; k < kNu; ++k) u(k) = (1 - b.a) * p.input(b.i * kNu + k) + b.a * p.input(b.j * kNu + k);
 }
 
 void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVector& x, InputVector& u) {
-  interpolatePolicy(p, t, x, u);
+  interpolatePolicyInput(p, t, u);
+  const PolicyBracket b = bracket(p, t);
   const int n = static_cast<int>(p.nodes());
-  const int i = std::clamp(static_cast<int>(std::floor((t - p.t0()) / p.dt())), 0, n - 1);
-  const double ti = p.t0() + i * p.dt();
+  for (int k = 0; k < kNx; ++k) x(k) = (1 - b.a) * p.state(b.i * kNx + k) + b.a * p.state(b.j * kNx + k);
+  const double ti = p.t0() + b.i * p.dt();
   const double span = std::min(t, p.t0() + (n - 1) * p.dt()) - ti;
   if (!(span > 1e-9)) return;  // at (or before) a node: the node itself
   StateVector xi;
-  for (int k = 0; k < kNx; ++k) xi(k) = p.state(i * kNx + k);
+  for (int k = 0; k < kNx; ++k) xi(k) = p.state(b.i * kNx + k);
   const auto input = [&](double tau) {
-    StateVector xs;
     InputVector us;
-    interpolatePolicy(p, ti + tau, xs, us);
+    interpolatePolicyInput(p, ti + tau, us);
     return us;
   };
   x = rolloutArkode(m, xi, input, span, RolloutOptions{0.0025});

@@ -15,8 +15,8 @@ constexpr int kPolicyNodes = 8;  // 105 ms of plan: covers MPC latency and one m
 Gait gaitOf(const ControllerConfig& c);
 // MPC state of an estimate with measured joint angles (COM from the base pose).
 StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints);
-// Linear interpolation of a policy at gait time t (held at its ends).
-void interpolatePolicy(const MpcPolicy& p, double t, StateVector& x, InputVector& u);
+// Linear interpolation of a policy's input at gait time t (held at its ends).
+void interpolatePolicyInput(const MpcPolicy& p, double t, InputVector& u);
 // The MRT's policy rollout: the state at gait time t integrated with SUNDIALS
 // ARKODE from the policy node before t under the policy's interpolated inputs
 // (OCS2's MRT rolls its policy out the same way); u is the input at t.
