@@ -94,10 +94,10 @@ goldens:
   - scenario: scenarios/trot_in_place.yaml
     log: trot_in_place.mcap
     seed: 11
-    hash: "5683165abf81b759cda4f620b464d229"
+    hash: "95d602c510420e193d240700fe7b03e5"
     messages: 35963
-    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
-    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
+    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
+    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -124,10 +124,10 @@ goldens:
   - scenario: scenarios/trot_flat.yaml
     log: trot_flat.mcap
     seed: 12
-    hash: "e849d514b46defe7ba860534a884b7fc"
+    hash: "7e2996a8408d19c482fff25ee6798587"
     messages: 71964
-    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
-    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
+    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
+    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -154,10 +154,10 @@ goldens:
   - scenario: scenarios/turn_in_place.yaml
     log: turn_in_place.mcap
     seed: 13
-    hash: "c9219e98fcefb12042d6138336625434"
+    hash: "6def85d6744be786e0efb1f1322e94d6"
     messages: 35964
-    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
-    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
+    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
+    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -184,10 +184,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "e7c2c18de7dbff5d23c64a09d182e0fc"
+    hash: "5a42a753563495b37f717d481c3a0027"
     messages: 53965
-    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
-    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
+    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
+    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -214,10 +214,10 @@ goldens:
   - scenario: scenarios/push_recovery.yaml
     log: push_recovery.mcap
     seed: 15
-    hash: "1153a2174b278aa48c663b045aea36ef"
+    hash: "b454d2214a71e55ca31ac53f5a0b28c6"
     messages: 35965
-    reason: "MPC: joint position/velocity limit barriers, line search on the infeasibility decrease, MRT rolls the policy out with ARKODE"
-    commit: 493ced38a9e3a16a766cb9c8c0b3d527d203c863-dirty
+    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
+    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

@@ -25,4 +25,29 @@ LegChain legChain(const RobotModel& m, int leg) {
   return c;
 }
 
+LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd) {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, kJointsPerLeg> axes, origins;
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    o += R * c.origin_translation[k];
+    R = R * c.origin_rotation[k];
+    axes[k] = R * c.axis[k];
+    origins[k] = o;
+    R = R * detail::axisRotation<double>(c.axis[k], q[k]);
+  }
+  LegKinematics t;
+  t.p = o + R * c.foot;
+  for (int k = 0; k < kJointsPerLeg; ++k) t.J.col(k) = axes[k].cross(t.p - origins[k]);
+  t.Jqd = t.J * Eigen::Map<const Eigen::Vector3d>(qd);
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Σ_{k≤i} q̇_k a_k
+  for (int i = 0; i < kJointsPerLeg; ++i) {
+    omega += qd[i] * axes[i];
+    Eigen::Vector3d after = Eigen::Vector3d::Zero();  // Σ_{k>i} q̇_k J_k
+    for (int k = i + 1; k < kJointsPerLeg; ++k) after += qd[k] * t.J.col(k);
+    t.dJqd.col(i) = omega.cross(t.J.col(i)) + axes[i].cross(after);
+  }
+  return t;
+}
+
 }  // namespace terrace

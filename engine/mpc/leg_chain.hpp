@@ -1,8 +1,8 @@
 #pragma once
-// One leg's kinematic chain as constants (from the URDF model), with foot
-// position and foot velocity templated on the scalar so ceres::Jet can
-// differentiate them: with T = Jet<double, 3> over the leg's joint angles,
-// footVelocity gives both J(q) q̇ and ∂(J(q) q̇)/∂q exactly.
+// One leg's kinematic chain as constants (from the URDF model): foot position
+// and velocity, templated on the scalar (the tests differentiate it with
+// ceres::Jet as the reference), and the closed-form derivatives the MPC's hot
+// path uses (legKinematics).
 #include <Eigen/Geometry>
 #include <array>
 
@@ -52,5 +52,16 @@ void footKinematics(const LegChain& c, const T* q, const T* qd, Eigen::Matrix<T,
   v.setZero();
   for (int k = 0; k < kJointsPerLeg; ++k) v = v + axes[k].cross(p - origins[k]) * qd[k];
 }
+
+// Foot kinematics of one leg with derivatives, base frame:
+//   p,  J = ∂p/∂q (column k = a_k × (p − o_k), a_k the joint axis and o_k its
+//   origin), J q̇, and ∂(J q̇)/∂q. For a serial revolute chain, column i of the
+//   last is (Σ_{k≤i} q̇_k a_k) × J_i + a_i × Σ_{k>i} q̇_k J_k (the joints after i
+//   ride on joint i; those up to i do not move with it).
+struct LegKinematics {
+  Eigen::Vector3d p, Jqd;
+  Eigen::Matrix3d J, dJqd;
+};
+LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd);
 
 }  // namespace terrace

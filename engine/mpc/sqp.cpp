@@ -48,6 +48,15 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
   StateVector x = StateVector::Zero();
   x.segment<12>(sx::q) = nominal;
   for (int leg = 0; leg < kNumLegs; ++leg) nominal_foot_[leg] = footPositionWorld(model_, x, leg);
+  wq_.segment<3>(sx::v).setConstant(s_.w_lin_vel);
+  wq_.segment<3>(sx::w).setConstant(s_.w_ang_vel);
+  wq_.segment<2>(sx::p).setConstant(s_.w_pos_xy);
+  wq_(sx::p + 2) = s_.w_height;
+  wq_(sx::theta) = s_.w_yaw;
+  wq_.segment<2>(sx::theta + 1).setConstant(s_.w_tilt);
+  wq_.segment<12>(sx::q).setConstant(s_.w_joint);
+  wr_.segment<12>(su::f).setConstant(s_.w_force);
+  wr_.segment<12>(su::qd).setConstant(s_.w_joint_vel);
   stages_.resize(n_);
   dx_.resize(n_ + 1);
   du_.resize(n_);
@@ -150,6 +159,14 @@ void SqpSolver::shift(double t0) {
   traj_.t0 = t0;
 }
 
+double SqpSolver::trackingCost(const StateVector& dx, const InputVector& du) const {
+  return 0.5 * s_.dt * (wq_.cwiseProduct(dx.cwiseAbs2()).sum() + wr_.cwiseProduct(du.cwiseAbs2()).sum());
+}
+
+double SqpSolver::terminalCost(const StateVector& dx) const {
+  return 0.5 * s_.terminal_scale * wq_.cwiseProduct(dx.cwiseAbs2()).sum();
+}
+
 double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
                            double& eq) const {
   double cost = 0;
@@ -157,20 +174,10 @@ double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const Mp
   eq = 0;
   StateVector xr, xn;
   InputVector ur;
-  const auto stateCost = [&](const StateVector& dx, double scale) {
-    double c = 0;
-    for (int i = 0; i < 3; ++i) c += s_.w_lin_vel * dx(sx::v + i) * dx(sx::v + i) + s_.w_ang_vel * dx(sx::w + i) * dx(sx::w + i);
-    c += s_.w_pos_xy * (dx(sx::p) * dx(sx::p) + dx(sx::p + 1) * dx(sx::p + 1)) + s_.w_height * dx(sx::p + 2) * dx(sx::p + 2);
-    c += s_.w_yaw * dx(sx::theta) * dx(sx::theta) + s_.w_tilt * (dx(sx::theta + 1) * dx(sx::theta + 1) + dx(sx::theta + 2) * dx(sx::theta + 2));
-    c += s_.w_joint * dx.segment<12>(sx::q).squaredNorm();
-    return 0.5 * scale * c;
-  };
   for (int k = 0; k < n_; ++k) {
     const double tau = k * s_.dt, t = tr.t0 + tau;
     reference(tr.t0, tau, x0, cmd, gait, xr, ur);
-    const InputVector du = tr.u[k] - ur;
-    cost += stateCost(tr.x[k] - xr, s_.dt);
-    cost += 0.5 * s_.dt * (s_.w_force * du.segment<12>(su::f).squaredNorm() + s_.w_joint_vel * du.segment<12>(su::qd).squaredNorm());
+    cost += trackingCost(tr.x[k] - xr, tr.u[k] - ur);
     cost += jointLimitBarriers(tr.x[k], tr.u[k], nullptr, nullptr, nullptr, nullptr);
     rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
     defect += (xn - tr.x[k + 1]).lpNorm<1>();
@@ -191,7 +198,7 @@ double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const Mp
     }
   }
   reference(tr.t0, n_ * s_.dt, x0, cmd, gait, xr, ur);
-  cost += stateCost(tr.x[n_] - xr, s_.terminal_scale);
+  cost += terminalCost(tr.x[n_] - xr);
   return cost;
 }
 
@@ -204,19 +211,8 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   x0(sx::theta) += 2 * M_PI * std::round((traj_.x[0](sx::theta) - x0(sx::theta)) / (2 * M_PI));
   traj_.x[0] = x0;  // the initial condition holds exactly; δx_0 = 0
 
-  // Diagonal weights.
-  StateVector wq = StateVector::Zero();
-  wq.segment<3>(sx::v).setConstant(s_.w_lin_vel);
-  wq.segment<3>(sx::w).setConstant(s_.w_ang_vel);
-  wq.segment<2>(sx::p).setConstant(s_.w_pos_xy);
-  wq(sx::p + 2) = s_.w_height;
-  wq(sx::theta) = s_.w_yaw;
-  wq.segment<2>(sx::theta + 1).setConstant(s_.w_tilt);
-  wq.segment<12>(sx::q).setConstant(s_.w_joint);
-  InputVector wr;
-  wr.segment<12>(su::f).setConstant(s_.w_force);
-  wr.segment<12>(su::qd).setConstant(s_.w_joint_vel);
-
+  const StateVector& wq = wq_;
+  const InputVector& wr = wr_;
   std::vector<Stage>& st = stages_;
   StateVector xr, xn;
   InputVector ur;
@@ -233,7 +229,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     const StateVector defect = xn - traj_.x[k + 1];
     defect0 += defect.lpNorm<1>();
     reference(t0, tau, x0, cmd, gait, xr, ur);
-    cost0 += 0.5 * s_.dt * (wq.cwiseProduct((x - xr).cwiseAbs2()).sum() + wr.cwiseProduct((u - ur).cwiseAbs2()).sum());
+    cost0 += trackingCost(x - xr, u - ur);
 
     // Quadratic cost model (Gauss–Newton), per unit time × dt.
     StateMatrix Q = (s_.dt * wq).asDiagonal();
@@ -309,7 +305,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     g.r = g.Pu.transpose() * Rp0r;
   }
   reference(t0, n_ * s_.dt, x0, cmd, gait, xr, ur);
-  cost0 += 0.5 * s_.terminal_scale * wq.cwiseProduct((traj_.x[n_] - xr).cwiseAbs2()).sum();
+  cost0 += terminalCost(traj_.x[n_] - xr);
   StateMatrix P = (s_.terminal_scale * wq).asDiagonal();
   StateVector sv = s_.terminal_scale * wq.cwiseProduct(traj_.x[n_] - xr);
 

@@ -104,6 +104,9 @@ class SqpSolver {
   // True and the xy target when node time t is the last node of a swing of `leg`.
   bool footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
                       Eigen::Vector2d& target) const;
+  // ½‖dx‖²_Q dt + ½‖du‖²_R dt of one stage, and the terminal ½‖dx‖²_{Q_N}.
+  double trackingCost(const StateVector& dx, const InputVector& du) const;
+  double terminalCost(const StateVector& dx) const;
   // Cost, defects and equality violation of a candidate trajectory.
   double evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
                   double& eq) const;
@@ -112,6 +115,8 @@ class SqpSolver {
   ModelParams model_;
   MpcSettings s_;
   JointVector q_nominal_;
+  StateVector wq_ = StateVector::Zero();  // diagonal state weight (per unit time)
+  InputVector wr_ = InputVector::Zero();  // diagonal input weight
   std::array<Eigen::Vector3d, kNumLegs> nominal_foot_;  // foot under the hip at the nominal stance, base frame, from the COM
   int n_;
   Trajectory traj_;

@@ -1,6 +1,7 @@
-// The MPC's kinodynamic model: its Jacobians (ceres::Jet forward mode, chained)
-// against central differences, its RK2 discretisation against SUNDIALS ARKODE,
+// The MPC's kinodynamic model: its closed-form Jacobians against central
+// differences and the leg derivatives against ceres::Jet forward mode, its RK2 discretisation against SUNDIALS ARKODE,
 // the templated leg kinematics against the robot model's, and statics.
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include "engine/mpc/arkode_rollout.hpp"
@@ -42,6 +43,28 @@ TEST(MpcModel, LegChainMatchesTheRobotKinematics) {
     footKinematics<double>(c, q.data() + 3 * leg, qd.data(), p, v);
     EXPECT_LT((p - footPosition(model(), q, leg)).norm(), 1e-12);
     EXPECT_LT((v - footJacobian(model(), q, leg) * qd).norm(), 1e-12);
+  }
+}
+
+TEST(MpcModel, ClosedFormLegDerivativesMatchJetForwardMode) {
+  using J3 = ceres::Jet<double, 3>;
+  const JointVector q = standingJoints(model(), 0.45) + JointVector::Constant(0.07);
+  const Eigen::Vector3d qd(0.9, -1.3, 2.1);
+  for (int leg = 0; leg < 4; ++leg) {
+    const LegChain c = legChain(model(), leg);
+    const LegKinematics t = legKinematics(c, q.data() + 3 * leg, qd.data());
+    J3 qj[3], qdj[3];
+    for (int k = 0; k < 3; ++k) qj[k] = J3(q[3 * leg + k], k), qdj[k] = J3(qd[k]);
+    Eigen::Matrix<J3, 3, 1> p, v;
+    footKinematics<J3>(c, qj, qdj, p, v);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(t.p(i), p(i).a, 1e-14);
+      EXPECT_NEAR(t.Jqd(i), v(i).a, 1e-14);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(t.J(i, k), p(i).v(k), 1e-14) << "leg " << leg;
+        EXPECT_NEAR(t.dJqd(i, k), v(i).v(k), 1e-13) << "leg " << leg;
+      }
+    }
   }
 }
 
