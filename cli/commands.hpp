@@ -36,7 +36,12 @@ RunOutcome runCommand(const RunOptions& o);
 int verifyCommand(const std::string& log, const std::string& golden, const std::string& manifest);
 int diffCommand(const std::string& a, const std::string& b);
 int infoCommand(const std::string& log, bool json);
-int exportCommand(const std::string& log, const std::string& channel, const std::string& format, const std::string& output);
+struct ExportOptions {
+  std::string channel, format = "csv", output;
+  std::string layer;             // a foxglove.Grid field: csv or png of one message
+  std::optional<double> time_s;  // with --layer: the last message at or before it
+};
+int exportCommand(const std::string& log, const ExportOptions& o);
 int replayCommand(const std::string& log, const std::string& record);
 int goldenUpdateCommand(const std::vector<std::string>& scenarios, const std::string& reason, const std::string& dir);
 

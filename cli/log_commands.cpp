@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/grid_export.hpp"
 #include "cli/json.hpp"
 #include "cli/manifest.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -185,9 +186,10 @@ int infoCommand(const std::string& path, bool json) {
   return kExitOk;
 }
 
-int exportCommand(const std::string& path, const std::string& channel, const std::string& format, const std::string& output) {
-  if (format != "csv" && format != "jsonl") {
-    std::cerr << "terrace export: --format must be csv or jsonl\n";
+int exportCommand(const std::string& path, const ExportOptions& o) {
+  const std::string &channel = o.channel, &format = o.format, &output = o.output;
+  if (o.layer.empty() && format != "csv" && format != "jsonl") {
+    std::cerr << "terrace export: --format must be csv or jsonl (png needs --layer)\n";
     return kExitBadInput;
   }
   const auto log = openLog("export", path);
@@ -199,6 +201,11 @@ int exportCommand(const std::string& path, const std::string& channel, const std
     for (const auto& c : log->channels()) std::cerr << " " << c.topic;
     std::cerr << "\n";
     return kExitBadInput;
+  }
+  if (!o.layer.empty()) {
+    const int rc = exportGridLayer(*log, *ch, {o.layer, format, o.time_s, output});
+    if (rc == kExitOk && reportProblem("export", *log)) return kExitBadLog;
+    return rc;
   }
   std::ofstream file;
   if (!output.empty()) {

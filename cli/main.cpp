@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
 
-  std::string log, golden, manifest, other, channel, format = "csv", output, record;
+  std::string log, golden, manifest, other, record;
   bool json = false;
   auto* verify_cmd = app.add_subcommand("verify", "check a log against a golden log");
   verify_cmd->add_option("log", log)->required();
@@ -40,11 +40,17 @@ int main(int argc, char** argv) {
   info_cmd->add_option("log", log)->required();
   info_cmd->add_flag("--json", json, "machine-readable output");
 
-  auto* export_cmd = app.add_subcommand("export", "one channel as CSV or JSON lines");
+  ExportOptions ex;
+  double export_time = 0;
+  auto* export_cmd = app.add_subcommand("export", "one channel as CSV or JSON lines, or one grid layer as CSV or PNG");
   export_cmd->add_option("log", log)->required();
-  export_cmd->add_option("--channel", channel, "topic, e.g. /sim/ground_truth")->required();
-  export_cmd->add_option("--format", format, "csv or jsonl")->check(CLI::IsMember({"csv", "jsonl"}));
-  export_cmd->add_option("--output,-o", output, "file (default: standard output)");
+  export_cmd->add_option("--channel", ex.channel, "topic, e.g. /sim/ground_truth")->required();
+  export_cmd->add_option("--format", ex.format, "csv or jsonl; with --layer csv or png")
+      ->check(CLI::IsMember({"csv", "jsonl", "png"}));
+  export_cmd->add_option("--output,-o", ex.output, "file (default: standard output; png needs one)");
+  export_cmd->add_option("--layer", ex.layer, "a field of a foxglove.Grid channel, e.g. elevation on /perception/map");
+  auto* export_time_opt =
+      export_cmd->add_option("--time", export_time, "with --layer: the last grid at or before this log time [s] (default: the last)");
 
   auto* replay_cmd = app.add_subcommand("replay", "feed a log's recorded inputs and timing to the stack, check every output");
   replay_cmd->add_option("log", log)->required();
@@ -81,7 +87,10 @@ int main(int argc, char** argv) {
     if (*verify_cmd) return verifyCommand(log, golden, manifest);
     if (*diff_cmd) return diffCommand(log, other);
     if (*info_cmd) return infoCommand(log, json);
-    if (*export_cmd) return exportCommand(log, channel, format, output);
+    if (*export_cmd) {
+      if (*export_time_opt) ex.time_s = export_time;
+      return exportCommand(log, ex);
+    }
     if (*replay_cmd) return replayCommand(log, record);
     if (*update_cmd) return goldenUpdateCommand(scenarios, reason, golden_dir);
   } catch (const std::exception& e) {

@@ -241,3 +241,93 @@ goldens:
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+  - scenario: scenarios/perceive_step.yaml
+    log: perceive_step.mcap
+    seed: 21
+    hash: "bebaf520db1d3b4231505f363303704e"
+    messages: 7333
+    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
+    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/perceive_slope.yaml
+    log: perceive_slope.mcap
+    seed: 22
+    hash: "1da9f079d9f95bd69814ffddbbffe896"
+    messages: 7333
+    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
+    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+  - scenario: scenarios/perceive_gap.yaml
+    log: perceive_gap.mcap
+    seed: 23
+    hash: "ae92eacec5e324a5345da5d6e9cf698c"
+    messages: 7333
+    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
+    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "22.3.6-1+deb12u2"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001

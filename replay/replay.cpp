@@ -68,7 +68,7 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
   }
   StackTopics topics;
   try {
-    topics = findStackTopics(bus, scenario.controller);
+    topics = findStackTopics(bus, scenario);
   } catch (const std::exception& e) {
     throw ReplayError(log.path() + ": " + e.what());
   }

@@ -3,6 +3,8 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -20,6 +22,34 @@ struct DepthCamera::Gl {
 };
 
 namespace {
+
+#define TERRACE_OSMESA_FNS(X) X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaDestroyContext) X(glClear) X(glClearColor) X(glClearDepth) X(glDepthFunc) X(glDepthMask) X(glDepthRange) X(glDisable) X(glDisableClientState) X(glDrawElements) X(glEnable) X(glEnableClientState) X(glFinish) X(glGetError) X(glLoadMatrixd) X(glMatrixMode) X(glPixelStorei) X(glReadPixels) X(glVertexPointer) X(glViewport)
+
+// libOSMesa is loaded when the first camera is made, not at program start: it
+// brings LLVM (~60 ms of dynamic loading) that commands which never render
+// (info, verify, export, ...) should not pay for.
+struct OsMesaApi {
+#define TERRACE_OSMESA_FN(name) decltype(&::name) name = nullptr;
+  TERRACE_OSMESA_FNS(TERRACE_OSMESA_FN)
+#undef TERRACE_OSMESA_FN
+};
+
+const OsMesaApi& osmesa() {
+  static const OsMesaApi api = [] {
+    void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    if (!lib) lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    if (!lib) throw std::runtime_error(std::string("DepthCamera: cannot load libOSMesa (install libosmesa6): ") + dlerror());
+    OsMesaApi a;
+#define TERRACE_OSMESA_FN(name)                                                                        \
+  a.name = reinterpret_cast<decltype(&::name)>(dlsym(lib, #name));                                      \
+  if (!a.name) throw std::runtime_error("DepthCamera: libOSMesa lacks " #name);
+    TERRACE_OSMESA_FNS(TERRACE_OSMESA_FN)
+#undef TERRACE_OSMESA_FN
+    return a;
+  }();
+  return api;
+}
+
 void forceSingleThreadedMesa() {
   // See the header: llvmpipe must rasterise on the calling thread. Mesa reads
   // the variables when its screen is created (first context), so set them before.
@@ -62,19 +92,21 @@ DepthCamera::DepthCamera(const TriangleMesh& world, const CameraIntrinsics& k, c
     }
 
   forceSingleThreadedMesa();
-  gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  const OsMesaApi& gl = osmesa();
+  gl_->ctx = gl.OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (!gl_->ctx) throw std::runtime_error("DepthCamera: OSMesaCreateContextExt failed");
   gl_->colour.assign(static_cast<std::size_t>(k_.width) * k_.height * 4, 0);
   gl_->raw.assign(static_cast<std::size_t>(k_.width) * k_.height, 1.0f);
 }
 
 DepthCamera::~DepthCamera() {
-  if (gl_ && gl_->ctx) OSMesaDestroyContext(gl_->ctx);
+  if (gl_ && gl_->ctx) osmesa().OSMesaDestroyContext(gl_->ctx);
 }
 
 void DepthCamera::render(const Eigen::Isometry3d& world_T_camera, std::vector<float>& depth) {
   const int W = k_.width, H = k_.height;
-  if (!OSMesaMakeCurrent(gl_->ctx, gl_->colour.data(), GL_UNSIGNED_BYTE, W, H))
+  const OsMesaApi& gl = osmesa();
+  if (!gl.OSMesaMakeCurrent(gl_->ctx, gl_->colour.data(), GL_UNSIGNED_BYTE, W, H))
     throw std::runtime_error("DepthCamera: OSMesaMakeCurrent failed");
 
   const double n = k_.near, f = k_.far;
@@ -96,31 +128,31 @@ void DepthCamera::render(const Eigen::Isometry3d& world_T_camera, std::vector<fl
   flip(2, 2) = -1.0;
   const Eigen::Matrix4d MV = flip * world_T_camera.inverse().matrix();
 
-  glViewport(0, 0, W, H);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_DITHER);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  glDepthRange(0.0, 1.0);
-  glClearDepth(1.0);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(P.data());
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(MV.data());
+  gl.glViewport(0, 0, W, H);
+  gl.glDisable(GL_CULL_FACE);
+  gl.glDisable(GL_LIGHTING);
+  gl.glDisable(GL_DITHER);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LESS);
+  gl.glDepthMask(GL_TRUE);
+  gl.glDepthRange(0.0, 1.0);
+  gl.glClearDepth(1.0);
+  gl.glClearColor(0, 0, 0, 0);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadMatrixd(P.data());
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadMatrixd(MV.data());
   if (!indices_.empty()) {
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, indices_.data());
-    glDisableClientState(GL_VERTEX_ARRAY);
+    gl.glEnableClientState(GL_VERTEX_ARRAY);
+    gl.glVertexPointer(3, GL_FLOAT, 0, vertices_.data());
+    gl.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, indices_.data());
+    gl.glDisableClientState(GL_VERTEX_ARRAY);
   }
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, gl_->raw.data());
-  glFinish();
-  if (const GLenum err = glGetError(); err != GL_NO_ERROR)
+  gl.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, gl_->raw.data());
+  gl.glFinish();
+  if (const GLenum err = gl.glGetError(); err != GL_NO_ERROR)
     throw std::runtime_error("DepthCamera: GL error " + std::to_string(err));
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -149,15 +181,15 @@ void DepthCamera::render(const Eigen::Isometry3d& world_T_camera, std::vector<fl
   }
 }
 
-void DepthCamera::pointCloud(const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points) const {
+void depthPointCloud(const CameraIntrinsics& k, const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points) {
   points.clear();
-  const int W = k_.width, H = k_.height;
-  if (depth.size() != static_cast<std::size_t>(W) * H) throw std::invalid_argument("DepthCamera::pointCloud: size");
+  const int W = k.width, H = k.height;
+  if (depth.size() != static_cast<std::size_t>(W) * H) throw std::invalid_argument("depthPointCloud: image size");
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {
       const float z = depth[static_cast<std::size_t>(v) * W + u];
       if (!std::isfinite(z)) continue;
-      points.emplace_back(static_cast<float>((u - k_.cx) / k_.fx * z), static_cast<float>((v - k_.cy) / k_.fy * z), z);
+      points.emplace_back(static_cast<float>((u - k.cx) / k.fx * z), static_cast<float>((v - k.cy) / k.fy * z), z);
     }
 }
 

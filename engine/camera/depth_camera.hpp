@@ -49,6 +49,11 @@ struct DepthNoise {
   double dropout = 0.0;
 };
 
+// Points in the camera frame for all finite pixels of a depth image (row-major,
+// k.width·k.height values), row-major order. Throws std::invalid_argument on a
+// size mismatch.
+void depthPointCloud(const CameraIntrinsics& k, const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points);
+
 class DepthCamera {
  public:
   DepthCamera(const TriangleMesh& world, const CameraIntrinsics& k, const DepthNoise& noise, std::uint64_t seed);
@@ -64,8 +69,10 @@ class DepthCamera {
   // not) takes one uniform (dropout) and one normal draw, in row-major order.
   void render(const Eigen::Isometry3d& world_T_camera, std::vector<float>& depth);
 
-  // Points in the CAMERA frame for all valid (finite) pixels, row-major order.
-  void pointCloud(const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points) const;
+  // depthPointCloud with this camera's intrinsics.
+  void pointCloud(const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points) const {
+    depthPointCloud(k_, depth, points);
+  }
 
   const CameraIntrinsics& intrinsics() const { return k_; }
 

@@ -10,13 +10,16 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     : scenario_(scenario),
       model_(model),
       engine_(bus_),
-      stack_topics_(declareStackTopics(bus_, scenario.controller)),
-      ground_truth_(bus_.declare<GroundTruth>("/sim/ground_truth")),
+      stack_topics_(declareStackTopics(bus_, scenario)),
+      // The stack declared it already when its perception runs on ground truth.
+      ground_truth_(stack_topics_.ground_truth ? stack_topics_.ground_truth : bus_.declare<GroundTruth>("/sim/ground_truth")),
       fault_events_(bus_.declare<FaultEvent>("/faults/events")),
       world_(std::make_unique<World>(model, scenario)),
       sensors_(scenario.noise, scenario.seed),
       faults_(scenario.faults),
       stack_(model, scenario, stack_topics_) {
+  if (scenario.perception.enabled)
+    cameras_ = std::make_unique<CameraRig>(world_->terrain(), cameraMounts(scenario.perception), scenario.seed);
   engine_.setProfiler(profiler);
   const Timing& tm = scenario.timing;
   physics_dt_ = periodFromRate(tm.physics.rate_hz);
@@ -52,6 +55,17 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                     ctx.publish(stack_topics_.joint_state, js);
                     ctx.publish(stack_topics_.foot_contact, fc);
                   });
+  if (cameras_) {
+    engine_.addTask({"cameras", periodFromRate(tm.cameras.rate_hz), 0, fromSeconds(tm.cameras.latency_ms * 1e-3)},
+                    [this](TaskContext& ctx) {
+                      const BaseState b = world_->base();
+                      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+                      T.translation() = b.position;
+                      T.linear() = b.orientation.toRotationMatrix();
+                      cameras_->render(T, ctx.now(), images_);
+                      for (std::size_t i = 0; i < images_.size(); ++i) ctx.publish(stack_topics_.depth[i], images_[i]);
+                    });
+  }
   engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
                   [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
   for (const TaskSpec& spec : stack_.taskSpecs())
@@ -134,6 +148,7 @@ void Simulation::save(ArchiveWriter& out) const {
   bus_.save(out);
   world_->save(out);
   sensors_.save(out);
+  if (cameras_) cameras_->save(out);
   faults_.save(out);
   stack_.save(out);
   for (double f : effects_.base_force) out.f64(f);
@@ -155,6 +170,7 @@ void Simulation::load(ArchiveReader& in) {
   bus_.load(in);
   world_->load(in);
   sensors_.load(in);
+  if (cameras_) cameras_->load(in);
   faults_.load(in);
   stack_.load(in);
   for (double& f : effects_.base_force) f = in.f64();

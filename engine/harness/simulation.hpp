@@ -3,11 +3,12 @@
 // injection) and the stack on one bus, driven by the logical-clock engine.
 //
 // Task order at a shared instant (documented in docs/ARCHITECTURE.md):
-//   faults → commands → sensors → ground_truth → stack tasks → physics
+//   faults → commands → sensors → cameras → ground_truth → stack tasks → physics
 // so sensors sample the state at t, the stack sees this instant's readings, and
 // physics integrates [t, t + dt) with the newest visible drive command.
 #include <memory>
 
+#include "engine/camera/camera_rig.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/harness/stack.hpp"
 #include "engine/sensors/sensors.hpp"
@@ -57,6 +58,8 @@ class Simulation {
   TopicId ground_truth_ = 0, fault_events_ = 0;
   std::unique_ptr<World> world_;
   SensorSuite sensors_;
+  std::unique_ptr<CameraRig> cameras_;  // with a perception section
+  std::vector<foxglove::RawImage> images_;
   FaultInjector faults_;
   Stack stack_;
   FaultEffects effects_;

@@ -28,7 +28,8 @@ TaskSpec task(const char* name, const TaskTiming& t) {
 
 }  // namespace
 
-StackTopics declareStackTopics(Bus& bus, const ControllerConfig& config) {
+StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
+  const ControllerConfig& config = scenario.controller;
   StackTopics t;
   t.command = bus.declare<BaseCommand>("/command/base");
   t.imu = bus.declare<ImuReading>("/sensors/imu");
@@ -41,10 +42,17 @@ StackTopics declareStackTopics(Bus& bus, const ControllerConfig& config) {
     t.mpc_status = bus.declare<MpcStatus>("/mpc/status");
     t.wbc_status = bus.declare<WbcDiagnostics>("/control/wbc_status");
   }
+  if (scenario.perception.enabled) {
+    for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(bus.declare<foxglove::RawImage>(m.topic));
+    if (!isMpc(config)) t.ground_truth = bus.declare<GroundTruth>("/sim/ground_truth");
+    t.perception_map = bus.declare<foxglove::Grid>("/perception/map");
+    t.perception_output = bus.declare<PerceptionOutput>("/perception/snapshot");
+  }
   return t;
 }
 
-StackTopics findStackTopics(const Bus& bus, const ControllerConfig& config) {
+StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
+  const ControllerConfig& config = scenario.controller;
   const auto need = [&](const char* name) {
     const TopicId id = bus.find(name);
     if (!id || !bus.topic(id).type) throw std::runtime_error(std::string("no replayable channel ") + name);
@@ -62,6 +70,12 @@ StackTopics findStackTopics(const Bus& bus, const ControllerConfig& config) {
     t.mpc_status = need("/mpc/status");
     t.wbc_status = need("/control/wbc_status");
   }
+  if (scenario.perception.enabled) {
+    for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(need(m.topic.c_str()));
+    if (!isMpc(config)) t.ground_truth = need("/sim/ground_truth");
+    t.perception_map = need("/perception/map");
+    t.perception_output = need("/perception/snapshot");
+  }
   return t;
 }
 
@@ -75,18 +89,32 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     planner_ = std::make_unique<MpcPlanner>(model, config_);
     tracker_ = std::make_unique<MotionTracker>(model, config_, planner_->params());
   }
+  if (scenario.perception.enabled) {
+    PerceptionTopics pt;
+    pt.depth = topics_.depth;
+    pt.pose_is_estimate = isMpc(config_);
+    pt.pose = pt.pose_is_estimate ? topics_.estimate : topics_.ground_truth;
+    pt.map = topics_.perception_map;
+    pt.snapshot = topics_.perception_output;
+    perception_ = std::make_unique<PerceptionTask>(model, scenario.perception, pt);
+  }
 }
 
 Stack::~Stack() = default;
 
 std::vector<TaskSpec> Stack::taskSpecs() const {
-  if (!isMpc(config_)) return {task("controller", timing_.controller)};
-  return {task("estimator", timing_.estimator), task("mpc", timing_.mpc), task("controller", timing_.controller)};
+  std::vector<TaskSpec> out;
+  if (estimator_) out.push_back(task("estimator", timing_.estimator));
+  if (perception_) out.push_back(task("perception", timing_.perception));
+  if (planner_) out.push_back(task("mpc", timing_.mpc));
+  out.push_back(task("controller", timing_.controller));
+  return out;
 }
 
 void Stack::run(const std::string& name, TaskContext& ctx) {
   Bus& bus = ctx.bus();
   if (name == "controller") return runController(ctx);
+  if (name == "perception" && perception_) return perception_->run(ctx);
   if (name == "estimator" && estimator_) {
     ctx.publish(topics_.estimate, estimator_->step(ctx.now(), bus.latest<ImuReading>(topics_.imu), bus.latest<JointState>(topics_.joint_state),
                                                    bus.latest<FootContact>(topics_.foot_contact)));
@@ -125,11 +153,18 @@ void Stack::runController(TaskContext& ctx) {
   ctx.publish(topics_.joint_command, cmd);
 }
 
-std::vector<TopicId> Stack::inputs() const { return {topics_.command, topics_.imu, topics_.joint_state, topics_.foot_contact}; }
+std::vector<TopicId> Stack::inputs() const {
+  std::vector<TopicId> in = {topics_.command, topics_.imu, topics_.joint_state, topics_.foot_contact};
+  in.insert(in.end(), topics_.depth.begin(), topics_.depth.end());
+  if (topics_.ground_truth) in.push_back(topics_.ground_truth);
+  return in;
+}
 
 std::vector<TopicId> Stack::outputs() const {
-  if (!isMpc(config_)) return {topics_.joint_command};
-  return {topics_.joint_command, topics_.estimate, topics_.policy, topics_.mpc_status, topics_.wbc_status};
+  std::vector<TopicId> out = {topics_.joint_command};
+  if (isMpc(config_)) out.insert(out.end(), {topics_.estimate, topics_.policy, topics_.mpc_status, topics_.wbc_status});
+  if (perception_) out.insert(out.end(), {topics_.perception_map, topics_.perception_output});
+  return out;
 }
 
 void Stack::save(ArchiveWriter& out) const {
@@ -137,6 +172,7 @@ void Stack::save(ArchiveWriter& out) const {
   stand_.save(out);
   if (estimator_) estimator_->save(out);
   if (planner_) planner_->save(out);
+  if (perception_) perception_->save(out);
 }
 
 void Stack::load(ArchiveReader& in) {
@@ -144,6 +180,7 @@ void Stack::load(ArchiveReader& in) {
   stand_.load(in);
   if (estimator_) estimator_->load(in);
   if (planner_) planner_->load(in);
+  if (perception_) perception_->load(in);
 }
 
 }  // namespace terrace

@@ -7,6 +7,8 @@
 // controller.type "stand": the joint-space standing controller (one task).
 // controller.type "mpc": state estimator (400 Hz) → NMPC (100 Hz) → MRT + WBC
 // (400 Hz), seed §67.2's planning and execution layers.
+// With a scenario `perception` section: the perception task (20 Hz) on the
+// depth cameras' images (engine/harness/perception_task.hpp).
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "engine/control/stand_controller.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/estimation/state_estimator.hpp"
+#include "engine/harness/perception_task.hpp"
 
 namespace terrace {
 
@@ -22,12 +25,16 @@ struct StackTopics {
   TopicId command = 0, imu = 0, joint_state = 0, foot_contact = 0;       // inputs
   TopicId joint_command = 0;                                             // output
   TopicId estimate = 0, policy = 0, mpc_status = 0, wbc_status = 0;      // outputs of the mpc stack
+  std::vector<TopicId> depth;                  // perception inputs, one per camera
+  TopicId ground_truth = 0;                    // perception's pose without an estimator
+  TopicId perception_map = 0, perception_output = 0;  // perception outputs
 };
 
-// Declares the stack's topics on a bus, in the canonical order.
-StackTopics declareStackTopics(Bus& bus, const ControllerConfig& config);
+// Declares the stack's topics on a bus, in the canonical order (perception's
+// last, so scenarios without it keep their channel ids).
+StackTopics declareStackTopics(Bus& bus, const Scenario& scenario);
 // Finds them on a bus rebuilt from a log; throws std::runtime_error naming the missing one.
-StackTopics findStackTopics(const Bus& bus, const ControllerConfig& config);
+StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
 
 class Stack {
  public:
@@ -55,6 +62,7 @@ class Stack {
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<MpcPlanner> planner_;
   std::unique_ptr<MotionTracker> tracker_;
+  std::unique_ptr<PerceptionTask> perception_;
 };
 
 }  // namespace terrace

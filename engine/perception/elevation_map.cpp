@@ -1,6 +1,7 @@
 #include "engine/perception/elevation_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -12,13 +13,18 @@ namespace terrace {
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kGateSigma = 3.0;
+
+// The per-cell float layers, in a fixed order (recentring and snapshots treat them alike).
+template <class State>  // ElevationMapState, const or not
+auto floatLayers(State& s) {
+  return std::array{&s.height, &s.variance, &s.offset_x, &s.offset_y};
+}
 }  // namespace
 
 ElevationMap::ElevationMap(const ElevationMapConfig& c) : c_(c) {
   if (c_.size <= 0 || !(c_.resolution > 0)) throw std::invalid_argument("ElevationMap: size and resolution must be > 0");
   const std::size_t n = static_cast<std::size_t>(c_.size) * static_cast<std::size_t>(c_.size);
-  s_.height.assign(n, kNaN);
-  s_.variance.assign(n, kNaN);
+  for (std::vector<float>* layer : floatLayers(s_)) layer->assign(n, kNaN);
   s_.update_time.assign(n, -1);
   s_.center_ix = s_.center_iy = 0;
   s_.origin = Eigen::Vector2d(0.5 * c_.resolution, 0.5 * c_.resolution);
@@ -48,27 +54,23 @@ void ElevationMap::recenter(double x, double y) {
   if (dx == 0 && dy == 0) return;
   const int n = c_.size;
   const std::size_t cells = static_cast<std::size_t>(n) * n;
-  std::vector<float> h(cells, kNaN), var(cells, kNaN);
-  std::vector<std::int64_t> ut(cells, -1);
-  if (std::llabs(dx) < n && std::llabs(dy) < n) {
-    // New local (r, c) holds old local (r + dy, c + dx).
+  // New local (r, c) holds old local (r + dy, c + dx); cells from outside are unobserved.
+  auto shifted = [&](const auto& old, auto fill) {
+    std::vector<decltype(fill)> out(cells, fill);
+    if (std::llabs(dx) >= n || std::llabs(dy) >= n) return out;
     for (int r = 0; r < n; ++r) {
       const std::int64_t orow = r + dy;
       if (orow < 0 || orow >= n) continue;
       for (int c = 0; c < n; ++c) {
         const std::int64_t ocol = c + dx;
         if (ocol < 0 || ocol >= n) continue;
-        const std::size_t src = static_cast<std::size_t>(orow) * n + static_cast<std::size_t>(ocol);
-        const std::size_t dst = static_cast<std::size_t>(r) * n + c;
-        h[dst] = s_.height[src];
-        var[dst] = s_.variance[src];
-        ut[dst] = s_.update_time[src];
+        out[static_cast<std::size_t>(r) * n + c] = old[static_cast<std::size_t>(orow) * n + static_cast<std::size_t>(ocol)];
       }
     }
-  }
-  s_.height.swap(h);
-  s_.variance.swap(var);
-  s_.update_time.swap(ut);
+    return out;
+  };
+  for (std::vector<float>* layer : floatLayers(s_)) *layer = shifted(*layer, kNaN);
+  s_.update_time = shifted(s_.update_time, std::int64_t{-1});
   s_.center_ix = nix;
   s_.center_iy = niy;
   s_.origin = Eigen::Vector2d((static_cast<double>(nix) + 0.5) * c_.resolution,
@@ -76,42 +78,59 @@ void ElevationMap::recenter(double x, double y) {
 }
 
 int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
-                       const std::vector<Eigen::Vector3f>& points_camera) {
+                       const std::vector<Eigen::Vector3f>& points_camera, FuseCounts* counts) {
   const Eigen::Matrix3d R = world_T_camera.linear();
   const Eigen::Vector3d p0 = world_T_camera.translation();
-  int fused = 0;
+  FuseCounts k;
   for (const Eigen::Vector3f& pf : points_camera) {
-    if (!std::isfinite(pf.x()) || !std::isfinite(pf.y()) || !std::isfinite(pf.z())) continue;
+    if (!std::isfinite(pf.x()) || !std::isfinite(pf.y()) || !std::isfinite(pf.z())) {
+      ++k.invalid;
+      continue;
+    }
     const Eigen::Vector3d pc = pf.cast<double>();
     const Eigen::Vector3d pw = R * pc + p0;
-    if (!pw.allFinite()) continue;
+    if (!pw.allFinite()) {
+      ++k.invalid;
+      continue;
+    }
     int row, col;
-    if (!cellOf(pw.x(), pw.y(), row, col)) continue;
+    if (!cellOf(pw.x(), pw.y(), row, col)) {
+      ++k.outside;
+      continue;
+    }
     const std::size_t i = static_cast<std::size_t>(row) * c_.size + col;
+    const Eigen::Vector2d off = pw.head<2>() - cellCenter(row, col);
     const double z = pw.z();
     const double vp = std::clamp(c_.point_variance_per_m2 * pc.squaredNorm(), c_.min_variance, c_.max_variance);
     const float hf = s_.height[i];
-    if (std::isnan(hf)) {
-      s_.height[i] = static_cast<float>(z);
-      s_.variance[i] = static_cast<float>(vp);
-    } else {
+    bool replace = std::isnan(hf);
+    if (!replace) {
       const double h = hf, v = s_.variance[i];
       const double d = z - h, gate = kGateSigma * std::sqrt(v + vp);
-      if (d > gate) {
-        if (v < vp) continue;  // confident cell: outlier above, rejected
-        s_.height[i] = static_cast<float>(z);
-        s_.variance[i] = static_cast<float>(vp);
-      } else if (d < -gate) {
-        continue;  // outlier below, rejected
-      } else {
-        s_.height[i] = static_cast<float>((vp * h + v * z) / (v + vp));
+      if (d < -gate || (d > gate && v < vp)) {  // outlier below, or above a confident cell
+        ++k.rejected;
+        continue;
+      }
+      replace = d > gate;  // far above a cell no more certain than the point: re-learn it
+      if (!replace) {
+        auto blend = [&](double cell, double point) { return static_cast<float>((vp * cell + v * point) / (v + vp)); };
+        s_.height[i] = blend(h, z);
+        s_.offset_x[i] = blend(s_.offset_x[i], off.x());
+        s_.offset_y[i] = blend(s_.offset_y[i], off.y());
         s_.variance[i] = static_cast<float>(std::clamp(v * vp / (v + vp), c_.min_variance, c_.max_variance));
       }
     }
+    if (replace) {
+      s_.height[i] = static_cast<float>(z);
+      s_.variance[i] = static_cast<float>(vp);
+      s_.offset_x[i] = static_cast<float>(off.x());
+      s_.offset_y[i] = static_cast<float>(off.y());
+    }
     s_.update_time[i] = t;
-    ++fused;
+    ++k.fused;
   }
-  return fused;
+  if (counts) *counts = k;
+  return k.fused;
 }
 
 void ElevationMap::predict(Time t) {
@@ -148,10 +167,10 @@ void ElevationMap::save(ArchiveWriter& out) const {
   out.i64(s_.center_iy);
   out.i64(s_.stamp);
   // float -> double -> float is exact (NaN payloads included on x86-64/IEEE).
-  std::vector<double> buf(s_.height.begin(), s_.height.end());
-  out.f64s(buf.data(), buf.size());
-  buf.assign(s_.variance.begin(), s_.variance.end());
-  out.f64s(buf.data(), buf.size());
+  for (const std::vector<float>* layer : floatLayers(s_)) {
+    const std::vector<double> buf(layer->begin(), layer->end());
+    out.f64s(buf.data(), buf.size());
+  }
   out.u64(s_.update_time.size());
   for (std::int64_t u : s_.update_time) out.i64(u);
 }
@@ -168,10 +187,10 @@ void ElevationMap::load(ArchiveReader& in) {
   s.stamp = in.i64();
   const std::size_t n = static_cast<std::size_t>(c_.size) * c_.size;
   std::vector<double> buf(n);
-  in.f64s(buf.data(), n);
-  s.height.assign(buf.begin(), buf.end());
-  in.f64s(buf.data(), n);
-  s.variance.assign(buf.begin(), buf.end());
+  for (std::vector<float>* layer : floatLayers(s)) {
+    in.f64s(buf.data(), n);
+    layer->assign(buf.begin(), buf.end());
+  }
   if (in.u64() != n) throw ArchiveError("snapshot: elevation map update_time count differs");
   s.update_time.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.update_time[i] = in.i64();

@@ -31,6 +31,16 @@
 //    eventually widens the gate so a lowered surface is re-learned).
 // Points are processed in the given order, so the result is deterministic.
 //
+// Point centroid. Besides the height, every cell keeps the x-y position its
+// height belongs to: the same Kalman-weighted mean over the fused points' x and
+// y, stored as an offset from the cell centre (offset ← (σ_p² o + σ² o_p)/(σ² +
+// σ_p²) with the weights of the height update; set to the point's offset when a
+// point initialises or replaces the cell). A camera sees a cell's footprint
+// unevenly (oblique rays bunch the points on one side), so the height is that of
+// the points' centroid, not of the cell centre: on a 15° ramp up to ±tan 15° ·
+// 2 cm ≈ ±5 mm. The plane fits of terrain_analysis use (centre + offset, height),
+// which is exact for points on a plane; see SteppabilityConfig.
+//
 // Time. predict(t) adds process_variance_per_s · (t − stamp) to every observed
 // cell's variance (clamped to max_variance) and sets stamp = t; the first call
 // only sets the stamp, and a t ≤ stamp changes nothing. fuse() does NOT add
@@ -59,8 +69,25 @@ struct ElevationMapState {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // world x, y of the centre cell's centre
   std::int64_t center_ix = 0, center_iy = 0;          // global lattice index of the centre cell
   std::vector<float> height, variance;  // row-major size x size; NaN = unobserved (both)
+  // Row-major size x size [m]: x / y of the cell's point centroid minus the cell
+  // centre's, in [−res/2, res/2]; NaN = unobserved. May be empty in hand-built
+  // states (the analysis then uses the cell centres).
+  std::vector<float> offset_x, offset_y;
+
+  // The point centroid's offset from the centre of cell i; zero without offset layers.
+  Eigen::Vector2d centroidOffset(std::size_t i) const {
+    return offset_x.empty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(offset_x[i], offset_y[i]);
+  }
   std::vector<std::int64_t> update_time;  // per-cell logical time [ns] of the last update, -1 = never
   Time stamp = -1;                        // time of the last predict()
+};
+
+// What fuse() did with the points of one cloud.
+struct FuseCounts {
+  int fused = 0;    // initialised, Kalman-updated or replaced a cell
+  int invalid = 0;  // NaN/inf in the camera frame, or non-finite after the transform
+  int outside = 0;  // finite, but outside the map
+  int rejected = 0;  // inside, rejected by the outlier gate
 };
 
 class ElevationMap {
@@ -73,8 +100,10 @@ class ElevationMap {
 
   // Fuses points given in the CAMERA frame with the camera pose (world <- camera)
   // by the rule above. Skips NaN/inf points and points outside the map. Returns
-  // how many points were fused (initialised, Kalman-updated or replaced a cell).
-  int fuse(Time t, const Eigen::Isometry3d& world_T_camera, const std::vector<Eigen::Vector3f>& points_camera);
+  // how many points were fused (initialised, Kalman-updated or replaced a cell);
+  // `counts`, if given, is overwritten with the break-down of all points.
+  int fuse(Time t, const Eigen::Isometry3d& world_T_camera, const std::vector<Eigen::Vector3f>& points_camera,
+           FuseCounts* counts = nullptr);
 
   // Adds process noise for the time since the last predict (see above).
   void predict(Time t);

@@ -1,13 +1,14 @@
 #include "engine/perception/terrain_analysis.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <string>
+
+#include "engine/perception/opencv_util.hpp"
 
 namespace terrace {
 
@@ -22,10 +23,110 @@ int squareSide(std::size_t n) {
   return s;
 }
 
-// Single-threaded OpenCV for bit-reproducible results (see header).
-void ensureOpenCvSingleThreaded() {
-  static std::once_flag once;
-  std::call_once(once, [] { cv::setNumThreads(0); });
+// One observed cell of a window: its point centroid relative to the window's centre cell, and its height.
+struct WindowPoint {
+  double x, y, z;
+};
+
+struct PlaneFit {
+  bool determined = false;
+  double a = 0.0, b = 0.0, slope_deg = 0.0, rms = 0.0;
+};
+
+// Least-squares plane z = a·x + b·y + c through the window points (see the header).
+PlaneFit fitPlane(const std::vector<WindowPoint>& pts, double resolution) {
+  PlaneFit f;
+  const double m = static_cast<double>(pts.size());
+  if (pts.size() < 3) return f;
+  double mx = 0.0, my = 0.0, mz = 0.0;
+  for (const WindowPoint& p : pts) {
+    mx += p.x;
+    my += p.y;
+    mz += p.z;
+  }
+  mx /= m;
+  my /= m;
+  mz /= m;
+  double sxx = 0.0, sxy = 0.0, syy = 0.0, sxz = 0.0, syz = 0.0;
+  for (const WindowPoint& p : pts) {
+    const double dx = p.x - mx, dy = p.y - my, dz = p.z - mz;
+    sxx += dx * dx;
+    sxy += dx * dy;
+    syy += dy * dy;
+    sxz += dx * dz;
+    syz += dy * dz;
+  }
+  // Smallest eigenvalue of the x-y covariance: the spread across the thinnest direction.
+  const double half_trace = 0.5 * (sxx + syy) / m, half_diff = 0.5 * (sxx - syy) / m;
+  const double lambda_min = half_trace - std::hypot(half_diff, sxy / m);
+  const double min_spread = 0.25 * resolution;
+  if (!(lambda_min >= min_spread * min_spread)) return f;
+  const double det = sxx * syy - sxy * sxy;
+  const double a = (syy * sxz - sxy * syz) / det, b = (sxx * syz - sxy * sxz) / det;
+  double ss = 0.0;
+  for (const WindowPoint& p : pts) {
+    const double r = (p.z - mz) - a * (p.x - mx) - b * (p.y - my);
+    ss += r * r;
+  }
+  f.determined = true;
+  f.a = a;
+  f.b = b;
+  f.slope_deg = std::atan(std::hypot(a, b)) * 180.0 / M_PI;
+  f.rms = std::sqrt(ss / m);
+  return f;
+}
+
+// Steppable cells' heights moved from their point centroid to their centre along the local plane.
+std::vector<float> centreHeights(const ElevationMapState& map, const TerrainLayers& L) {
+  std::vector<float> h = map.height;
+  for (std::size_t i = 0; i < h.size(); ++i)
+    if (L.steppable[i]) {
+      const Eigen::Vector2d o = map.centroidOffset(i);
+      h[i] = static_cast<float>(h[i] - (L.gradient_x[i] * o.x() + L.gradient_y[i] * o.y()));
+    }
+  return h;
+}
+
+// Heights of unobserved cells from the nearest observed cell (see TerrainLayers::centre_height).
+std::vector<float> fillUnobserved(const std::vector<float>& height, int n) {
+  std::vector<float> filled = height;
+  std::size_t observed = 0;
+  for (float h : height) observed += std::isnan(h) ? 0 : 1;
+  if (observed == height.size()) return filled;
+  if (observed == 0) {
+    std::fill(filled.begin(), filled.end(), 0.0f);
+    return filled;
+  }
+  ensureOpenCvSingleThreaded();
+  cv::Mat unobserved(n, n, CV_8UC1);  // distanceTransform measures to the zero (observed) pixels
+  for (int i = 0; i < n * n; ++i) unobserved.data[i] = std::isnan(height[static_cast<std::size_t>(i)]) ? 255 : 0;
+  cv::Mat dist, labels;
+  cv::distanceTransform(unobserved, dist, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // Every observed pixel carries its own label; map label -> height without assuming a numbering.
+  const std::int32_t* lab = labels.ptr<std::int32_t>(0);
+  std::int32_t max_label = 0;
+  for (int i = 0; i < n * n; ++i) max_label = std::max(max_label, lab[i]);
+  std::vector<float> by_label(static_cast<std::size_t>(max_label) + 1, 0.0f);
+  for (int i = 0; i < n * n; ++i)
+    if (!unobserved.data[i]) by_label[static_cast<std::size_t>(lab[i])] = height[static_cast<std::size_t>(i)];
+  for (int i = 0; i < n * n; ++i)
+    if (unobserved.data[i]) filled[static_cast<std::size_t>(i)] = by_label[static_cast<std::size_t>(lab[i])];
+  return filled;
+}
+
+void checkMask(const GridGeometry& grid, std::size_t mask_size, const SdfConfig& c, const char* who) {
+  if (grid.size <= 0 || !(grid.resolution > 0.0) || mask_size != grid.cells())
+    throw std::invalid_argument(std::string(who) + ": layer does not match the grid");
+  if (c.dilation_cells < 0 || !(c.smoothing_sigma_cells >= 0.0) || !std::isfinite(c.smoothing_sigma_cells))
+    throw std::invalid_argument(std::string(who) + ": bad SdfConfig");
+}
+
+// The inflation disc: cells whose centre is within `k` cells of the kernel centre.
+cv::Mat discKernel(int k) {
+  cv::Mat kernel(2 * k + 1, 2 * k + 1, CV_8UC1);
+  for (int r = -k; r <= k; ++r)
+    for (int c = -k; c <= k; ++c) kernel.at<std::uint8_t>(r + k, c + k) = (r * r + c * c <= k * k) ? 1 : 0;
+  return kernel;
 }
 
 }  // namespace
@@ -34,8 +135,10 @@ TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, co
   if (!(resolution > 0.0)) throw std::invalid_argument("analyseTerrain: resolution must be > 0");
   if (c.window < 3 || c.window % 2 == 0) throw std::invalid_argument("analyseTerrain: window must be odd and >= 3");
   const int n = squareSide(map.height.size());
-  const int half = c.window / 2;
   const std::size_t cells = static_cast<std::size_t>(n) * n;
+  if (map.offset_y.size() != map.offset_x.size() || (!map.offset_x.empty() && map.offset_x.size() != cells))
+    throw std::invalid_argument("analyseTerrain: offset layers do not match the height layer");
+  const int half = c.window / 2;
 
   TerrainLayers L;
   L.size = n;
@@ -43,183 +146,102 @@ TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, co
   L.slope_deg.assign(cells, kNaN);
   L.roughness.assign(cells, kNaN);
   L.step_height.assign(cells, kNaN);
+  L.gradient_x.assign(cells, kNaN);
+  L.gradient_y.assign(cells, kNaN);
   L.steppable.assign(cells, 0);
 
-  const int wmax = c.window * c.window;
-  Eigen::MatrixXd A(wmax, 3);
-  Eigen::VectorXd z(wmax);
+  std::vector<WindowPoint> pts;
+  pts.reserve(static_cast<std::size_t>(c.window) * c.window);
   for (int r = 0; r < n; ++r)
     for (int col = 0; col < n; ++col) {
       const std::size_t idx = static_cast<std::size_t>(r) * n + col;
       if (std::isnan(map.height[idx])) continue;
-      // Gather the observed cells of the window in (row, col) order.
-      int m = 0;
-      double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin, sum = 0.0;
-      for (int dr = -half; dr <= half; ++dr) {
-        const int rr = r + dr;
-        if (rr < 0 || rr >= n) continue;
-        for (int dc = -half; dc <= half; ++dc) {
-          const int cc = col + dc;
-          if (cc < 0 || cc >= n) continue;
-          const float h = map.height[static_cast<std::size_t>(rr) * n + cc];
+      // The observed cells of the window, in (row, col) order.
+      pts.clear();
+      double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+      for (int rr = std::max(0, r - half); rr <= std::min(n - 1, r + half); ++rr)
+        for (int cc = std::max(0, col - half); cc <= std::min(n - 1, col + half); ++cc) {
+          const std::size_t j = static_cast<std::size_t>(rr) * n + cc;
+          const double h = map.height[j];
           if (std::isnan(h)) continue;
-          A(m, 0) = dc * resolution;
-          A(m, 1) = dr * resolution;
-          A(m, 2) = 1.0;
-          z(m) = h;
-          hmin = std::min(hmin, static_cast<double>(h));
-          hmax = std::max(hmax, static_cast<double>(h));
-          sum += h;
-          ++m;
+          const Eigen::Vector2d o = map.centroidOffset(j);
+          pts.push_back({(cc - col) * resolution + o.x(), (rr - r) * resolution + o.y(), h});
+          hmin = std::min(hmin, h);
+          hmax = std::max(hmax, h);
         }
-      }
       const double step = hmax - hmin;
       L.step_height[idx] = static_cast<float>(step);
-      if (m < 3) continue;
-      const double mean = sum / m;
-      const Eigen::MatrixXd Am = A.topRows(m);
-      const Eigen::VectorXd zm = z.head(m).array() - mean;
-      // Column-pivoting QR: deterministic, and its rank tells collinear windows.
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Am);
-      qr.setThreshold(1e-9);
-      if (qr.rank() < 3) continue;
-      const Eigen::Vector3d p = qr.solve(zm);
-      const double grad = std::hypot(p(0), p(1));
-      const double slope = std::atan(grad) * 180.0 / M_PI;
-      const double rms = std::sqrt((Am * p - zm).squaredNorm() / m);
-      L.slope_deg[idx] = static_cast<float>(slope);
-      L.roughness[idx] = static_cast<float>(rms);
-      L.steppable[idx] = (slope <= c.max_slope_deg && rms <= c.max_roughness && step <= c.max_step) ? 1 : 0;
+      const PlaneFit fit = fitPlane(pts, resolution);
+      if (!fit.determined) continue;
+      L.slope_deg[idx] = static_cast<float>(fit.slope_deg);
+      L.roughness[idx] = static_cast<float>(fit.rms);
+      L.gradient_x[idx] = static_cast<float>(fit.a);
+      L.gradient_y[idx] = static_cast<float>(fit.b);
+      L.steppable[idx] = (fit.slope_deg <= c.max_slope_deg && fit.rms <= c.max_roughness && step <= c.max_step) ? 1 : 0;
     }
+  L.centre_height = fillUnobserved(centreHeights(map, L), n);
   return L;
 }
 
-SignedDistanceField signedDistance(const TerrainLayers& layers, const Eigen::Vector2d& map_origin) {
-  const int n = layers.size;
-  const std::size_t cells = static_cast<std::size_t>(n) * (n > 0 ? n : 0);
-  if (n <= 0 || layers.steppable.size() != cells)
-    throw std::invalid_argument("signedDistance: steppable layer does not match size");
+SignedDistanceField signedDistance(const GridGeometry& grid, const std::vector<std::uint8_t>& steppable,
+                                   const SdfConfig& c) {
+  checkMask(grid, steppable.size(), c, "signedDistance");
+  const int n = grid.size;
+  const std::size_t cells = grid.cells();
   SignedDistanceField f;
-  f.size = n;
-  f.resolution = layers.resolution;
-  f.origin = map_origin;
+  f.grid = grid;
   f.value.assign(cells, 0.0f);
-
-  std::size_t free_count = 0;
-  for (std::uint8_t s : layers.steppable) free_count += s ? 1 : 0;
-  f.any_free = free_count > 0;
-  const float bound = static_cast<float>(n * std::sqrt(2.0) * layers.resolution);
-  if (free_count == 0 || free_count == cells) {
-    std::fill(f.value.begin(), f.value.end(), free_count == 0 ? -bound : bound);
-    return f;
-  }
+  f.obstacle.assign(cells, 0);
 
   ensureOpenCvSingleThreaded();
-  cv::Mat free_mask(n, n, CV_8UC1), obstacle_mask(n, n, CV_8UC1);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const bool fr = layers.steppable[static_cast<std::size_t>(r) * n + c] != 0;
-      free_mask.at<std::uint8_t>(r, c) = fr ? 255 : 0;
-      obstacle_mask.at<std::uint8_t>(r, c) = fr ? 0 : 255;
-    }
+  cv::Mat obstacle(n, n, CV_8UC1);
+  for (std::size_t i = 0; i < cells; ++i) obstacle.data[i] = steppable[i] ? 0 : 255;
+  if (c.dilation_cells > 0)
+    cv::dilate(obstacle, obstacle, discKernel(c.dilation_cells), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
+               cv::Scalar::all(0));
+  std::size_t free_count = 0;
+  for (std::size_t i = 0; i < cells; ++i) {
+    f.obstacle[i] = obstacle.data[i] ? 1 : 0;
+    free_count += obstacle.data[i] ? 0 : 1;
+  }
+  f.any_free = free_count > 0;
+  const double bound = n * std::sqrt(2.0) * grid.resolution;
+  if (free_count == 0 || free_count == cells) {  // constant: smoothing would change nothing
+    std::fill(f.value.begin(), f.value.end(), static_cast<float>(free_count == 0 ? -bound : bound));
+    return f;
+  }
+  cv::Mat free_mask;
+  cv::bitwise_not(obstacle, free_mask);
   // distanceTransform: per non-zero pixel, the distance to the nearest zero pixel.
   cv::Mat to_obstacle, to_free;
   cv::distanceTransform(free_mask, to_obstacle, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  cv::distanceTransform(obstacle_mask, to_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  const double res = layers.resolution;
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const double v = (static_cast<double>(to_obstacle.at<float>(r, c)) - to_free.at<float>(r, c)) * res;
-      f.value[static_cast<std::size_t>(r) * n + c] = static_cast<float>(std::clamp(v, -double(bound), double(bound)));
-    }
+  cv::distanceTransform(obstacle, to_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::Mat field(n, n, CV_32F);
+  for (std::size_t i = 0; i < cells; ++i) {
+    const double v = (static_cast<double>(to_obstacle.ptr<float>(0)[i]) - to_free.ptr<float>(0)[i]) * grid.resolution;
+    field.ptr<float>(0)[i] = static_cast<float>(std::clamp(v, -bound, bound));
+  }
+  if (c.smoothing_sigma_cells > 0.0)
+    cv::GaussianBlur(field, field, cv::Size(0, 0), c.smoothing_sigma_cells, c.smoothing_sigma_cells,
+                     cv::BORDER_REPLICATE);
+  std::copy(field.ptr<float>(0), field.ptr<float>(0) + cells, f.value.begin());
   return f;
 }
 
-PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapState& map, int min_cells) {
-  const int n = layers.size;
-  const std::size_t cells = static_cast<std::size_t>(n) * (n > 0 ? n : 0);
-  if (n <= 0 || layers.steppable.size() != cells || map.height.size() != cells)
-    throw std::invalid_argument("segmentPlanes: layers and map sizes disagree");
-  PlaneSegmentation out;
-  out.size = n;
-  out.segment.assign(cells, -1);
-
+std::vector<float> obstacleHeights(const SignedDistanceField& sdf, const std::vector<float>& centre_height,
+                                   const SdfConfig& c) {
+  const GridGeometry& grid = sdf.grid;
+  checkMask(grid, sdf.obstacle.size(), c, "obstacleHeights");
+  if (centre_height.size() != grid.cells()) throw std::invalid_argument("obstacleHeights: height layer does not match");
+  const int n = grid.size;
   ensureOpenCvSingleThreaded();
-  cv::Mat mask(n, n, CV_8UC1);
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) mask.at<std::uint8_t>(r, c) = layers.steppable[static_cast<std::size_t>(r) * n + c] ? 1 : 0;
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);
-  if (count <= 1) return out;
-
-  // Cells of every label, in row-major order (one pass over the grid).
-  std::vector<std::vector<int>> members(static_cast<std::size_t>(count));
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const int l = labels.at<std::int32_t>(r, c);
-      if (l > 0) members[static_cast<std::size_t>(l)].push_back(r * n + c);
-    }
-  const double res = layers.resolution;
-  for (int l = 1; l < count; ++l) {
-    std::vector<int>& m = members[static_cast<std::size_t>(l)];
-    if (static_cast<int>(m.size()) < min_cells || m.empty()) continue;
-    auto point = [&](int idx) {
-      const int r = idx / n, c = idx % n;
-      return Eigen::Vector3d(map.origin.x() + (c - n / 2) * res, map.origin.y() + (r - n / 2) * res,
-                             static_cast<double>(map.height[static_cast<std::size_t>(idx)]));
-    };
-    PlaneSegment s;
-    s.label = l;
-    s.cell_count = static_cast<int>(m.size());
-    for (int idx : m) s.centroid += point(idx);
-    s.centroid /= static_cast<double>(m.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int idx : m) {
-      const Eigen::Vector3d d = point(idx) - s.centroid;
-      cov += d * d.transpose();
-    }
-    cov /= static_cast<double>(m.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);  // eigenvalues ascending
-    const Eigen::Vector3d ev = es.eigenvalues();
-    Eigen::Vector3d normal = es.eigenvectors().col(0);
-    if (!(ev(1) > 1e-9 * std::max(ev(2), 1e-30))) {
-      // Collinear cells: every plane through the line fits; take the most upward one.
-      s.degenerate = true;
-      const Eigen::Vector3d e0 = es.eigenvectors().col(0), e1 = es.eigenvectors().col(1);
-      const Eigen::Vector3d up = e0 * e0.z() + e1 * e1.z();
-      normal = up.norm() > 1e-12 ? up.normalized() : Eigen::Vector3d::UnitZ();
-    }
-    if (normal.z() < 0.0) normal = -normal;
-    s.normal = normal;
-    s.rms = std::sqrt(std::max(0.0, ev(0)));
-    const int seg = static_cast<int>(out.planes.size());
-    for (int idx : m) out.segment[static_cast<std::size_t>(idx)] = seg;
-    s.cells = std::move(m);
-    out.planes.push_back(std::move(s));
-  }
+  cv::Mat highest(n, n, CV_32F);
+  std::copy(centre_height.begin(), centre_height.end(), highest.ptr<float>(0));
+  cv::dilate(highest, highest, discKernel(c.dilation_cells), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  std::vector<float> out = centre_height;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (sdf.obstacle[i]) out[i] = static_cast<float>(static_cast<double>(highest.ptr<float>(0)[i]) + c.vertical_margin);
   return out;
-}
-
-double SignedDistanceField::query(double x, double y, Eigen::Vector2d* gradient) const {
-  if (gradient) gradient->setZero();
-  if (size <= 0 || value.size() != static_cast<std::size_t>(size) * size || !(resolution > 0.0)) return 0.0;
-  const double hi = size - 1;
-  double u = (x - origin.x()) / resolution + size / 2;  // continuous col
-  double v = (y - origin.y()) / resolution + size / 2;  // continuous row
-  if (!(u >= 0.0)) u = 0.0;  // also catches NaN
-  if (!(u <= hi)) u = hi;
-  if (!(v >= 0.0)) v = 0.0;
-  if (!(v <= hi)) v = hi;
-  if (size == 1) return value[0];
-  const int c0 = std::min(static_cast<int>(u), size - 2), r0 = std::min(static_cast<int>(v), size - 2);
-  const double s = u - c0, t = v - r0;
-  auto at = [&](int r, int c) { return static_cast<double>(value[static_cast<std::size_t>(r) * size + c]); };
-  const double v00 = at(r0, c0), v01 = at(r0, c0 + 1), v10 = at(r0 + 1, c0), v11 = at(r0 + 1, c0 + 1);
-  if (gradient) {
-    gradient->x() = ((v01 - v00) * (1.0 - t) + (v11 - v10) * t) / resolution;
-    gradient->y() = ((v10 - v00) * (1.0 - s) + (v11 - v01) * s) / resolution;
-  }
-  return (v00 * (1.0 - s) + v01 * s) * (1.0 - t) + (v10 * (1.0 - s) + v11 * s) * t;
 }
 
 }  // namespace terrace

@@ -156,6 +156,53 @@ TaskTiming parseTiming(Fields& parent, const std::string& key, TaskTiming def, d
   return t;
 }
 
+CameraSpec parseCamera(const std::string& file, const YAML::Node& n, const std::string& path) {
+  Fields f(file, n, path);
+  CameraSpec c;
+  c.line = lineOf(n);
+  c.name = f.requiredText("name");
+  if (c.name.empty() || c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+    f.fail(f.node("name"), f.keyPath("name"), "expected lower-case letters, digits and '_' (it names a topic)");
+  c.position = f.vec<3>("position", c.position, -2, 2);
+  c.rpy_deg = f.vec<3>("rpy_deg", c.rpy_deg, -180, 180);
+  c.width = static_cast<int>(f.number("width", c.width, 4, 1024));
+  c.height = static_cast<int>(f.number("height", c.height, 4, 1024));
+  c.hfov_deg = f.number("hfov_deg", c.hfov_deg, 1, 170);
+  c.vfov_deg = f.number("vfov_deg", c.vfov_deg, 1, 170);
+  c.near = f.number("near", c.near, 0.01, 10);
+  c.far = f.number("far", c.far, 0.1, 100);
+  if (c.far <= c.near) f.fail(n, f.keyPath("far"), "must be greater than near");
+  c.noise_stddev_per_m2 = f.number("noise_stddev_per_m2", c.noise_stddev_per_m2, 0, 1);
+  c.dropout = f.number("dropout", c.dropout, 0, 1);
+  f.finish();
+  return c;
+}
+
+PerceptionSpec parsePerception(Fields& parent) {
+  const std::string& file = parent.file();
+  Fields f(file, parent.node("perception"), "perception");
+  PerceptionSpec p;
+  p.enabled = true;
+  const YAML::Node cams = f.node("cameras");
+  if (!cams || !cams.IsSequence() || cams.size() == 0) f.fail(cams ? cams : parent.node("perception"), "perception.cameras", "expected a list of at least one camera");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < cams.size(); ++i) {
+    const std::string key = "perception.cameras[" + std::to_string(i) + "]";
+    p.cameras.push_back(parseCamera(file, cams[i], key));
+    if (!names.insert(p.cameras.back().name).second) f.fail(cams[i], key + ".name", "duplicate camera name");
+  }
+  p.max_slope_deg = f.number("max_slope_deg", p.max_slope_deg, 0, 90);
+  p.max_roughness = f.number("max_roughness", p.max_roughness, 0, 1);
+  p.max_step_height = f.number("max_step_height", p.max_step_height, 0, 2);
+  p.sdf_vertical_margin = f.number("sdf_vertical_margin", p.sdf_vertical_margin, 0, 1);
+  p.sdf_dilation_cells = static_cast<int>(f.number("sdf_dilation_cells", p.sdf_dilation_cells, 0, 10));
+  p.sdf_smoothing_sigma = f.number("sdf_smoothing_sigma", p.sdf_smoothing_sigma, 0, 10);
+  p.nominal_height = f.number("nominal_height", p.nominal_height, 0.2, 0.7);
+  p.map_every = static_cast<int>(f.number("map_every", p.map_every, 1, 1000));
+  f.finish();
+  return p;
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -261,6 +308,8 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     s.timing.commands = parseTiming(t, "commands", s.timing.commands, 20000.0);
     s.timing.estimator = parseTiming(t, "estimator", s.timing.estimator, 20000.0);
     s.timing.mpc = parseTiming(t, "mpc", s.timing.mpc, 20000.0);
+    s.timing.cameras = parseTiming(t, "cameras", s.timing.cameras, 20000.0);
+    s.timing.perception = parseTiming(t, "perception", s.timing.perception, 20000.0);
     t.finish();
   }
   // Integer periods in nanoseconds, and every rate an integer divisor of physics.
@@ -275,6 +324,8 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   checkRate("commands", s.timing.commands);
   checkRate("estimator", s.timing.estimator);
   checkRate("mpc", s.timing.mpc);
+  checkRate("cameras", s.timing.cameras);
+  checkRate("perception", s.timing.perception);
 
   if (f.has("noise")) {
     Fields n(path, f.node("noise"), "noise");
@@ -319,6 +370,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     s.limits.max_tilt_deg = l.number("max_tilt_deg", s.limits.max_tilt_deg, 1.0, 180.0);
     l.finish();
   }
+  if (f.has("perception")) s.perception = parsePerception(f);
   if (f.has("recording")) {
     Fields r(path, f.node("recording"), "recording");
     s.ground_truth_rate_hz = r.number("ground_truth_rate_hz", s.ground_truth_rate_hz, 1.0, s.timing.physics.rate_hz);

@@ -80,6 +80,8 @@ struct Timing {
   TaskTiming commands{100.0, 0.0};
   TaskTiming estimator{400.0, 0.0};
   TaskTiming mpc{100.0, 4.0};
+  TaskTiming cameras{20.0, 0.0};      // depth rendering (sensor side)
+  TaskTiming perception{20.0, 25.0};  // map + analysis; seed budget 15 ms + 10 ms
 };
 
 struct SensorNoise {
@@ -90,6 +92,35 @@ struct SensorNoise {
   double encoder_resolution = 2.396844980841822e-05;  // rad: an 18-bit absolute encoder (2 pi / 2^18)
   double encoder_velocity_stddev = 0.01;      // rad/s
   double torque_resolution = 0.01;            // N m, the drive's torque sensing
+};
+
+// A depth camera on the trunk. The camera body frame (x forward, y left, z up)
+// sits at `position` in the base frame, rotated by roll-pitch-yaw (ZYX,
+// degrees; positive pitch looks down); it renders along its x axis.
+struct CameraSpec {
+  std::string name;  // topic /sensors/depth/<name>
+  std::array<double, 3> position{0.3, 0.0, 0.0};
+  std::array<double, 3> rpy_deg{0.0, 30.0, 0.0};
+  int width = 64, height = 48;
+  double hfov_deg = 87.0, vfov_deg = 58.0;  // Intel RealSense D435 depth FOV
+  double near = 0.1, far = 5.0;            // [m]
+  double noise_stddev_per_m2 = 0.0;        // σ = this · z² [m]
+  double dropout = 0.0;                    // probability a pixel returns nothing
+  int line = 0;
+};
+
+// The perception layer (seed §67.3–67.5). Absent: no cameras, no perception task.
+struct PerceptionSpec {
+  bool enabled = false;
+  std::vector<CameraSpec> cameras;
+  double max_slope_deg = 30.0, max_roughness = 0.05, max_step_height = 0.15;  // seed §67.3 defaults
+  double sdf_vertical_margin = 0.02;  // [m] obstacles raised (seed §67.4)
+  int sdf_dilation_cells = 1;
+  double sdf_smoothing_sigma = 0.0;  // [cells], 0 = off
+  double nominal_height = 0.48;      // [m] torso above the foot planes (seed §67.5)
+  // /perception/map carries every map_every-th update's layers (the first one
+  // included); /perception/snapshot, with the layers' hash, carries every update.
+  int map_every = 1;
 };
 
 struct FaultSpec {
@@ -123,6 +154,7 @@ struct Scenario {
   SensorNoise noise;
   std::vector<FaultSpec> faults;
   Limits limits;
+  PerceptionSpec perception;
   double ground_truth_rate_hz = 100.0;
 };
 

@@ -1,5 +1,12 @@
-// Median time of ElevationMap::fuse for one default depth-camera frame (64 x 48)
-// over a ramp-and-step terrain. Not a test; prints one line.
+// Perception timings on this machine, single thread; not a test. Prints:
+//  1. the median time of ElevationMap::fuse for one default depth-camera frame (64 x 48) over a
+//     ramp-and-step terrain;
+//  2. for a robot walking over that terrain with a front and a rear camera (one 64 x 48 frame each per
+//     update, 100 x 100 cells): the medians of the map update (predict + recenter + fuse of both clouds),
+//     of the analysis stages (steppability, segmentation, SDF + obstacle heights) on the same map, and
+//     of PerceptionPipeline::update as a whole (both parts plus building the snapshot) — issue 4's
+//     target is ≤ 5 ms for map update + steppability + segmentation + SDF.
+// Usage: bench_perception [fuse_frames=500] [updates=100]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,12 +16,16 @@
 #include "engine/camera/depth_camera.hpp"
 #include "engine/core/profiler.hpp"
 #include "engine/perception/elevation_map.hpp"
+#include "engine/perception/perception_pipeline.hpp"
+#include "engine/perception/plane_segmentation.hpp"
+#include "engine/perception/terrain_analysis.hpp"
 #include "engine/sim/terrain.hpp"
 
 using namespace terrace;
 
-int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::atoi(argv[1]) : 500;
+namespace {
+
+TerrainModel benchTerrain() {
   Terrain t;
   TerrainFeature plane;
   plane.type = TerrainFeature::Type::Plane;
@@ -27,20 +38,34 @@ int main(int argc, char** argv) {
   step.center = {0.8, 0.0, 0.05};
   step.size = {0.6, 2.0, 0.1};
   t.features = {plane, ramp, step};
-  const TerrainModel model(t);
-  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{0.002, 0.01}, 1);
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  return TerrainModel(t);
+}
+
+// Camera at `pos` looking along ±x (forward = +1 / −1), pitched 30° down.
+Eigen::Isometry3d camera(const Eigen::Vector3d& pos, double forward) {
   const double p = 30.0 * M_PI / 180.0;
-  T.linear().col(2) = Eigen::Vector3d(std::cos(p), 0, -std::sin(p));
-  T.linear().col(0) = Eigen::Vector3d(0, -1, 0);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(2) = Eigen::Vector3d(forward * std::cos(p), 0, -std::sin(p));
+  T.linear().col(0) = Eigen::Vector3d(0, -forward, 0);
   T.linear().col(1) = T.linear().col(2).cross(T.linear().col(0));
+  T.translation() = pos;
+  return T;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void benchFuse(const TerrainModel& model, int frames) {
+  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{0.002, 0.01}, 1);
   ElevationMap map;
   std::vector<float> depth;
   std::vector<Eigen::Vector3f> pts;
   std::vector<double> ms;
   int fused = 0;
   for (int i = 0; i < frames; ++i) {
-    T.translation() = Eigen::Vector3d(-1.0 + 0.002 * i, 0.0, 0.5);
+    const Eigen::Isometry3d T = camera({-1.0 + 0.002 * i, 0.0, 0.5}, 1.0);
     cam.render(T, depth);
     cam.pointCloud(depth, pts);
     const Time ti = i * 10 * kMillisecond;
@@ -53,5 +78,69 @@ int main(int argc, char** argv) {
   std::sort(ms.begin(), ms.end());
   std::printf("bench_perception: %d frames 64x48, fuse median %.4f ms, p90 %.4f ms, min %.4f ms, %zu points / %d fused last frame\n",
               frames, ms[ms.size() / 2], ms[ms.size() * 9 / 10], ms.front(), pts.size(), fused);
+}
+
+void benchPipeline(const TerrainModel& model, int updates) {
+  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{0.002, 0.01}, 2);
+  const PerceptionConfig cfg;
+  PerceptionPipeline pipe(cfg);
+  ElevationMap map(cfg.map);  // fed the same input, for the map-update time alone
+  std::vector<float> depth;
+  std::vector<std::vector<Eigen::Vector3f>> clouds(2);
+  std::vector<double> map_ms, steppability_ms, planes_ms, sdf_ms, analysis_ms, update_ms;
+  std::size_t points = 0, planes = 0;
+  for (int i = 0; i < updates; ++i) {
+    const Time t = i * 50 * kMillisecond;  // 20 Hz
+    const Eigen::Vector2d robot(-1.0 + 0.01 * i, 0.0);
+    const Eigen::Isometry3d poses[2] = {camera({robot.x() + 0.3, 0.0, 0.5}, 1.0), camera({robot.x() - 0.3, 0.0, 0.5}, -1.0)};
+    std::vector<CloudView> views;
+    points = 0;
+    for (int k = 0; k < 2; ++k) {
+      cam.render(poses[k], depth);
+      cam.pointCloud(depth, clouds[k]);
+      views.push_back({poses[k], &clouds[k]});
+      points += clouds[k].size();
+    }
+    double t0 = Profiler::nowMs();
+    map.predict(t);
+    map.recenter(robot.x(), robot.y());
+    for (const CloudView& v : views) map.fuse(t, v.world_T_camera, *v.points_camera);
+    map_ms.push_back(Profiler::nowMs() - t0);
+
+    t0 = Profiler::nowMs();
+    const TerrainLayers L = analyseTerrain(map.state(), cfg.map.resolution, cfg.steppability);
+    const double t1 = Profiler::nowMs();
+    const PlaneSegmentation seg = segmentPlanes(L, map.state(), cfg.planes);
+    const double t2 = Profiler::nowMs();
+    const SignedDistanceField sdf = signedDistance(seg.grid, seg.refined_steppable, cfg.sdf);
+    const std::vector<float> obstacle = obstacleHeights(sdf, L.centre_height, cfg.sdf);
+    const double t3 = Profiler::nowMs();
+    steppability_ms.push_back(t1 - t0);
+    planes_ms.push_back(t2 - t1);
+    sdf_ms.push_back(t3 - t2);
+    analysis_ms.push_back(t3 - t0);
+    planes = seg.planes.size();
+
+    t0 = Profiler::nowMs();
+    const auto snapshot = pipe.update(t, robot, views);
+    update_ms.push_back(Profiler::nowMs() - t0);
+    if (snapshot->planes.planes.size() != planes) std::printf("bench_perception: pipeline and stages disagree\n");
+  }
+  std::printf("bench_perception: %d updates (2 cameras 64x48, %zu points, 100x100 cells, %zu planes last): "
+              "map update median %.3f ms; analysis median %.3f ms (steppability %.3f, segmentation %.3f, "
+              "SDF + obstacle heights %.3f); map update + analysis %.3f ms (target <= 5 ms); "
+              "PerceptionPipeline::update median %.3f ms\n",
+              updates, points, planes, median(map_ms), median(analysis_ms), median(steppability_ms), median(planes_ms),
+              median(sdf_ms), median(map_ms) + median(analysis_ms), median(update_ms));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 500;
+  const int updates = std::max(50, argc > 2 ? std::atoi(argv[2]) : 100);
+  const TerrainModel model = benchTerrain();
+  benchFuse(model, frames);
+  benchPipeline(model, updates);
   return 0;
 }

@@ -23,6 +23,7 @@ namespace {
 
 bool sameState(const ElevationMapState& a, const ElevationMapState& b) {
   return bitIdentical(a.height, b.height) && bitIdentical(a.variance, b.variance) &&
+         bitIdentical(a.offset_x, b.offset_x) && bitIdentical(a.offset_y, b.offset_y) &&
          bitIdentical(a.update_time, b.update_time) && a.stamp == b.stamp && a.center_ix == b.center_ix &&
          a.center_iy == b.center_iy && std::memcmp(a.origin.data(), b.origin.data(), 2 * sizeof(double)) == 0;
 }
@@ -226,7 +227,11 @@ TEST(ElevationMap, SkipsInvalidPointsAndTracksVariance) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const std::vector<Eigen::Vector3f> bad = {{nan, 0, 0}, {0, nan, 0}, {0, 0, nan}, {inf, 0, 0}, {0, 0, -inf},
                                             {2.5f, 0, 0}, {0, -2.01f, 0}, {1e30f, 1e30f, 0}};
-  EXPECT_EQ(map.fuse(2, I, bad), 0);
+  FuseCounts counts;
+  EXPECT_EQ(map.fuse(2, I, bad, &counts), 0);
+  EXPECT_EQ(counts.invalid, 5);
+  EXPECT_EQ(counts.outside, 3);
+  EXPECT_EQ(counts.fused + counts.rejected, 0);
   EXPECT_TRUE(sameState(map.state(), before.state()));
   EXPECT_EQ(map.fuse(3, I, {}), 0);
   EXPECT_TRUE(sameState(map.state(), before.state()));
@@ -278,8 +283,10 @@ TEST(ElevationMap, SkipsInvalidPointsAndTracksVariance) {
   // Outlier rule: a confident cell rejects a point far above / below; a stale one is replaced from above.
   ElevationMap m3;
   for (int k = 0; k < 10; ++k) m3.fuse(k, I, {p});
-  EXPECT_EQ(m3.fuse(20, I, {Eigen::Vector3f(1.0f, 1.0f, 0.5f)}), 0);
-  EXPECT_EQ(m3.fuse(21, I, {Eigen::Vector3f(1.0f, 1.0f, 0.0f)}), 0);
+  EXPECT_EQ(m3.fuse(20, I, {Eigen::Vector3f(1.0f, 1.0f, 0.5f)}, &counts), 0);
+  EXPECT_EQ(counts.rejected, 1);
+  EXPECT_EQ(m3.fuse(21, I, {Eigen::Vector3f(1.0f, 1.0f, 0.0f)}, &counts), 0);
+  EXPECT_EQ(counts.rejected, 1);
   EXPECT_NEAR(m3.heightAt(1.0, 1.0), 0.25, 1e-6);
   m3.predict(0);
   m3.predict(5 * kSecond);  // σ² ≈ 5e-4 > σ_p², gate 3·sqrt(σ² + σ_p²) ≈ 8 cm
@@ -289,6 +296,32 @@ TEST(ElevationMap, SkipsInvalidPointsAndTracksVariance) {
   int r, c;
   ASSERT_TRUE(m3.cellOf(1.0, 1.0, r, c));
   EXPECT_EQ(m3.state().update_time[static_cast<std::size_t>(r) * 100 + c], 30);
+}
+
+// 4b. The point centroid of a cell: the Kalman-weighted mean of its points' x-y, as an offset from the
+// cell centre; set by the first point and by a replacing point, kept by a rejected one.
+TEST(ElevationMap, CellsKeepTheirPointCentroid) {
+  ElevationMap map;
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  int r, c;
+  ASSERT_TRUE(map.cellOf(0.41, 0.41, r, c));
+  const std::size_t i = static_cast<std::size_t>(r) * 100 + c;
+  const Eigen::Vector2d centre = map.cellCenter(r, c);  // (0.42, 0.42)
+  // Two points of equal range (equal σ_p²) on one cell: the centroid is their mean.
+  const Eigen::Vector3f a(0.405f, 0.415f, 0.1f), b(0.415f, 0.405f, 0.1f);
+  ASSERT_EQ(map.fuse(1, I, {a}), 1);
+  EXPECT_NEAR(map.state().offset_x[i], 0.405 - centre.x(), 1e-7);
+  EXPECT_NEAR(map.state().offset_y[i], 0.415 - centre.y(), 1e-7);
+  ASSERT_EQ(map.fuse(2, I, {b}), 1);
+  EXPECT_NEAR(map.state().offset_x[i], 0.41 - centre.x(), 1e-7);
+  EXPECT_NEAR(map.state().offset_y[i], 0.41 - centre.y(), 1e-7);
+  // A point far below is rejected and leaves the centroid alone.
+  const float ox = map.state().offset_x[i];
+  EXPECT_EQ(map.fuse(3, I, {Eigen::Vector3f(0.439f, 0.401f, -0.5f)}), 0);
+  EXPECT_EQ(map.state().offset_x[i], ox);
+  // Unobserved cells have NaN offsets.
+  EXPECT_TRUE(std::isnan(map.state().offset_x[0]));
+  EXPECT_TRUE(std::isnan(map.state().offset_y[0]));
 }
 
 // 5. save / load mid-run, then both maps continue bit-identically.

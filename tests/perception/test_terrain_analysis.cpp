@@ -99,7 +99,7 @@ SlopeStats rampStats(const ElevationMap& map, const ElevationMapState& s, const 
   return st;
 }
 
-TEST(TerrainAnalysis, RampSlopeWithin1DegreeInTheInterior) {
+TEST(TerrainAnalysis, RampSlopeWithin1DegreeInEveryInteriorCell) {
   TerrainFeature ramp;
   ramp.type = TerrainFeature::Type::Ramp;
   ramp.origin = {0.0, 0.0, 0.0};
@@ -110,8 +110,11 @@ TEST(TerrainAnalysis, RampSlopeWithin1DegreeInTheInterior) {
   ElevationMap map;
   mapFrames(model, map, {tilted({-1.0, 0.0, 0.5}, 30.0), tilted({-0.9, 0.05, 0.5}, 30.0), tilted({-0.8, 0.0, 0.5}, 30.0)});
 
-  // (a) The fit: the rendered map's observed cells, heights replaced by the terrain at the cell centres.
+  // (a) The fit itself: the rendered map's observed cells, heights replaced by the terrain at the cell
+  // centres (and no centroid offsets).
   ElevationMapState exact = map.state();
+  exact.offset_x.clear();
+  exact.offset_y.clear();
   for (int r = 0; r < 100; ++r)
     for (int c = 0; c < 100; ++c) {
       float& h = exact.height[static_cast<std::size_t>(r) * 100 + c];
@@ -124,37 +127,52 @@ TEST(TerrainAnalysis, RampSlopeWithin1DegreeInTheInterior) {
               "max roughness %.2e mm\n",
               ex.interior, ex.max_err, 1e3 * ex.max_rough);
   EXPECT_GE(ex.interior, 100);
-  EXPECT_EQ(ex.within_1deg, ex.interior);  // every interior cell within 1°
   EXPECT_LT(ex.max_err, 0.01);
   EXPECT_EQ(ex.steppable, ex.interior);
 
-  // (b) The rendered map itself. A cell's height is the mean of the points that fell in it, not the
-  // height at its centre: on a 15° slope that is off by up to ±tan15°·2 cm ≈ ±5 mm, i.e. up to ~±3.5° of
-  // slope over the 8 cm base of a 3x3 window. So per cell the 3x3 slope is within 1° only for some cells;
-  // the mean over the interior is within 1°, and a 7x7 window brings the per-cell error down.
+  // (b) The rendered map. A cell's height is the mean of its points, which the oblique camera spreads
+  // unevenly over the cell: fitted at the cell centres (offsets dropped) the 3x3 slope is off by up to
+  // ~5°; fitted at the point centroids the map keeps, every interior cell is within 1° for every window.
+  ElevationMapState centres = map.state();
+  centres.offset_x.clear();
+  centres.offset_y.clear();
+  const SlopeStats old = rampStats(map, centres, {});
+  std::printf("[ terrain ] ramp 15deg, rendered map, 3x3 at cell centres: max |slope - 15| %.2f deg, %d / %d "
+              "within 1 deg\n",
+              old.max_err, old.within_1deg, old.interior);
+  EXPECT_GT(old.max_err, 2.0);  // why the centroids are needed
   for (int w : {3, 5, 7}) {
     SteppabilityConfig c;
     c.window = w;
     const SlopeStats st = rampStats(map, map.state(), c);
-    std::printf("[ terrain ] ramp 15deg, rendered map, %dx%d: %d interior, mean slope %.3f deg, max |slope - 15| "
-                "%.2f deg, %d within 1 deg, max roughness %.2f mm, %d steppable\n",
+    std::printf("[ terrain ] ramp 15deg, rendered map, %dx%d at point centroids: %d interior, mean slope %.3f deg, "
+                "max |slope - 15| %.3f deg, %d within 1 deg, max roughness %.2f mm, %d steppable\n",
                 w, w, st.interior, st.sum / st.interior, st.max_err, st.within_1deg, 1e3 * st.max_rough, st.steppable);
-    EXPECT_GE(st.interior, 100);
-    EXPECT_NEAR(st.sum / st.interior, 15.0, 1.0);
-    EXPECT_LT(st.max_err, w == 3 ? 6.0 : w == 5 ? 2.5 : 1.0);  // measured 5.13 / 1.97 / 0.97
-    // 15° < 30° and the step over a 3x3 window is tan15°·0.08 m ≈ 2.1 cm < 5 cm (larger windows exceed
-    // max_step on the slope: tan15°·0.16 m ≈ 4.3 cm plus map error for 5x5, 6.4 cm for 7x7).
-    if (w == 3) {
-      EXPECT_EQ(st.steppable, st.interior);
-    }
+    EXPECT_GE(st.interior, w == 3 ? 1000 : 400);
+    EXPECT_EQ(st.within_1deg, st.interior);  // EVERY interior cell within 1°
+    EXPECT_LT(st.max_err, 1.0);
+    EXPECT_EQ(st.steppable, st.interior);  // 15° < 30°, smooth, step over the window < 15 cm
   }
 
-  // A stricter slope limit alone rejects the ramp (7x7 so that no cell's noisy slope slips under 10°;
-  // max_step lifted so that only the slope test decides).
+  // The query layer: steppable cells' heights moved to their centres along the local plane.
+  const TerrainLayers L = analyseTerrain(map.state(), map.config().resolution);
+  double raw_err = 0.0, centre_err = 0.0;
+  for (int r = 0; r < 100; ++r)
+    for (int c = 0; c < 100; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * 100 + c;
+      if (!L.steppable[i] || map.cellCenter(r, c).x() < 0.06) continue;  // clear of the kink
+      const Eigen::Vector2d p = map.cellCenter(r, c);
+      raw_err = std::max(raw_err, std::fabs(map.state().height[i] - model.heightAt(p.x(), p.y())));
+      centre_err = std::max(centre_err, std::fabs(L.centre_height[i] - model.heightAt(p.x(), p.y())));
+    }
+  std::printf("[ terrain ] ramp 15deg: max |height - terrain at the cell centre|: raw %.3f mm, centre_height %.4f mm\n",
+              1e3 * raw_err, 1e3 * centre_err);
+  EXPECT_GT(raw_err, 0.002);
+  EXPECT_LT(centre_err, 1e-4);
+
+  // A stricter slope limit alone rejects the ramp.
   SteppabilityConfig strict;
   strict.max_slope_deg = 10.0;
-  strict.max_step = 1.0;
-  strict.window = 7;
   EXPECT_EQ(rampStats(map, map.state(), strict).steppable, 0);
 }
 
@@ -207,15 +225,33 @@ TEST(TerrainAnalysis, StepIsNonSteppableOnlyOnItsEdgeBand) {
   EXPECT_GE(top, 50);
   EXPECT_GE(front_edge_blocked, 30);  // the visible front edge (x = 0.7) is blocked along its length
 
+  // Why the window is 3x3: with the seed's 15 cm step limit only the slope stops the edge, and a 7x7 plane
+  // across a 10 cm step tilts less than 30°.
+  SteppabilityConfig wide;
+  wide.window = 7;
+  const TerrainLayers W = analyseTerrain(map.state(), res, wide);
+  int wide_front_blocked = 0;
+  for (int r = 0; r < 100; ++r)
+    for (int c = 0; c < 100; ++c) {
+      const Eigen::Vector2d p = map.cellCenter(r, c);
+      const std::size_t i = static_cast<std::size_t>(r) * 100 + c;
+      if (!std::isnan(map.state().height[i]) && std::fabs(p.x() - 0.7) < 0.5 * res && std::fabs(p.y()) < 0.9)
+        wide_front_blocked += W.steppable[i] == 0;
+    }
+  std::printf("[ terrain ] step 10cm, 7x7 window: front edge row %d blocked (3x3: %d)\n", wide_front_blocked,
+              front_edge_blocked);
+  EXPECT_LT(wide_front_blocked, front_edge_blocked / 2);
+
   // The SDF of this map: negative on the front edge, positive on the box top and on the ground before it.
-  const SignedDistanceField f = signedDistance(L, map.state().origin);
+  const GridGeometry grid{100, res, map.state().origin};
+  const SignedDistanceField f = signedDistance(grid, L.steppable);
   EXPECT_TRUE(f.any_free);
   EXPECT_LT(f.query(0.7, 0.0), 0.0);
   EXPECT_GT(f.query(1.0, 0.0), 0.0);
   EXPECT_GT(f.query(0.5, 0.0), 0.0);
   // Deterministic: a second run is bit-identical.
   const TerrainLayers L2 = analyseTerrain(map.state(), res);
-  const SignedDistanceField f2 = signedDistance(L2, map.state().origin);
+  const SignedDistanceField f2 = signedDistance(grid, L2.steppable);
   EXPECT_TRUE(bitIdentical(L.slope_deg, L2.slope_deg));
   EXPECT_TRUE(bitIdentical(L.roughness, L2.roughness));
   EXPECT_TRUE(bitIdentical(L.steppable, L2.steppable));
@@ -233,38 +269,88 @@ TEST(TerrainAnalysis, RejectsBadInput) {
   ElevationMapState bad;
   bad.height.assign(10, 0.0f);
   EXPECT_THROW(analyseTerrain(bad, 0.04), std::invalid_argument);
+  ElevationMapState odd = map.state();
+  odd.offset_y.pop_back();
+  EXPECT_THROW(analyseTerrain(odd, 0.04), std::invalid_argument);
 }
+
+// Unobserved cells take the height of the nearest observed cell; nothing observed gives 0.
+TEST(TerrainAnalysis, FilledHeightsComeFromTheNearestObservedCell) {
+  const int n = 20;
+  ElevationMapState s;
+  s.height.assign(n * n, std::numeric_limits<float>::quiet_NaN());
+  s.height[2 * n + 3] = 0.25f;    // (2, 3)
+  s.height[15 * n + 16] = -0.1f;  // (15, 16)
+  s.height[15 * n + 2] = 0.5f;    // (15, 2)
+  const TerrainLayers L = analyseTerrain(s, 0.04);
+  int checked = 0;
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const double d[3] = {std::hypot(r - 2, c - 3), std::hypot(r - 15, c - 16), std::hypot(r - 15, c - 2)};
+      const float h[3] = {0.25f, -0.1f, 0.5f};
+      const int k = static_cast<int>(std::min_element(d, d + 3) - d);
+      double second = 1e9;
+      for (int j = 0; j < 3; ++j)
+        if (j != k) second = std::min(second, d[j]);
+      const float f = L.centre_height[static_cast<std::size_t>(r) * n + c];
+      ASSERT_TRUE(std::isfinite(f));
+      if (second - d[k] < 1.0) continue;  // the 5x5 chamfer metric may pick either of two near-equidistant cells
+      EXPECT_EQ(f, h[k]) << r << ", " << c;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300);
+  ElevationMapState empty;
+  empty.height.assign(n * n, std::numeric_limits<float>::quiet_NaN());
+  for (float f : analyseTerrain(empty, 0.04).centre_height) EXPECT_EQ(f, 0.0f);
+}
+
 
 namespace {
 
-// Synthetic layers: all free except an axis-aligned obstacle block rows [r0, r1] x cols [c0, c1].
-TerrainLayers blockLayers(int n, int r0, int r1, int c0, int c1) {
-  TerrainLayers L;
-  L.size = n;
-  L.resolution = 0.04;
-  L.slope_deg.assign(n * n, 0.0f);
-  L.roughness.assign(n * n, 0.0f);
-  L.step_height.assign(n * n, 0.0f);
-  L.steppable.assign(n * n, 1);
+constexpr double kRes = 0.04;
+
+// All free except an axis-aligned obstacle block rows [r0, r1] x cols [c0, c1] (empty if r1 < r0).
+std::vector<std::uint8_t> blockMask(int n, int r0, int r1, int c0, int c1) {
+  std::vector<std::uint8_t> m(static_cast<std::size_t>(n) * n, 1);
   for (int r = r0; r <= r1; ++r)
-    for (int c = c0; c <= c1; ++c) L.steppable[r * n + c] = 0;
-  return L;
+    for (int c = c0; c <= c1; ++c) m[static_cast<std::size_t>(r) * n + c] = 0;
+  return m;
 }
 
-Eigen::Vector2d centreOf(const SignedDistanceField& f, int r, int c) {
-  return f.origin + f.resolution * Eigen::Vector2d(c - f.size / 2, r - f.size / 2);
+// Cells of the block inflated by a disc of k cells: centre within k cells of a block cell centre.
+bool inInflatedBlock(int r, int c, int r0, int r1, int c0, int c1, int k) {
+  const int dr = std::max({0, r0 - r, r - r1}), dc = std::max({0, c0 - c, c - c1});
+  return dr * dr + dc * dc <= k * k;
+}
+
+// Exact signed distance [cells] by brute force: + distance to the nearest obstacle cell for a free cell,
+// − distance to the nearest free cell for an obstacle cell (centre to centre).
+std::vector<double> bruteForceSdf(int n, const std::vector<bool>& obstacle) {
+  std::vector<double> d(static_cast<std::size_t>(n) * n, 0.0);
+  for (int i = 0; i < n * n; ++i) {
+    double best = 1e9;
+    for (int j = 0; j < n * n; ++j)
+      if (obstacle[j] != obstacle[i]) best = std::min(best, std::hypot(i / n - j / n, i % n - j % n));
+    d[i] = obstacle[i] ? -best : best;
+  }
+  return d;
+}
+
+SdfConfig sdfConfig(int dilation, double sigma = 0.0) {
+  SdfConfig c;
+  c.dilation_cells = dilation;
+  c.smoothing_sigma_cells = sigma;
+  return c;
 }
 
 }  // namespace
 
 TEST(SignedDistance, SingleBlockMatchesAnalyticDistance) {
   const int n = 40, r0 = 15, r1 = 22, c0 = 8, c1 = 17;
-  const TerrainLayers L = blockLayers(n, r0, r1, c0, c1);
-  const Eigen::Vector2d origin(0.3, -0.5);
-  const SignedDistanceField f = signedDistance(L, origin);
-  ASSERT_EQ(f.size, n);
+  const GridGeometry grid{n, kRes, {0.3, -0.5}};
+  const SignedDistanceField f = signedDistance(grid, blockMask(n, r0, r1, c0, c1), sdfConfig(0));
+  ASSERT_EQ(f.grid.size, n);
   EXPECT_TRUE(f.any_free);
-  const double res = f.resolution;
   double max_err = 0.0;
   for (int r = 0; r < n; ++r)
     for (int c = 0; c < n; ++c) {
@@ -277,30 +363,31 @@ TEST(SignedDistance, SingleBlockMatchesAnalyticDistance) {
         d = std::hypot(dr, dc);
       }
       const double v = f.value[r * n + c];
-      const double e = std::fabs(v - d * res);
+      const double e = std::fabs(v - d * kRes);
       max_err = std::max(max_err, e);
-      EXPECT_LT(e, 0.5 * res) << "cell (" << r << ", " << c << ")";
+      EXPECT_LT(e, 0.5 * kRes) << "cell (" << r << ", " << c << ")";
       EXPECT_EQ(v > 0, !obstacle) << "cell (" << r << ", " << c << ")";
+      EXPECT_EQ(f.obstacle[r * n + c], obstacle ? 1 : 0);
       // query at a cell centre returns the cell value
-      const Eigen::Vector2d p = centreOf(f, r, c);
+      const Eigen::Vector2d p = grid.cellCenter(r, c);
       EXPECT_NEAR(f.query(p.x(), p.y()), v, 1e-6);
     }
-  std::printf("[ sdf ] single block: max |sdf - analytic| %.3g m (%.3g cells)\n", max_err, max_err / res);
+  std::printf("[ sdf ] single block: max |sdf - analytic| %.3g m (%.3g cells)\n", max_err, max_err / kRes);
 
   // Zero crossing on the block boundary: midway between an obstacle and a free cell centre.
-  const Eigen::Vector2d left = 0.5 * (centreOf(f, 18, c0 - 1) + centreOf(f, 18, c0));
+  const Eigen::Vector2d left = 0.5 * (grid.cellCenter(18, c0 - 1) + grid.cellCenter(18, c0));
   EXPECT_NEAR(f.query(left.x(), left.y()), 0.0, 1e-6);
 
   // Gradient points away from the obstacle at free points near and far from it.
-  const Eigen::Vector2d lo = centreOf(f, r0, c0), hi = centreOf(f, r1, c1);
+  const Eigen::Vector2d lo = grid.cellCenter(r0, c0), hi = grid.cellCenter(r1, c1);
   int checked = 0;
   double min_cos = 1.0;
   for (int r = 0; r < n - 1; ++r)
     for (int c = 0; c < n - 1; ++c) {
-      const Eigen::Vector2d p = centreOf(f, r, c) + res * Eigen::Vector2d(0.3, 0.6);
+      const Eigen::Vector2d p = grid.cellCenter(r, c) + kRes * Eigen::Vector2d(0.3, 0.6);
       const Eigen::Vector2d q = p.cwiseMax(lo).cwiseMin(hi);  // nearest point of the obstacle centres' box
       const Eigen::Vector2d away = p - q;
-      if (away.norm() < 1.5 * res) continue;  // skip the band where the bilinear patch spans the boundary
+      if (away.norm() < 1.5 * kRes) continue;  // skip the band where the bilinear patch spans the boundary
       Eigen::Vector2d g;
       const double v = f.query(p.x(), p.y(), &g);
       EXPECT_GT(v, 0.0);
@@ -313,16 +400,66 @@ TEST(SignedDistance, SingleBlockMatchesAnalyticDistance) {
   EXPECT_GT(checked, 1000);
   // Inside the block the gradient points towards the nearest free boundary (value grows outward):
   Eigen::Vector2d g;
-  const Eigen::Vector2d in = centreOf(f, 18, c0 + 1) + res * Eigen::Vector2d(0.5, 0.0);
+  const Eigen::Vector2d in = grid.cellCenter(18, c0 + 1) + kRes * Eigen::Vector2d(0.5, 0.0);
   EXPECT_LT(f.query(in.x(), in.y(), &g), 0.0);
   EXPECT_LT(g.x(), 0.0);  // nearest free side is −x
 }
 
+// Inflation by 1 and 2 cells: the obstacle set is the block grown by the disc, and the field is the exact
+// signed distance of that set, within half a cell.
+TEST(SignedDistance, InflatedObstaclesMatchTheDiscDilation) {
+  const int n = 30, r0 = 10, r1 = 14, c0 = 8, c1 = 19;
+  const GridGeometry grid{n, kRes, {0.0, 0.0}};
+  const std::vector<std::uint8_t> mask = blockMask(n, r0, r1, c0, c1);
+  for (int k : {1, 2}) {
+    const SignedDistanceField f = signedDistance(grid, mask, sdfConfig(k));
+    std::vector<bool> inflated(static_cast<std::size_t>(n) * n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) inflated[r * n + c] = inInflatedBlock(r, c, r0, r1, c0, c1, k);
+    const std::vector<double> truth = bruteForceSdf(n, inflated);
+    double max_err = 0.0;
+    for (int i = 0; i < n * n; ++i) {
+      ASSERT_EQ(f.obstacle[i], inflated[i] ? 1 : 0) << "k " << k << " cell " << i;
+      max_err = std::max(max_err, std::fabs(f.value[i] - truth[i] * kRes));
+    }
+    std::printf("[ sdf ] block inflated by %d: max |sdf - exact| %.3g cells\n", k, max_err / kRes);
+    EXPECT_LT(max_err, 0.5 * kRes);
+    // The free side of the original boundary moved out by k cells: the cell k + 1 left of the block
+    // is one cell from the inflated set.
+    EXPECT_NEAR(f.value[12 * n + c0 - k - 1], kRes, 1e-6);
+  }
+}
+
+// Gaussian smoothing (BORDER_REPLICATE) keeps the zero crossing of a straight edge (the blurred step is
+// antisymmetric about it) and a linear stretch of the field, and is deterministic.
+TEST(SignedDistance, SmoothingKeepsStraightEdgesAndLinearStretches) {
+  const int n = 40;
+  const GridGeometry grid{n, kRes, {0.0, 0.0}};
+  const std::vector<std::uint8_t> mask = blockMask(n, 10, 29, 10, 29);
+  const SignedDistanceField raw = signedDistance(grid, mask, sdfConfig(0));
+  const SignedDistanceField f = signedDistance(grid, mask, sdfConfig(0, 1.0));
+  const SignedDistanceField f2 = signedDistance(grid, mask, sdfConfig(0, 1.0));
+  EXPECT_TRUE(bitIdentical(f.value, f2.value));
+  EXPECT_FALSE(bitIdentical(f.value, raw.value));
+  for (float v : f.value) ASSERT_TRUE(std::isfinite(v));
+  // Mid-edge crossing (row 19.5 between cols 9 and 10): still zero.
+  const Eigen::Vector2d mid = 0.5 * (grid.cellCenter(19, 9) + grid.cellCenter(20, 10));
+  EXPECT_NEAR(f.query(mid.x(), mid.y()), 0.0, 1e-6);
+  // Col 5, rows 16..23: the kernel (radius 4) sees only the linear stretch 10 − col of the free side.
+  for (int r = 16; r <= 23; ++r) EXPECT_NEAR(f.value[r * n + 5], raw.value[r * n + 5], 1e-6);
+  EXPECT_NEAR(raw.value[20 * n + 5], 5 * kRes, 1e-6);
+  // Near the edge the step is softened: |value| shrinks there.
+  EXPECT_LT(std::fabs(f.value[20 * n + 9]), std::fabs(raw.value[20 * n + 9]));
+  EXPECT_THROW(signedDistance(grid, mask, sdfConfig(0, -1.0)), std::invalid_argument);
+  EXPECT_THROW(signedDistance(grid, mask, sdfConfig(-1)), std::invalid_argument);
+}
+
 TEST(SignedDistance, QueriesOutsideTheGridClamp) {
   const int n = 20;
-  const SignedDistanceField f = signedDistance(blockLayers(n, 5, 9, 5, 9), Eigen::Vector2d(0.02, 0.02));
+  const GridGeometry grid{n, kRes, {0.02, 0.02}};
+  const SignedDistanceField f = signedDistance(grid, blockMask(n, 5, 9, 5, 9));
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d c00 = centreOf(f, 0, 0), cnn = centreOf(f, n - 1, n - 1);
+  const Eigen::Vector2d c00 = grid.cellCenter(0, 0), cnn = grid.cellCenter(n - 1, n - 1);
   const double pts[][2] = {{-1e6, -1e6}, {1e6, 1e6}, {-1e6, 1e6}, {c00.x() - 5.0, 0.1}, {nan, 0.0}, {0.0, nan},
                            {inf, -inf},  {nan, nan}, {1e300, -1e300}};
   for (const auto& p : pts) {
@@ -335,11 +472,18 @@ TEST(SignedDistance, QueriesOutsideTheGridClamp) {
   EXPECT_DOUBLE_EQ(f.query(1e6, 1e6), f.value[n * n - 1]);
   EXPECT_DOUBLE_EQ(f.query(c00.x() - 3.0, c00.y()), f.query(c00.x(), c00.y()));
   EXPECT_DOUBLE_EQ(f.query(cnn.x() + 3.0, cnn.y()), f.query(cnn.x(), cnn.y()));
+  int r, c;
+  EXPECT_FALSE(grid.cellOf(nan, 0.0, r, c));
+  EXPECT_FALSE(grid.cellOf(1e300, 0.0, r, c));
+  ASSERT_TRUE(grid.cellOf(cnn.x() + 0.49 * kRes, cnn.y() - 0.49 * kRes, r, c));
+  EXPECT_EQ(r, n - 1);
+  EXPECT_EQ(c, n - 1);
 }
 
 TEST(SignedDistance, NoSteppableCellGivesAnyFreeFalseAndFiniteQueries) {
   const int n = 30;
-  const SignedDistanceField f = signedDistance(blockLayers(n, 0, n - 1, 0, n - 1), Eigen::Vector2d::Zero());
+  const GridGeometry grid{n, kRes, {0.0, 0.0}};
+  const SignedDistanceField f = signedDistance(grid, blockMask(n, 0, n - 1, 0, n - 1));
   EXPECT_FALSE(f.any_free);
   for (float v : f.value) {
     EXPECT_TRUE(std::isfinite(v));
@@ -353,90 +497,61 @@ TEST(SignedDistance, NoSteppableCellGivesAnyFreeFalseAndFiniteQueries) {
   // An unobserved map analysed end to end: nothing steppable either.
   ElevationMap map;
   const TerrainLayers L = analyseTerrain(map.state(), map.config().resolution);
-  const SignedDistanceField e = signedDistance(L, map.state().origin);
+  const SignedDistanceField e = signedDistance({100, 0.04, map.state().origin}, L.steppable);
   EXPECT_FALSE(e.any_free);
   EXPECT_TRUE(std::isfinite(e.query(0.0, 0.0)));
 
+  // Inflation can take the last free cell away: a single free cell with dilation 1.
+  std::vector<std::uint8_t> one(static_cast<std::size_t>(n) * n, 0);
+  one[15 * n + 15] = 1;
+  EXPECT_TRUE(signedDistance(grid, one, sdfConfig(0)).any_free);
+  EXPECT_FALSE(signedDistance(grid, one, sdfConfig(1)).any_free);
+
   // And the opposite: everything free gives positive values everywhere.
-  TerrainLayers all = blockLayers(n, 0, -1, 0, -1);
-  const SignedDistanceField a = signedDistance(all, Eigen::Vector2d::Zero());
+  const SignedDistanceField a = signedDistance(grid, blockMask(n, 0, -1, 0, -1));
   EXPECT_TRUE(a.any_free);
   for (float v : a.value) EXPECT_GT(v, 0.0f);
 }
 
-
-TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
-  // Synthetic 30x30 map: z = 0.1 + 0.2·x − 0.1·y everywhere. Steppable: cols 0..19 (left of a wall at
-  // col 20); right of the wall rows 6..29; in row 0 a 3-cell island (cols 21..23) and a 4-cell
-  // collinear strip (cols 25..28); everything else blocked.
-  const int n = 30;
-  ElevationMapState s;
-  s.origin = {0.3, -0.2};
-  s.height.assign(n * n, 0.0f);
-  const double res = 0.04;
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c) {
-      const double x = s.origin.x() + (c - n / 2) * res, y = s.origin.y() + (r - n / 2) * res;
-      s.height[r * n + c] = static_cast<float>(0.1 + 0.2 * x - 0.1 * y);
-    }
-  TerrainLayers L = blockLayers(n, 0, n - 1, 20, 20);  // wall
-  for (int c = 21; c < n; ++c) L.steppable[5 * n + c] = 0;
-  for (int r = 0; r <= 4; ++r)
-    for (int c = 21; c < n; ++c) L.steppable[r * n + c] = (r == 0 && c <= 23) ? 1 : 0;
-  // A collinear strip of 4 cells in row 0 at cols 25..28: separated by col 24.
-  for (int c = 25; c <= 28; ++c) L.steppable[c] = 1;
-  const PlaneSegmentation seg = segmentPlanes(L, s);
-  ASSERT_EQ(seg.size, n);
-  // Components: left part (cols 0..19), island (3 cells, dropped), strip (4 cells), right part rows 6..29.
-  ASSERT_EQ(seg.planes.size(), 3u);
-  for (std::size_t i = 1; i < seg.planes.size(); ++i) EXPECT_LT(seg.planes[i - 1].label, seg.planes[i].label);
-  const Eigen::Vector3d truth = Eigen::Vector3d(-0.2, 0.1, 1.0).normalized();
-  const PlaneSegment& left = seg.planes[0];
-  EXPECT_EQ(left.cell_count, 20 * n);
-  EXPECT_FALSE(left.degenerate);
-  EXPECT_GT(left.normal.dot(truth), 1.0 - 1e-9);
-  EXPECT_LT(left.rms, 1e-6);
-  const PlaneSegment& strip = seg.planes[1];
-  EXPECT_EQ(strip.cell_count, 4);
-  EXPECT_TRUE(strip.degenerate);
-  EXPECT_GT(strip.normal.z(), 0.0);
-  // The strip runs along x: its plane contains the x direction of the true plane, (1, 0, 0.2).
-  EXPECT_NEAR(strip.normal.dot(Eigen::Vector3d(1.0, 0.0, 0.2).normalized()), 0.0, 1e-6);
-  const PlaneSegment& right = seg.planes[2];
-  EXPECT_EQ(right.cell_count, 9 * 24);
-  EXPECT_GT(right.normal.dot(truth), 1.0 - 1e-9);
-  EXPECT_EQ(seg.segment[0], 0);
-  EXPECT_EQ(seg.segment[21], -1);  // island dropped
-  EXPECT_EQ(seg.segment[20], -1);  // wall
-  std::printf("[ planes ] synthetic: %zu planes, normal error left %.2e rad right %.2e rad\n", seg.planes.size(),
-              std::acos(std::min(1.0, left.normal.dot(truth))), std::acos(std::min(1.0, right.normal.dot(truth))));
-}
-
-TEST(PlaneSegmentation, StepMapGivesGroundAndTop) {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  const TerrainModel model(terrainOf({plane(0.0), step}));
-  ElevationMap map;
-  mapFrames(model, map, {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
-  const TerrainLayers L = analyseTerrain(map.state(), map.config().resolution);
-  const PlaneSegmentation seg = segmentPlanes(L, map.state());
-  const PlaneSegment* ground = nullptr;
-  const PlaneSegment* top = nullptr;
-  for (const PlaneSegment& p : seg.planes) {
-    if (std::fabs(p.centroid.z()) < 0.02 && (!ground || p.cell_count > ground->cell_count)) ground = &p;
-    if (std::fabs(p.centroid.z() - 0.1) < 0.02 && (!top || p.cell_count > top->cell_count)) top = &p;
+// Obstacle heights: cells of the inflated obstacle set take the highest height within the disc plus the
+// margin; the rest keep their height.
+TEST(SignedDistance, ObstacleHeightsAreRaisedAndInflated) {
+  const int n = 12;
+  const GridGeometry grid{n, kRes, {0.0, 0.0}};
+  std::vector<float> h(static_cast<std::size_t>(n) * n, 0.1f);
+  h[5 * n + 5] = 0.3f;
+  std::vector<std::uint8_t> steppable(h.size(), 1);
+  steppable[5 * n + 5] = 0;  // a tall post
+  steppable[0] = 0;          // a low obstacle in the corner
+  SdfConfig c;               // dilation 1, margin 2 cm
+  const std::vector<float> o = obstacleHeights(signedDistance(grid, steppable, c), h, c);
+  EXPECT_FLOAT_EQ(o[5 * n + 5], 0.32f);
+  for (int d : {-1, 1}) {
+    EXPECT_FLOAT_EQ(o[(5 + d) * n + 5], 0.32f);
+    EXPECT_FLOAT_EQ(o[5 * n + 5 + d], 0.32f);
+    EXPECT_FLOAT_EQ(o[(5 + d) * n + 5 + d], 0.1f);  // diagonal: √2 > 1 cell, not inflated
   }
-  ASSERT_NE(ground, nullptr);
-  ASSERT_NE(top, nullptr);
-  std::printf("[ planes ] step 10cm: %zu planes; ground %d cells z %.4f tilt %.3f deg; top %d cells z %.4f tilt %.3f deg\n",
-              seg.planes.size(), ground->cell_count, ground->centroid.z(), std::acos(ground->normal.z()) / kDeg,
-              top->cell_count, top->centroid.z(), std::acos(top->normal.z()) / kDeg);
-  EXPECT_GE(ground->cell_count, 200);
-  EXPECT_GE(top->cell_count, 50);
-  EXPECT_LT(std::acos(std::min(1.0, ground->normal.z())), 1.0 * kDeg);
-  EXPECT_LT(std::acos(std::min(1.0, top->normal.z())), 1.0 * kDeg);
-  EXPECT_GT(top->centroid.x(), 0.7);
-  EXPECT_LT(top->centroid.x(), 1.3);
+  EXPECT_FLOAT_EQ(o[0], 0.12f);
+  EXPECT_FLOAT_EQ(o[1], 0.12f);
+  EXPECT_FLOAT_EQ(o[n + 1], 0.1f);
+  EXPECT_FLOAT_EQ(o[8 * n + 8], 0.1f);
+  // A step edge: the non-steppable edge cell holds a mix of both levels; every inflated cell next to the
+  // top stands the margin above the top.
+  std::vector<float> edge(h.size(), 0.0f);
+  std::vector<std::uint8_t> free_cells(h.size(), 1);
+  for (int r = 0; r < n; ++r) {
+    for (int col = 6; col < n; ++col) edge[r * n + col] = 0.1f;
+    edge[r * n + 6] = 0.06f;
+    free_cells[r * n + 6] = 0;
+  }
+  const std::vector<float> e = obstacleHeights(signedDistance(grid, free_cells, c), edge, c);
+  EXPECT_FLOAT_EQ(e[4 * n + 5], 0.08f);   // inflated, ground side: its disc holds 0, 0.06
+  EXPECT_FLOAT_EQ(e[4 * n + 6], 0.12f);   // the edge cell: the top next to it + margin
+  EXPECT_FLOAT_EQ(e[4 * n + 7], 0.12f);   // inflated, top side
+  EXPECT_FLOAT_EQ(e[4 * n + 8], 0.1f);    // free
+  c.dilation_cells = 0;
+  const std::vector<float> o0 = obstacleHeights(signedDistance(grid, steppable, c), h, c);
+  EXPECT_FLOAT_EQ(o0[5 * n + 5], 0.32f);
+  EXPECT_FLOAT_EQ(o0[5 * n + 6], 0.1f);
+  EXPECT_THROW(obstacleHeights(signedDistance(grid, steppable, c), std::vector<float>(3), c), std::invalid_argument);
 }

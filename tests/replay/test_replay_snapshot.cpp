@@ -87,6 +87,77 @@ TEST_F(Cli, ResumedMpcRunContinuesBitExactly) {
   EXPECT_EQ(tail(*a, 701300000).size(), b->messages().size());
 }
 
+TEST_F(Cli, ReplayReproducesThePerceptionStack) {
+  // Estimator, perception (map, steppability, planes, SDF) and the MPC, open loop
+  // from the recorded depth images, sensors and timing.
+  const std::string log = tmp("perceive.mcap"), again = tmp("replayed.mcap");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/perceive_step.yaml --duration 0.8 --quiet --record " + log).code, 0);
+  const Result r = sh(kTerrace + " replay " + log + " --record " + again);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(sh(kTerrace + " verify " + again + " --golden " + log).code, 0);
+}
+
+TEST_F(Cli, ResumedPerceptionRunContinuesBitExactly) {
+  // The snapshot carries the elevation map, the cameras' noise streams and the
+  // perception task's bookkeeping.
+  const std::string full = tmp("full.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
+  const std::string scenario = kSource + "/scenarios/perceive_step.yaml --duration 1.2";
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --snapshot-at 0.6013 --snapshot " + snap).code, 0);
+  ASSERT_EQ(sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed).code, 0);
+  const auto a = LogFile::load(full);
+  const auto b = LogFile::load(resumed);
+  ASSERT_TRUE(a->complete() && b->complete());
+  EXPECT_EQ(a->hash(), b->hash());
+  EXPECT_EQ(tail(*a, 601300000).size(), b->messages().size());
+}
+
+TEST_F(Cli, ExportWritesAMapLayerAsCsvAndPng) {
+  const std::string log = tmp("perceive.mcap"), csv = tmp("elevation.csv"), png = tmp("sdf.png");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/perceive_step.yaml --duration 0.5 --quiet --record " + log).code, 0);
+  const std::string map = " --channel /perception/map --layer ";
+  Result r = sh(kTerrace + " export " + log + map + "elevation --format csv --time 0.3 -o " + csv);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_NE(line.find("# layer=elevation channel=/perception/map log_time_ns=225000000 rows=100 cols=100 cell_x=0.04"),
+            std::string::npos)
+      << line;  // the grid of update 4 (200 ms), visible at 225 ms
+  int rows = 0, finite = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::stringstream cells(line);
+    std::string v;
+    int cols = 0;
+    while (std::getline(cells, v, ',')) ++cols, finite += v != "nan";
+    EXPECT_EQ(cols, 100);
+  }
+  EXPECT_EQ(rows, 100);
+  EXPECT_GT(finite, 1000);
+  r = sh(kTerrace + " export " + log + map + "sdf --format png -o " + png);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream p(png, std::ios::binary);
+  std::string head(24, '\0');
+  p.read(head.data(), 24);
+  EXPECT_EQ(head.substr(1, 3), "PNG");
+  const auto be32 = [&](int at) {
+    return (static_cast<unsigned char>(head[at]) << 24) | (static_cast<unsigned char>(head[at + 1]) << 16) |
+           (static_cast<unsigned char>(head[at + 2]) << 8) | static_cast<unsigned char>(head[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 400);  // IHDR width: 4 pixels a cell
+  EXPECT_EQ(be32(20), 400);
+  // Bad requests name what is wrong and exit 2.
+  r = sh(kTerrace + " export " + log + map + "bogus --format csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("has no layer 'bogus'; it has: elevation variance"), std::string::npos) << r.out;
+  r = sh(kTerrace + " export " + log + " --channel /sensors/imu --layer elevation --format csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("needs a foxglove.Grid channel"), std::string::npos) << r.out;
+  EXPECT_EQ(sh(kTerrace + " export " + log + map + "sdf --format png").code, 2);  // png needs -o
+  EXPECT_EQ(sh(kTerrace + " export " + log + " --channel /sensors/imu --format png").code, 2);
+}
+
 TEST_F(Cli, InfeasibleCommandIsReportedNotACrash) {
   // 5 m/s is beyond this robot: the run completes, the SQP's non-convergence is
   // logged and counted, and the log still replays bit for bit.

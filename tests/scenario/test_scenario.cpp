@@ -87,3 +87,30 @@ TEST(Scenario, MissingFileIsAnError) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/x.yaml: cannot open scenario file");
   }
 }
+
+TEST(Scenario, PerceptionSectionParsesAndRejectsBadCameras) {
+  const std::string cams = "perception:\n  max_step_height: 0.12\n  map_every: 2\n  cameras:\n"
+                           "    - {name: front, position: [0.3, 0, 0.05], rpy_deg: [0, 35, 0], width: 80}\n"
+                           "    - {name: rear, rpy_deg: [0, 35, 180], dropout: 0.02}\n";
+  const Scenario s = parseScenario("dir/s.yaml", kGood + cams);
+  ASSERT_TRUE(s.perception.enabled);
+  ASSERT_EQ(s.perception.cameras.size(), 2u);
+  EXPECT_EQ(s.perception.cameras[0].width, 80);
+  EXPECT_EQ(s.perception.cameras[1].rpy_deg[2], 180);
+  EXPECT_EQ(s.perception.cameras[1].dropout, 0.02);
+  EXPECT_EQ(s.perception.max_step_height, 0.12);
+  EXPECT_EQ(s.perception.max_slope_deg, 30.0);  // the seed's default
+  EXPECT_EQ(s.perception.map_every, 2);
+  EXPECT_FALSE(parseScenario("dir/s.yaml", kGood).perception.enabled);
+
+  EXPECT_EQ(errorOf(kGood + "perception:\n  cameras: []\n"),
+            "dir/s.yaml:15: perception.cameras: expected a list of at least one camera");
+  EXPECT_EQ(errorOf(kGood + "perception:\n  cameras:\n    - {name: a}\n    - {name: a}\n"),
+            "dir/s.yaml:17: perception.cameras[1].name: duplicate camera name");
+  EXPECT_EQ(errorOf(kGood + "perception:\n  cameras:\n    - {name: Front}\n"),
+            "dir/s.yaml:16: perception.cameras[0].name: expected lower-case letters, digits and '_' (it names a topic)");
+  EXPECT_EQ(errorOf(kGood + "perception:\n  cameras:\n    - {name: a, near: 2, far: 1}\n"),
+            "dir/s.yaml:16: perception.cameras[0].far: must be greater than near");
+  EXPECT_EQ(errorOf(kGood + "perception:\n  cameras:\n    - {name: a, fov: 3}\n"),
+            "dir/s.yaml:16: perception.cameras[0].fov: unknown key");
+}

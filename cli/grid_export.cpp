@@ -1,0 +1,178 @@
+#include "cli/grid_export.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "engine/msgs/foxglove/Grid.pb.h"
+
+namespace terrace {
+namespace {
+
+using Field = foxglove::PackedElementField;
+
+int fieldBytes(Field::NumericType t) {
+  switch (t) {
+    case Field::UINT8:
+    case Field::INT8: return 1;
+    case Field::UINT16:
+    case Field::INT16: return 2;
+    case Field::UINT32:
+    case Field::INT32:
+    case Field::FLOAT32: return 4;
+    case Field::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+template <class T>
+double readAs(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return static_cast<double>(v);
+}
+
+double readField(const char* p, Field::NumericType t) {
+  switch (t) {
+    case Field::UINT8: return readAs<std::uint8_t>(p);
+    case Field::INT8: return readAs<std::int8_t>(p);
+    case Field::UINT16: return readAs<std::uint16_t>(p);
+    case Field::INT16: return readAs<std::int16_t>(p);
+    case Field::UINT32: return readAs<std::uint32_t>(p);
+    case Field::INT32: return readAs<std::int32_t>(p);
+    case Field::FLOAT32: return readAs<float>(p);
+    default: return readAs<double>(p);
+  }
+}
+
+// cli/png_writer.cpp's entry point, from terrace_png.so beside the executable.
+using WritePng = int (*)(const char*, const std::uint8_t*, int, int, char*, int);
+WritePng loadPngWriter(std::string& why) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string module = (exe.parent_path() / "terrace_png.so").string();
+  void* lib = ec ? nullptr : dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!lib) {
+    why = "cannot load the PNG writer " + module + ": " + (ec ? ec.message() : std::string(dlerror()));
+    return nullptr;
+  }
+  auto fn = reinterpret_cast<WritePng>(dlsym(lib, "terrace_write_png"));
+  if (!fn) why = module + " lacks terrace_write_png";
+  return fn;
+}
+
+int fail(const std::string& what, int code) {
+  std::cerr << "terrace export: " << what << "\n";
+  return code;
+}
+
+}  // namespace
+
+int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOptions& o) {
+  if (ch.schema_name != "foxglove.Grid")
+    return fail(ch.topic + " is a " + ch.schema_name + " channel; --layer needs a foxglove.Grid channel", kExitBadInput);
+  if (o.format != "csv" && o.format != "png") return fail("--layer writes --format csv or png", kExitBadInput);
+  if (o.format == "png" && o.output.empty()) return fail("--format png needs --output FILE", kExitBadInput);
+  const LogMessage* pick = nullptr;
+  for (const LogMessage& m : log.messages()) {
+    if (m.channel != ch.id) continue;
+    if (o.time_s && static_cast<double>(m.log_time) > *o.time_s * 1e9) break;
+    pick = &m;
+  }
+  if (!pick) return fail(ch.topic + " has no message" + (o.time_s ? " at or before the --time given" : ""), kExitBadInput);
+  foxglove::Grid g;
+  if (!g.ParseFromString(pick->data))
+    return fail("cannot decode " + ch.topic + " message " + std::to_string(pick->sequence), kExitBadLog);
+  const Field* field = nullptr;
+  std::string names;
+  for (const Field& f : g.fields()) {
+    names += " " + f.name();
+    if (f.name() == o.layer) field = &f;
+  }
+  if (!field) return fail(ch.topic + " has no layer '" + o.layer + "'; it has:" + names, kExitBadInput);
+  const std::uint64_t cols = g.column_count(), stride = g.cell_stride(), row_stride = g.row_stride();
+  const int bytes = fieldBytes(field->type());
+  const std::string where = ch.topic + " message " + std::to_string(pick->sequence);
+  if (cols == 0 || bytes == 0 || field->offset() + bytes > stride || row_stride < cols * stride || g.data().size() % row_stride != 0)
+    return fail(where + ": inconsistent grid (column_count, strides, field '" + o.layer + "' or data size)", kExitBadLog);
+  const std::uint64_t rows = g.data().size() / row_stride;
+
+  std::vector<double> v(rows * cols);
+  for (std::uint64_t r = 0; r < rows; ++r)
+    for (std::uint64_t c = 0; c < cols; ++c)
+      v[r * cols + c] = readField(g.data().data() + r * row_stride + c * stride + field->offset(), field->type());
+
+  if (o.format == "csv") {
+    std::ofstream file;
+    if (!o.output.empty()) {
+      file.open(o.output, std::ios::trunc);
+      if (!file) return fail("cannot write " + o.output, kExitBadInput);
+    }
+    std::ostream& os = o.output.empty() ? std::cout : file;
+    char head[512];
+    std::snprintf(head, sizeof head,
+                  "# layer=%s channel=%s log_time_ns=%lld rows=%llu cols=%llu cell_x=%.17g cell_y=%.17g corner_x=%.17g "
+                  "corner_y=%.17g (row 0 = lowest y, column 0 = lowest x)\n",
+                  o.layer.c_str(), ch.topic.c_str(), static_cast<long long>(pick->log_time), static_cast<unsigned long long>(rows),
+                  static_cast<unsigned long long>(cols), g.cell_size().x(), g.cell_size().y(), g.pose().position().x(),
+                  g.pose().position().y());
+    os << head;
+    char cell[32];
+    for (std::uint64_t r = 0; r < rows; ++r) {
+      for (std::uint64_t c = 0; c < cols; ++c) {
+        const double x = v[r * cols + c];
+        if (std::isnan(x)) std::snprintf(cell, sizeof cell, "nan");
+        else std::snprintf(cell, sizeof cell, "%.9g", x);
+        os << (c ? "," : "") << cell;
+      }
+      os << "\n";
+    }
+    return os ? kExitOk : fail("write failed: " + o.output, kExitBadInput);
+  }
+
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  cv::Mat gray(static_cast<int>(rows), static_cast<int>(cols), CV_8UC1), mask(gray.size(), CV_8UC1);
+  for (std::uint64_t r = 0; r < rows; ++r)
+    for (std::uint64_t c = 0; c < cols; ++c) {
+      const double x = v[r * cols + c];
+      const int img_row = static_cast<int>(rows - 1 - r);  // +y up
+      const bool ok = std::isfinite(x);
+      mask.at<std::uint8_t>(img_row, static_cast<int>(c)) = ok ? 255 : 0;
+      gray.at<std::uint8_t>(img_row, static_cast<int>(c)) =
+          !ok || hi <= lo ? 0 : static_cast<std::uint8_t>(std::lround(255.0 * (x - lo) / (hi - lo)));
+    }
+  cv::Mat colour;
+  cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
+  colour.setTo(cv::Scalar(0, 0, 0), mask == 0);
+  cv::Mat big;
+  cv::resize(colour, big, cv::Size(), 4, 4, cv::INTER_NEAREST);
+  std::string why;
+  const WritePng write = loadPngWriter(why);
+  if (!write) return fail(why, kExitBadInput);
+  char error[512] = "";
+  if (write(o.output.c_str(), big.ptr<std::uint8_t>(), big.cols, big.rows, error, sizeof error) != 0)
+    return fail("cannot write " + o.output + ": " + error, kExitBadInput);
+  if (std::isfinite(lo))
+    std::printf("%s: layer %s at %.3f s, %llu x %llu cells, colour range %.6g .. %.6g (NaN black)\n", o.output.c_str(),
+                o.layer.c_str(), static_cast<double>(pick->log_time) * 1e-9, static_cast<unsigned long long>(cols),
+                static_cast<unsigned long long>(rows), lo, hi);
+  else
+    std::printf("%s: layer %s at %.3f s has no finite value (all black)\n", o.output.c_str(), o.layer.c_str(),
+                static_cast<double>(pick->log_time) * 1e-9);
+  return kExitOk;
+}
+
+}  // namespace terrace

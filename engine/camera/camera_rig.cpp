@@ -1,0 +1,90 @@
+#include "engine/camera/camera_rig.hpp"
+
+#include <cstring>
+
+#include "engine/camera/terrain_mesh.hpp"
+#include "engine/core/archive.hpp"
+#include "engine/core/rng.hpp"
+
+namespace terrace {
+
+std::vector<CameraMount> cameraMounts(const PerceptionSpec& spec) {
+  // Camera body (x forward, y left, z up) <- optical (z forward, x right, y down).
+  Eigen::Matrix3d body_R_optical;
+  body_R_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  std::vector<CameraMount> out;
+  for (const CameraSpec& c : spec.cameras) {
+    CameraMount m;
+    m.name = c.name;
+    m.topic = "/sensors/depth/" + c.name;
+    const double d = M_PI / 180.0;
+    const Eigen::Matrix3d base_R_body = (Eigen::AngleAxisd(c.rpy_deg[2] * d, Eigen::Vector3d::UnitZ()) *
+                                         Eigen::AngleAxisd(c.rpy_deg[1] * d, Eigen::Vector3d::UnitY()) *
+                                         Eigen::AngleAxisd(c.rpy_deg[0] * d, Eigen::Vector3d::UnitX()))
+                                            .toRotationMatrix();
+    m.base_T_camera.linear() = base_R_body * body_R_optical;
+    m.base_T_camera.translation() = Eigen::Vector3d(c.position[0], c.position[1], c.position[2]);
+    m.intrinsics = CameraIntrinsics::fromFov(c.width, c.height, c.hfov_deg, c.vfov_deg, c.near, c.far);
+    m.noise.stddev_per_m2 = c.noise_stddev_per_m2;
+    m.noise.dropout = c.dropout;
+    out.push_back(m);
+  }
+  return out;
+}
+
+foxglove::RawImage depthImageMessage(const CameraMount& mount, Time t, const std::vector<float>& depth) {
+  foxglove::RawImage m;
+  m.mutable_timestamp()->set_seconds(t / kSecond);
+  m.mutable_timestamp()->set_nanos(static_cast<std::int32_t>(t % kSecond));
+  m.set_frame_id(mount.name);
+  m.set_width(static_cast<std::uint32_t>(mount.intrinsics.width));
+  m.set_height(static_cast<std::uint32_t>(mount.intrinsics.height));
+  m.set_encoding("32FC1");
+  m.set_step(static_cast<std::uint32_t>(mount.intrinsics.width * sizeof(float)));
+  // x86-64 and every supported target are little-endian, as 32FC1 requires.
+  m.set_data(reinterpret_cast<const char*>(depth.data()), depth.size() * sizeof(float));
+  return m;
+}
+
+bool depthFromMessage(const foxglove::RawImage& msg, const CameraMount& mount, std::vector<float>& depth, std::string& why) {
+  const auto W = static_cast<std::uint32_t>(mount.intrinsics.width), H = static_cast<std::uint32_t>(mount.intrinsics.height);
+  if (msg.encoding() != "32FC1") why = "encoding '" + msg.encoding() + "' (expected 32FC1)";
+  else if (msg.width() != W || msg.height() != H)
+    why = "size " + std::to_string(msg.width()) + "x" + std::to_string(msg.height()) + " (expected " + std::to_string(W) + "x" +
+          std::to_string(H) + ")";
+  else if (msg.step() != W * sizeof(float)) why = "step " + std::to_string(msg.step());
+  else if (msg.data().size() != static_cast<std::size_t>(W) * H * sizeof(float))
+    why = "data of " + std::to_string(msg.data().size()) + " bytes";
+  else {
+    depth.resize(static_cast<std::size_t>(W) * H);
+    std::memcpy(depth.data(), msg.data().data(), msg.data().size());
+    return true;
+  }
+  return false;
+}
+
+CameraRig::CameraRig(const TerrainModel& terrain, const std::vector<CameraMount>& mounts, std::uint64_t seed) : mounts_(mounts) {
+  const TriangleMesh mesh = terrainMesh(terrain);
+  for (std::size_t i = 0; i < mounts_.size(); ++i)
+    cameras_.push_back(std::make_unique<DepthCamera>(mesh, mounts_[i].intrinsics, mounts_[i].noise, deriveSeed(seed, "camera/" + mounts_[i].name)));
+}
+
+void CameraRig::render(const Eigen::Isometry3d& world_T_base, Time t, std::vector<foxglove::RawImage>& images) {
+  images.clear();
+  for (std::size_t i = 0; i < mounts_.size(); ++i) {
+    cameras_[i]->render(world_T_base * mounts_[i].base_T_camera, depth_);
+    images.push_back(depthImageMessage(mounts_[i], t, depth_));
+  }
+}
+
+void CameraRig::save(ArchiveWriter& out) const {
+  out.tag("CameraRig");
+  for (const auto& c : cameras_) c->save(out);
+}
+
+void CameraRig::load(ArchiveReader& in) {
+  in.tag("CameraRig");
+  for (const auto& c : cameras_) c->load(in);
+}
+
+}  // namespace terrace

@@ -1,0 +1,226 @@
+#include "engine/harness/perception_task.hpp"
+
+#include <xxhash.h>
+
+#include <cstring>
+
+#include "engine/core/archive.hpp"
+#include "engine/robot/kinematics.hpp"
+
+namespace terrace {
+
+const std::array<MapLayer, 11> kMapLayers = {{
+    {"elevation", "m, NaN = unobserved"},
+    {"variance", "m^2"},
+    {"update_age", "s since the cell's last update, NaN = never"},
+    {"slope", "deg"},
+    {"roughness", "m"},
+    {"step_height", "m"},
+    {"sdf", "m, > 0 free"},
+    {"obstacle_height", "m, obstacles raised by the vertical margin"},
+    {"segment", "plane index, -1 = none"},
+    {"steppable", "0/1 before plane refinement"},
+    {"refined_steppable", "0/1 cells of a kept plane"},
+}};
+
+PerceptionConfig perceptionConfig(const PerceptionSpec& spec) {
+  PerceptionConfig c;
+  c.steppability.max_slope_deg = spec.max_slope_deg;
+  c.steppability.max_roughness = spec.max_roughness;
+  c.steppability.max_step = spec.max_step_height;
+  c.sdf.vertical_margin = spec.sdf_vertical_margin;
+  c.sdf.dilation_cells = spec.sdf_dilation_cells;
+  c.sdf.smoothing_sigma_cells = spec.sdf_smoothing_sigma;
+  c.nominal_height = spec.nominal_height;
+  return c;
+}
+
+foxglove::Grid mapGrid(const PerceptionSnapshot& s) {
+  using Field = foxglove::PackedElementField;
+  foxglove::Grid g;
+  g.mutable_timestamp()->set_seconds(s.stamp / kSecond);
+  g.mutable_timestamp()->set_nanos(static_cast<std::int32_t>(s.stamp % kSecond));
+  g.set_frame_id("world");
+  const GridGeometry& grid = s.grid;
+  const Eigen::Vector2d corner = grid.cellCenter(0, 0) - Eigen::Vector2d::Constant(0.5 * grid.resolution);
+  g.mutable_pose()->mutable_position()->set_x(corner.x());
+  g.mutable_pose()->mutable_position()->set_y(corner.y());
+  g.mutable_pose()->mutable_position()->set_z(0.0);
+  g.mutable_pose()->mutable_orientation()->set_w(1.0);
+  g.set_column_count(static_cast<std::uint32_t>(grid.size));
+  g.mutable_cell_size()->set_x(grid.resolution);
+  g.mutable_cell_size()->set_y(grid.resolution);
+  // Eight float32 layers, the segment as int32, two uint8 masks (kMapLayers order).
+  std::uint32_t offset = 0;
+  for (std::size_t i = 0; i < kMapLayers.size(); ++i) {
+    Field* f = g.add_fields();
+    f->set_name(kMapLayers[i].name);
+    f->set_offset(offset);
+    const bool mask = i >= 9, segment = i == 8;
+    f->set_type(mask ? Field::UINT8 : segment ? Field::INT32 : Field::FLOAT32);
+    offset += mask ? 1 : 4;
+  }
+  const std::uint32_t stride = offset;
+  g.set_cell_stride(stride);
+  g.set_row_stride(stride * static_cast<std::uint32_t>(grid.size));
+  std::string data(grid.cells() * stride, '\0');
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t c = 0; c < grid.cells(); ++c) {
+    const std::int64_t updated = s.map.update_time[c];
+    const float floats[8] = {s.map.height[c],
+                             s.map.variance[c],
+                             updated < 0 ? nan : static_cast<float>(static_cast<double>(s.stamp - updated) * 1e-9),
+                             s.terrain.slope_deg[c],
+                             s.terrain.roughness[c],
+                             s.terrain.step_height[c],
+                             s.sdf.value[c],
+                             s.obstacle_height[c]};
+    char* cell = data.data() + c * stride;
+    std::memcpy(cell, floats, sizeof floats);  // little-endian, as the schema requires
+    const std::int32_t segment = s.planes.segment[c];
+    std::memcpy(cell + 32, &segment, 4);
+    cell[36] = static_cast<char>(s.terrain.steppable[c]);
+    cell[37] = static_cast<char>(s.planes.refined_steppable[c]);
+  }
+  g.set_data(std::move(data));
+  return g;
+}
+
+std::vector<std::string> perceptionFlagNames(std::uint32_t status) {
+  static const std::pair<std::uint32_t, const char*> names[] = {
+      {PerceptionStatus::NO_POINTS, "no_points"},       {PerceptionStatus::INVALID_POINTS, "invalid_points"},
+      {PerceptionStatus::POINTS_OUTSIDE_MAP, "points_outside_map"}, {PerceptionStatus::MAP_STALE, "map_stale"},
+      {PerceptionStatus::NO_STEPPABLE, "no_steppable"}, {PerceptionStatus::NO_PLANES, "no_planes"},
+      {PerceptionStatus::MAP_EMPTY, "map_empty"}};
+  std::vector<std::string> out;
+  for (const auto& [bit, name] : names)
+    if (status & bit) out.push_back(name);
+  return out;
+}
+
+PerceptionTask::PerceptionTask(const RobotModel& model, const PerceptionSpec& spec, const PerceptionTopics& topics)
+    : model_(model),
+      mounts_(cameraMounts(spec)),
+      topics_(topics),
+      pipeline_(perceptionConfig(spec)),
+      map_every_(spec.map_every),
+      last_image_(mounts_.size(), -1),
+      depth_(mounts_.size()),
+      points_(mounts_.size()) {}
+
+bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen::Vector2d, 4>& feet) const {
+  const auto fill = [&](const auto& position, const auto& orientation) {
+    T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(position.Get(0), position.Get(1), position.Get(2));
+    T.linear() = Eigen::Quaterniond(orientation.Get(0), orientation.Get(1), orientation.Get(2), orientation.Get(3))
+                     .normalized()
+                     .toRotationMatrix();
+  };
+  if (topics_.pose_is_estimate) {
+    const EstimatedState* e = bus.latest<EstimatedState>(topics_.pose);
+    if (!e || e->base_position_size() != 3 || e->base_orientation_size() != 4 || e->foot_position_size() != 12) return false;
+    fill(e->base_position(), e->base_orientation());
+    for (int leg = 0; leg < 4; ++leg) feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
+    return true;
+  }
+  const GroundTruth* g = bus.latest<GroundTruth>(topics_.pose);
+  if (!g || g->base_position_size() != 3 || g->base_orientation_size() != 4 || g->joint_position_size() != kNumJoints)
+    return false;
+  fill(g->base_position(), g->base_orientation());
+  JointVector q;
+  for (int i = 0; i < kNumJoints; ++i) q[i] = g->joint_position(i);
+  for (int leg = 0; leg < 4; ++leg) feet[leg] = (T * footPosition(model_, q, leg)).head<2>();
+  return true;
+}
+
+void PerceptionTask::run(TaskContext& ctx) {
+  const Bus& bus = ctx.bus();
+  Eigen::Isometry3d world_T_base;
+  std::array<Eigen::Vector2d, 4> feet;
+  if (!pose(bus, world_T_base, feet)) return;  // no pose yet: nothing to place points with
+
+  std::vector<CloudView> clouds;
+  struct {
+    std::uint32_t used = 0, rejected = 0;
+    std::string problem;
+  } images;
+  for (std::size_t i = 0; i < mounts_.size(); ++i) {
+    const foxglove::RawImage* img = bus.latest<foxglove::RawImage>(topics_.depth[i]);
+    if (!img) continue;
+    const Time stamp = img->timestamp().seconds() * kSecond + img->timestamp().nanos();
+    if (stamp <= last_image_[i]) continue;
+    last_image_[i] = stamp;
+    std::string why;
+    if (!depthFromMessage(*img, mounts_[i], depth_[i], why)) {
+      ++images.rejected;
+      if (images.problem.empty()) images.problem = mounts_[i].topic + ": " + why;
+      continue;
+    }
+    depthPointCloud(mounts_[i].intrinsics, depth_[i], points_[i]);
+    clouds.push_back({world_T_base * mounts_[i].base_T_camera, &points_[i]});
+    ++images.used;
+  }
+  const std::shared_ptr<const PerceptionSnapshot> snap = pipeline_.update(ctx.now(), world_T_base.translation().head<2>(), clouds);
+
+  const foxglove::Grid grid = mapGrid(*snap);
+  const XXH128_hash_t h = XXH3_128bits(grid.data().data(), grid.data().size());
+  PerceptionOutput msg;
+  msg.set_stamp_ns(snap->stamp);
+  msg.set_status(snap->status);
+  for (const std::string& f : perceptionFlagNames(snap->status)) msg.add_flags(f);
+  msg.set_points_in(static_cast<std::uint32_t>(snap->counters.points_in));
+  msg.set_points_fused(static_cast<std::uint32_t>(snap->counters.points_fused));
+  msg.set_points_invalid(static_cast<std::uint32_t>(snap->counters.points_invalid));
+  msg.set_points_outside(static_cast<std::uint32_t>(snap->counters.points_outside));
+  msg.set_points_rejected(static_cast<std::uint32_t>(snap->counters.points_rejected));
+  std::uint32_t observed = 0, steppable = 0;
+  for (std::size_t c = 0; c < snap->grid.cells(); ++c) {
+    observed += std::isfinite(snap->map.height[c]);
+    steppable += snap->planes.refined_steppable[c];
+  }
+  msg.set_observed_cells(observed);
+  msg.set_steppable_cells(steppable);
+  msg.set_any_free(snap->sdf.any_free);
+  msg.set_torso_reference_height(snap->torsoReferenceHeight(feet));
+  for (const PlaneSegment& p : snap->planes.planes) {
+    PlaneRegion* r = msg.add_planes();
+    r->set_label(p.label);
+    r->set_cell_count(static_cast<std::uint32_t>(p.cell_count));
+    for (int i = 0; i < 3; ++i) r->add_normal(p.normal[i]), r->add_centroid(p.centroid[i]);
+    r->set_rms(p.rms);
+    for (const Eigen::Vector2d& v : p.boundary) r->add_boundary(v.x()), r->add_boundary(v.y());
+    for (const ConvexPolygon& poly : p.polygons) {
+      ConvexRegion* c = r->add_regions();
+      for (Eigen::Index row = 0; row < poly.A.rows(); ++row) {
+        c->add_a(poly.A(row, 0));
+        c->add_a(poly.A(row, 1));
+        c->add_b(poly.b(row));
+      }
+    }
+  }
+  msg.add_map_origin(snap->grid.origin.x());
+  msg.add_map_origin(snap->grid.origin.y());
+  msg.set_layers_hash_high(h.high64);
+  msg.set_layers_hash_low(h.low64);
+  msg.set_images_used(images.used);
+  msg.set_images_rejected(images.rejected);
+  msg.set_problem(images.problem);
+  if (updates_++ % static_cast<std::uint64_t>(map_every_) == 0) ctx.publish(topics_.map, grid);
+  ctx.publish(topics_.snapshot, msg);
+}
+
+void PerceptionTask::save(ArchiveWriter& out) const {
+  out.tag("perception");
+  pipeline_.save(out);
+  out.u64(updates_);
+  for (Time t : last_image_) out.i64(t);
+}
+
+void PerceptionTask::load(ArchiveReader& in) {
+  in.tag("perception");
+  pipeline_.load(in);
+  updates_ = in.u64();
+  for (Time& t : last_image_) t = in.i64();
+}
+
+}  // namespace terrace

@@ -1,0 +1,74 @@
+#pragma once
+// The stack's perception task (20 Hz; seed §67.2 perception thread): the
+// newest depth image of every camera and the robot's pose in, one perception
+// update out, published at start + modelled latency as two messages of the
+// same stamp, delivered at the same instant (the seed's double buffer):
+//   /perception/map       foxglove.Grid — every cell layer (see kMapLayers),
+//                         every perception.map_every-th update
+//   /perception/snapshot  terrace.PerceptionOutput — status, counters,
+//                         planes with convex foothold regions, torso reference
+//                         height, and the XXH3-128 of the grid's cell data.
+// Pose: the estimated base pose (/estimation/state) when the stack has an
+// estimator, otherwise the simulator's (/sim/ground_truth). An image is fused
+// once: images not newer than the last fused one of their camera are skipped.
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/camera/camera_rig.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/msgs/foxglove/Grid.pb.h"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/perception/perception_pipeline.hpp"
+#include "engine/robot/robot_model.hpp"
+
+namespace terrace {
+
+PerceptionConfig perceptionConfig(const PerceptionSpec& spec);
+
+// The cell layers of /perception/map, in field order.
+struct MapLayer {
+  const char* name;
+  const char* unit;
+};
+extern const std::array<MapLayer, 11> kMapLayers;
+
+// The grid message of a snapshot (frame "world", pose = the outer corner of cell (0, 0)).
+foxglove::Grid mapGrid(const PerceptionSnapshot& s);
+// Names of the set PerceptionStatus bits.
+std::vector<std::string> perceptionFlagNames(std::uint32_t status);
+
+struct PerceptionTopics {
+  std::vector<TopicId> depth;  // one per camera, in mount order
+  TopicId pose = 0;            // /estimation/state or /sim/ground_truth
+  bool pose_is_estimate = true;
+  TopicId map = 0, snapshot = 0;  // outputs
+};
+
+class PerceptionTask {
+ public:
+  PerceptionTask(const RobotModel& model, const PerceptionSpec& spec, const PerceptionTopics& topics);
+
+  void run(TaskContext& ctx);
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+
+ private:
+  // Pose (world <- base) and foot x-y of the newest pose message; false before the first.
+  bool pose(const Bus& bus, Eigen::Isometry3d& world_T_base, std::array<Eigen::Vector2d, 4>& feet) const;
+
+  const RobotModel& model_;
+  std::vector<CameraMount> mounts_;
+  PerceptionTopics topics_;
+  PerceptionPipeline pipeline_;
+  int map_every_;
+  std::uint64_t updates_ = 0;
+  std::vector<Time> last_image_;  // stamp of the last fused image per camera, -1 = none
+  std::vector<std::vector<float>> depth_;
+  std::vector<std::vector<Eigen::Vector3f>> points_;
+};
+
+}  // namespace terrace

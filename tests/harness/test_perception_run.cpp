@@ -1,0 +1,188 @@
+// The perception task inside a closed-loop run (issue 4): depth cameras on the
+// trunk → elevation map with the ESTIMATED pose → steppability, planes, SDF, at
+// 20 Hz, published at start + latency; and its answers to bad input.
+#include <gtest/gtest.h>
+#include <xxhash.h>
+
+#include <cmath>
+#include <map>
+
+#include "engine/harness/perception_task.hpp"
+#include "engine/harness/simulation.hpp"
+#include "engine/robot/robot_model.hpp"
+
+using namespace terrace;
+
+namespace {
+
+std::string scenarioPath(const char* name) { return std::string(TERRACE_SOURCE_DIR) + "/scenarios/" + name; }
+
+struct Recorded {
+  Time log_time, publish_time;
+  std::string bytes;
+};
+struct CaptureSink : RecordSink {
+  std::map<std::string, std::vector<Recorded>> by_topic;
+  std::vector<std::string> names;
+  void declare(TopicId id, const Topic& t) override {
+    if (names.size() < id) names.resize(id);
+    names[id - 1] = t.name;
+  }
+  void record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) override {
+    by_topic[names[id - 1]].push_back({log_time, publish_time, bytes});
+  }
+};
+
+// Runs a scenario for `duration` and returns what was recorded.
+CaptureSink runScenario(const Scenario& s, Time duration) {
+  const RobotModel model = loadRobotModel(s.robot);
+  Simulation sim(s, model);
+  CaptureSink sink;
+  sim.bus().setSink(&sink);
+  sim.runUntil(duration);
+  return sink;
+}
+
+foxglove::Grid grid(const Recorded& r) {
+  foxglove::Grid g;
+  EXPECT_TRUE(g.ParseFromString(r.bytes));
+  return g;
+}
+
+float layer(const foxglove::Grid& g, int field, std::size_t cell) {
+  float v;
+  std::memcpy(&v, g.data().data() + cell * g.cell_stride() + g.fields(field).offset(), 4);
+  return v;
+}
+
+}  // namespace
+
+TEST(PerceptionRun, PublishesWholeUpdatesAtTwentyHertzAfterTheModelledLatency) {
+  const Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  const CaptureSink c = runScenario(s, fromSeconds(1.0));
+  const auto& snaps = c.by_topic.at("/perception/snapshot");
+  const auto& maps = c.by_topic.at("/perception/map");
+  ASSERT_EQ(snaps.size(), 20u) << "seed=" << s.seed;  // 0, 50, .., 950 ms
+  ASSERT_EQ(maps.size(), 5u);                         // every map_every = 4th
+  EXPECT_EQ(c.by_topic.at("/sensors/depth/front").size(), 20u);
+  for (std::size_t i = 0; i < snaps.size(); ++i) {
+    EXPECT_EQ(snaps[i].publish_time, static_cast<Time>(i) * 50 * kMillisecond);
+    EXPECT_EQ(snaps[i].log_time - snaps[i].publish_time, 25 * kMillisecond);
+  }
+  // The grid of update 4k is the one the snapshot's layer hash describes; the
+  // pair shares start and visible time.
+  for (std::size_t k = 0; k < maps.size(); ++k) {
+    const Recorded& snap = snaps[4 * k];
+    EXPECT_EQ(maps[k].publish_time, snap.publish_time);
+    EXPECT_EQ(maps[k].log_time, snap.log_time);
+    PerceptionOutput out;
+    ASSERT_TRUE(out.ParseFromString(snap.bytes));
+    const foxglove::Grid g = grid(maps[k]);
+    const XXH128_hash_t h = XXH3_128bits(g.data().data(), g.data().size());
+    EXPECT_EQ(out.layers_hash_high(), h.high64);
+    EXPECT_EQ(out.layers_hash_low(), h.low64);
+    EXPECT_EQ(g.fields_size(), static_cast<int>(kMapLayers.size()));
+    EXPECT_EQ(g.column_count(), 100u);
+    EXPECT_EQ(g.data().size(), 100u * g.row_stride());
+  }
+}
+
+TEST(PerceptionRun, MapsTheStepFromNoisyCamerasWithTheEstimatedPose) {
+  const Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  const CaptureSink c = runScenario(s, fromSeconds(2.0));
+  const foxglove::Grid g = grid(c.by_topic.at("/perception/map").back());
+  PerceptionOutput out;
+  ASSERT_TRUE(out.ParseFromString(c.by_topic.at("/perception/snapshot").back().bytes));
+  EXPECT_EQ(out.status() & ~PerceptionStatus::POINTS_OUTSIDE_MAP, 0u) << out.DebugString();
+  EXPECT_EQ(out.images_used(), 2u);
+  EXPECT_TRUE(out.any_free());
+  EXPECT_NEAR(out.torso_reference_height(), 0.48, 0.01);  // standing on the ground plane
+
+  const TerrainModel terrain(s.terrain);
+  const double res = g.cell_size().x(), x0 = g.pose().position().x(), y0 = g.pose().position().y();
+  int observed = 0, checked = 0, edge_non_steppable = 0, top_steppable = 0;
+  double worst = 0;
+  for (std::size_t cell = 0; cell < 100 * 100; ++cell) {
+    const int row = static_cast<int>(cell / 100), col = static_cast<int>(cell % 100);
+    const double x = x0 + (col + 0.5) * res, y = y0 + (row + 0.5) * res;
+    const float h = layer(g, 0, cell);
+    if (std::isnan(h)) continue;
+    ++observed;
+    const bool refined = g.data()[cell * g.cell_stride() + g.fields(10).offset()] != 0;
+    // Heights within 1 cm where observed, away from the step's edge (the cell
+    // straddling x = 0.8 holds a mix of both levels).
+    if (std::fabs(x - 0.8) > res) {
+      worst = std::max(worst, std::fabs(h - terrain.heightAt(x, y)));
+      ++checked;
+    }
+    if (std::fabs(x - 0.8) <= 1.5 * res && std::fabs(y) < 1.0) edge_non_steppable += !refined;
+    if (x > 0.8 + 2 * res && x < 1.6 && std::fabs(y) < 0.5) top_steppable += refined;
+  }
+  std::printf("[ perception run ] observed %d cells, worst height error %.4f m over %d cells\n", observed, worst, checked);
+  EXPECT_GT(observed, 2000);
+  EXPECT_LT(worst, 0.01) << "seed=" << s.seed;
+  EXPECT_GT(edge_non_steppable, 20);  // the edge band is marked along the seen part of the step
+  EXPECT_GT(top_steppable, 100);      // the top is steppable
+}
+
+TEST(PerceptionRun, CameraLookingAtTheSkyIsALoggedStatusNotACrash) {
+  Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  s.perception.cameras.resize(1);
+  s.perception.cameras[0].rpy_deg = {0, -80, 0};  // straight up
+  const CaptureSink c = runScenario(s, fromSeconds(0.5));
+  const auto& snaps = c.by_topic.at("/perception/snapshot");
+  ASSERT_EQ(snaps.size(), 10u);
+  for (const Recorded& r : snaps) {
+    PerceptionOutput out;
+    ASSERT_TRUE(out.ParseFromString(r.bytes));
+    EXPECT_TRUE(out.status() & PerceptionStatus::NO_POINTS);
+    EXPECT_TRUE(out.status() & PerceptionStatus::MAP_EMPTY);
+    EXPECT_TRUE(out.status() & PerceptionStatus::NO_STEPPABLE);
+    EXPECT_FALSE(out.any_free());
+    EXPECT_EQ(out.planes_size(), 0);
+    EXPECT_EQ(out.observed_cells(), 0u);
+    EXPECT_TRUE(std::isfinite(out.torso_reference_height()));
+  }
+}
+
+TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
+  // The task on its own bus: a pose, then an image of the wrong size.
+  const Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  const RobotModel model = loadRobotModel(s.robot);
+  Bus bus;
+  const StackTopics t = declareStackTopics(bus, s);
+  PerceptionTopics pt;
+  pt.depth = t.depth;
+  pt.pose = t.estimate;
+  pt.map = t.perception_map;
+  pt.snapshot = t.perception_output;
+  PerceptionTask task(model, s.perception, pt);
+  EstimatedState e;
+  for (double v : {0.0, 0.0, 0.48}) e.add_base_position(v);
+  for (double v : {1.0, 0.0, 0.0, 0.0}) e.add_base_orientation(v);
+  for (int i = 0; i < 12; ++i) e.add_foot_position(i % 3 == 2 ? 0.0 : 0.2);
+  bus.publish(t.estimate, e, 0, 0);
+  const std::vector<CameraMount> mounts = cameraMounts(s.perception);
+  foxglove::RawImage bad = depthImageMessage(mounts[0], 0, std::vector<float>(10, 1.0f));
+  bad.set_width(5);
+  bad.set_height(2);
+  bus.publish(t.depth[0], bad, 0, 0);
+  foxglove::RawImage wrong_encoding = depthImageMessage(mounts[1], 0, std::vector<float>(64 * 48, 1.0f));
+  wrong_encoding.set_encoding("16UC1");
+  bus.publish(t.depth[1], wrong_encoding, 0, 0);
+  bus.deliverUpTo(0);
+  TaskContext ctx(bus, 0, 25 * kMillisecond);
+  task.run(ctx);
+  bus.deliverUpTo(25 * kMillisecond);
+  const PerceptionOutput* out = bus.latest<PerceptionOutput>(t.perception_output);
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->images_used(), 0u);
+  EXPECT_EQ(out->images_rejected(), 2u);
+  EXPECT_NE(out->problem().find("/sensors/depth/front: size 5x2 (expected 64x48)"), std::string::npos) << out->problem();
+  EXPECT_TRUE(out->status() & PerceptionStatus::NO_POINTS);
+  // The same images are not fused (or rejected) twice.
+  TaskContext later(bus, 50 * kMillisecond, 75 * kMillisecond);
+  task.run(later);
+  bus.deliverUpTo(75 * kMillisecond);
+  EXPECT_EQ(bus.latest<PerceptionOutput>(t.perception_output)->images_rejected(), 0u);
+}
