@@ -2,11 +2,19 @@
 // locomotion stack. One binary, subcommands; exit codes in cli/commands.hpp.
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Keep large blocks (map layers, 380 kB grid messages, ~20 per perception
+  // update) in the heap instead of mmap()ing and unmapping each one: the page
+  // faults cost two thirds of the perception task. Results never depend on
+  // where memory comes from.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   using namespace terrace;
   CLI::App app{"terrace: deterministic record-and-replay verification harness"};
   app.require_subcommand(1);

@@ -3,11 +3,17 @@
 #include <stdexcept>
 
 #include "engine/core/archive.hpp"
+#include "engine/robot/kinematics.hpp"
 
 namespace terrace {
 namespace {
 
 bool isMpc(const ControllerConfig& c) { return c.type == "mpc"; }
+bool estimatesFromGroundTruth(const ControllerConfig& c) { return isMpc(c) && c.state_source == "ground_truth"; }
+// The stack reads /sim/ground_truth: perception without an estimator, or the debug state source.
+bool readsGroundTruth(const Scenario& s) {
+  return estimatesFromGroundTruth(s.controller) || (s.perception.enabled && !isMpc(s.controller));
+}
 
 // The mpc stack stands still with the standing controller's defaults until its first policy.
 ControllerConfig holdConfig(const ControllerConfig& c) {
@@ -28,6 +34,29 @@ TaskSpec task(const char* name, const TaskTiming& t) {
 
 }  // namespace
 
+EstimatedState Stack::stateFromGroundTruth(Time t, const GroundTruth& g) const {
+  EstimatedState e;
+  e.set_stamp_ns(t);
+  const Eigen::Quaterniond q(g.base_orientation(0), g.base_orientation(1), g.base_orientation(2), g.base_orientation(3));
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  const Eigen::Vector3d p(g.base_position(0), g.base_position(1), g.base_position(2));
+  const Eigen::Vector3d w_base =
+      R.transpose() * Eigen::Vector3d(g.base_angular_velocity(0), g.base_angular_velocity(1), g.base_angular_velocity(2));
+  JointVector joints;
+  for (int i = 0; i < kNumJoints; ++i) joints[i] = g.joint_position(i);
+  for (int i = 0; i < 3; ++i) e.add_base_position(p[i]);
+  for (double v : {q.w(), q.x(), q.y(), q.z()}) e.add_base_orientation(v);
+  for (int i = 0; i < 3; ++i) e.add_base_linear_velocity(g.base_linear_velocity(i));
+  for (int i = 0; i < 3; ++i) e.add_base_angular_velocity(w_base[i]);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Eigen::Vector3d f = p + R * footPosition(model_, joints, leg);
+    for (int i = 0; i < 3; ++i) e.add_foot_position(f[i]);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) e.add_foot_contact(g.foot_contact(leg));
+  for (int i = 0; i < 3; ++i) e.add_position_stddev(0.0);
+  return e;
+}
+
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
   const ControllerConfig& config = scenario.controller;
   StackTopics t;
@@ -44,10 +73,10 @@ StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
   }
   if (scenario.perception.enabled) {
     for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(bus.declare<foxglove::RawImage>(m.topic));
-    if (!isMpc(config)) t.ground_truth = bus.declare<GroundTruth>("/sim/ground_truth");
     t.perception_map = bus.declare<foxglove::Grid>("/perception/map");
     t.perception_output = bus.declare<PerceptionOutput>("/perception/snapshot");
   }
+  if (readsGroundTruth(scenario)) t.ground_truth = bus.declare<GroundTruth>("/sim/ground_truth");
   return t;
 }
 
@@ -72,15 +101,15 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
   }
   if (scenario.perception.enabled) {
     for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(need(m.topic.c_str()));
-    if (!isMpc(config)) t.ground_truth = need("/sim/ground_truth");
     t.perception_map = need("/perception/map");
     t.perception_output = need("/perception/snapshot");
   }
+  if (readsGroundTruth(scenario)) t.ground_truth = need("/sim/ground_truth");
   return t;
 }
 
 Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopics& topics)
-    : topics_(topics), config_(scenario.controller), timing_(scenario.timing), stand_(model, holdConfig(scenario.controller)) {
+    : model_(model), topics_(topics), config_(scenario.controller), timing_(scenario.timing), stand_(model, holdConfig(scenario.controller)) {
   if (isMpc(config_)) {
     EstimatorConfig ec;
     ec.initial_x = scenario.initial.base_position[0];
@@ -116,6 +145,10 @@ void Stack::run(const std::string& name, TaskContext& ctx) {
   if (name == "controller") return runController(ctx);
   if (name == "perception" && perception_) return perception_->run(ctx);
   if (name == "estimator" && estimator_) {
+    if (estimatesFromGroundTruth(config_)) {
+      if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.ground_truth)) ctx.publish(topics_.estimate, stateFromGroundTruth(ctx.now(), *g));
+      return;
+    }
     ctx.publish(topics_.estimate, estimator_->step(ctx.now(), bus.latest<ImuReading>(topics_.imu), bus.latest<JointState>(topics_.joint_state),
                                                    bus.latest<FootContact>(topics_.foot_contact)));
     return;

@@ -297,6 +297,10 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
       c.fail(c.node("gait"), "controller.gait", "unknown gait '" + s.controller.gait + "' (trot, stance)");
     s.controller.gait_cycle = c.number("gait_cycle", s.controller.gait_cycle, 0.2, 5.0);
     s.controller.friction = c.number("friction", s.controller.friction, 0.05, 2.0);
+    s.controller.state_source = c.text("state_source", s.controller.state_source);
+    if (s.controller.state_source != "estimate" && s.controller.state_source != "ground_truth")
+      c.fail(c.node("state_source"), "controller.state_source",
+             "expected estimate or ground_truth, found '" + s.controller.state_source + "'");
     c.finish();
   }
 
@@ -371,9 +375,15 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     l.finish();
   }
   if (f.has("perception")) s.perception = parsePerception(f);
+  const bool gt_state = s.controller.type == "mpc" && s.controller.state_source == "ground_truth";
+  if (gt_state) s.ground_truth_rate_hz = s.timing.estimator.rate_hz;
   if (f.has("recording")) {
     Fields r(path, f.node("recording"), "recording");
     s.ground_truth_rate_hz = r.number("ground_truth_rate_hz", s.ground_truth_rate_hz, 1.0, s.timing.physics.rate_hz);
+    if (gt_state && s.ground_truth_rate_hz < s.timing.estimator.rate_hz)
+      r.fail(r.node("ground_truth_rate_hz"), "recording.ground_truth_rate_hz",
+             "controller.state_source ground_truth needs at least the estimator's rate (" +
+                 std::to_string(static_cast<int>(s.timing.estimator.rate_hz)) + " Hz)");
     r.finish();
   }
   checkRate("recording.ground_truth", TaskTiming{s.ground_truth_rate_hz, 0});

@@ -66,6 +66,10 @@ struct ControllerConfig {
   std::string gait = "trot";    // mpc: trot | stance
   double gait_cycle = 0.8;      // [s]
   double friction = 0.7;        // μ the MPC and WBC assume
+  // mpc: what /estimation/state carries. "estimate": the Kalman filter on the
+  // sensors; "ground_truth": the simulator's state (debugging only; the
+  // ground-truth rate then defaults to the estimator's).
+  std::string state_source = "estimate";
 };
 
 struct TaskTiming {

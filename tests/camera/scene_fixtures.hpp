@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
 #include "engine/camera/depth_camera.hpp"
 #include "engine/camera/terrain_mesh.hpp"
+#include "engine/core/archive.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace terrace::fixtures {
@@ -41,10 +43,39 @@ inline TerrainFeature plane(double h) {
   return f;
 }
 
+// A ramp rising along +x whose top face passes through `origin`; square footprint.
+inline TerrainFeature ramp(double slope_deg, double side = 4.0, std::array<double, 3> origin = {0.0, 0.0, 0.0}) {
+  TerrainFeature f;
+  f.type = TerrainFeature::Type::Ramp;
+  f.origin = origin;
+  f.slope_deg = slope_deg;
+  f.length = side;
+  f.width = side;
+  return f;
+}
+
+inline TerrainFeature box(std::array<double, 3> center, std::array<double, 3> size) {
+  TerrainFeature f;
+  f.type = TerrainFeature::Type::Box;
+  f.center = center;
+  f.size = size;
+  return f;
+}
+
 inline Terrain terrainOf(std::vector<TerrainFeature> features) {
   Terrain t;
   t.features = std::move(features);
   return t;
+}
+
+// b.load(a.save()), and the archive is consumed exactly.
+template <class T>
+void archiveRoundTrip(const T& a, T& b) {
+  ArchiveWriter w;
+  a.save(w);
+  ArchiveReader rd(w.bytes());
+  b.load(rd);
+  EXPECT_TRUE(rd.atEnd());
 }
 
 template <class T>

@@ -32,10 +32,7 @@ std::size_t countFinite(const std::vector<float>& d) {
 }  // namespace
 
 TEST(TerrainMesh, PrimitiveTriangleCounts) {
-  TerrainFeature box;
-  box.type = TerrainFeature::Type::Box;
-  box.center = {1, 2, 0.05};
-  box.size = {0.4, 0.6, 0.1};
+  TerrainFeature box = fixtures::box({1, 2, 0.05}, {0.4, 0.6, 0.1});
   box.yaw_deg = 30;
   TerrainFeature hf;
   hf.type = TerrainFeature::Type::Heightfield;
@@ -132,16 +129,8 @@ static int checkAgainstHeightAt(const TerrainModel& model, DepthCamera& cam, con
 
 // 2. A trunk-like camera (0.5 m up, 30° down) over a ramp and over a step.
 TEST(DepthCamera, TiltedCameraSeesTheSimulatedTerrain) {
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {0.0, 0.0, 0.0};
-  ramp.slope_deg = 15.0;
-  ramp.length = 4.0;
-  ramp.width = 4.0;
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {0.5, 0.0, 0.05};
-  step.size = {2.0, 3.0, 0.1};
+  const TerrainFeature ramp = fixtures::ramp(15.0);
+  TerrainFeature step = fixtures::box({0.5, 0.0, 0.05}, {2.0, 3.0, 0.1});
   step.yaw_deg = 10.0;
 
   CameraIntrinsics off_centre;  // a principal point off the image centre

@@ -6,7 +6,9 @@
 # does not match package-lock.json, and runs tests/js/check_counts.mjs on each log:
 # McapIndexedReader (summary + indexes, readMessages) and McapStreamReader (every
 # record, CRCs checked, valid footer) must count exactly the messages per topic that
-# `terrace info --json` reports; the Statistics record must agree too.
+# `terrace info --json` reports; the Statistics record must agree too. Then a
+# perceive_step log is decoded as Foxglove Studio decodes protobuf channels
+# (tests/js/check_decode.mjs: protobufjs Root from each schema's FileDescriptorSet).
 # Set KEEP_WORK=1 to keep the scratch folder.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
@@ -60,6 +62,21 @@ for c in zstd none; do
       "$make; terrace info --json $c.mcap > $c.json; node tests/js/check_counts.mjs $c.mcap $c.json"
   fi
 done
+
+section "Foxglove-style decoding (protobufjs from the logged FileDescriptorSets): perceive_step"
+make="$T run $SRC/scenarios/perceive_step.yaml --duration 0.3 --record perceive.mcap --quiet"
+if ! (cd "$WORK" && timeout 60 $make) || [ ! -s "$WORK/perceive.mcap" ]; then
+  fail "could not make the perception log" "$make"
+elif (cd "$JS" && timeout 60 node check_decode.mjs "$WORK/perceive.mcap"); then
+  pass "every protobuf channel decodes; /perception/map is a 100 x 100 foxglove.Grid, depth a 32FC1 foxglove.RawImage"
+else
+  fail "protobufjs could not decode the perception log as Foxglove would (see above)" "$make; node tests/js/check_decode.mjs perceive.mcap"
+fi
+if (cd "$JS" && timeout 60 node check_decode.mjs "$WORK/zstd.mcap" >"$WORK/nodecode.out" 2>&1); then
+  fail "check_decode.mjs exits 0 on a log without perception channels"
+else
+  pass "check_decode.mjs reports a log without /perception/map"
+fi
 
 section "the check itself: a wrong count in the JSON must be reported"
 python3 - "$WORK/zstd.json" "$WORK/wrong.json" <<'EOF'

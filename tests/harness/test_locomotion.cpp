@@ -36,3 +36,26 @@ TEST(Locomotion, PushRecoveryDoesNotFall) {
   const RunMonitor m = run("push_recovery.yaml");
   EXPECT_FALSE(m.fell) << m.fell_reason << " at " << m.fell_at << " ns (reproduce with seed=15)";
 }
+
+TEST(Locomotion, GroundTruthStateSourceFeedsTheSimulatorsState) {
+  // controller.state_source ground_truth (debugging): /estimation/state is the
+  // simulator's state at the estimator's rate, and the trot still stands.
+  Scenario s = loadScenario(std::string(TERRACE_SOURCE_DIR) + "/scenarios/trot_in_place.yaml");
+  s.controller.state_source = "ground_truth";
+  s.ground_truth_rate_hz = s.timing.estimator.rate_hz;
+  const RobotModel model = loadRobotModel(s.robot);
+  Simulation sim(s, model);
+  sim.runUntil(2 * kSecond);
+  EXPECT_FALSE(sim.monitor().fell) << sim.monitor().fell_reason << " (reproduce with seed=" << s.seed << ")";
+  const TopicId est = sim.bus().find("/estimation/state"), gt = sim.bus().find("/sim/ground_truth");
+  ASSERT_NE(est, 0);
+  ASSERT_NE(gt, 0);
+  const EstimatedState* e = sim.bus().latest<EstimatedState>(est);
+  const GroundTruth* g = sim.bus().latest<GroundTruth>(gt);
+  ASSERT_TRUE(e && g);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(e->base_position(i), g->base_position(i));
+    EXPECT_EQ(e->base_linear_velocity(i), g->base_linear_velocity(i));
+  }
+  EXPECT_EQ(e->position_stddev(0), 0.0);
+}

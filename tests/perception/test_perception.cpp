@@ -107,12 +107,7 @@ TEST(ElevationMap, FlatGroundHeightsWithin1cmWhereObserved) {
 
 // 2a. A 15° ramp rising along +x from the origin.
 TEST(ElevationMap, RampHeightsWithin1cm) {
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {0.0, 0.0, 0.0};
-  ramp.slope_deg = 15.0;
-  ramp.length = 4.0;
-  ramp.width = 4.0;
+  const TerrainFeature ramp = fixtures::ramp(15.0);
   const Terrain t = terrainOf({plane(0.0), ramp});
   const TerrainModel model(t);
   ElevationMap map;

@@ -36,13 +36,7 @@ TerrainModel stepModel() {
 }
 
 TerrainModel rampModel(double slope_deg) {
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {0.0, 0.0, 0.0};
-  ramp.slope_deg = slope_deg;
-  ramp.length = 8.0;
-  ramp.width = 8.0;
-  return TerrainModel(terrainOf({plane(0.0), ramp}));
+  return TerrainModel(terrainOf({plane(0.0), fixtures::ramp(slope_deg, 8.0)}));
 }
 
 // A trunk at (x, y) with a front camera (0.5 m up, 30° down) and a rear one (looking back, 30° down).
@@ -412,12 +406,8 @@ TEST(PerceptionPipeline, SaveLoadResumesBitIdentically) {
   const std::vector<Frame> frames = walk(stepModel(), -0.3, 0.03, 8, true, DepthNoise{0.003, 0.05});
   PerceptionPipeline a;
   run(a, frames, 0, 4);
-  ArchiveWriter w;
-  a.save(w);
   PerceptionPipeline b;
-  ArchiveReader rd(w.bytes());
-  b.load(rd);
-  EXPECT_TRUE(rd.atEnd());
+  fixtures::archiveRoundTrip(a, b);
   for (int i = 4; i < 8; ++i) {
     const auto sa = a.update(i * kPeriod, frames[i].robot, frames[i].views());
     const auto sb = b.update(i * kPeriod, frames[i].robot, frames[i].views());
@@ -431,7 +421,7 @@ TEST(PerceptionPipeline, SaveLoadResumesBitIdentically) {
   PerceptionConfig small;
   small.map.size = 50;
   PerceptionPipeline s(small);
-  ArchiveReader rd2(w.bytes());
+  ArchiveReader rd2(wa.bytes());
   EXPECT_THROW(s.load(rd2), ArchiveError);
 }
 

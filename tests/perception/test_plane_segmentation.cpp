@@ -340,11 +340,7 @@ double tiltDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std:
 }  // namespace
 
 TEST(PlaneSegmentation, StepMapGivesGroundAndTopWithPieces) {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  const TerrainModel model(terrainOf({plane(0.0), step}));
+  const TerrainModel model(terrainOf({plane(0.0), box({1.0, 0.0, 0.05}, {0.6, 2.0, 0.1})}));
   RenderedPlanes m;
   renderAndSegment(model, m,
                    {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
@@ -390,12 +386,7 @@ TEST(PlaneSegmentation, StepMapGivesGroundAndTopWithPieces) {
 }
 
 TEST(PlaneSegmentation, RampMapNormalWithin2Degrees) {
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {0.0, 0.0, 0.0};
-  ramp.slope_deg = 15.0;
-  ramp.length = 4.0;
-  ramp.width = 4.0;
+  const TerrainFeature ramp = fixtures::ramp(15.0);
   const TerrainModel model(terrainOf({plane(0.0), ramp}));
   RenderedPlanes m;
   renderAndSegment(model, m,

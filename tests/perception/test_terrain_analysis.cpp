@@ -100,12 +100,7 @@ SlopeStats rampStats(const ElevationMap& map, const ElevationMapState& s, const 
 }
 
 TEST(TerrainAnalysis, RampSlopeWithin1DegreeInEveryInteriorCell) {
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {0.0, 0.0, 0.0};
-  ramp.slope_deg = 15.0;
-  ramp.length = 4.0;
-  ramp.width = 4.0;
+  const TerrainFeature ramp = fixtures::ramp(15.0);
   const TerrainModel model(terrainOf({plane(0.0), ramp}));
   ElevationMap map;
   mapFrames(model, map, {tilted({-1.0, 0.0, 0.5}, 30.0), tilted({-0.9, 0.05, 0.5}, 30.0), tilted({-0.8, 0.0, 0.5}, 30.0)});
@@ -177,11 +172,7 @@ TEST(TerrainAnalysis, RampSlopeWithin1DegreeInEveryInteriorCell) {
 }
 
 TEST(TerrainAnalysis, StepIsNonSteppableOnlyOnItsEdgeBand) {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  const TerrainModel model(terrainOf({plane(0.0), step}));
+  const TerrainModel model(terrainOf({plane(0.0), box({1.0, 0.0, 0.05}, {0.6, 2.0, 0.1})}));
   ElevationMap map;
   mapFrames(model, map, {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
   const double res = map.config().resolution, m = 1.5 * res;

@@ -34,6 +34,13 @@ Result sh(const std::string& cmd) {
   return r;
 }
 
+std::vector<const LogMessage*> tail(const LogFile& log, Time from) {
+  std::vector<const LogMessage*> out;
+  for (const auto& m : log.messages())
+    if (m.log_time >= from) out.push_back(&m);
+  return out;
+}
+
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -43,15 +50,34 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Runs `scenario_args`, replays the log open loop and verifies the replay's log against it.
+  void expectReplayReproduces(const std::string& scenario_args) {
+    const std::string log = tmp("run.mcap"), again = tmp("replayed.mcap");
+    ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/" + scenario_args + " --quiet --record " + log).code, 0);
+    const Result r = sh(kTerrace + " replay " + log + " --record " + again);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const Result v = sh(kTerrace + " verify " + again + " --golden " + log);
+    EXPECT_EQ(v.code, 0) << v.out;
+  }
+
+  // A run snapshotted at `at_s` and resumed ends with the uninterrupted run's hash
+  // and the same messages from the snapshot time on.
+  void expectResumeIsBitExact(const std::string& scenario_args, const std::string& at_s) {
+    const std::string full = tmp("full.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
+    const std::string scenario = kSource + "/scenarios/" + scenario_args;
+    ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
+    ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --snapshot-at " + at_s + " --snapshot " + snap).code, 0);
+    ASSERT_EQ(sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed).code, 0);
+    const auto a = LogFile::load(full);
+    const auto b = LogFile::load(resumed);
+    ASSERT_TRUE(a->complete() && b->complete());
+    EXPECT_EQ(a->hash(), b->hash());
+    EXPECT_EQ(tail(*a, static_cast<Time>(std::llround(std::stod(at_s) * 1e9))).size(), b->messages().size());
+  }
+
   fs::path dir_;
 };
-
-std::vector<const LogMessage*> tail(const LogFile& log, Time from) {
-  std::vector<const LogMessage*> out;
-  for (const auto& m : log.messages())
-    if (m.log_time >= from) out.push_back(&m);
-  return out;
-}
 
 }  // namespace
 
@@ -67,49 +93,21 @@ TEST_F(Cli, ReplayReproducesEveryOutputAndTheLog) {
 
 TEST_F(Cli, ReplayReproducesTheMpcStack) {
   // Estimator, SQP and whole-body QP, open loop from the recorded sensors and timing.
-  const std::string log = tmp("trot.mcap"), again = tmp("replayed.mcap");
-  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/trot_in_place.yaml --duration 1 --quiet --record " + log).code, 0);
-  const Result r = sh(kTerrace + " replay " + log + " --record " + again);
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(sh(kTerrace + " verify " + again + " --golden " + log).code, 0);
+  expectReplayReproduces("trot_in_place.yaml --duration 1");
 }
 
-TEST_F(Cli, ResumedMpcRunContinuesBitExactly) {
-  const std::string full = tmp("full.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
-  const std::string scenario = kSource + "/scenarios/trot_in_place.yaml --duration 1.5";
-  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
-  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --snapshot-at 0.7013 --snapshot " + snap).code, 0);
-  ASSERT_EQ(sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed).code, 0);
-  const auto a = LogFile::load(full);
-  const auto b = LogFile::load(resumed);
-  ASSERT_TRUE(a->complete() && b->complete());
-  EXPECT_EQ(a->hash(), b->hash());
-  EXPECT_EQ(tail(*a, 701300000).size(), b->messages().size());
-}
+TEST_F(Cli, ResumedMpcRunContinuesBitExactly) { expectResumeIsBitExact("trot_in_place.yaml --duration 1.5", "0.7013"); }
 
 TEST_F(Cli, ReplayReproducesThePerceptionStack) {
   // Estimator, perception (map, steppability, planes, SDF) and the MPC, open loop
   // from the recorded depth images, sensors and timing.
-  const std::string log = tmp("perceive.mcap"), again = tmp("replayed.mcap");
-  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/perceive_step.yaml --duration 0.8 --quiet --record " + log).code, 0);
-  const Result r = sh(kTerrace + " replay " + log + " --record " + again);
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(sh(kTerrace + " verify " + again + " --golden " + log).code, 0);
+  expectReplayReproduces("perceive_step.yaml --duration 0.8");
 }
 
 TEST_F(Cli, ResumedPerceptionRunContinuesBitExactly) {
   // The snapshot carries the elevation map, the cameras' noise streams and the
   // perception task's bookkeeping.
-  const std::string full = tmp("full.mcap"), snap = tmp("state.snap"), resumed = tmp("resumed.mcap");
-  const std::string scenario = kSource + "/scenarios/perceive_step.yaml --duration 1.2";
-  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --record " + full).code, 0);
-  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --quiet --snapshot-at 0.6013 --snapshot " + snap).code, 0);
-  ASSERT_EQ(sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed).code, 0);
-  const auto a = LogFile::load(full);
-  const auto b = LogFile::load(resumed);
-  ASSERT_TRUE(a->complete() && b->complete());
-  EXPECT_EQ(a->hash(), b->hash());
-  EXPECT_EQ(tail(*a, 601300000).size(), b->messages().size());
+  expectResumeIsBitExact("perceive_step.yaml --duration 1.2", "0.6013");
 }
 
 TEST_F(Cli, ExportWritesAMapLayerAsCsvAndPng) {

@@ -114,3 +114,13 @@ TEST(Scenario, PerceptionSectionParsesAndRejectsBadCameras) {
   EXPECT_EQ(errorOf(kGood + "perception:\n  cameras:\n    - {name: a, fov: 3}\n"),
             "dir/s.yaml:16: perception.cameras[0].fov: unknown key");
 }
+
+TEST(Scenario, GroundTruthStateSourceRaisesTheGroundTruthRate) {
+  const std::string mpc = "controller: {type: mpc, state_source: ground_truth}\n";
+  EXPECT_EQ(parseScenario("dir/s.yaml", kGood + mpc).ground_truth_rate_hz, 400.0);
+  EXPECT_EQ(errorOf(kGood + mpc + "recording: {ground_truth_rate_hz: 100}\n"),
+            "dir/s.yaml:15: recording.ground_truth_rate_hz: controller.state_source ground_truth needs at least the "
+            "estimator's rate (400 Hz)");
+  EXPECT_EQ(errorOf(kGood + "controller: {type: mpc, state_source: oracle}\n"),
+            "dir/s.yaml:14: controller.state_source: expected estimate or ground_truth, found 'oracle'");
+}
