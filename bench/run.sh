@@ -8,7 +8,7 @@ runs=${2:-5}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores; runs per scenario: $runs"
-scenarios=${SCENARIOS:-"scenarios/stand.yaml scenarios/stand_slope15.yaml scenarios/drop_settle.yaml scenarios/trot_flat.yaml"}
+scenarios=${SCENARIOS:-"scenarios/stand.yaml scenarios/stand_slope15.yaml scenarios/drop_settle.yaml scenarios/trot_flat.yaml scenarios/perceive_step.yaml"}
 for scenario in $scenarios; do
   name=$(basename "$scenario" .yaml)
   for i in $(seq "$runs"); do

@@ -144,6 +144,11 @@ RobotModel parseRobotModel(const std::string& text, const std::string& path) {
     m.foot_link[leg] = m.linkIndex(foot);
     if (m.foot_link[leg] < 0) throw RobotModelError(path + ": missing frame '" + foot + "' (the stack needs {LEG}_FOOT links)");
   }
+  // Kinematics index q by `actuated`: a revolute joint outside the canonical 12
+  // (continuous joints included) would read q[-1].
+  for (const RobotJoint& j : m.joints)
+    if (j.type == RobotJoint::Type::Revolute && j.actuated < 0)
+      throw RobotModelError(path + ": joint '" + j.name + "' is revolute but not one of the 12 {LEG}_{HAA,HFE,KFE} joints; make it fixed");
   for (const auto& l : m.links) m.total_mass += l.mass;
   if (!(m.links[0].mass > 0.0)) throw RobotModelError(path + ": root link '" + m.links[0].name + "' needs an <inertial>");
   return m;

@@ -105,6 +105,15 @@ TEST(RobotModel, RejectsWhatTheStackCannotUse) {
   } catch (const RobotModelError& e) {
     EXPECT_NE(std::string(e.what()).find("missing frame 'RF_FOOT'"), std::string::npos) << e.what();
   }
+  try {  // a spinning sensor on a revolute joint: the kinematics could not index it
+    const std::string spinner = R"(<link name="lidar"/><joint name="lidar_spin" type="revolute"><parent link="base"/>
+      <child link="lidar"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint></robot>)";
+    parseRobotModel(std::regex_replace(text, std::regex("</robot>"), spinner), "bad.urdf");
+    FAIL();
+  } catch (const RobotModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.urdf: joint 'lidar_spin' is revolute but not one of the 12"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(parseRobotModel("<robot", "x.urdf"), RobotModelError);
   EXPECT_THROW(loadRobotModel("/nonexistent.urdf"), RobotModelError);
 }
