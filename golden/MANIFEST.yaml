@@ -244,10 +244,10 @@ goldens:
   - scenario: scenarios/perceive_step.yaml
     log: perceive_step.mcap
     seed: 21
-    hash: "bebaf520db1d3b4231505f363303704e"
-    messages: 7333
-    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
-    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    hash: "3fcea97cfe6663289d1c9beafea064be"
+    messages: 7373
+    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
+    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -274,10 +274,10 @@ goldens:
   - scenario: scenarios/perceive_slope.yaml
     log: perceive_slope.mcap
     seed: 22
-    hash: "1da9f079d9f95bd69814ffddbbffe896"
-    messages: 7333
-    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
-    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    hash: "3eeed41d60e660ddc1c7108b64cf0dfe"
+    messages: 7373
+    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
+    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -304,10 +304,10 @@ goldens:
   - scenario: scenarios/perceive_gap.yaml
     log: perceive_gap.mcap
     seed: 23
-    hash: "ae92eacec5e324a5345da5d6e9cf698c"
-    messages: 7333
-    reason: "issue 4: perception scenarios (front/rear depth cameras, elevation map on the estimated pose, steppability, planes, SDF at 20 Hz)"
-    commit: 8cc6b4bbd3aa9eac8098c852d5ae6dab3e37ef34-dirty
+    hash: "bf8bdc7eeb04813389af1e4245ccac1a"
+    messages: 7373
+    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
+    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

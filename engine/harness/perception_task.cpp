@@ -86,6 +86,66 @@ foxglove::Grid mapGrid(const PerceptionSnapshot& s) {
   return g;
 }
 
+foxglove::SceneUpdate planeScene(const PerceptionSnapshot& s) {
+  foxglove::SceneUpdate u;
+  const auto stamp = [&](google::protobuf::Timestamp* ts) {
+    ts->set_seconds(s.stamp / kSecond);
+    ts->set_nanos(static_cast<std::int32_t>(s.stamp % kSecond));
+  };
+  foxglove::SceneEntityDeletion* del = u.add_deletions();
+  stamp(del->mutable_timestamp());
+  del->set_type(foxglove::SceneEntityDeletion::ALL);
+  const auto colour = [](foxglove::Color* c, double r, double g, double b) {
+    c->set_r(r), c->set_g(g), c->set_b(b), c->set_a(1.0);
+  };
+  for (std::size_t i = 0; i < s.planes.planes.size(); ++i) {
+    const PlaneSegment& p = s.planes.planes[i];
+    foxglove::SceneEntity* e = u.add_entities();
+    stamp(e->mutable_timestamp());
+    e->set_frame_id("world");
+    e->set_id("plane/" + std::to_string(i));
+    const auto meta = [&](const char* k, const std::string& v) {
+      foxglove::KeyValuePair* kv = e->add_metadata();
+      kv->set_key(k), kv->set_value(v);
+    };
+    meta("cells", std::to_string(p.cell_count));
+    meta("rms_m", std::to_string(p.rms));
+    meta("regions", std::to_string(p.polygons.size()));
+    // Loops drawn 5 mm above the plane so the map grid does not hide them.
+    const auto loop = [&](const std::vector<Eigen::Vector2d>& xy, double r, double g, double b) {
+      foxglove::LinePrimitive* l = e->add_lines();
+      l->set_type(foxglove::LinePrimitive::LINE_LOOP);
+      l->mutable_pose()->mutable_orientation()->set_w(1.0);
+      l->set_thickness(2.0);
+      l->set_scale_invariant(true);
+      colour(l->mutable_color(), r, g, b);
+      for (const Eigen::Vector2d& v : xy) {
+        const double z = p.heightAt(v.x(), v.y());
+        foxglove::Point3* q = l->add_points();
+        q->set_x(v.x()), q->set_y(v.y()), q->set_z((std::isfinite(z) ? z : p.centroid.z()) + 0.005);
+      }
+    };
+    loop(p.boundary, 0.1, 0.9, 0.2);
+    for (const ConvexPolygon& poly : p.polygons) loop(poly.vertices, 0.1, 0.7, 1.0);
+    // The normal: an arrow from the centroid (identity orientation points along +x).
+    foxglove::ArrowPrimitive* a = e->add_arrows();
+    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), p.normal);
+    a->mutable_pose()->mutable_position()->set_x(p.centroid.x());
+    a->mutable_pose()->mutable_position()->set_y(p.centroid.y());
+    a->mutable_pose()->mutable_position()->set_z(p.centroid.z());
+    a->mutable_pose()->mutable_orientation()->set_x(q.x());
+    a->mutable_pose()->mutable_orientation()->set_y(q.y());
+    a->mutable_pose()->mutable_orientation()->set_z(q.z());
+    a->mutable_pose()->mutable_orientation()->set_w(q.w());
+    a->set_shaft_length(0.12);
+    a->set_shaft_diameter(0.01);
+    a->set_head_length(0.04);
+    a->set_head_diameter(0.025);
+    colour(a->mutable_color(), 1.0, 0.6, 0.1);
+  }
+  return u;
+}
+
 std::vector<std::string> perceptionFlagNames(std::uint32_t status) {
   static const std::pair<std::uint32_t, const char*> names[] = {
       {PerceptionStatus::NO_POINTS, "no_points"},       {PerceptionStatus::INVALID_POINTS, "invalid_points"},
@@ -206,6 +266,7 @@ void PerceptionTask::run(TaskContext& ctx) {
   msg.set_images_rejected(images.rejected);
   msg.set_problem(images.problem);
   if (updates_++ % static_cast<std::uint64_t>(map_every_) == 0) ctx.publish(topics_.map, grid);
+  ctx.publish(topics_.planes, planeScene(*snap));
   ctx.publish(topics_.snapshot, msg);
 }
 

@@ -5,6 +5,9 @@
 // same stamp, delivered at the same instant (the seed's double buffer):
 //   /perception/map       foxglove.Grid — every cell layer (see kMapLayers),
 //                         every perception.map_every-th update
+//   /perception/planes    foxglove.SceneUpdate — each plane's boundary and
+//                         convex foothold regions as line loops, its normal
+//                         as an arrow (replaces the previous update's)
 //   /perception/snapshot  terrace.PerceptionOutput — status, counters,
 //                         planes with convex foothold regions, torso reference
 //                         height, and the XXH3-128 of the grid's cell data.
@@ -20,6 +23,7 @@
 #include "engine/camera/camera_rig.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/msgs/foxglove/Grid.pb.h"
+#include "engine/msgs/foxglove/SceneUpdate.pb.h"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/perception/perception_pipeline.hpp"
 #include "engine/robot/robot_model.hpp"
@@ -37,6 +41,9 @@ extern const std::array<MapLayer, 11> kMapLayers;
 
 // The grid message of a snapshot (frame "world", pose = the outer corner of cell (0, 0)).
 foxglove::Grid mapGrid(const PerceptionSnapshot& s);
+// The planes for Foxglove's 3D panel: delete everything older, then one entity
+// per plane (id "plane/<index>").
+foxglove::SceneUpdate planeScene(const PerceptionSnapshot& s);
 // Names of the set PerceptionStatus bits.
 std::vector<std::string> perceptionFlagNames(std::uint32_t status);
 
@@ -44,7 +51,7 @@ struct PerceptionTopics {
   std::vector<TopicId> depth;  // one per camera, in mount order
   TopicId pose = 0;            // /estimation/state or /sim/ground_truth
   bool pose_is_estimate = true;
-  TopicId map = 0, snapshot = 0;  // outputs
+  TopicId map = 0, planes = 0, snapshot = 0;  // outputs
 };
 
 class PerceptionTask {

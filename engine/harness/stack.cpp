@@ -74,6 +74,7 @@ StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
   if (scenario.perception.enabled) {
     for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(bus.declare<foxglove::RawImage>(m.topic));
     t.perception_map = bus.declare<foxglove::Grid>("/perception/map");
+    t.perception_planes = bus.declare<foxglove::SceneUpdate>("/perception/planes");
     t.perception_output = bus.declare<PerceptionOutput>("/perception/snapshot");
   }
   if (readsGroundTruth(scenario)) t.ground_truth = bus.declare<GroundTruth>("/sim/ground_truth");
@@ -102,6 +103,7 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
   if (scenario.perception.enabled) {
     for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(need(m.topic.c_str()));
     t.perception_map = need("/perception/map");
+    t.perception_planes = need("/perception/planes");
     t.perception_output = need("/perception/snapshot");
   }
   if (readsGroundTruth(scenario)) t.ground_truth = need("/sim/ground_truth");
@@ -124,6 +126,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     pt.pose_is_estimate = isMpc(config_);
     pt.pose = pt.pose_is_estimate ? topics_.estimate : topics_.ground_truth;
     pt.map = topics_.perception_map;
+    pt.planes = topics_.perception_planes;
     pt.snapshot = topics_.perception_output;
     perception_ = std::make_unique<PerceptionTask>(model, scenario.perception, pt);
   }
@@ -196,7 +199,7 @@ std::vector<TopicId> Stack::inputs() const {
 std::vector<TopicId> Stack::outputs() const {
   std::vector<TopicId> out = {topics_.joint_command};
   if (isMpc(config_)) out.insert(out.end(), {topics_.estimate, topics_.policy, topics_.mpc_status, topics_.wbc_status});
-  if (perception_) out.insert(out.end(), {topics_.perception_map, topics_.perception_output});
+  if (perception_) out.insert(out.end(), {topics_.perception_map, topics_.perception_planes, topics_.perception_output});
   return out;
 }
 

@@ -27,7 +27,7 @@ struct StackTopics {
   TopicId estimate = 0, policy = 0, mpc_status = 0, wbc_status = 0;      // outputs of the mpc stack
   std::vector<TopicId> depth;                  // perception inputs, one per camera
   TopicId ground_truth = 0;                    // perception's pose without an estimator
-  TopicId perception_map = 0, perception_output = 0;  // perception outputs
+  TopicId perception_map = 0, perception_planes = 0, perception_output = 0;  // perception outputs
 };
 
 // Declares the stack's topics on a bus, in the canonical order (perception's

@@ -7,6 +7,7 @@ protobuf_generate(TARGET terrace_msgs LANGUAGE cpp
          ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/Pose.proto
          ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/Quaternion.proto
          ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/RawImage.proto
+         ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/SceneUpdate.proto
          ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/Vector2.proto
          ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/Vector3.proto
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}

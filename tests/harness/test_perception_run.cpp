@@ -69,6 +69,25 @@ TEST(PerceptionRun, PublishesWholeUpdatesAtTwentyHertzAfterTheModelledLatency) {
     EXPECT_EQ(snaps[i].publish_time, static_cast<Time>(i) * 50 * kMillisecond);
     EXPECT_EQ(snaps[i].log_time - snaps[i].publish_time, 25 * kMillisecond);
   }
+  // The planes for Foxglove: every update replaces the scene, one entity per
+  // plane with its boundary and each convex region as a loop.
+  const auto& scenes = c.by_topic.at("/perception/planes");
+  ASSERT_EQ(scenes.size(), snaps.size());
+  for (std::size_t i = 0; i < snaps.size(); ++i) {
+    foxglove::SceneUpdate u;
+    PerceptionOutput out;
+    ASSERT_TRUE(u.ParseFromString(scenes[i].bytes) && out.ParseFromString(snaps[i].bytes));
+    EXPECT_EQ(scenes[i].log_time, snaps[i].log_time);
+    ASSERT_EQ(u.deletions_size(), 1);
+    EXPECT_EQ(u.deletions(0).type(), foxglove::SceneEntityDeletion::ALL);
+    ASSERT_EQ(u.entities_size(), out.planes_size());
+    for (int p = 0; p < out.planes_size(); ++p) {
+      const foxglove::SceneEntity& e = u.entities(p);
+      ASSERT_EQ(e.lines_size(), 1 + out.planes(p).regions_size());
+      EXPECT_EQ(e.lines(0).points_size() * 2, out.planes(p).boundary_size());
+      EXPECT_EQ(e.arrows_size(), 1);
+    }
+  }
   // The grid of update 4k is the one the snapshot's layer hash describes; the
   // pair shares start and visible time.
   for (std::size_t k = 0; k < maps.size(); ++k) {
@@ -155,6 +174,7 @@ TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
   pt.depth = t.depth;
   pt.pose = t.estimate;
   pt.map = t.perception_map;
+  pt.planes = t.perception_planes;
   pt.snapshot = t.perception_output;
   PerceptionTask task(model, s.perception, pt);
   EstimatedState e;

@@ -68,6 +68,7 @@ for (const ch of reader.channelsById.values()) {
 
 const counts = new Map();
 const firstOf = new Map();
+const lastOf = new Map();
 for await (const m of reader.readMessages()) {
   const type = types.get(m.channelId);
   if (!type) continue;
@@ -81,6 +82,7 @@ for await (const m of reader.readMessages()) {
   }
   counts.set(topic, (counts.get(topic) ?? 0) + 1);
   if (!firstOf.has(topic)) firstOf.set(topic, msg);
+  lastOf.set(topic, msg);
 }
 await handle.close();
 
@@ -103,6 +105,11 @@ if (!depth) problems.push("no /sensors/depth/front message");
 else if (depth.encoding !== "32FC1" || depth.step !== depth.width * 4 || depth.data.length !== depth.step * depth.height)
   problems.push(`/sensors/depth/front: ${depth.width}x${depth.height} ${depth.encoding}, step ${depth.step}, ${depth.data.length} bytes`);
 else console.log(`/sensors/depth/front: ${depth.width} x ${depth.height} ${depth.encoding}`);
+const scene = lastOf.get("/perception/planes");
+if (!scene || scene.deletions.length !== 1 || scene.entities.length === 0 || scene.entities[0].lines.length === 0 ||
+    scene.entities[0].lines[0].points.length < 3)
+  problems.push("/perception/planes: expected a SceneUpdate with one deletion and plane entities with line loops");
+else console.log(`/perception/planes: ${scene.entities.length} plane entities, ${scene.entities[0].lines.length} loops on the first`);
 const snap = firstOf.get("/perception/snapshot");
 if (!snap || typeof snap.status !== "number") problems.push("/perception/snapshot does not decode to a status");
 
