@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -205,4 +206,41 @@ TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
   task.run(later);
   bus.deliverUpTo(75 * kMillisecond);
   EXPECT_EQ(bus.latest<PerceptionOutput>(t.perception_output)->images_rejected(), 0u);
+}
+
+TEST(PerceptionRun, MapFollowsATrottingRobotOnItsEstimatedPose) {
+  // trot_flat with the perceive scenarios' cameras: the map recentres as the
+  // robot walks 0.5 m/s, and flat ground stays flat (99 % of the cells within
+  // 1 cm) although the points are placed with the estimate (drift, bounce and all).
+  Scenario s = loadScenario(scenarioPath("trot_flat.yaml"));
+  s.perception = loadScenario(scenarioPath("perceive_step.yaml")).perception;
+  s.perception.map_every = 1;
+  const CaptureSink c = runScenario(s, fromSeconds(4.0));
+  const auto& maps = c.by_topic.at("/perception/map");
+  ASSERT_EQ(maps.size(), 80u);
+  const foxglove::Grid first = grid(maps.front()), last = grid(maps.back());
+  const double moved = last.pose().position().x() - first.pose().position().x();
+  EXPECT_GT(moved, 1.0) << "seed=" << s.seed;  // trotting from 1 s on at 0.5 m/s (the grid moves in whole cells)
+  int observed = 0;
+  double worst = 0;
+  std::vector<double> err;
+  for (std::size_t cell = 0; cell < 100 * 100; ++cell) {
+    const float h = layer(last, 0, cell);
+    if (std::isnan(h)) continue;
+    ++observed;
+    err.push_back(std::fabs(h));
+    worst = std::max(worst, static_cast<double>(std::fabs(h)));
+  }
+  std::sort(err.begin(), err.end());
+  ASSERT_GT(observed, 2000);
+  const double p50 = err[err.size() / 2], p99 = err[err.size() * 99 / 100];
+  std::printf("[ perception run ] trotting: map moved %.2f m, %d cells observed, |height| median %.4f p99 %.4f worst %.4f m\n",
+              moved, observed, p50, p99, worst);
+  // The estimate's own error (a few mm of height and pitch while trotting) is
+  // in every point, on top of σ = 0.002 z² per point at up to ~2.5 m.
+  EXPECT_LT(p99, 0.01) << "seed=" << s.seed;
+  EXPECT_LT(worst, 0.02) << "seed=" << s.seed;
+  PerceptionOutput out;
+  ASSERT_TRUE(out.ParseFromString(c.by_topic.at("/perception/snapshot").back().bytes));
+  EXPECT_NEAR(out.torso_reference_height(), 0.48, 0.01);
 }
