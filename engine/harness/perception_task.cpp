@@ -32,6 +32,7 @@ PerceptionConfig perceptionConfig(const PerceptionSpec& spec) {
   c.sdf.dilation_cells = spec.sdf_dilation_cells;
   c.sdf.smoothing_sigma_cells = spec.sdf_smoothing_sigma;
   c.nominal_height = spec.nominal_height;
+  c.stale_after = fromSeconds(spec.stale_after_s);
   return c;
 }
 

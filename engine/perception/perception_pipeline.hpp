@@ -34,7 +34,7 @@ struct PerceptionConfig {
   PlaneConfig planes;
   SdfConfig sdf;
   double nominal_height = 0.48;            // [m] torso above the foot planes (§67.5, ANYmal)
-  Time stale_after = 500 * kMillisecond;  // MAP_STALE when no cell was updated for longer
+  Time stale_after = kSecond;  // MAP_STALE when no cell was updated for longer (DESIGN.md: map stale after 1 s)
 };
 
 // One camera's points of this update. A null `points_camera` is an empty cloud.

@@ -199,6 +199,7 @@ PerceptionSpec parsePerception(Fields& parent) {
   p.sdf_smoothing_sigma = f.number("sdf_smoothing_sigma", p.sdf_smoothing_sigma, 0, 10);
   p.nominal_height = f.number("nominal_height", p.nominal_height, 0.2, 0.7);
   p.map_every = static_cast<int>(f.number("map_every", p.map_every, 1, 1000));
+  p.stale_after_s = f.number("stale_after_s", p.stale_after_s, 0.0, 3600.0);
   f.finish();
   return p;
 }

@@ -125,6 +125,7 @@ struct PerceptionSpec {
   // /perception/map carries every map_every-th update's layers (the first one
   // included); /perception/snapshot, with the layers' hash, carries every update.
   int map_every = 1;
+  double stale_after_s = 1.0;  // MAP_STALE when no cell was updated for longer (DESIGN.md)
 };
 
 struct FaultSpec {

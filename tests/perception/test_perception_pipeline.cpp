@@ -329,18 +329,18 @@ TEST(PerceptionPipeline, InvalidAndFarPointsAreCountedAndFlagged) {
   EXPECT_TRUE(s->has(S::POINTS_OUTSIDE_MAP));
   EXPECT_FALSE(s->has(S::NO_POINTS) || s->has(S::MAP_STALE) || s->has(S::NO_PLANES) || s->has(S::NO_STEPPABLE));
 
-  // Only far points, then a NaN pose: nothing fused, the map goes stale after stale_after (0.5 s).
+  // Only far points, then a NaN pose: nothing fused, the map goes stale after stale_after (1 s).
   Eigen::Isometry3d bad = good[0].poses[0];
   bad.translation().x() = std::nan("");
   Time t = 0;
-  for (int i = 1; i <= 12; ++i) {
+  for (int i = 1; i <= 24; ++i) {
     t = i * kPeriod;
     s = pipe.update(t, {0.0, 0.0}, {CloudView{good[0].poses[0], &far}, CloudView{bad, &good[0].clouds[0]}});
     EXPECT_EQ(s->counters.points_fused, 0);
     EXPECT_EQ(s->counters.points_outside, 50);
     EXPECT_EQ(s->counters.points_invalid, valid);
     EXPECT_TRUE(s->has(S::POINTS_OUTSIDE_MAP) && s->has(S::INVALID_POINTS));
-    EXPECT_EQ(s->has(S::MAP_STALE), t > 500 * kMillisecond) << "t " << t;
+    EXPECT_EQ(s->has(S::MAP_STALE), t > kSecond) << "t " << t;
     EXPECT_FALSE(s->has(S::NO_PLANES));  // the old map still holds its planes
   }
   // A robot position of NaN does not move the map.
