@@ -1,7 +1,9 @@
 #pragma once
 // An offscreen depth camera: the terrain mesh rendered with OSMesa (Mesa's
 // software rasteriser, no display or GPU), read back as metric depth, with a
-// seeded noise model.
+// seeded noise model. libOSMesa is dlopen()ed by the first camera (it brings
+// LLVM; programs that never render do not load it); a missing library is a
+// std::runtime_error naming the package.
 //
 // Determinism: Mesa's llvmpipe rasterises on worker threads by default. Before
 // the first OSMesa context of the process is created, DepthCamera sets the
