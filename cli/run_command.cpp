@@ -43,6 +43,23 @@ void writeSummary(const std::string& path, const Scenario& s, const Simulation& 
   if (const TopicId id = sim.bus().find("/mpc/status"))
     if (const MpcStatus* st = sim.bus().latest<MpcStatus>(id)) nonconverged = st->nonconverged_count();
   j.field("mpc_nonconverged_count", nonconverged);
+  // The newest perception update, for scripts (campaigns, certification).
+  if (const TopicId id = sim.bus().find("/perception/snapshot"))
+    if (const PerceptionOutput* p = sim.bus().latest<PerceptionOutput>(id)) {
+      j.key("perception");
+      j.begin();
+      j.field("stamp_s", toSeconds(p->stamp_ns()));
+      j.key("flags");
+      j.beginArray();
+      for (const std::string& f : p->flags()) j.value(f);
+      j.endArray();
+      j.field("observed_cells", static_cast<std::uint64_t>(p->observed_cells()));
+      j.field("steppable_cells", static_cast<std::uint64_t>(p->steppable_cells()));
+      j.field("planes", static_cast<std::uint64_t>(p->planes_size()));
+      j.field("any_free", p->any_free());
+      j.field("torso_reference_height", p->torso_reference_height());
+      j.end();
+    }
   j.field("log_hash", hash);
   j.field("message_count", messages);
   j.key("timing");

@@ -110,9 +110,17 @@ TEST_F(Cli, ResumedPerceptionRunContinuesBitExactly) {
   expectResumeIsBitExact("perceive_step.yaml --duration 1.2", "0.6013");
 }
 
-TEST_F(Cli, ExportWritesAMapLayerAsCsvAndPng) {
+TEST_F(Cli, PerceptionSummaryAndLayerExport) {
   const std::string log = tmp("perceive.mcap"), csv = tmp("elevation.csv"), png = tmp("sdf.png");
-  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/perceive_step.yaml --duration 0.5 --quiet --record " + log).code, 0);
+  const std::string summary = tmp("summary.json");
+  ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/perceive_step.yaml --duration 0.5 --quiet --record " + log +
+               " --summary-json " + summary)
+                .code,
+            0);
+  std::ifstream js(summary);
+  const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"perception\":{\"stamp_s\":0.45"), std::string::npos) << json;  // the run summary's newest update
+  EXPECT_NE(json.find("\"any_free\":true"), std::string::npos) << json;
   const std::string map = " --channel /perception/map --layer ";
   Result r = sh(kTerrace + " export " + log + map + "elevation --format csv --time 0.3 -o " + csv);
   ASSERT_EQ(r.code, 0) << r.out;
