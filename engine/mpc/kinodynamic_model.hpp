@@ -18,9 +18,10 @@
 //   q̇   = u_q
 //
 // m, I (about the COM, base axes) and c (the COM in the base frame) are the
-// whole robot's at the nominal stance, computed from the URDF. Derivatives:
-// ceres::Jet forward mode on the rigid-body block and on each leg's
-// kinematics, combined by the chain rule (no finite differences).
+// whole robot's at the nominal stance, from the URDF through RigidBodyDynamics.
+// Derivatives: closed form (docs/CONTROL.md) for the rigid-body block, the
+// legs (legKinematics) and the feet, combined by the chain rule; no finite
+// differences. The tests check them against ceres::Jet and central differences.
 #include <Eigen/Core>
 #include <array>
 
