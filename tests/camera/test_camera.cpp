@@ -298,11 +298,7 @@ TEST(DepthCamera, RendersSingleThreaded) {
 TEST(DepthCamera, TwoCamerasInterleaved) {
   const Terrain t1 = terrainOf({plane(0.0)});
   const TerrainModel m1(t1);
-  TerrainFeature box;
-  box.type = TerrainFeature::Type::Box;
-  box.center = {0.0, 0.0, 0.4};
-  box.size = {0.5, 0.5, 0.2};
-  const Terrain t2 = terrainOf({plane(0.3), box});
+  const Terrain t2 = terrainOf({plane(0.3), box({0.0, 0.0, 0.4}, {0.5, 0.5, 0.2})});
   const TerrainModel m2(t2);
   CameraIntrinsics small;
   small.width = 40;

@@ -20,37 +20,11 @@
 #include "engine/perception/plane_segmentation.hpp"
 #include "engine/perception/terrain_analysis.hpp"
 #include "engine/sim/terrain.hpp"
+#include "tests/camera/scenes.hpp"
 
 using namespace terrace;
 
 namespace {
-
-TerrainModel benchTerrain() {
-  Terrain t;
-  TerrainFeature plane;
-  plane.type = TerrainFeature::Type::Plane;
-  TerrainFeature ramp;
-  ramp.type = TerrainFeature::Type::Ramp;
-  ramp.origin = {2.0, 0.0, 0.0};
-  ramp.slope_deg = 15.0;
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {0.8, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  t.features = {plane, ramp, step};
-  return TerrainModel(t);
-}
-
-// Camera at `pos` looking along ±x (forward = +1 / −1), pitched 30° down.
-Eigen::Isometry3d camera(const Eigen::Vector3d& pos, double forward) {
-  const double p = 30.0 * M_PI / 180.0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(2) = Eigen::Vector3d(forward * std::cos(p), 0, -std::sin(p));
-  T.linear().col(0) = Eigen::Vector3d(0, -forward, 0);
-  T.linear().col(1) = T.linear().col(2).cross(T.linear().col(0));
-  T.translation() = pos;
-  return T;
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -65,7 +39,7 @@ void benchFuse(const TerrainModel& model, int frames) {
   std::vector<double> ms;
   int fused = 0;
   for (int i = 0; i < frames; ++i) {
-    const Eigen::Isometry3d T = camera({-1.0 + 0.002 * i, 0.0, 0.5}, 1.0);
+    const Eigen::Isometry3d T = fixtures::tilted({-1.0 + 0.002 * i, 0.0, 0.5}, 30.0);
     cam.render(T, depth);
     cam.pointCloud(depth, pts);
     const Time ti = i * 10 * kMillisecond;
@@ -92,7 +66,7 @@ void benchPipeline(const TerrainModel& model, int updates) {
   for (int i = 0; i < updates; ++i) {
     const Time t = i * 50 * kMillisecond;  // 20 Hz
     const Eigen::Vector2d robot(-1.0 + 0.01 * i, 0.0);
-    const Eigen::Isometry3d poses[2] = {camera({robot.x() + 0.3, 0.0, 0.5}, 1.0), camera({robot.x() - 0.3, 0.0, 0.5}, -1.0)};
+    const Eigen::Isometry3d poses[2] = {fixtures::tilted({robot.x() + 0.3, 0.0, 0.5}, 30.0), fixtures::tilted({robot.x() - 0.3, 0.0, 0.5}, 30.0, 180.0)};
     std::vector<CloudView> views;
     points = 0;
     for (int k = 0; k < 2; ++k) {
@@ -139,7 +113,8 @@ void benchPipeline(const TerrainModel& model, int updates) {
 int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::atoi(argv[1]) : 500;
   const int updates = std::max(50, argc > 2 ? std::atoi(argv[2]) : 100);
-  const TerrainModel model = benchTerrain();
+  const Terrain terrain = fixtures::rampAndStep();
+  const TerrainModel model(terrain);
   benchFuse(model, frames);
   benchPipeline(model, updates);
   return 0;

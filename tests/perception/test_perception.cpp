@@ -126,20 +126,12 @@ TEST(ElevationMap, RampHeightsWithin1cm) {
 
 // 2b. A 10 cm box step; cells within one cell of its edges are not checked.
 TEST(ElevationMap, StepHeightsWithin1cmAwayFromTheEdge) {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  const Terrain t = terrainOf({plane(0.0), step});
+  const Terrain t = stepTerrain();
   const TerrainModel model(t);
   ElevationMap map;
-  mapFrames(model, map, {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
-  const double res = map.config().resolution, m = 1.5 * res;
-  auto nearEdge = [&](const Eigen::Vector2d& p) {
-    const bool in_y = std::fabs(p.y()) < 1.0 + m, in_x = p.x() > 0.7 - m && p.x() < 1.3 + m;
-    return (in_y && (std::fabs(p.x() - 0.7) < m || std::fabs(p.x() - 1.3) < m)) ||
-           (in_x && std::fabs(std::fabs(p.y()) - 1.0) < m);
-  };
+  mapFrames(model, map, stepViews());
+  const double m = 1.5 * map.config().resolution;
+  auto nearEdge = [&](const Eigen::Vector2d& p) { return nearStepEdge(p, m); };
   const Accuracy a = compare(map, model, nearEdge);
   report("box step 10cm", a);
   EXPECT_GE(a.checked, 200);
@@ -321,10 +313,7 @@ TEST(ElevationMap, CellsKeepTheirPointCentroid) {
 
 // 5. save / load mid-run, then both maps continue bit-identically.
 TEST(ElevationMap, SaveLoadContinuesBitIdentically) {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.2, 0.05};
-  step.size = {0.6, 1.0, 0.1};
+  TerrainFeature step = box({1.0, 0.2, 0.05}, {0.6, 1.0, 0.1});
   step.yaw_deg = 20.0;
   const Terrain t = terrainOf({plane(0.0), step});
   const TerrainModel model(t);

@@ -27,13 +27,7 @@ namespace {
 
 constexpr Time kPeriod = 50 * kMillisecond;  // 20 Hz
 
-TerrainModel stepModel() {
-  TerrainFeature step;
-  step.type = TerrainFeature::Type::Box;
-  step.center = {1.0, 0.0, 0.05};
-  step.size = {0.6, 2.0, 0.1};
-  return TerrainModel(terrainOf({plane(0.0), step}));
-}
+TerrainModel stepModel() { return TerrainModel(stepTerrain()); }
 
 TerrainModel rampModel(double slope_deg) {
   return TerrainModel(terrainOf({plane(0.0), fixtures::ramp(slope_deg, 8.0)}));

@@ -340,10 +340,10 @@ double tiltDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std:
 }  // namespace
 
 TEST(PlaneSegmentation, StepMapGivesGroundAndTopWithPieces) {
-  const TerrainModel model(terrainOf({plane(0.0), box({1.0, 0.0, 0.05}, {0.6, 2.0, 0.1})}));
+  const Terrain t = stepTerrain();
+  const TerrainModel model(t);
   RenderedPlanes m;
-  renderAndSegment(model, m,
-                   {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
+  renderAndSegment(model, m, stepViews());
   const PlaneSegmentation& seg = m.seg;
   int ground = -1, top = -1;
   for (int k = 0; k < static_cast<int>(seg.planes.size()); ++k) {

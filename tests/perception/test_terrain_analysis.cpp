@@ -172,16 +172,13 @@ TEST(TerrainAnalysis, RampSlopeWithin1DegreeInEveryInteriorCell) {
 }
 
 TEST(TerrainAnalysis, StepIsNonSteppableOnlyOnItsEdgeBand) {
-  const TerrainModel model(terrainOf({plane(0.0), box({1.0, 0.0, 0.05}, {0.6, 2.0, 0.1})}));
+  const Terrain t = stepTerrain();
+  const TerrainModel model(t);
   ElevationMap map;
-  mapFrames(model, map, {tilted({0.0, 0.0, 0.5}, 30.0), tilted({0.05, 0.02, 0.5}, 30.0), tilted({0.1, 0.0, 0.5}, 30.0)});
+  mapFrames(model, map, stepViews());
   const double res = map.config().resolution, m = 1.5 * res;
   // Within ±1 cell of the cell that the edge line crosses (the 3x3 window straddles the edge).
-  auto nearEdge = [&](const Eigen::Vector2d& p) {
-    const bool in_y = std::fabs(p.y()) < 1.0 + m, in_x = p.x() > 0.7 - m && p.x() < 1.3 + m;
-    return (in_y && (std::fabs(p.x() - 0.7) < m || std::fabs(p.x() - 1.3) < m)) ||
-           (in_x && std::fabs(std::fabs(p.y()) - 1.0) < m);
-  };
+  auto nearEdge = [&](const Eigen::Vector2d& p) { return nearStepEdge(p, m); };
   const TerrainLayers L = analyseTerrain(map.state(), res);
   int band_blocked = 0, band_observed = 0, off_band = 0, off_band_blocked = 0, undetermined = 0, top = 0;
   int front_edge_blocked = 0;
