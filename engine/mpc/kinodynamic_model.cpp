@@ -26,18 +26,24 @@ LegKinematics legTerms(const ModelParams& m, int leg, const double* q, const dou
   return t;
 }
 
-// ω̇_B = I⁻¹ (Σ r_i × (Rᵀ f_i) − ω × I ω) and θ̇ = E(θ)⁻¹ ω.
-void bodyBlock(const ModelParams& m, const Eigen::Matrix3d& I_inv, const Eigen::Matrix3d& R, const StateVector& x,
-               const InputVector& u, const std::array<Eigen::Vector3d, kNumLegs>& r, Eigen::Vector3d& wdot,
-               Eigen::Vector3d& thetadot) {
+// ẋ from the feet relative to the COM (base frame), shared by flowMap and its
+// linearisation: v̇ = Σ f / m + g, ω̇_B = I⁻¹ (Σ r_i × (Rᵀ f_i) − ω × I ω),
+// ṗ = v, θ̇ = E(θ)⁻¹ ω, q̇ = u_q.
+void flow(const ModelParams& m, const Eigen::Matrix3d& I_inv, const Eigen::Matrix3d& R, const StateVector& x,
+          const InputVector& u, const std::array<Eigen::Vector3d, kNumLegs>& r, StateVector& xdot) {
   const Eigen::Vector3d w = x.segment<3>(sx::w);
   Eigen::Vector3d torque = -w.cross(m.inertia * w);
   for (int leg = 0; leg < kNumLegs; ++leg) torque += r[leg].cross(R.transpose() * u.segment<3>(su::f + 3 * leg));
-  wdot = I_inv * torque;
   const double pitch = x(sx::theta + 1), roll = x(sx::theta + 2);
   const double cp = std::cos(pitch), sp = std::sin(pitch), cr = std::cos(roll), sr = std::sin(roll);
   const double s = sr * w(1) + cr * w(2);
-  thetadot << s / cp, cr * w(1) - sr * w(2), w(0) + sp / cp * s;
+  Eigen::Vector3d ftot = Eigen::Vector3d::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) ftot += u.segment<3>(su::f + 3 * leg);
+  xdot.segment<3>(sx::v) = ftot / m.mass + Eigen::Vector3d(0, 0, -m.gravity);
+  xdot.segment<3>(sx::w) = I_inv * torque;
+  xdot.segment<3>(sx::p) = x.segment<3>(sx::v);
+  xdot.segment<3>(sx::theta) << s / cp, cr * w(1) - sr * w(2), w(0) + sp / cp * s;
+  xdot.segment<12>(sx::q) = u.segment<12>(su::qd);
 }
 
 }  // namespace
@@ -78,15 +84,7 @@ void flowMap(const ModelParams& m, const StateVector& x, const InputVector& u, S
     footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg, r[leg], v);
     r[leg] -= m.com;
   }
-  Eigen::Vector3d wdot, thetadot;
-  bodyBlock(m, m.inertia.inverse(), rotationZyx(x.segment<3>(sx::theta)), x, u, r, wdot, thetadot);
-  Eigen::Vector3d ftot = Eigen::Vector3d::Zero();
-  for (int leg = 0; leg < kNumLegs; ++leg) ftot += u.segment<3>(su::f + 3 * leg);
-  xdot.segment<3>(sx::v) = ftot / m.mass + Eigen::Vector3d(0, 0, -m.gravity);
-  xdot.segment<3>(sx::w) = wdot;
-  xdot.segment<3>(sx::p) = x.segment<3>(sx::v);
-  xdot.segment<3>(sx::theta) = thetadot;
-  xdot.segment<12>(sx::q) = u.segment<12>(su::qd);
+  flow(m, m.inertia.inverse(), rotationZyx(x.segment<3>(sx::theta)), x, u, r, xdot);
 }
 
 void flowMapLinearization(const ModelParams& m, const StateVector& x, const InputVector& u, StateVector& xdot, StateMatrix& Fx,
@@ -100,18 +98,10 @@ void flowMapLinearization(const ModelParams& m, const StateVector& x, const Inpu
     r[leg] = t.p;
     J[leg] = t.J;
   }
-  Eigen::Vector3d wdot, thetadot;
-  bodyBlock(m, I_inv, R, x, u, r, wdot, thetadot);
+  flow(m, I_inv, R, x, u, r, xdot);
 
   Fx.setZero();
   Fu.setZero();
-  Eigen::Vector3d ftot = Eigen::Vector3d::Zero();
-  for (int leg = 0; leg < kNumLegs; ++leg) ftot += u.segment<3>(su::f + 3 * leg);
-  xdot.segment<3>(sx::v) = ftot / m.mass + Eigen::Vector3d(0, 0, -m.gravity);
-  xdot.segment<3>(sx::w) = wdot;
-  xdot.segment<3>(sx::p) = x.segment<3>(sx::v);
-  xdot.segment<3>(sx::theta) = thetadot;
-  xdot.segment<12>(sx::q) = u.segment<12>(su::qd);
   for (int leg = 0; leg < kNumLegs; ++leg) Fu.block<3, 3>(sx::v, su::f + 3 * leg) = Eigen::Matrix3d::Identity() / m.mass;
   Fx.block<3, 3>(sx::p, sx::v).setIdentity();
   Fu.block<12, 12>(sx::q, su::qd).setIdentity();
