@@ -144,4 +144,10 @@ class StateEstimator {
   EstimatorState state_;
 };
 
+// The simulator's state as an estimate (controller.state_source ground_truth, and
+// the pose of a stack without an estimator): base pose and velocity as given,
+// angular velocity rotated into the base frame, feet from the joint angles,
+// zero standard deviations, stamped t.
+EstimatedState estimateFromGroundTruth(const RobotModel& model, Time t, const GroundTruth& g);
+
 }  // namespace terrace

@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "engine/core/archive.hpp"
-#include "engine/robot/kinematics.hpp"
+#include "engine/estimation/state_estimator.hpp"
 
 namespace terrace {
 
@@ -170,27 +170,23 @@ PerceptionTask::PerceptionTask(const RobotModel& model, const PerceptionSpec& sp
       points_(mounts_.size()) {}
 
 bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen::Vector2d, 4>& feet) const {
-  const auto fill = [&](const auto& position, const auto& orientation) {
-    T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(position.Get(0), position.Get(1), position.Get(2));
-    T.linear() = Eigen::Quaterniond(orientation.Get(0), orientation.Get(1), orientation.Get(2), orientation.Get(3))
-                     .normalized()
-                     .toRotationMatrix();
-  };
+  EstimatedState from_truth;
+  const EstimatedState* e = nullptr;
   if (topics_.pose_is_estimate) {
-    const EstimatedState* e = bus.latest<EstimatedState>(topics_.pose);
-    if (!e || e->base_position_size() != 3 || e->base_orientation_size() != 4 || e->foot_position_size() != 12) return false;
-    fill(e->base_position(), e->base_orientation());
-    for (int leg = 0; leg < 4; ++leg) feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
-    return true;
+    e = bus.latest<EstimatedState>(topics_.pose);
+  } else if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.pose);
+             g && g->base_position_size() == 3 && g->base_orientation_size() == 4 && g->joint_position_size() == kNumJoints &&
+             g->base_angular_velocity_size() == 3 && g->base_linear_velocity_size() == 3 && g->foot_contact_size() == 4) {
+    from_truth = estimateFromGroundTruth(model_, 0, *g);
+    e = &from_truth;
   }
-  const GroundTruth* g = bus.latest<GroundTruth>(topics_.pose);
-  if (!g || g->base_position_size() != 3 || g->base_orientation_size() != 4 || g->joint_position_size() != kNumJoints)
-    return false;
-  fill(g->base_position(), g->base_orientation());
-  JointVector q;
-  for (int i = 0; i < kNumJoints; ++i) q[i] = g->joint_position(i);
-  for (int leg = 0; leg < 4; ++leg) feet[leg] = (T * footPosition(model_, q, leg)).head<2>();
+  if (!e || e->base_position_size() != 3 || e->base_orientation_size() != 4 || e->foot_position_size() != 12) return false;
+  T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(e->base_position(0), e->base_position(1), e->base_position(2));
+  T.linear() = Eigen::Quaterniond(e->base_orientation(0), e->base_orientation(1), e->base_orientation(2), e->base_orientation(3))
+                   .normalized()
+                   .toRotationMatrix();
+  for (int leg = 0; leg < 4; ++leg) feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
   return true;
 }
 

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "engine/core/archive.hpp"
-#include "engine/robot/kinematics.hpp"
 
 namespace terrace {
 namespace {
@@ -33,29 +32,6 @@ TaskSpec task(const char* name, const TaskTiming& t) {
 }
 
 }  // namespace
-
-EstimatedState Stack::stateFromGroundTruth(Time t, const GroundTruth& g) const {
-  EstimatedState e;
-  e.set_stamp_ns(t);
-  const Eigen::Quaterniond q(g.base_orientation(0), g.base_orientation(1), g.base_orientation(2), g.base_orientation(3));
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  const Eigen::Vector3d p(g.base_position(0), g.base_position(1), g.base_position(2));
-  const Eigen::Vector3d w_base =
-      R.transpose() * Eigen::Vector3d(g.base_angular_velocity(0), g.base_angular_velocity(1), g.base_angular_velocity(2));
-  JointVector joints;
-  for (int i = 0; i < kNumJoints; ++i) joints[i] = g.joint_position(i);
-  for (int i = 0; i < 3; ++i) e.add_base_position(p[i]);
-  for (double v : {q.w(), q.x(), q.y(), q.z()}) e.add_base_orientation(v);
-  for (int i = 0; i < 3; ++i) e.add_base_linear_velocity(g.base_linear_velocity(i));
-  for (int i = 0; i < 3; ++i) e.add_base_angular_velocity(w_base[i]);
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Eigen::Vector3d f = p + R * footPosition(model_, joints, leg);
-    for (int i = 0; i < 3; ++i) e.add_foot_position(f[i]);
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) e.add_foot_contact(g.foot_contact(leg));
-  for (int i = 0; i < 3; ++i) e.add_position_stddev(0.0);
-  return e;
-}
 
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
   const ControllerConfig& config = scenario.controller;
@@ -149,7 +125,7 @@ void Stack::run(const std::string& name, TaskContext& ctx) {
   if (name == "perception" && perception_) return perception_->run(ctx);
   if (name == "estimator" && estimator_) {
     if (estimatesFromGroundTruth(config_)) {
-      if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.ground_truth)) ctx.publish(topics_.estimate, stateFromGroundTruth(ctx.now(), *g));
+      if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.ground_truth)) ctx.publish(topics_.estimate, estimateFromGroundTruth(model_, ctx.now(), *g));
       return;
     }
     ctx.publish(topics_.estimate, estimator_->step(ctx.now(), bus.latest<ImuReading>(topics_.imu), bus.latest<JointState>(topics_.joint_state),

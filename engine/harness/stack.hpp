@@ -54,9 +54,6 @@ class Stack {
 
  private:
   void runController(TaskContext& ctx);
-  // controller.state_source ground_truth: the simulator's state as the estimate.
-  EstimatedState stateFromGroundTruth(Time t, const GroundTruth& g) const;
-
   const RobotModel& model_;
   StackTopics topics_;
   ControllerConfig config_;

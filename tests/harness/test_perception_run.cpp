@@ -244,3 +244,27 @@ TEST(PerceptionRun, MapFollowsATrottingRobotOnItsEstimatedPose) {
   ASSERT_TRUE(out.ParseFromString(c.by_topic.at("/perception/snapshot").back().bytes));
   EXPECT_NEAR(out.torso_reference_height(), 0.48, 0.01);
 }
+
+TEST(PerceptionRun, WithoutAnEstimatorTheMapUsesTheSimulatorsPose) {
+  // The standing controller has no estimator: perception reads /sim/ground_truth.
+  Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  s.controller = ControllerConfig{};  // type stand
+  s.controller.stand_up_duration = 0.5;
+  const CaptureSink c = runScenario(s, fromSeconds(1.0));
+  const auto& snaps = c.by_topic.at("/perception/snapshot");
+  ASSERT_EQ(snaps.size(), 20u) << "seed=" << s.seed;
+  PerceptionOutput out;
+  ASSERT_TRUE(out.ParseFromString(snaps.back().bytes));
+  EXPECT_EQ(out.images_used(), 2u);
+  EXPECT_GT(out.observed_cells(), 2000u);
+  EXPECT_NEAR(out.torso_reference_height(), 0.48, 0.01);
+  const foxglove::Grid g = grid(c.by_topic.at("/perception/map").back());
+  const TerrainModel terrain(s.terrain);
+  double worst = 0;
+  for (std::size_t cell = 0; cell < 100 * 100; ++cell) {
+    const float h = layer(g, 0, cell);
+    const double x = g.pose().position().x() + (cell % 100 + 0.5) * 0.04, y = g.pose().position().y() + (cell / 100 + 0.5) * 0.04;
+    if (!std::isnan(h) && std::fabs(x - 0.8) > 0.04) worst = std::max(worst, std::fabs(h - terrain.heightAt(x, y)));
+  }
+  EXPECT_LT(worst, 0.01) << "seed=" << s.seed;
+}
