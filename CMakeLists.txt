@@ -22,6 +22,14 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(TERRACE_FUZZ "Build only the libFuzzer targets (clang, ASan/UBSan)" OFF)
+# The clang build of `make test` (build/clang): AddressSanitizer and
+# UndefinedBehaviorSanitizer change no arithmetic, so this build must give the
+# gcc goldens' log hashes bit for bit as well as run the suite clean.
+option(TERRACE_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(TERRACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
@@ -85,11 +93,14 @@ if(NOT TERRACE_FUZZ)
   terrace_test(test_core SOURCES tests/core/test_core.cpp LIBS terrace_core)
   terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)
   terrace_test(test_world SOURCES tests/sim/test_world.cpp LIBS terrace_harness)
-  terrace_test(test_cross_platform SOURCES tests/logs/test_cross_platform.cpp LIBS terrace_harness terrace_logs)
-  add_dependencies(test_cross_platform terrace)
+  terrace_test(test_cross_build SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
+  add_dependencies(test_cross_build terrace terrace_fma_variant_cli)
   terrace_test(test_replay_snapshot SOURCES tests/replay/test_replay_snapshot.cpp LIBS terrace_logs)
   add_dependencies(test_replay_snapshot terrace)
   add_test(NAME golden_logs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/verify_goldens.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+  add_test(NAME golden_budget COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/budget.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME golden_update COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/golden_update.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+  add_test(NAME golden_cpu_levels COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/cpu_levels.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR} perceive_step)
   # The fuzz targets live in a separate clang build (make fuzz-build); make test
   # passes its folder so the suite runs each for a fixed number of inputs.
   set(TERRACE_FUZZ_DIR "" CACHE PATH "build folder of the libFuzzer targets")

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string resume;
   std::string compression = "zstd";
   int zstd_level = 3;
+  bool message_index = true;
   bool quiet = false;
 };
 
@@ -30,10 +31,15 @@ struct RunOutcome {
   std::uint64_t messages = 0;
   std::uint64_t seed = 0;
   std::string scenario_name;
+  std::vector<std::pair<std::string, std::string>> platform;  // the log's build fingerprint (platform key)
 };
 
 RunOutcome runCommand(const RunOptions& o);
-int verifyCommand(const std::string& log, const std::string& golden, const std::string& manifest);
+// mode: "auto" (bit for bit on the same build fingerprint; across fingerprints
+// identical hashes pass, else replay), "exact", "tolerance" (closed-loop logs
+// within the manifest's tolerances) or "replay" (the golden's inputs through
+// this build's stack within the replay tolerances, then the log's verdict).
+int verifyCommand(const std::string& log, const std::string& golden, const std::string& manifest, const std::string& mode);
 int diffCommand(const std::string& a, const std::string& b);
 int infoCommand(const std::string& log, bool json);
 struct ExportOptions {
@@ -43,6 +49,11 @@ struct ExportOptions {
 };
 int exportCommand(const std::string& log, const ExportOptions& o);
 int replayCommand(const std::string& log, const std::string& record);
-int goldenUpdateCommand(const std::vector<std::string>& scenarios, const std::string& reason, const std::string& dir);
+struct GoldenUpdateOptions {
+  std::vector<std::string> scenarios;  // default: every one in the manifest
+  std::string reason, dir = "golden";
+  std::optional<double> duration_s;    // the golden's length; default: the manifest's, else the scenario's
+};
+int goldenUpdateCommand(const GoldenUpdateOptions& o);
 
 }  // namespace terrace

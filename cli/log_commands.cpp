@@ -90,12 +90,14 @@ std::string csvCell(const std::string& v) {
   return v == "null" ? "" : v;
 }
 
+// Closed-loop comparison of two logs: bit for bit (`exact`, by hash checkpoints
+// first) or every message within its channel's tolerance.
 int compareAndReport(const std::string& cmd, const LogFile& a, const LogFile& b, const std::string& name_a,
-                     const std::string& name_b, const Tolerances& tol) {
+                     const std::string& name_b, const Tolerances& tol, bool exact) {
   const std::vector<std::string> diffs = platformDifferences(a.platformKey(), b.platformKey());
-  const bool exact = diffs.empty();
-  if (!exact) {
-    std::cout << cmd << ": build fingerprints differ, so bit-exactness is not promised; comparing within per-channel tolerances:\n";
+  if (!diffs.empty()) {
+    std::cout << cmd << ": build fingerprints differ, so bit-exactness is not promised; "
+              << (exact ? "comparing bit for bit as asked" : "comparing closed-loop logs within per-channel tolerances") << ":\n";
     for (const auto& d : diffs) std::cout << "  " << d << "\n";
   }
   const Divergence d = compareLogs(a, b, exact, tol);
@@ -109,23 +111,94 @@ int compareAndReport(const std::string& cmd, const LogFile& a, const LogFile& b,
   return kExitOk;
 }
 
+// Across builds whose numbers differ: the golden's recorded inputs and timing
+// through this build's stack, every output within its tolerance (open loop:
+// nothing amplifies the last bit), then the log's own closed-loop verdict.
+int verifyByReplay(const LogFile& log, const LogFile& golden, const Tolerances& tol) {
+  for (const char* key : {"scenario_name", "seed", "duration_ns"})
+    if (log.metadataValue("terrace.run", key) != golden.metadataValue("terrace.run", key)) {
+      std::cout << "verify: FAILED — not the same case: " << key << " '" << log.metadataValue("terrace.run", key)
+                << "' in the log, '" << golden.metadataValue("terrace.run", key) << "' in the golden\n";
+      return kExitDiffers;
+    }
+  const std::string *sa = log.attachment("scenario.yaml"), *sb = golden.attachment("scenario.yaml");
+  if (!sa || !sb || *sa != *sb) {
+    std::cout << "verify: FAILED — not the same case: the scenario stored in the log differs from the golden's\n";
+    return kExitDiffers;
+  }
+  ReplayResult r;
+  try {
+    r = replayLog(golden, "", &tol);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace verify: cannot replay the golden: " << e.what() << "\n";
+    return kExitBadLog;
+  }
+  if (r.divergence.found) {
+    std::cout << "verify: FAILED (replay) after " << r.outputs_checked << " outputs within tolerances — "
+              << formatDivergence(r.divergence, "golden", "this build") << "\n";
+    return kExitDiffers;
+  }
+  std::cout << "verify: replay of the golden through this build's stack: " << r.outputs_checked << " outputs from " << r.tasks_run
+            << " task runs, all within tolerances; largest difference per output:\n";
+  for (const auto& [topic, err] : r.max_error) {
+    const auto n = r.inexact.count(topic) ? r.inexact.at(topic) : 0;
+    std::printf("  %-28s max |d| %-10.3g (tolerance %.3g; %llu not bit-identical)\n", topic.c_str(), err, tol.forTopic(topic),
+                static_cast<unsigned long long>(n));
+  }
+  // Closed loop: the criteria of the run itself (today: it did not fall).
+  const std::string fell = log.metadataValue("terrace.result", "fell");
+  if (fell.empty()) {
+    std::cout << "verify: FAILED — the log records no closed-loop verdict (terrace.result fell); re-record it with this terrace\n";
+    return kExitDiffers;
+  }
+  if (fell == "true") {
+    std::cout << "verify: FAILED (closed loop) — the robot fell at " << log.metadataValue("terrace.result", "fell_at_ns") << " ns ("
+              << log.metadataValue("terrace.result", "fell_reason") << ")\n";
+    return kExitDiffers;
+  }
+  std::cout << "verify: OK — replay within tolerances and the closed loop meets its criteria (no fall); " << log.path() << " hash "
+            << log.hash() << ", golden " << golden.hash() << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
-int verifyCommand(const std::string& log_path, const std::string& golden_path, const std::string& manifest_path) {
+int verifyCommand(const std::string& log_path, const std::string& golden_path, const std::string& manifest_path,
+                  const std::string& mode) {
   const auto log = openLog("verify", log_path);
   const auto golden = openLog("verify", golden_path);
   if (!log || !golden) return kExitBadLog;
   if (reportProblem("verify", *log) | reportProblem("verify", *golden)) return kExitBadLog;
-  Tolerances tol = defaultTolerances();
+  Tolerances tol = defaultTolerances(), replay_tol = defaultReplayTolerances();
   const std::string mpath = manifest_path.empty() ? (fs::path(golden_path).parent_path() / "MANIFEST.yaml").string() : manifest_path;
   try {
     const Manifest m = loadManifest(mpath);
-    if (const GoldenEntry* e = m.find(fs::path(golden_path).filename().string())) tol = e->tolerances;
+    if (const GoldenEntry* e = m.find(fs::path(golden_path).filename().string())) {
+      tol = e->tolerances;
+      replay_tol = e->replay_tolerances;
+    }
   } catch (const std::exception& e) {
     std::cerr << "terrace verify: " << e.what() << "\n";
     return kExitBadInput;
   }
-  return compareAndReport("verify", *log, *golden, "log", "golden", tol);
+  if (mode == "exact") return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
+  if (mode == "tolerance") return compareAndReport("verify", *log, *golden, "log", "golden", tol, false);
+  const std::vector<std::string> diffs = platformDifferences(log->platformKey(), golden->platformKey());
+  if (mode == "replay") {
+    std::cout << "verify: replay mode (asked for)\n";
+    return verifyByReplay(*log, *golden, replay_tol);
+  }
+  if (diffs.empty()) return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
+  std::cout << "verify: build fingerprints differ:\n";
+  for (const auto& d : diffs) std::cout << "  " << d << "\n";
+  if (log->hash() == golden->hash()) {
+    std::cout << "verify: OK — the log hashes are identical (" << log->hash() << "), so " << log->path() << " matches "
+              << golden->path() << " bit for bit on this build too\n";
+    return kExitOk;
+  }
+  std::cout << "verify: replay mode — the hashes differ and a closed loop amplifies the last bit, so the golden's recorded inputs "
+               "are replayed open-loop through this build's stack and its outputs compared within per-channel tolerances\n";
+  return verifyByReplay(*log, *golden, replay_tol);
 }
 
 int diffCommand(const std::string& a_path, const std::string& b_path) {
@@ -133,7 +206,8 @@ int diffCommand(const std::string& a_path, const std::string& b_path) {
   const auto b = openLog("diff", b_path);
   if (!a || !b) return kExitBadLog;
   if (reportProblem("diff", *a) | reportProblem("diff", *b)) return kExitBadLog;
-  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances());
+  const bool same_build = platformDifferences(a->platformKey(), b->platformKey()).empty();
+  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build);
 }
 
 int infoCommand(const std::string& path, bool json) {
@@ -277,19 +351,23 @@ int replayCommand(const std::string& path, const std::string& record) {
   }
 }
 
-int goldenUpdateCommand(const std::vector<std::string>& scenarios_in, const std::string& reason, const std::string& dir) {
-  if (reason.empty()) {
+int goldenUpdateCommand(const GoldenUpdateOptions& o) {
+  if (o.reason.empty()) {
     std::cerr << "terrace golden update: --reason is required (say why behaviour changed)\n";
+    return kExitBadInput;
+  }
+  if (o.duration_s && (!(*o.duration_s > 0) || *o.duration_s > 3600)) {
+    std::cerr << "terrace golden update: --duration must be in (0, 3600] s\n";
     return kExitBadInput;
   }
   Manifest manifest;
   try {
-    manifest = loadManifest((fs::path(dir) / "MANIFEST.yaml").string());
+    manifest = loadManifest((fs::path(o.dir) / "MANIFEST.yaml").string());
   } catch (const std::exception& e) {
     std::cerr << "terrace golden update: " << e.what() << "\n";
     return kExitBadInput;
   }
-  std::vector<std::string> scenarios = scenarios_in;
+  std::vector<std::string> scenarios = o.scenarios;
   if (scenarios.empty())
     for (const auto& e : manifest.entries) scenarios.push_back(e.scenario);
   if (scenarios.empty()) {
@@ -310,21 +388,35 @@ int goldenUpdateCommand(const std::vector<std::string>& scenarios_in, const std:
   std::string commit;
   for (const auto& [k, v] : fp.info)
     if (k == "git_commit") commit = v;
+  bool manifest_changed = false;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const std::string name = parsed[i].name + ".mcap";
-    const std::string final_path = (fs::path(dir) / name).string();
+    const std::string final_path = (fs::path(o.dir) / name).string();
     const std::string tmp = final_path + ".tmp";
-    RunOptions o;
-    o.scenario = scenarios[i];
-    o.record = tmp;
-    o.quiet = true;
-    o.zstd_level = 19;
-    const RunOutcome r = runCommand(o);
+    const GoldenEntry* old = manifest.find(name);
+    const double duration = o.duration_s ? *o.duration_s : old && old->duration_s > 0 ? old->duration_s : 0.0;
+    RunOptions ro;
+    ro.scenario = scenarios[i];
+    ro.record = tmp;
+    ro.quiet = true;
+    ro.zstd_level = 19;
+    ro.message_index = false;  // a golden is always read whole
+    if (duration > 0) ro.duration_s = duration;
+    const RunOutcome r = runCommand(ro);
     const auto check = r.exit_code == kExitOk ? LogFile::load(tmp) : nullptr;
     if (!check || !check->complete()) {
       std::remove(tmp.c_str());
       std::cerr << "terrace golden update: " << scenarios[i] << ": run failed; " << final_path << " left as it was\n";
       return r.exit_code == kExitOk ? kExitBadLog : r.exit_code;
+    }
+    // The same behaviour keeps its file, its reason and its history: a golden
+    // is rewritten only when its log hash changed (or its file is missing).
+    const bool same = old && old->hash == r.hash && old->seed == r.seed && old->duration_s == duration &&
+                      old->scenario == scenarios[i] && fs::exists(final_path);
+    if (same) {
+      std::remove(tmp.c_str());
+      std::cout << "golden update: " << final_path << " unchanged (hash " << r.hash << ")\n";
+      continue;
     }
     if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
       std::cerr << "terrace golden update: cannot move " << tmp << " to " << final_path << "\n";
@@ -335,19 +427,22 @@ int goldenUpdateCommand(const std::vector<std::string>& scenarios_in, const std:
       manifest.entries.push_back(GoldenEntry{});
       e = &manifest.entries.back();
       e->tolerances = defaultTolerances();
+      e->replay_tolerances = defaultReplayTolerances();
     }
-    const bool changed = e->hash != r.hash;
     e->scenario = scenarios[i];
     e->log = name;
     e->seed = r.seed;
+    e->duration_s = duration;
     e->hash = r.hash;
     e->messages = r.messages;
     e->commit = commit;
-    e->platform = fp.platform;
-    e->reason = reason;
-    std::cout << "golden update: " << final_path << " " << (changed ? "changed" : "unchanged") << " (hash " << r.hash << ", "
-              << r.messages << " messages)\n";
+    e->platform = r.platform;
+    e->reason = o.reason;
+    manifest_changed = true;
+    std::cout << "golden update: " << final_path << " rewritten (hash " << r.hash << ", " << r.messages << " messages, "
+              << fs::file_size(final_path) << " bytes)\n";
   }
+  if (!manifest_changed) return kExitOk;
   try {
     saveManifest(manifest);
   } catch (const std::exception& e) {

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--resume", run.resume, "continue from a snapshot file");
   run_cmd->add_option("--compression", run.compression, "chunk compression")->check(CLI::IsMember({"zstd", "none"}));
   run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
+  bool no_message_index = false;
+  run_cmd->add_flag("--no-message-index", no_message_index, "leave out MCAP MessageIndex records (smaller; golden logs)");
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
 
   std::string log, golden, manifest, other, record;
@@ -39,6 +41,11 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("log", log)->required();
   verify_cmd->add_option("--golden", golden, "golden log")->required();
   verify_cmd->add_option("--manifest", manifest, "golden manifest (default: MANIFEST.yaml beside the golden log)");
+  std::string verify_mode = "auto";
+  verify_cmd->add_option("--mode", verify_mode,
+                         "auto: bit for bit on the same build, else identical hashes or replay; exact; tolerance: closed-loop "
+                         "logs within tolerances; replay: the golden's inputs through this build's stack")
+      ->check(CLI::IsMember({"auto", "exact", "tolerance", "replay"}));
 
   auto* diff_cmd = app.add_subcommand("diff", "first tick, channel and field where two logs part");
   diff_cmd->add_option("a", log)->required();
@@ -64,14 +71,16 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("log", log)->required();
   replay_cmd->add_option("--record", record, "write the replayed run as a new log");
 
-  std::vector<std::string> scenarios;
-  std::string reason, golden_dir = "golden";
+  GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
   golden_cmd->require_subcommand(1);
-  auto* update_cmd = golden_cmd->add_subcommand("update", "regenerate golden logs deliberately");
-  update_cmd->add_option("scenarios", scenarios, "scenario files (default: every one in the manifest)");
-  update_cmd->add_option("--reason", reason, "why behaviour changed (recorded in the manifest)")->required();
-  update_cmd->add_option("--dir", golden_dir, "golden folder");
+  auto* update_cmd = golden_cmd->add_subcommand(
+      "update", "regenerate golden logs deliberately; only those whose log hash changed are rewritten");
+  update_cmd->add_option("scenarios", gu.scenarios, "scenario files (default: every one in the manifest)");
+  update_cmd->add_option("--reason", gu.reason, "why behaviour changed (recorded in the manifest)")->required();
+  update_cmd->add_option("--dir", gu.dir, "golden folder");
+  update_cmd->add_option("--duration", gu.duration_s,
+                         "record only the first S seconds (kept in the manifest; default: the manifest's, else the scenario's)");
 
   try {
     app.parse(argc, argv);
@@ -90,9 +99,10 @@ int main(int argc, char** argv) {
         std::cerr << "terrace run: give a SCENARIO or --resume FILE (one of them)\n";
         return kExitBadInput;
       }
+      run.message_index = !no_message_index;
       return runCommand(run).exit_code;
     }
-    if (*verify_cmd) return verifyCommand(log, golden, manifest);
+    if (*verify_cmd) return verifyCommand(log, golden, manifest, verify_mode);
     if (*diff_cmd) return diffCommand(log, other);
     if (*info_cmd) return infoCommand(log, json);
     if (*export_cmd) {
@@ -100,7 +110,7 @@ int main(int argc, char** argv) {
       return exportCommand(log, ex);
     }
     if (*replay_cmd) return replayCommand(log, record);
-    if (*update_cmd) return goldenUpdateCommand(scenarios, reason, golden_dir);
+    if (*update_cmd) return goldenUpdateCommand(gu);
   } catch (const std::exception& e) {
     std::cerr << "terrace: " << e.what() << "\n";
     return kExitBadInput;

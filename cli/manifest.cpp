@@ -30,6 +30,17 @@ Tolerances defaultTolerances() {
   return t;
 }
 
+Tolerances defaultReplayTolerances() {
+  // The stack's outputs when the golden's own inputs are replayed through
+  // another build: open loop, so differences stay near rounding (docs/BENCHMARKS.md
+  // lists what a build with FMA contraction produces). float32 policy nodes
+  // round at 1e-7 relative; the policy's forces reach a few hundred newtons.
+  Tolerances t;
+  t.default_abs = 1e-6;
+  t.per_channel = {{"/mpc/policy", 1e-3}, {"/mpc/status", 1e-3}, {"/control/joint_command", 1e-4}};
+  return t;
+}
+
 Manifest loadManifest(const std::string& path) {
   Manifest m;
   m.path = path;
@@ -56,20 +67,32 @@ Manifest loadManifest(const std::string& path) {
       e.scenario = g["scenario"].as<std::string>();
       e.log = g["log"].as<std::string>();
       e.seed = g["seed"].as<std::uint64_t>();
+      if (g["duration"]) {
+        e.duration_s = g["duration"].as<double>();
+        if (!(e.duration_s > 0) || e.duration_s > 3600) fail(g["duration"], key + ".duration", "must be in (0, 3600] s");
+      }
       e.hash = g["hash"].as<std::string>();
       e.messages = g["messages"] ? g["messages"].as<std::uint64_t>() : 0;
       e.reason = g["reason"] ? g["reason"].as<std::string>() : "";
       e.commit = g["commit"] ? g["commit"].as<std::string>() : "";
       if (const YAML::Node p = g["platform"])
         for (auto it = p.begin(); it != p.end(); ++it) e.platform.emplace_back(it->first.as<std::string>(), it->second.as<std::string>());
-      e.tolerances = defaultTolerances();
-      if (const YAML::Node t = g["tolerances"]) {
-        for (auto it = t.begin(); it != t.end(); ++it) {
-          const std::string k = it->first.as<std::string>();
-          if (k == "default") e.tolerances.default_abs = it->second.as<double>();
-          else e.tolerances.per_channel[k] = it->second.as<double>();
+      const auto read = [&](const char* name, Tolerances& out) {
+        if (const YAML::Node t = g[name]) {
+          if (!t.IsMap()) fail(t, key + "." + name, "expected a mapping of topic: tolerance");
+          for (auto it = t.begin(); it != t.end(); ++it) {
+            const std::string k = it->first.as<std::string>();
+            const double v = it->second.as<double>();
+            if (!(v >= 0)) fail(it->second, key + "." + name + "." + k, "tolerance must be >= 0");
+            if (k == "default") out.default_abs = v;
+            else out.per_channel[k] = v;
+          }
         }
-      }
+      };
+      e.tolerances = defaultTolerances();
+      read("tolerances", e.tolerances);
+      e.replay_tolerances = defaultReplayTolerances();
+      read("replay_tolerances", e.replay_tolerances);
       m.entries.push_back(e);
     } catch (const YAML::Exception& ex) {
       fail(g, key, "bad entry (needs scenario, log, seed, hash): " + ex.msg);
@@ -81,14 +104,18 @@ Manifest loadManifest(const std::string& path) {
 void saveManifest(const Manifest& m) {
   YAML::Emitter out;
   out.SetDoublePrecision(6);
-  out << YAML::Comment("Golden logs: written by `terrace golden update`. Tolerances apply only when a run's build "
-                       "fingerprint differs from the golden's; the same fingerprint is compared bit for bit.");
+  out << YAML::Comment("Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build "
+                       "fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` "
+                       "replays the golden through the other build within replay_tolerances; tolerances are for "
+                       "`verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first "
+                       "duration seconds.");
   out << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1 << YAML::Key << "goldens" << YAML::Value << YAML::BeginSeq;
   for (const GoldenEntry& e : m.entries) {
     out << YAML::BeginMap;
     out << YAML::Key << "scenario" << YAML::Value << e.scenario;
     out << YAML::Key << "log" << YAML::Value << e.log;
     out << YAML::Key << "seed" << YAML::Value << e.seed;
+    if (e.duration_s > 0) out << YAML::Key << "duration" << YAML::Value << e.duration_s;
     out << YAML::Key << "hash" << YAML::Value << YAML::DoubleQuoted << e.hash;
     out << YAML::Key << "messages" << YAML::Value << e.messages;
     out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << e.reason;
@@ -96,10 +123,12 @@ void saveManifest(const Manifest& m) {
     out << YAML::Key << "platform" << YAML::Value << YAML::BeginMap;
     for (const auto& [k, v] : e.platform) out << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
     out << YAML::EndMap;
-    out << YAML::Key << "tolerances" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "default" << YAML::Value << e.tolerances.default_abs;
-    for (const auto& [k, v] : e.tolerances.per_channel) out << YAML::Key << k << YAML::Value << v;
-    out << YAML::EndMap;
+    for (const auto& [name, t] : {std::pair{"tolerances", &e.tolerances}, std::pair{"replay_tolerances", &e.replay_tolerances}}) {
+      out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "default" << YAML::Value << t->default_abs;
+      for (const auto& [k, v] : t->per_channel) out << YAML::Key << k << YAML::Value << v;
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

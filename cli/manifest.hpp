@@ -14,12 +14,14 @@ struct GoldenEntry {
   std::string scenario;  // path as given to `golden update`, relative to the repository
   std::string log;       // file name, relative to the manifest's folder
   std::uint64_t seed = 0;
+  double duration_s = 0.0;  // 0: the scenario's duration; else the golden covers its first duration_s seconds
   std::string hash;
   std::uint64_t messages = 0;
   std::string reason;
   std::string commit;
   KeyValues platform;
-  Tolerances tolerances;
+  Tolerances tolerances;         // closed-loop logs compared across builds (verify --mode tolerance)
+  Tolerances replay_tolerances;  // the stack's outputs when the golden is replayed through another build
 };
 
 struct Manifest {
@@ -30,6 +32,7 @@ struct Manifest {
 };
 
 Tolerances defaultTolerances();
+Tolerances defaultReplayTolerances();
 // A missing file is an empty manifest; a malformed one throws ScenarioError-style messages (file:line: key: what).
 Manifest loadManifest(const std::string& path);
 // Atomic: temporary file, then rename.

@@ -142,12 +142,17 @@ RunOutcome runCommand(const RunOptions& o) {
   const std::string robot_text = snapshot ? snapshot->header().robot_text : readRobotDescription(scenario.robot);
   RunInfo info{scenario.name, scenario.path,  scenario.text,       scenario.robot, robot_text, scenario.seed,
                end,           snapshot ? snapshot->header().time : 0, snapshot ? "resume" : "run"};
+  // The fingerprint of this run: the Mesa it rendered with, if any, as loaded.
+  Fingerprint fp = buildFingerprint();
+  if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
+  out.platform = fp.platform;
   RecorderOptions ro;
   ro.compression = o.compression == "none" ? mcap::Compression::None : mcap::Compression::Zstd;
   ro.zstd_level = o.zstd_level;
+  ro.message_index = o.message_index;
   std::unique_ptr<Recorder> rec;
   try {
-    rec = std::make_unique<Recorder>(o.record, ro, info, buildFingerprint());
+    rec = std::make_unique<Recorder>(o.record, ro, info, fp);
   } catch (const std::exception& e) {
     std::cerr << "terrace run: " << e.what() << "\n";
     out.exit_code = kExitBadInput;
@@ -178,11 +183,18 @@ RunOutcome runCommand(const RunOptions& o) {
   if (snap_at) {
     runTo(*snap_at);
     SnapshotHeader h{scenario.path, scenario.text, scenario.robot, robot_text, scenario.seed, end, *snap_at,
-                     buildFingerprint().platform};
+                     fp.platform};
     writeSnapshot(o.snapshot, h, sim, *rec);
   }
   runTo(end);
-  rec->finish(end);
+  // The closed-loop verdict goes into the log, so verify can check it on a log alone.
+  const RunMonitor& mon = sim.monitor();
+  KeyValues verdict = {{"fell", mon.fell ? "true" : "false"}};
+  if (mon.fell) {
+    verdict.emplace_back("fell_at_ns", std::to_string(mon.fell_at));
+    verdict.emplace_back("fell_reason", mon.fell_reason);
+  }
+  rec->finish(end, verdict);
   const double wall_s = (Profiler::nowMs() - t0) * 1e-3;
   const Time simulated = end - (snapshot ? snapshot->header().time : 0);
   if (progress) std::fprintf(stderr, "\n");

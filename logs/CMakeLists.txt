@@ -1,8 +1,4 @@
 # The MCAP library (logs/mcap) is added by the top-level CMakeLists.
-execute_process(COMMAND dpkg-query -W -f=\${Version} libosmesa6 OUTPUT_VARIABLE TERRACE_MESA_VERSION ERROR_QUIET)
-if(NOT TERRACE_MESA_VERSION)
-  set(TERRACE_MESA_VERSION "unknown")
-endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 get_directory_property(_opts COMPILE_OPTIONS)
 string(REPLACE ";" " " _opts "${_opts}")
@@ -20,4 +16,4 @@ add_library(terrace_logs STATIC fingerprint.cpp recorder.cpp log_file.cpp compar
 add_dependencies(terrace_logs terrace_git_commit)
 target_include_directories(terrace_logs PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
   PRIVATE ${OpenCV_INCLUDE_DIRS} /usr/include/eigen3)
-target_link_libraries(terrace_logs PUBLIC terrace_core terrace_mcap PkgConfig::XXHASH PkgConfig::ZSTD)
+target_link_libraries(terrace_logs PUBLIC terrace_core terrace_mcap PkgConfig::XXHASH PkgConfig::ZSTD PRIVATE opencv_core)

@@ -213,6 +213,43 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
   return d;
 }
 
+double maxFloatDifference(const Message& a, const Message& b) {
+  const auto* d = a.GetDescriptor();
+  const Reflection* ra = a.GetReflection();
+  const Reflection* rb = b.GetReflection();
+  double worst = 0.0;
+  const auto take = [&](double x, double y) {
+    if (std::isnan(x) || std::isnan(y)) {
+      if (std::isnan(x) != std::isnan(y)) worst = INFINITY;
+      return;
+    }
+    worst = std::max(worst, std::fabs(x - y));
+  };
+  for (int k = 0; k < d->field_count(); ++k) {
+    const FieldDescriptor* fa = d->field(k);
+    const FieldDescriptor* fb = b.GetDescriptor()->FindFieldByNumber(fa->number());
+    if (!fb || fb->cpp_type() != fa->cpp_type()) continue;
+    const bool rep = fa->is_repeated();
+    const int n = rep ? std::min(ra->FieldSize(a, fa), rb->FieldSize(b, fb)) : 1;
+    for (int i = 0; i < n; ++i) {
+      switch (fa->cpp_type()) {
+        case FieldDescriptor::CPPTYPE_DOUBLE:
+          take(rep ? ra->GetRepeatedDouble(a, fa, i) : ra->GetDouble(a, fa), rep ? rb->GetRepeatedDouble(b, fb, i) : rb->GetDouble(b, fb));
+          break;
+        case FieldDescriptor::CPPTYPE_FLOAT:
+          take(rep ? ra->GetRepeatedFloat(a, fa, i) : ra->GetFloat(a, fa), rep ? rb->GetRepeatedFloat(b, fb, i) : rb->GetFloat(b, fb));
+          break;
+        case FieldDescriptor::CPPTYPE_MESSAGE:
+          worst = std::max(worst, maxFloatDifference(rep ? ra->GetRepeatedMessage(a, fa, i) : ra->GetMessage(a, fa),
+                                                     rep ? rb->GetRepeatedMessage(b, fb, i) : rb->GetMessage(b, fb)));
+          break;
+        default: break;
+      }
+    }
+  }
+  return worst;
+}
+
 std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b) {
   std::ostringstream os;
   os << "first divergence at t=" << d.log_time << " ns (" << num(toSeconds(d.log_time)) << " s), channel " << d.channel

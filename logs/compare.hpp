@@ -37,6 +37,11 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
 // Compares one recorded message with another (replay uses this per output).
 Divergence compareMessages(const LogFile& log_a, const LogMessage& a, const LogFile& log_b, const LogMessage& b, double tol);
 
+// The largest absolute difference over the floating-point fields of two
+// messages of one type (0 when they agree; NaN against a number counts as
+// infinite). Fields of other types are not looked at.
+double maxFloatDifference(const google::protobuf::Message& a, const google::protobuf::Message& b);
+
 std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b);
 
 }  // namespace terrace

@@ -8,6 +8,7 @@
 #include <ceres/version.h>
 #include <fstream>
 #include <map>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/core/version.hpp>
 #include <sundials/sundials_config.h>
 
@@ -48,7 +49,27 @@ std::string vectorFeatures() {
   return out;
 }
 
+// What OpenCV's run-time dispatch may use here: the CPU's features less those
+// OPENCV_CPU_DISABLE takes away.
+std::string opencvDispatch() {
+  static const std::pair<int, const char*> features[] = {{CV_CPU_SSE4_1, "sse4.1"}, {CV_CPU_SSE4_2, "sse4.2"}, {CV_CPU_AVX, "avx"},
+                                                         {CV_CPU_FMA3, "fma3"},     {CV_CPU_AVX2, "avx2"},     {CV_CPU_AVX_512F, "avx512f"}};
+  std::string out;
+  for (const auto& [id, name] : features)
+    if (cv::checkHardwareSupport(id)) out += (out.empty() ? "" : " ") + std::string(name);
+  return out.empty() ? "baseline" : out;
+}
+
 }  // namespace
+
+void Fingerprint::setPlatform(const std::string& key, const std::string& value) {
+  for (auto& [k, v] : platform)
+    if (k == key) {
+      v = value;
+      return;
+    }
+  platform.emplace_back(key, value);
+}
 
 KeyValues Fingerprint::all() const {
   KeyValues kv = platform;
@@ -73,13 +94,18 @@ Fingerprint buildFingerprint() {
       {"opencv", CV_VERSION},
       {"ceres", CERES_VERSION_STRING},
       {"sundials", SUNDIALS_VERSION},
-      {"mesa", TERRACE_MESA_VERSION},
+      {"mesa", "not loaded"},
       {"protobuf", google::protobuf::internal::VersionString(GOOGLE_PROTOBUF_VERSION)},
       {"yaml-cpp", TERRACE_YAMLCPP_VERSION},
       {"zstd", ZSTD_versionString()},
       {"xxhash", std::to_string(XXH_versionNumber())},
       {"cpu_vector_features", vectorFeatures()},
+      {"opencv_dispatch", opencvDispatch()},
   };
+#ifdef TERRACE_BUILD_VARIANT
+  // A deliberately different build (tests/logs/test_cross_build.cpp).
+  f.platform.emplace_back("build_variant", TERRACE_BUILD_VARIANT);
+#endif
   f.info = {
       {"terrace_version", TERRACE_VERSION},
       {"git_commit", TERRACE_GIT_COMMIT},

@@ -15,8 +15,13 @@ struct Fingerprint {
   KeyValues platform;  // compared for bit-exactness
   KeyValues info;      // recorded only
   KeyValues all() const;
+  // Sets a platform entry (replacing one of the same key): facts known only
+  // once the run is set up, such as the Mesa that was actually loaded.
+  void setPlatform(const std::string& key, const std::string& value);
 };
 
+// "mesa" reads "not loaded": a run with cameras sets it to the library it
+// rendered with (engine/camera loadedMesaVersion()).
 Fingerprint buildFingerprint();
 // Keys whose values differ between two platform keys ("key: a != b").
 std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b);

@@ -40,6 +40,7 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
   wo.compression = options.compression;
   wo.zstd_level = options.zstd_level;
   wo.chunk_size = options.chunk_size;
+  wo.message_index = options.message_index;
   tick_state_ = XXH3_createState();
   writing_ = !path.empty();
   if (!writing_) return;
@@ -140,14 +141,15 @@ void Recorder::beginInstant(Time t) {
   }
 }
 
-void Recorder::finish(Time end) {
+void Recorder::finish(Time end, const KeyValues& verdict) {
   if (finished_) return;
   beginInstant(end);
   finished_ = true;
   if (!writing_) return;
   if (next_checkpoint_ - kCheckpointPeriod != end) writeCheckpoint(end);
-  writer_.writeMetadata({"terrace.result",
-                         {{"hash", chain_.hex()}, {"message_count", std::to_string(count_)}, {"end_ns", std::to_string(end)}}});
+  KeyValues result = {{"hash", chain_.hex()}, {"message_count", std::to_string(count_)}, {"end_ns", std::to_string(end)}};
+  result.insert(result.end(), verdict.begin(), verdict.end());
+  writer_.writeMetadata({"terrace.result", result});
   writer_.close();
 }
 

@@ -40,6 +40,7 @@ struct RecorderOptions {
   mcap::Compression compression = mcap::Compression::Zstd;
   int zstd_level = 3;
   std::size_t chunk_size = 512 * 1024;
+  bool message_index = true;  // golden logs go without (mcap::WriterOptions::message_index)
 };
 
 // What a log says about its run (metadata "terrace.run" and two attachments).
@@ -62,8 +63,9 @@ class Recorder : public RecordSink, public ClockObserver {
   void beginInstant(Time t) override;
 
   // Closes the last tick, writes the final checkpoint at `end` and the result
-  // metadata, then the summary. The file is complete only after this.
-  void finish(Time end);
+  // metadata (hash, counts and the run's `verdict`, e.g. fell), then the
+  // summary. The file is complete only after this.
+  void finish(Time end, const KeyValues& verdict = {});
 
   HashChain chain() const { return chain_; }
   std::uint64_t messageCount() const { return count_; }

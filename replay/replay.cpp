@@ -34,7 +34,7 @@ std::uint64_t parseCount(const std::string& s) {
 
 }  // namespace
 
-ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
+ReplayResult replayLog(const LogFile& log, const std::string& record_path, const Tolerances* tolerances) {
   const std::string* scenario_text = log.attachment("scenario.yaml");
   const std::string* robot_text = log.attachment("robot.urdf");
   if (!scenario_text || !robot_text) throw ReplayError(log.path() + ": the log carries no scenario.yaml/robot.urdf attachment");
@@ -125,8 +125,16 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path) {
       }
       LogMessage mine = sink.produced.front();
       sink.produced.pop_front();
-      Divergence d = compareMessages(log, m, log, mine, 0.0);
+      const std::string& topic = bus.topic(id).name;
+      Divergence d = compareMessages(log, m, log, mine, tolerances ? tolerances->forTopic(topic) : 0.0);
       if (d.found) return diverge(d);
+      if (tolerances && (mine.data != m.data || mine.publish_time != m.publish_time)) {
+        ++result.inexact[topic];
+        const auto a = log.decode(m), b = log.decode(mine);
+        if (a && b) result.max_error[topic] = std::max(result.max_error[topic], maxFloatDifference(*a, *b));
+      } else if (tolerances) {
+        result.max_error.emplace(topic, 0.0);
+      }
       ++result.outputs_checked;
       continue;
     }

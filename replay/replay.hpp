@@ -5,6 +5,7 @@
 // checked against the recorded one. Everything else in the log is passed
 // through, so a replay recorded to a new log hashes like the original when the
 // stack behaves the same.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -22,10 +23,17 @@ struct ReplayResult {
   std::uint64_t tasks_run = 0;
   Divergence divergence;  // found == false when every output matched
   std::string hash;       // of the replayed message stream
+  // With tolerances: per output topic, the largest |recorded - replayed| over
+  // its floating-point fields, and the number of outputs that were not bit-identical.
+  std::map<std::string, double> max_error;
+  std::map<std::string, std::uint64_t> inexact;
 };
 
-// Throws ReplayError when the log cannot be replayed (no stored scenario, a
-// scenario or robot this build rejects).
-ReplayResult replayLog(const LogFile& log, const std::string& record_path);
+// Every stack output is compared bit for bit, or, given `tolerances` (another
+// build's log: no closed loop amplifies the last bit here), each floating-point
+// field within its topic's tolerance and every other field exactly. Throws
+// ReplayError when the log cannot be replayed (no stored scenario, a scenario
+// or robot this build rejects).
+ReplayResult replayLog(const LogFile& log, const std::string& record_path, const Tolerances* tolerances = nullptr);
 
 }  // namespace terrace

@@ -2,7 +2,8 @@
 # Determinism rules (docs/ARCHITECTURE.md): nothing in the simulated path reads
 # a wall clock or an unseeded random source, uses the standard library's
 # distributions, or is built with fast-math / FMA contraction / -march=native.
-# The profiler (reporting only) and the CLI are the allowed exceptions.
+# The profiler (reporting only) and the CLI are the allowed exceptions. No two
+# random draws share one expression (tests/draw_order_scan.py).
 set -uo pipefail
 src=$1
 cd "$src"
@@ -21,5 +22,14 @@ if grep -nE -- '-ffast-math|-march=native|-Ofast' CMakeLists.txt */CMakeLists.tx
   echo "FAIL: forbidden compiler flag"; fail=1
 fi
 grep -q -- '-ffp-contract=off' CMakeLists.txt || { echo "FAIL: -ffp-contract=off missing"; fail=1; }
+# Two random draws in one expression or argument list (gcc and clang order them
+# differently): the product, tests and benches.
+if ! python3 tests/draw_order_scan.py engine logs replay fault_injection cli tests bench; then
+  echo "FAIL: sequence each draw in its own statement"; fail=1
+fi
+printf '%s\n' 'void f(Rng& rng) {' '  const Eigen::Vector3d d(rng.normal(0, 1),' '                        rng.normal(0, 1), 0.0);' \
+  '  g(sample(rng), sample(rng));' '  double a = rng.normal(); double b = rng.normal();' '  double c = rng.uniform() < 0.5 ? rng.normal() : 0.0; }' > "$probe/engine/draws.cpp"
+planted=$(python3 tests/draw_order_scan.py "$probe/engine/draws.cpp" | cut -d: -f2 | tr '\n' ' ')
+[ "$planted" = "2 4 " ] || { echo "FAIL: the draw-order scan should find lines 2 and 4 of its probe, found: $planted"; fail=1; }
 [ $fail -eq 0 ] && echo "1 passed, 0 failed"
 exit $fail

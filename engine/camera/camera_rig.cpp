@@ -1,12 +1,17 @@
 #include "engine/camera/camera_rig.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/camera/terrain_mesh.hpp"
 #include "engine/core/archive.hpp"
 #include "engine/core/rng.hpp"
 
 namespace terrace {
+
+const char* const kDepthEncoding = "16UC1";
 
 std::vector<CameraMount> cameraMounts(const PerceptionSpec& spec) {
   // Camera body (x forward, y left, z up) <- optical (z forward, x right, y down).
@@ -39,25 +44,32 @@ foxglove::RawImage depthImageMessage(const CameraMount& mount, Time t, const std
   m.set_frame_id(mount.name);
   m.set_width(static_cast<std::uint32_t>(mount.intrinsics.width));
   m.set_height(static_cast<std::uint32_t>(mount.intrinsics.height));
-  m.set_encoding("32FC1");
-  m.set_step(static_cast<std::uint32_t>(mount.intrinsics.width * sizeof(float)));
-  // x86-64 and every supported target are little-endian, as 32FC1 requires.
-  m.set_data(reinterpret_cast<const char*>(depth.data()), depth.size() * sizeof(float));
+  m.set_encoding(kDepthEncoding);
+  m.set_step(static_cast<std::uint32_t>(mount.intrinsics.width * sizeof(std::uint16_t)));
+  std::vector<std::uint16_t> mm(depth.size(), 0);
+  for (std::size_t i = 0; i < depth.size(); ++i)
+    if (std::isfinite(depth[i])) mm[i] = static_cast<std::uint16_t>(std::clamp(std::lround(depth[i] * 1000.0), 1L, 65535L));
+  // x86-64 and every supported target are little-endian, as 16UC1 requires.
+  m.set_data(reinterpret_cast<const char*>(mm.data()), mm.size() * sizeof(std::uint16_t));
   return m;
 }
 
 bool depthFromMessage(const foxglove::RawImage& msg, const CameraMount& mount, std::vector<float>& depth, std::string& why) {
   const auto W = static_cast<std::uint32_t>(mount.intrinsics.width), H = static_cast<std::uint32_t>(mount.intrinsics.height);
-  if (msg.encoding() != "32FC1") why = "encoding '" + msg.encoding() + "' (expected 32FC1)";
+  if (msg.encoding() != kDepthEncoding) why = "encoding '" + msg.encoding() + "' (expected " + kDepthEncoding + ")";
   else if (msg.width() != W || msg.height() != H)
     why = "size " + std::to_string(msg.width()) + "x" + std::to_string(msg.height()) + " (expected " + std::to_string(W) + "x" +
           std::to_string(H) + ")";
-  else if (msg.step() != W * sizeof(float)) why = "step " + std::to_string(msg.step());
-  else if (msg.data().size() != static_cast<std::size_t>(W) * H * sizeof(float))
+  else if (msg.step() != W * sizeof(std::uint16_t)) why = "step " + std::to_string(msg.step());
+  else if (msg.data().size() != static_cast<std::size_t>(W) * H * sizeof(std::uint16_t))
     why = "data of " + std::to_string(msg.data().size()) + " bytes";
   else {
     depth.resize(static_cast<std::size_t>(W) * H);
-    std::memcpy(depth.data(), msg.data().data(), msg.data().size());
+    for (std::size_t i = 0; i < depth.size(); ++i) {
+      std::uint16_t mm;
+      std::memcpy(&mm, msg.data().data() + 2 * i, sizeof mm);
+      depth[i] = mm == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(mm * 1e-3);
+    }
     return true;
   }
   return false;

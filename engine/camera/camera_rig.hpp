@@ -1,8 +1,10 @@
 #pragma once
 // The trunk's depth cameras as the scenario mounts them: the sensor side
 // renders them from the simulated base pose into foxglove.RawImage messages
-// (depth in metres, "32FC1", NaN = no return); the stack side turns such
-// messages back into camera-frame point clouds with the same mounts.
+// ("16UC1" depth in millimetres, 0 = no return: what a RealSense D435 sends);
+// the stack side turns such messages back into metres and camera-frame point
+// clouds with the same mounts. Millimetre integers also keep the logs small:
+// a noisy float32 image is incompressible, its 1 mm quantization is not.
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
@@ -15,6 +17,8 @@
 
 namespace terrace {
 
+extern const char* const kDepthEncoding;  // "16UC1"
+
 struct CameraMount {
   std::string name;
   std::string topic;                                             // /sensors/depth/<name>
@@ -26,10 +30,12 @@ struct CameraMount {
 // Mounts of a scenario's cameras, in the scenario's order.
 std::vector<CameraMount> cameraMounts(const PerceptionSpec& spec);
 
-// A depth image message of `depth` (k.width x k.height) taken at t.
+// A depth image message of `depth` [m] (k.width x k.height, NaN = no return)
+// taken at t, rounded to whole millimetres (1 mm .. 65.535 m).
 foxglove::RawImage depthImageMessage(const CameraMount& mount, Time t, const std::vector<float>& depth);
-// The depth values of a message; false (and `why` says which field) when it does
-// not match the mount: encoding, size, step or data length.
+// The depth values of a message in metres (NaN = no return); false (and `why`
+// says which field) when it does not match the mount: encoding, size, step or
+// data length.
 bool depthFromMessage(const foxglove::RawImage& msg, const CameraMount& mount, std::vector<float>& depth, std::string& why);
 
 class CameraRig {

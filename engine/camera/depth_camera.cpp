@@ -23,7 +23,7 @@ struct DepthCamera::Gl {
 
 namespace {
 
-#define TERRACE_OSMESA_FNS(X) X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaDestroyContext) X(glClear) X(glClearColor) X(glClearDepth) X(glDepthFunc) X(glDepthMask) X(glDepthRange) X(glDisable) X(glDisableClientState) X(glDrawElements) X(glEnable) X(glEnableClientState) X(glFinish) X(glGetError) X(glLoadMatrixd) X(glMatrixMode) X(glPixelStorei) X(glReadPixels) X(glVertexPointer) X(glViewport)
+#define TERRACE_OSMESA_FNS(X) X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaDestroyContext) X(glClear) X(glClearColor) X(glClearDepth) X(glDepthFunc) X(glDepthMask) X(glDepthRange) X(glDisable) X(glDisableClientState) X(glDrawElements) X(glEnable) X(glEnableClientState) X(glFinish) X(glGetError) X(glGetString) X(glLoadMatrixd) X(glMatrixMode) X(glPixelStorei) X(glReadPixels) X(glVertexPointer) X(glViewport)
 
 // libOSMesa is loaded when the first camera is made, not at program start: it
 // brings LLVM (~60 ms of dynamic loading) that commands which never render
@@ -48,6 +48,11 @@ const OsMesaApi& osmesa() {
     return a;
   }();
   return api;
+}
+
+std::string& loadedMesa() {
+  static std::string version;  // set by the first camera's context
+  return version;
 }
 
 void forceSingleThreadedMesa() {
@@ -97,7 +102,18 @@ DepthCamera::DepthCamera(const TriangleMesh& world, const CameraIntrinsics& k, c
   if (!gl_->ctx) throw std::runtime_error("DepthCamera: OSMesaCreateContextExt failed");
   gl_->colour.assign(static_cast<std::size_t>(k_.width) * k_.height * 4, 0);
   gl_->raw.assign(static_cast<std::size_t>(k_.width) * k_.height, 1.0f);
+  if (loadedMesa().empty()) {
+    if (!gl.OSMesaMakeCurrent(gl_->ctx, gl_->colour.data(), GL_UNSIGNED_BYTE, k_.width, k_.height))
+      throw std::runtime_error("DepthCamera: OSMesaMakeCurrent failed");
+    const auto str = [&](GLenum name) {
+      const GLubyte* s = gl.glGetString(name);
+      return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    loadedMesa() = str(GL_VERSION) + "; " + str(GL_RENDERER);
+  }
 }
+
+std::string loadedMesaVersion() { return loadedMesa(); }
 
 DepthCamera::~DepthCamera() {
   if (gl_ && gl_->ctx) osmesa().OSMesaDestroyContext(gl_->ctx);

@@ -56,6 +56,11 @@ struct DepthNoise {
 // size mismatch.
 void depthPointCloud(const CameraIntrinsics& k, const std::vector<float>& depth, std::vector<Eigen::Vector3f>& points);
 
+// The OpenGL version and renderer of the libOSMesa this process loaded, e.g.
+// "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+// (the renderer names llvmpipe's vector width); empty before the first camera.
+std::string loadedMesaVersion();
+
 class DepthCamera {
  public:
   DepthCamera(const TriangleMesh& world, const CameraIntrinsics& k, const DepthNoise& noise, std::uint64_t seed);

@@ -71,14 +71,17 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
   for (const TaskSpec& spec : stack_.taskSpecs())
     engine_.addTask(spec, [this, name = spec.name](TaskContext& ctx) { stack_.run(name, ctx); });
   engine_.addTask({"physics", physics_dt_}, [this](TaskContext& ctx) {
+    // A malformed command (wrong array sizes) is not applied: the drives go limp.
     DriveCommand d;
-    if (const JointCommand* c = bus_.latest<JointCommand>(stack_topics_.joint_command); c && c->kp_size() == kNumJoints) {
+    const JointCommand* c = bus_.latest<JointCommand>(stack_topics_.joint_command);
+    if (c && c->position_target_size() == kNumJoints && c->velocity_target_size() == kNumJoints &&
+        c->torque_feedforward_size() == kNumJoints && holdGains(*c, drive_gains_) && drive_gains_.known) {
       for (int i = 0; i < kNumJoints; ++i) {
         d.position[i] = c->position_target(i);
         d.velocity[i] = c->velocity_target(i);
         d.torque[i] = c->torque_feedforward(i);
-        d.kp[i] = c->kp(i);
-        d.kd[i] = c->kd(i);
+        d.kp[i] = drive_gains_.kp[i];
+        d.kd[i] = drive_gains_.kd[i];
       }
     }
     world_->step(d, Eigen::Vector3d(effects_.base_force[0], effects_.base_force[1], effects_.base_force[2]), physics_dt_);
@@ -151,6 +154,7 @@ void Simulation::save(ArchiveWriter& out) const {
   if (cameras_) cameras_->save(out);
   faults_.save(out);
   stack_.save(out);
+  drive_gains_.save(out);
   for (double f : effects_.base_force) out.f64(f);
   out.u64(next_command_);
   out.boolean(monitor_.fell);
@@ -173,6 +177,7 @@ void Simulation::load(ArchiveReader& in) {
   if (cameras_) cameras_->load(in);
   faults_.load(in);
   stack_.load(in);
+  drive_gains_.load(in);
   for (double& f : effects_.base_force) f = in.f64();
   next_command_ = in.u64();
   monitor_.fell = in.boolean();

@@ -62,6 +62,7 @@ class Simulation {
   std::vector<foxglove::RawImage> images_;
   FaultInjector faults_;
   Stack stack_;
+  DriveGains drive_gains_;  // the drives hold the last gains a joint command carried
   FaultEffects effects_;
   std::size_t next_command_ = 0;
   Time physics_dt_ = 0;

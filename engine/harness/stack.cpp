@@ -155,13 +155,16 @@ void Stack::runController(TaskContext& ctx) {
     const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
     if (policy && est && js) {
       WbcDiagnostics diag;
-      ctx.publish(topics_.joint_command, tracker_->track(ctx.now(), *policy, *est, *js, diag));
+      JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, diag);
+      omitUnchangedGains(cmd, sent_gains_);
+      ctx.publish(topics_.joint_command, cmd);
       ctx.publish(topics_.wbc_status, diag);
       return;
     }
   }
-  const JointCommand cmd = stand_.step(ctx.now(), bus.latest<ImuReading>(topics_.imu), js, bus.latest<FootContact>(topics_.foot_contact),
-                                       bus.latest<BaseCommand>(topics_.command));
+  JointCommand cmd = stand_.step(ctx.now(), bus.latest<ImuReading>(topics_.imu), js, bus.latest<FootContact>(topics_.foot_contact),
+                                 bus.latest<BaseCommand>(topics_.command));
+  omitUnchangedGains(cmd, sent_gains_);
   ctx.publish(topics_.joint_command, cmd);
 }
 
@@ -181,6 +184,7 @@ std::vector<TopicId> Stack::outputs() const {
 
 void Stack::save(ArchiveWriter& out) const {
   out.tag("stack");
+  sent_gains_.save(out);
   stand_.save(out);
   if (estimator_) estimator_->save(out);
   if (planner_) planner_->save(out);
@@ -189,6 +193,7 @@ void Stack::save(ArchiveWriter& out) const {
 
 void Stack::load(ArchiveReader& in) {
   in.tag("stack");
+  sent_gains_.load(in);
   stand_.load(in);
   if (estimator_) estimator_->load(in);
   if (planner_) planner_->load(in);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/control/drive_gains.hpp"
 #include "engine/control/motion_tracker.hpp"
 #include "engine/control/stand_controller.hpp"
 #include "engine/core/engine.hpp"
@@ -58,6 +59,7 @@ class Stack {
   StackTopics topics_;
   ControllerConfig config_;
   Timing timing_;
+  DriveGains sent_gains_;  // the gains on the last joint command that carried them
   StandController stand_;  // the standing controller, and the mpc stack's start-up hold
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<MpcPlanner> planner_;

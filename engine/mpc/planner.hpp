@@ -10,7 +10,7 @@
 
 namespace terrace {
 
-constexpr int kPolicyNodes = 8;  // 105 ms of plan: covers MPC latency and one missed cycle
+constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. + one period (4..14 ms); the rest covers missed cycles
 
 Gait gaitOf(const ControllerConfig& c);
 // MPC state of an estimate with measured joint angles (COM from the base pose).

@@ -21,9 +21,10 @@ void SensorSuite::sample(const World& world, Time t, ImuReading& imu, JointState
 
   imu.Clear();
   imu.set_stamp_ns(t);
-  // Attitude-filter error as a small random rotation in the base frame.
-  const Eigen::Vector3d dtheta(imu_rng_.normal(0, noise_.imu_orientation_stddev), imu_rng_.normal(0, noise_.imu_orientation_stddev),
-                               imu_rng_.normal(0, noise_.imu_orientation_stddev));
+  // Attitude-filter error as a small random rotation in the base frame; one
+  // draw per statement (x, y, z), so every compiler draws in the same order.
+  Eigen::Vector3d dtheta;
+  for (int i = 0; i < 3; ++i) dtheta[i] = imu_rng_.normal(0, noise_.imu_orientation_stddev);
   Eigen::Quaterniond q = b.orientation;
   if (dtheta.norm() > 0) q = q * Eigen::Quaterniond(Eigen::AngleAxisd(dtheta.norm(), dtheta.normalized()));
   q.normalize();

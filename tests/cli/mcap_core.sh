@@ -68,7 +68,7 @@ make="$T run $SRC/scenarios/perceive_step.yaml --duration 0.3 --record perceive.
 if ! (cd "$WORK" && timeout 60 $make) || [ ! -s "$WORK/perceive.mcap" ]; then
   fail "could not make the perception log" "$make"
 elif (cd "$JS" && timeout 60 node check_decode.mjs "$WORK/perceive.mcap"); then
-  pass "every protobuf channel decodes; /perception/map is a 100 x 100 foxglove.Grid, depth a 32FC1 foxglove.RawImage"
+  pass "every protobuf channel decodes; /perception/map is a 100 x 100 foxglove.Grid, depth a 16UC1 (mm) foxglove.RawImage"
 else
   fail "protobufjs could not decode the perception log as Foxglove would (see above)" "$make; node tests/js/check_decode.mjs perceive.mcap"
 fi

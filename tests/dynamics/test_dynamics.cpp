@@ -128,7 +128,10 @@ TEST(RigidBody, InverseDynamicsEqualsMassMatrixPlusBias) {
   for (int trial = 0; trial < 20; ++trial) {
     const RobotState s = randomState(rng, 3.0);
     const GenVector vdot = randomGen(rng, 10.0);
-    const Eigen::Vector3d g(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-12, -5));
+    Eigen::Vector3d g;
+    g.x() = rng.uniform(-2, 2);
+    g.y() = rng.uniform(-2, 2);
+    g.z() = rng.uniform(-12, -5);
     GenMatrix M;
     GenVector h, tau;
     dyn.massMatrix(s, M);

@@ -189,7 +189,7 @@ TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
   bad.set_height(2);
   bus.publish(t.depth[0], bad, 0, 0);
   foxglove::RawImage wrong_encoding = depthImageMessage(mounts[1], 0, std::vector<float>(64 * 48, 1.0f));
-  wrong_encoding.set_encoding("16UC1");
+  wrong_encoding.set_encoding("32FC1");
   bus.publish(t.depth[1], wrong_encoding, 0, 0);
   bus.deliverUpTo(0);
   TaskContext ctx(bus, 0, 25 * kMillisecond);

@@ -102,7 +102,7 @@ else {
 }
 const depth = firstOf.get("/sensors/depth/front");
 if (!depth) problems.push("no /sensors/depth/front message");
-else if (depth.encoding !== "32FC1" || depth.step !== depth.width * 4 || depth.data.length !== depth.step * depth.height)
+else if (depth.encoding !== "16UC1" || depth.step !== depth.width * 2 || depth.data.length !== depth.step * depth.height)
   problems.push(`/sensors/depth/front: ${depth.width}x${depth.height} ${depth.encoding}, step ${depth.step}, ${depth.data.length} bytes`);
 else console.log(`/sensors/depth/front: ${depth.width} x ${depth.height} ${depth.encoding}`);
 const scene = lastOf.get("/perception/planes");

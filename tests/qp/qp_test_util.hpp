@@ -54,7 +54,8 @@ inline QpProblem makeWbcProblem(std::uint64_t seed, Eigen::VectorXd* feasible_po
   Eigen::MatrixXd Jc = Eigen::MatrixXd::Zero(nf, nq);
   const double hx[4] = {0.2, 0.2, -0.2, -0.2}, hy[4] = {0.12, -0.12, 0.12, -0.12};
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector3d rfoot(hx[k] + 0.02 * rng.sym(), hy[k] + 0.02 * rng.sym(), -0.3 + 0.02 * rng.sym());
+    Eigen::Vector3d rfoot(hx[k], hy[k], -0.3);
+    for (int i = 0; i < 3; ++i) rfoot[i] += 0.02 * rng.sym();
     Jc.block<3, 3>(3 * k, 0).setIdentity();
     Jc.block<3, 3>(3 * k, 3) = -skew(rfoot);
     for (int i = 0; i < 3; ++i)
@@ -67,7 +68,8 @@ inline QpProblem makeWbcProblem(std::uint64_t seed, Eigen::VectorXd* feasible_po
   const bool stance[4] = {true, false, false, true};
   for (int k = 0; k < 4; ++k) {
     const double fz = stance[k] ? mass * grav / 2.0 * rng.range(0.8, 1.2) : rng.range(1.0, 5.0);
-    f0.segment<3>(3 * k) << 0.3 * mu * fz * rng.sym(), 0.3 * mu * fz * rng.sym(), fz;
+    for (int i = 0; i < 2; ++i) f0[3 * k + i] = 0.3 * mu * fz * rng.sym();
+    f0[3 * k + 2] = fz;
   }
   Eigen::VectorXd x0(n);
   x0 << qdd0, f0;

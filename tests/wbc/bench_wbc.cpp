@@ -41,9 +41,10 @@ int main(int argc, char** argv) {
     int fallbacks = 0, iters = 0;
     for (int k = 0; k < calls; ++k) {
       RobotState s = s0;
-      s.position += Eigen::Vector3d(rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01));
-      s.orientation = Eigen::Quaterniond(1.0, rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02),
-                                         rng.uniform(-0.02, 0.02)).normalized();
+      for (int i = 0; i < 3; ++i) s.position[i] += rng.uniform(-0.01, 0.01);
+      Eigen::Quaterniond dq(1.0, 0.0, 0.0, 0.0);
+      for (int i = 0; i < 3; ++i) dq.vec()[i] = rng.uniform(-0.02, 0.02);
+      s.orientation = dq.normalized();
       for (int i = 0; i < kNv; ++i) s.v[i] = rng.uniform(-0.2, 0.2);
       for (int i = 0; i < kNumJoints; ++i) s.q[i] += rng.uniform(-0.02, 0.02);
       WbcReference ref;

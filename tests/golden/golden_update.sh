@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# `terrace golden update` rewrites only goldens whose log hash changed: on a
+# copy of golden/ with drop_settle, an update of unchanged behaviour keeps the
+# file and its manifest entry byte for byte; a golden whose recorded hash no
+# longer matches is rewritten with the new reason; bad input touches nothing.
+set -uo pipefail
+terrace=$1
+src=$2
+cd "$src"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0; checks=0
+check() { checks=$((checks + 1)); if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok   $1"; fi; }
+mkdir "$tmp/g"
+cp golden/drop_settle.mcap "$tmp/g/"
+python3 - "$tmp/g/MANIFEST.yaml" <<'PY'
+import sys
+text = open("golden/MANIFEST.yaml").read()
+head, *blocks = text.split("\n  - ")
+keep = [b for b in blocks if "log: drop_settle.mcap" in b]
+open(sys.argv[1], "w").write(head + "".join("\n  - " + b for b in keep) + ("" if text.endswith("\n") else ""))
+PY
+before=$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")
+out=$("$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason "nothing changed" 2>&1); rc=$?
+check "unchanged behaviour: exit 0" '[ $rc -eq 0 ]'
+check "unchanged behaviour: says unchanged ($out)" 'grep -q unchanged <<< "$out"'
+check "unchanged behaviour: log and manifest byte for byte as they were" '[ "$before" = "$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")" ]'
+
+sed -i 's/^    hash: .*/    hash: "00000000000000000000000000000000"/' "$tmp/g/MANIFEST.yaml"
+out=$("$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason "hash changed" 2>&1)
+check "changed hash: rewritten ($out)" 'grep -q rewritten <<< "$out"'
+check "changed hash: the new reason is in the manifest" 'grep -q "reason: \"hash changed\"" "$tmp/g/MANIFEST.yaml"'
+check "changed hash: the manifest holds the log's real hash" \
+  'grep -q "hash: \"$("$terrace" info "$tmp/g/drop_settle.mcap" --json | sed -n "s/.*\"hash\":\"\([0-9a-f]*\)\".*/\1/p")\"" "$tmp/g/MANIFEST.yaml"'
+
+before=$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")
+"$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason x --duration -1 >/dev/null 2>&1; rc=$?
+check "bad --duration: exit 2" '[ $rc -eq 2 ]'
+printf 'name: x\nduration: nope\n' > "$tmp/bad.yaml"
+"$terrace" golden update scenarios/drop_settle.yaml "$tmp/bad.yaml" --dir "$tmp/g" --reason x >/dev/null 2>&1; rc=$?
+check "bad scenario in the list: exit 2" '[ $rc -eq 2 ]'
+check "bad input: nothing touched" '[ "$before" = "$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")" ] && ! ls "$tmp/g" | grep -q tmp'
+echo "$((checks - fail)) passed, $fail failed"
+[ $fail -eq 0 ]
