@@ -17,8 +17,11 @@ add_compile_definitions(EIGEN_INITIALIZE_MATRICES_BY_ZERO)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths relative to the checkout, so a fresh clone elsewhere (CI's) hits
+  # the cache that another clone filled.
+  set(_ccache ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_ccache})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_ccache})
 endif()
 
 option(TERRACE_FUZZ "Build only the libFuzzer targets (clang, ASan/UBSan)" OFF)
@@ -94,7 +97,11 @@ if(NOT TERRACE_FUZZ)
   terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)
   terrace_test(test_world SOURCES tests/sim/test_world.cpp LIBS terrace_harness)
   terrace_test(test_cross_build SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
-  add_dependencies(test_cross_build terrace terrace_fma_variant_cli)
+  add_dependencies(test_cross_build terrace)
+  if(TARGET terrace_x87)
+    add_dependencies(test_cross_build terrace_x87)
+    target_compile_definitions(test_cross_build PRIVATE TERRACE_HAVE_X87_VARIANT=1)
+  endif()
   terrace_test(test_replay_snapshot SOURCES tests/replay/test_replay_snapshot.cpp LIBS terrace_logs)
   add_dependencies(test_replay_snapshot terrace)
   add_test(NAME golden_logs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/verify_goldens.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
@@ -114,4 +121,17 @@ if(NOT TERRACE_FUZZ)
   add_executable(bench_mcap_writer bench/bench_mcap_writer.cpp)
   target_link_libraries(bench_mcap_writer PRIVATE terrace_mcap)
   add_test(NAME determinism_scan COMMAND bash ${PROJECT_SOURCE_DIR}/tests/determinism_scan.sh ${PROJECT_SOURCE_DIR})
+  # Benchmarks time the Release build; the sanitizer build does not build them.
+  if(TERRACE_SANITIZE)
+    # UBSan's checks are added before inlining, so Eigen's small kernels (madd,
+    # loadRhs, ...) stop being inlined and the MPC ran 16x slower than Release.
+    # Forced inlining in the numeric libraries (not everywhere: it costs
+    # compile time) changes no arithmetic; the goldens' hashes prove it.
+    foreach(lib terrace_dynamics terrace_qp terrace_estimation terrace_mpc terrace_wbc terrace_control terrace_perception)
+      target_compile_definitions(${lib} PRIVATE "EIGEN_STRONG_INLINE=__attribute__((always_inline)) inline")
+    endforeach()
+    foreach(b bench_camera bench_dynamics bench_estimation bench_mcap_writer bench_perception bench_qp bench_wbc)
+      set_target_properties(${b} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endforeach()
+  endif()
 endif()

@@ -2,6 +2,7 @@
 BUILD ?= build/release
 CLANG_BUILD ?= build/clang
 FUZZ_BUILD ?= build/fuzz
+SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/stand.yaml
 

@@ -14,18 +14,20 @@ add_dependencies(terrace terrace_png)
 set_target_properties(terrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # A genuinely different build, for the cross-build verification test
-# (tests/logs/test_cross_build.cpp): terrace with the MPC model compiled with
-# FMA contraction, as a build that allows it on a newer CPU would be. Its
-# objects come first on the link line, so the archive's copies stay out.
-# Eigen keeps 16-byte alignment there: AVX would otherwise change the layout
-# of fixed-size types that other translation units share.
-add_library(terrace_fma_variant OBJECT ${PROJECT_SOURCE_DIR}/engine/mpc/kinodynamic_model.cpp ${PROJECT_SOURCE_DIR}/logs/fingerprint.cpp)
-target_link_libraries(terrace_fma_variant PRIVATE terrace_mpc terrace_logs)
-target_include_directories(terrace_fma_variant PRIVATE ${OpenCV_INCLUDE_DIRS} /usr/include/eigen3)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/mpc/kinodynamic_model.cpp PROPERTIES COMPILE_OPTIONS "-mfma;-ffp-contract=fast;-DEIGEN_MAX_ALIGN_BYTES=16")
-target_compile_definitions(terrace_fma_variant PRIVATE
-  TERRACE_BUILD_VARIANT="engine/mpc/kinodynamic_model.cpp with -mfma -ffp-contract=fast")
-add_dependencies(terrace_fma_variant terrace_git_commit)
-add_executable(terrace_fma_variant_cli main.cpp)
-target_link_libraries(terrace_fma_variant_cli PRIVATE terrace_fma_variant terrace_cli)
-set_target_properties(terrace_fma_variant_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} OUTPUT_NAME terrace_fma)
+# (tests/logs/test_cross_build.cpp): terrace with the MPC model's scalar
+# arithmetic in x87 80-bit registers (-mfpmath=387), as on a 32-bit x86 build:
+# the same equations, other roundings. Its objects come first on the link
+# line, so the archive's copies stay out; the ABI is unchanged (doubles still
+# travel in SSE registers). gcc only: clang has no x87 math on x86-64.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_library(terrace_x87_variant OBJECT ${PROJECT_SOURCE_DIR}/engine/mpc/kinodynamic_model.cpp ${PROJECT_SOURCE_DIR}/logs/fingerprint.cpp)
+  target_link_libraries(terrace_x87_variant PRIVATE terrace_mpc terrace_logs)
+  target_include_directories(terrace_x87_variant PRIVATE ${OpenCV_INCLUDE_DIRS} /usr/include/eigen3)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/mpc/kinodynamic_model.cpp PROPERTIES COMPILE_OPTIONS "-mfpmath=387")
+  target_compile_definitions(terrace_x87_variant PRIVATE
+    TERRACE_BUILD_VARIANT="engine/mpc/kinodynamic_model.cpp with -mfpmath=387")
+  add_dependencies(terrace_x87_variant terrace_git_commit)
+  add_executable(terrace_x87 main.cpp)
+  target_link_libraries(terrace_x87 PRIVATE terrace_x87_variant terrace_cli)
+  set_target_properties(terrace_x87 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -21,7 +21,6 @@ struct RunOptions {
   std::string resume;
   std::string compression = "zstd";
   int zstd_level = 3;
-  bool message_index = true;
   bool quiet = false;
 };
 

@@ -400,7 +400,6 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     ro.record = tmp;
     ro.quiet = true;
     ro.zstd_level = 19;
-    ro.message_index = false;  // a golden is always read whole
     if (duration > 0) ro.duration_s = duration;
     const RunOutcome r = runCommand(ro);
     const auto check = r.exit_code == kExitOk ? LogFile::load(tmp) : nullptr;

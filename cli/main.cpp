@@ -31,8 +31,6 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--resume", run.resume, "continue from a snapshot file");
   run_cmd->add_option("--compression", run.compression, "chunk compression")->check(CLI::IsMember({"zstd", "none"}));
   run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
-  bool no_message_index = false;
-  run_cmd->add_flag("--no-message-index", no_message_index, "leave out MCAP MessageIndex records (smaller; golden logs)");
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
 
   std::string log, golden, manifest, other, record;
@@ -99,7 +97,6 @@ int main(int argc, char** argv) {
         std::cerr << "terrace run: give a SCENARIO or --resume FILE (one of them)\n";
         return kExitBadInput;
       }
-      run.message_index = !no_message_index;
       return runCommand(run).exit_code;
     }
     if (*verify_cmd) return verifyCommand(log, golden, manifest, verify_mode);

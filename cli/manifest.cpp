@@ -26,7 +26,10 @@ Tolerances defaultTolerances() {
                    {"/sensors/imu", 1e-4},
                    {"/sensors/joint_state", 1e-4},
                    {"/sensors/foot_contact", 1e-2},
-                   {"/control/joint_command", 1e-2}};
+                   {"/control/joint_command", 1e-2},
+                   {"/estimation/state", 1e-4},
+                   {"/mpc/policy", 1e-2},  // float32 forces of a few hundred newtons: one ulp is 3e-5
+                   {"/mpc/status", 1e-2}};
   return t;
 }
 

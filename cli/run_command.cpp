@@ -149,7 +149,6 @@ RunOutcome runCommand(const RunOptions& o) {
   RecorderOptions ro;
   ro.compression = o.compression == "none" ? mcap::Compression::None : mcap::Compression::Zstd;
   ro.zstd_level = o.zstd_level;
-  ro.message_index = o.message_index;
   std::unique_ptr<Recorder> rec;
   try {
     rec = std::make_unique<Recorder>(o.record, ro, info, fp);

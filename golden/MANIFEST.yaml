@@ -1,13 +1,13 @@
-# Golden logs: written by `terrace golden update`. Tolerances apply only when a run's build fingerprint differs from the golden's; the same fingerprint is compared bit for bit.
+# Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` replays the golden through the other build within replay_tolerances; tolerances are for `verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first duration seconds.
 format: 1
 goldens:
   - scenario: scenarios/stand.yaml
     log: stand.mcap
     seed: 1
-    hash: "33fb20b4ebff73282756f00c825e67d0"
+    hash: "8598cf996ebdbd96c50df58a0ab4a605"
     messages: 24601
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -18,26 +18,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/stand_slope15.yaml
     log: stand_slope15.mcap
     seed: 2
-    hash: "7ca33c5afb8752a9730615e718266b93"
+    hash: "dbe839f5120ea387e733ed76892bb816"
     messages: 21001
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -48,26 +57,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/drop_settle.yaml
     log: drop_settle.mcap
     seed: 3
-    hash: "04ef2537f9f06e689a01715a50209374"
+    hash: "3324d776a2a284a250c474bedb9c0eb0"
     messages: 8401
-    reason: "blind locomotion stack (estimator, NMPC, WBC) and its five trot scenarios; standing goldens unchanged in content (schemas carry the new message types)"
-    commit: c80e508e90dcbaf27b979a8b6a6f9a306001229a-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -78,26 +96,36 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/trot_in_place.yaml
     log: trot_in_place.mcap
     seed: 11
-    hash: "95d602c510420e193d240700fe7b03e5"
-    messages: 35963
-    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
-    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
+    duration: 5
+    hash: "2bc2ed728b49f6d15fccc2948f3a31fa"
+    messages: 17963
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -108,26 +136,36 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/trot_flat.yaml
     log: trot_flat.mcap
     seed: 12
-    hash: "7e2996a8408d19c482fff25ee6798587"
-    messages: 71964
-    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
-    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
+    duration: 5
+    hash: "1a0ea2f060a48b9d0968573b0ef32c6b"
+    messages: 17964
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -138,26 +176,36 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/turn_in_place.yaml
     log: turn_in_place.mcap
     seed: 13
-    hash: "6def85d6744be786e0efb1f1322e94d6"
-    messages: 35964
-    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
-    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
+    duration: 5
+    hash: "3c4d7fe0886cc842dd9508dbaf2d3874"
+    messages: 17964
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -168,26 +216,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "5a42a753563495b37f717d481c3a0027"
-    messages: 53965
-    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
-    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
+    hash: "20f6fa5cce86aef329785c197e01d8d1"
+    messages: 17965
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -198,26 +255,36 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/push_recovery.yaml
     log: push_recovery.mcap
     seed: 15
-    hash: "b454d2214a71e55ca31ac53f5a0b28c6"
-    messages: 35965
-    reason: "MPC derivatives in closed form (leg Jacobian and ∂(Jq̇)/∂q, rigid-body block) instead of ceres::Jet; model mass properties from RigidBodyDynamics: same equations, different rounding; SQP iteration 4.6 → 2.3 ms"
-    commit: 6f161203f28f881dbcda0df00bf6e8ef9eae0213-dirty
+    duration: 5
+    hash: "3ed568bbd827eaf0f2c48f3285507420"
+    messages: 17965
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -228,26 +295,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/perceive_step.yaml
     log: perceive_step.mcap
     seed: 21
-    hash: "3fcea97cfe6663289d1c9beafea064be"
+    hash: "6a35592a6fc1115c615e8642e2dcd444"
     messages: 7373
-    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
-    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -258,26 +334,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/perceive_slope.yaml
     log: perceive_slope.mcap
     seed: 22
-    hash: "3eeed41d60e660ddc1c7108b64cf0dfe"
+    hash: "955d81119c2a935b529a1307bae7a90e"
     messages: 7373
-    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
-    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -288,26 +373,35 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
   - scenario: scenarios/perceive_gap.yaml
     log: perceive_gap.mcap
     seed: 23
-    hash: "bf8bdc7eeb04813389af1e4245ccac1a"
+    hash: "66f9c975ddd083000063369452011ad6"
     messages: 7373
-    reason: "perception publishes /perception/planes (foxglove.SceneUpdate: plane boundaries, convex regions, normals) for Foxglove's 3D panel"
-    commit: ce20601d8ff6a05edea862a494739a70603f6c99-dirty
+    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
+    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -318,16 +412,25 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "22.3.6-1+deb12u2"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
       cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
       /sensors/foot_contact: 0.01
       /sensors/imu: 0.0001
       /sensors/joint_state: 0.0001
       /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001

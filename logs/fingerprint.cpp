@@ -8,7 +8,10 @@
 #include <ceres/version.h>
 #include <fstream>
 #include <map>
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-enum-enum-conversion"  // OpenCV 4.6's headers under C++20
 #include <opencv2/core/utility.hpp>
+#pragma GCC diagnostic pop
 #include <opencv2/core/version.hpp>
 #include <sundials/sundials_config.h>
 

@@ -40,8 +40,7 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
   wo.compression = options.compression;
   wo.zstd_level = options.zstd_level;
   wo.chunk_size = options.chunk_size;
-  wo.message_index = options.message_index;
-  tick_state_ = XXH3_createState();
+  tick_state_.reset(XXH3_createState());
   writing_ = !path.empty();
   if (!writing_) return;
   writer_.open(path, wo);
@@ -65,7 +64,6 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
 }
 
 Recorder::~Recorder() {
-  if (tick_state_) XXH3_freeState(tick_state_);
   // An unfinished recorder leaves a log without summary: readable up to its
   // last flushed chunk and reported as truncated, as after a crash.
 }
@@ -92,7 +90,7 @@ void Recorder::declare(TopicId id, const Topic& topic) {
 void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) {
   if (!tick_open_ || log_time != tick_time_) {
     closeTick();
-    XXH3_128bits_reset(tick_state_);
+    XXH3_128bits_reset(tick_state_.get());
     tick_open_ = true;
     tick_time_ = log_time;
   }
@@ -102,8 +100,8 @@ void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::s
     std::uint32_t size;
     std::int64_t log_time, publish_time;
   } head{id, 0, static_cast<std::uint32_t>(bytes.size()), log_time, publish_time};
-  XXH3_128bits_update(tick_state_, &head, sizeof head);
-  XXH3_128bits_update(tick_state_, bytes.data(), bytes.size());
+  XXH3_128bits_update(tick_state_.get(), &head, sizeof head);
+  XXH3_128bits_update(tick_state_.get(), bytes.data(), bytes.size());
   const std::uint32_t seq = sequence_[id]++;
   ++count_;
   if (writing_) writer_.write({id, seq, static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes});
@@ -111,7 +109,7 @@ void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::s
 
 void Recorder::closeTick() {
   if (!tick_open_) return;
-  const XXH128_hash_t d = XXH3_128bits_digest(tick_state_);
+  const XXH128_hash_t d = XXH3_128bits_digest(tick_state_.get());
   const std::uint64_t buf[5] = {chain_.high, chain_.low, static_cast<std::uint64_t>(tick_time_), d.high64, d.low64};
   const XXH128_hash_t c = XXH3_128bits(buf, sizeof buf);
   chain_ = {c.high64, c.low64};

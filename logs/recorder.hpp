@@ -40,7 +40,6 @@ struct RecorderOptions {
   mcap::Compression compression = mcap::Compression::Zstd;
   int zstd_level = 3;
   std::size_t chunk_size = 512 * 1024;
-  bool message_index = true;  // golden logs go without (mcap::WriterOptions::message_index)
 };
 
 // What a log says about its run (metadata "terrace.run" and two attachments).
@@ -83,7 +82,10 @@ class Recorder : public RecordSink, public ClockObserver {
   std::map<const google::protobuf::Descriptor*, std::uint16_t> schema_ids_;  // keyed by pointer, never iterated
   std::vector<std::uint32_t> sequence_;  // by channel id
   std::uint32_t hash_sequence_ = 0;
-  XXH3_state_t* tick_state_ = nullptr;
+  struct FreeXxh3 {
+    void operator()(XXH3_state_t* s) const { XXH3_freeState(s); }
+  };
+  std::unique_ptr<XXH3_state_t, FreeXxh3> tick_state_;  // owned before the file opens (which may throw)
   bool tick_open_ = false;
   Time tick_time_ = 0;
   HashChain chain_;

@@ -21,4 +21,4 @@ controller:
   kd: 1.5
   friction: 0.6
 faults:
-  - {type: push, target: base, start: 4.0, duration: 0.2, parameters: {force: [0, 100, 0]}}
+  - {type: push, target: base, start: 3.0, duration: 0.2, parameters: {force: [0, 100, 0]}}

@@ -97,11 +97,6 @@ struct WriterOptions {
   size_t chunk_size = 256 * 1024; // uncompressed bytes of records before a chunk is closed
   bool data_crc = true;           // compute DataEnd.data_section_crc (and Footer.summary_crc)
   bool chunk_crc = true;          // compute Chunk.uncompressed_crc and Attachment.crc
-  // MessageIndex records after each chunk (optional in the spec: readers that
-  // want one channel's messages seek by them; the chunk indexes in the summary
-  // are written either way). 16 uncompressed bytes per message, an eighth of a
-  // golden log, which is always read whole.
-  bool message_index = true;
 };
 
 // Writes to a file path through a POSIX fd, or to an in-memory buffer.

@@ -291,11 +291,6 @@ struct Writer::Impl {
     ci.mi_offsets.reserve(chunk_chans.size());
     for (int32_t slot : chunk_chans) {
       ChanState& cs = chans[slot];
-      if (!opt.message_index) {
-        cs.index.clear();
-        cs.in_chunk = false;
-        continue;
-      }
       ci.mi_offsets.emplace_back(cs.ch.id, pos());
       recordHeader(out, Op::MessageIndex, 2 + 4 + 16 * cs.index.size());
       out.u16(cs.ch.id);

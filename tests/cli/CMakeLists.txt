@@ -7,6 +7,9 @@ find_program(TERRACE_BASH bash REQUIRED)
 function(terrace_cli_test name script timeout)
   add_test(NAME ${name}
            COMMAND ${TERRACE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+  if(TERRACE_SANITIZE)
+    math(EXPR timeout "${timeout} * 4")  # every terrace process starts and runs under ASan + UBSan
+  endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS cli ${ARGN})
 endfunction()
 

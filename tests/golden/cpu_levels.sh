@@ -5,22 +5,10 @@
 # log hash. The fingerprint must show both limits took effect, or the test
 # proves nothing.
 set -uo pipefail
-terrace=$1
-src=$2
+. "$(dirname "$0")/lib.sh"
 golden=${3:-perceive_step}
-cd "$src"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-entry=$(python3 - "$golden" <<'PY'
-import re, sys
-text = open("golden/MANIFEST.yaml").read()
-for block in text.split("\n  - ")[1:]:
-    get = lambda k: (re.search(r"^\s*%s: \"?([^\"\n]*)\"?" % k, block, re.M) or [None, ""])[1]
-    if get("log") == sys.argv[1] + ".mcap":
-        print("|".join([get("scenario"), get("seed"), get("hash"), get("duration")]))
-PY
-)
-IFS='|' read -r scenario seed hash duration <<< "$entry"
+entry=$(manifest_entries "$golden.mcap")
+IFS='|' read -r scenario _ seed hash duration <<< "$entry"
 [ -n "$scenario" ] || { echo "FAIL: golden/$golden.mcap is not in golden/MANIFEST.yaml"; echo "0 passed, 1 failed"; exit 1; }
 dur=(); [ -n "$duration" ] && dur=(--duration "$duration")
 OPENCV_CPU_DISABLE=AVX512-SKX,AVX512F,AVX2,FMA3,AVX,FP16,POPCNT,SSE4.2,SSE4.1,SSSE3,SSE3 LP_NATIVE_VECTOR_WIDTH=128 \

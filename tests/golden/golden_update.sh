@@ -4,11 +4,7 @@
 # file and its manifest entry byte for byte; a golden whose recorded hash no
 # longer matches is rewritten with the new reason; bad input touches nothing.
 set -uo pipefail
-terrace=$1
-src=$2
-cd "$src"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 fail=0; checks=0
 check() { checks=$((checks + 1)); if ! eval "$2"; then echo "FAIL: $1"; fail=1; else echo "ok   $1"; fi; }
 mkdir "$tmp/g"

@@ -7,11 +7,7 @@
 # channel and field when they differ. Also checks the manifest's hash against
 # the golden file itself.
 set -uo pipefail
-terrace=$1
-src=$2
-cd "$src"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/lib.sh"
 fail=0; n=0; passed=0
 while IFS='|' read -r scenario log seed hash duration; do
   n=$((n + 1))
@@ -37,14 +33,7 @@ while IFS='|' read -r scenario log seed hash duration; do
   else
     echo "FAIL $scenario: verify rejects a log with the golden's hash (reproduce: $reproduce)"; fail=1
   fi
-done < <(python3 - <<'PY'
-import re
-text = open("golden/MANIFEST.yaml").read()
-for block in text.split("\n  - ")[1:]:
-    get = lambda k: (re.search(r"^\s*%s: \"?([^\"\n]*)\"?" % k, block, re.M) or [None, ""])[1]
-    print("|".join([get("scenario"), get("log"), get("seed"), get("hash"), get("duration")]))
-PY
-)
+done < <(manifest_entries)
 [ "$n" -ge 3 ] || { echo "FAIL: manifest lists $n goldens, expected at least 3"; fail=1; }
 echo "$passed passed, $((n - passed)) failed"
 exit $fail

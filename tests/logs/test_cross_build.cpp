@@ -1,8 +1,9 @@
 // verify across build fingerprints.
 //  - Same numbers under another fingerprint: the hashes are identical, and
 //    verify says that is why it passes.
-//  - A genuinely different build (terrace_fma: the MPC model compiled with FMA
-//    contraction, cli/CMakeLists.txt) whose log hash differs from the golden's:
+//  - A genuinely different build (terrace_x87: the MPC model's arithmetic in
+//    x87 80-bit registers, cli/CMakeLists.txt; gcc builds only) whose log hash
+//    differs from the golden's:
 //    the closed-loop comparison within tolerances fails (the loop amplifies the
 //    last bit), the replay-based mode passes with every output within its
 //    tolerance, and names the mode and why.
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kTerrace = std::string(TERRACE_BINARY_DIR) + "/terrace";
-const std::string kVariant = std::string(TERRACE_BINARY_DIR) + "/terrace_fma";
+const std::string kVariant = std::string(TERRACE_BINARY_DIR) + "/terrace_x87";
 const std::string kSource = TERRACE_SOURCE_DIR;
 const std::string kScenario = kSource + "/scenarios/drop_settle.yaml";
 
@@ -77,7 +78,7 @@ TEST_F(CrossBuild, IdenticalHashesPassAcrossFingerprintsAndVerifySaysWhy) {
   auto [code, out] = sh(kTerrace + " verify " + foreign + " --golden " + mine);
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("build fingerprints differ"), std::string::npos) << out;
-  EXPECT_NE(out.find("compiler: 'Clang 99.0.0' != 'GNU"), std::string::npos) << out;
+  EXPECT_NE(out.find("compiler: 'Clang 99.0.0' != '"), std::string::npos) << out;
   EXPECT_NE(out.find("hashes are identical"), std::string::npos) << out;
 }
 
@@ -96,7 +97,10 @@ TEST_F(CrossBuild, ReplayModeRejectsAnotherCase) {
 }
 
 TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopComparisonFails) {
-  const std::string golden = kSource + "/golden/trot_flat.mcap", log = tmp("fma.mcap");
+#ifndef TERRACE_HAVE_X87_VARIANT
+  GTEST_SKIP() << "terrace_x87 is built by gcc only (the gcc build of make test runs this)";
+#endif
+  const std::string golden = kSource + "/golden/trot_flat.mcap", log = tmp("x87.mcap");
   const auto g = LogFile::load(golden);
   const double duration = toSeconds(std::stoll(g->metadataValue("terrace.run", "duration_ns")));
   ASSERT_EQ(sh(kVariant + " run " + kSource + "/scenarios/trot_flat.yaml --quiet --duration " + std::to_string(duration) +
@@ -105,12 +109,12 @@ TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopCompa
   ASSERT_NE(hashOf(log), g->hash());
 
   auto [code, out] = sh(kVariant + " verify " + log + " --golden " + golden + " --mode tolerance");
-  EXPECT_EQ(code, 1) << "the closed loop should have amplified the FMA rounding past the tolerances:\n" << out;
+  EXPECT_EQ(code, 1) << "the closed loop should have amplified the x87 rounding past the tolerances:\n" << out;
   EXPECT_NE(out.find("first divergence at t="), std::string::npos) << out;
 
   std::tie(code, out) = sh(kVariant + " verify " + log + " --golden " + golden);
   EXPECT_EQ(code, 0) << out;
-  EXPECT_NE(out.find("build_variant: 'engine/mpc/kinodynamic_model.cpp with -mfma"), std::string::npos) << out;
+  EXPECT_NE(out.find("build_variant: 'engine/mpc/kinodynamic_model.cpp with -mfpmath=387"), std::string::npos) << out;
   EXPECT_NE(out.find("replay mode — the hashes differ"), std::string::npos) << out;
   EXPECT_NE(out.find("all within tolerances"), std::string::npos) << out;
   EXPECT_NE(out.find("closed loop meets its criteria (no fall)"), std::string::npos) << out;

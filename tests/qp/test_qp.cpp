@@ -10,16 +10,7 @@
 #include "engine/qp/dense_qp.hpp"
 #include "tests/qp/qp_test_util.hpp"
 
-// ---- heap-allocation counter (glibc): every malloc in this binary goes here ----
-extern "C" void* __libc_malloc(size_t);
-namespace {
-volatile bool g_countAllocs = false;
-volatile long g_allocs = 0;
-}  // namespace
-extern "C" void* malloc(size_t size) {
-  if (g_countAllocs) g_allocs = g_allocs + 1;
-  return __libc_malloc(size);
-}
+#include "tests/common/allocation_counter.hpp"
 
 namespace terrace {
 namespace {
@@ -166,7 +157,8 @@ QpProblem randomProblem(Lcg& rng, int n, int me, int mi, double tight = 0.3, Vec
 }
 
 bool bitEqual(const VectorXd& a, const VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+  // memcmp's pointers must not be null, even for no bytes (an empty vector's data() is).
+  return a.size() == b.size() && (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 // ---- 1. small problems solved by hand -------------------------------------------
@@ -682,19 +674,16 @@ TEST(DenseQp, RepeatedSolvesDoNotAllocate) {
   s.solve(q, out);  // same sizes, different data; warms the result's capacity
   ASSERT_EQ(out.status, QpStatus::Optimal);
   // The counter itself works.
-  g_allocs = 0;
-  g_countAllocs = true;
+  allocation_counter::start();
   void* volatile probe = std::malloc(64);
-  g_countAllocs = false;
+  const long probed = allocation_counter::stop();
   std::free(probe);
-  ASSERT_EQ(g_allocs, 1);
-  g_allocs = 0;
-  g_countAllocs = true;
+  ASSERT_EQ(probed, 1);
+  allocation_counter::start();
   s.solve(p, out);
   s.solve(q, out);
   s.solve(p, out);
-  g_countAllocs = false;
-  EXPECT_EQ(g_allocs, 0);
+  EXPECT_EQ(allocation_counter::stop(), 0);
   EXPECT_EQ(out.status, QpStatus::Optimal);
 }
 

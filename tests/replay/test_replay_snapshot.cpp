@@ -248,7 +248,8 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
   text = std::regex_replace(text, std::regex("robots/quadruped.urdf"), kSource + "/scenarios/robots/quadruped.urdf");
   std::ofstream(scen) << text;
   ASSERT_EQ(sh(kTerrace + " run " + scen + " --duration 1 --quiet --record " + log).code, 0);
-  const Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap");
+  // Bit for bit in the gcc and the clang build alike (their goldens' hashes are identical).
+  const Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap --mode exact");
   EXPECT_EQ(v.code, 1) << v.out;
   // The controller's first command becomes visible at 0.5 ms (its modelled latency).
   EXPECT_NE(v.out.find("first divergence at t=500000 ns"), std::string::npos) << v.out;

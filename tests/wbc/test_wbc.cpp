@@ -21,40 +21,7 @@
 
 using namespace terrace;
 
-// ---- heap allocation counter (glibc: interpose malloc & co.) ----------------
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* __libc_memalign(std::size_t, std::size_t);
-namespace {
-bool g_count_allocations = false;
-long g_allocations = 0;
-}  // namespace
-extern "C" void* malloc(std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t a, std::size_t b) {
-  if (g_count_allocations) ++g_allocations;
-  return __libc_calloc(a, b);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  return __libc_realloc(p, n);
-}
-extern "C" void* memalign(std::size_t a, std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  return __libc_memalign(a, n);
-}
-extern "C" int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;
-}
-extern "C" void* aligned_alloc(std::size_t a, std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  return __libc_memalign(a, n);
-}
+#include "tests/common/allocation_counter.hpp"
 
 namespace {
 
@@ -467,20 +434,16 @@ TEST(Wbc, NoAllocationAndDeterministic) {
   WbcOutput outs[16];
   long wbc_total = 0, qp_total = 0;
   for (int m = 0; m < 16; ++m) {
-    g_allocations = 0;
-    g_count_allocations = true;
+    allocation_counter::start();
     outs[m] = a.compute(s, refs[m]);
-    g_count_allocations = false;
-    const long wbc_allocs = g_allocations;
+    const long wbc_allocs = allocation_counter::stop();
     const QpProblem copy = a.lastProblem();
     DenseQpSolver qs;
     QpResult qr;
     qs.solve(copy, qr, a.config().qp);  // sizes its workspaces
-    g_allocations = 0;
-    g_count_allocations = true;
+    allocation_counter::start();
     qs.solve(copy, qr, a.config().qp);
-    g_count_allocations = false;
-    const long qp_allocs = g_allocations;
+    const long qp_allocs = allocation_counter::stop();
     EXPECT_EQ(wbc_allocs, qp_allocs) << "contact mask " << m;
     EXPECT_EQ(qr.iterations, outs[m].qp_iterations);
     wbc_total += wbc_allocs;
@@ -492,20 +455,17 @@ TEST(Wbc, NoAllocationAndDeterministic) {
   {
     RobotState nan_state = s;
     nan_state.v[0] = std::numeric_limits<double>::quiet_NaN();
-    g_allocations = 0;
-    g_count_allocations = true;
+    allocation_counter::start();
     const WbcOutput fb = a.compute(nan_state, refs[15]);
-    g_count_allocations = false;
+    EXPECT_EQ(allocation_counter::stop(), 0);
     EXPECT_EQ(fb.status, WbcStatus::Fallback);
-    EXPECT_EQ(g_allocations, 0);
   }
   // The counter works: an allocation is seen.
-  g_allocations = 0;
-  g_count_allocations = true;
+  allocation_counter::start();
   void* volatile probe = std::malloc(64);
-  g_count_allocations = false;
+  const long probed = allocation_counter::stop();
   std::free(probe);
-  EXPECT_EQ(g_allocations, 1);
+  EXPECT_EQ(probed, 1);
   int ok = 0;
   for (int m = 0; m < 16; ++m) ok += outs[m].status == WbcStatus::Ok;
   EXPECT_EQ(ok, 16);
