@@ -183,11 +183,11 @@ int verifyCommand(const std::string& log_path, const std::string& golden_path, c
   }
   if (mode == "exact") return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
   if (mode == "tolerance") return compareAndReport("verify", *log, *golden, "log", "golden", tol, false);
-  const std::vector<std::string> diffs = platformDifferences(log->platformKey(), golden->platformKey());
   if (mode == "replay") {
     std::cout << "verify: replay mode (asked for)\n";
     return verifyByReplay(*log, *golden, replay_tol);
   }
+  const std::vector<std::string> diffs = platformDifferences(log->platformKey(), golden->platformKey());
   if (diffs.empty()) return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
   std::cout << "verify: build fingerprints differ:\n";
   for (const auto& d : diffs) std::cout << "  " << d << "\n";

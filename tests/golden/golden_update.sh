@@ -27,7 +27,7 @@ out=$("$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reaso
 check "changed hash: rewritten ($out)" 'grep -q rewritten <<< "$out"'
 check "changed hash: the new reason is in the manifest" 'grep -q "reason: \"hash changed\"" "$tmp/g/MANIFEST.yaml"'
 check "changed hash: the manifest holds the log's real hash" \
-  'grep -q "hash: \"$("$terrace" info "$tmp/g/drop_settle.mcap" --json | sed -n "s/.*\"hash\":\"\([0-9a-f]*\)\".*/\1/p")\"" "$tmp/g/MANIFEST.yaml"'
+  'grep -q "hash: \"$(log_hash "$tmp/g/drop_settle.mcap")\"" "$tmp/g/MANIFEST.yaml"'
 
 before=$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")
 "$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason x --duration -1 >/dev/null 2>&1; rc=$?

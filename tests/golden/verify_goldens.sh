@@ -17,11 +17,11 @@ while IFS='|' read -r scenario log seed hash duration; do
   if ! "$terrace" run "$scenario" --seed "$seed" "${dur[@]}" --record "$out" --quiet; then
     echo "FAIL $scenario: run failed (reproduce: $reproduce)"; fail=1; continue
   fi
-  got=$("$terrace" info "golden/$log" --json | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
+  got=$(log_hash "golden/$log")
   if [ "$got" != "$hash" ]; then
     echo "FAIL golden/$log: file hash $got != manifest hash $hash"; fail=1
   fi
-  mine=$("$terrace" info "$out" --json | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
+  mine=$(log_hash "$out")
   if [ "$mine" != "$hash" ]; then
     echo "FAIL $scenario (seed $seed): log hash $mine != golden hash $hash — this build is not bit-identical to the golden's"
     "$terrace" verify "$out" --golden "golden/$log" --mode exact | sed 's/^/     /'
