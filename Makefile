@@ -1,12 +1,11 @@
 # Two-command quick start: `make demo` and `make test` (README.md).
 BUILD ?= build/release
 CLANG_BUILD ?= build/clang
-FUZZ_BUILD ?= build/fuzz
 SHELL := /bin/bash
 JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/stand.yaml
 
-.PHONY: deps build demo test clang-build fuzz-build test-gcc test-clang bench clean
+.PHONY: deps build demo test clang-build test-gcc test-clang bench clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -19,19 +18,13 @@ demo: build
 	@bash scripts/demo.sh $(BUILD) $(SCENARIO)
 
 # clang 14 with AddressSanitizer + UndefinedBehaviorSanitizer: the whole suite
-# again, and the gcc goldens' hashes bit for bit.
+# again, the gcc goldens' hashes bit for bit, and the libFuzzer targets.
 clang-build: deps
 	@cmake -S . -B $(CLANG_BUILD) -G Ninja -DTERRACE_SANITIZE=ON \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build $(CLANG_BUILD) -j $(JOBS)
 
-fuzz-build: deps
-	@cmake -S . -B $(FUZZ_BUILD) -G Ninja -DTERRACE_FUZZ=ON \
-	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
-
-test-gcc: build fuzz-build
-	@cmake -S . -B $(BUILD) -DTERRACE_FUZZ_DIR=$(abspath $(FUZZ_BUILD)) >/dev/null
+test-gcc: build
 	@echo "== gcc Release build: the whole suite"
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 

@@ -16,6 +16,9 @@ endfunction()
 # Truncation, bit-flip, format-version and not-a-log sweeps (~30 s on 2 cores; runs its
 # commands in parallel, so it asks ctest for both processors).
 terrace_cli_test(cli_bad_logs bad_logs.sh 180 PROCESSORS 2)
+if(TERRACE_SANITIZE)
+  set_tests_properties(cli_bad_logs PROPERTIES ENVIRONMENT TERRACE_SWEEP_STEP=3)
+endif()
 terrace_cli_test(cli_sigkill sigkill.sh 90)
 terrace_cli_test(cli_exit_codes exit_codes.sh 60)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.

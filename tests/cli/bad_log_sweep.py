@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Damaged-log sweeps for cli_bad_logs (bad_logs.sh). Standard library only.
 
-  bad_log_sweep.py trunc TERRACE LOG TOPIC --head N --spread N --jobs N --repro "CMD THAT MADE LOG"
+  bad_log_sweep.py trunc TERRACE LOG TOPIC --head N [--head-step N] --spread N --jobs N --repro "CMD THAT MADE LOG"
   bad_log_sweep.py flip  TERRACE LOG --count N --jobs N --repro "..."
 
-trunc: for each offset of mcap_tool's trunc-plan, LOG cut there must make
+trunc: for each offset of mcap_tool's trunc-plan (every --head-step-th of the first --head
+  bytes, --spread spread ones, the chunk ends and the footer), LOG cut there must make
   `info --json`, `verify CUT --golden LOG` and `export CUT --channel TOPIC` each
   exit 3 within 10 s (a 10 s timeout per command), never crash, and print
   "terrace CMD: CUT: truncated at byte N (RECORD): ..." on stderr; info --json must
@@ -185,7 +186,7 @@ def main():
     topic = None
     if mode == "trunc":
         topic, rest = rest[0], rest[1:]
-    opts = {"--head": "300", "--spread": "200", "--count": "200", "--jobs": "2", "--repro": ""}
+    opts = {"--head": "300", "--head-step": "1", "--spread": "200", "--count": "200", "--jobs": "2", "--repro": ""}
     while rest:
         if rest[0] not in opts or len(rest) < 2:
             sys.exit("bad_log_sweep: bad option %r" % rest[0])
@@ -201,9 +202,11 @@ def main():
             if mode == "trunc":
                 table = mcap_tool.chunk_table(data, topic)
                 plan = [(o,) + mcap_tool.expect(table, o)
-                        for o in mcap_tool.trunc_offsets(data, table, int(opts["--head"]), int(opts["--spread"]))]
+                        for o in mcap_tool.trunc_offsets(data, table, int(opts["--head"]), int(opts["--spread"]),
+                                                       max(1, int(opts["--head-step"])))]
+                head = len(range(0, min(int(opts["--head"]), len(data)), max(1, int(opts["--head-step"]))))
                 print("   %s: %d truncated files (%d leading offsets, %d spread, chunk ends and footer)"
-                      % (os.path.basename(log), len(plan), min(int(opts["--head"]), len(data)), int(opts["--spread"])))
+                      % (os.path.basename(log), len(plan), head, int(opts["--spread"])))
                 futs = [ex.submit(trunc_one, terrace, log, data, topic, p, tmp, name, make) for p in plan]
             elif mode == "flip":
                 rc, out, err, crash = run([terrace, "info", "--json", log])

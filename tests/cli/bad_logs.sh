@@ -24,7 +24,10 @@
 #      name the file and its problem.
 # The sweeps (1, 2) run in bad_log_sweep.py, in parallel, with a 10 s timeout per
 # command (subprocess's, equivalent to `timeout 10`); the rest uses `timeout 10`.
-# Set KEEP_WORK=1 to keep the scratch folder.
+# TERRACE_SWEEP_STEP=N thins the sweeps N-fold (every Nth leading offset, 1/N of the
+# spread offsets and flips): the sanitizer build sets 3, where every command costs
+# ASan's start-up and the libFuzzer target fuzz_mcap_reader feeds the same reader
+# 20 000 damaged inputs in-process. Set KEEP_WORK=1 to keep the scratch folder.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
 source "$(dirname "$0")/lib.sh"
@@ -34,6 +37,8 @@ JOBS=${TERRACE_TEST_JOBS:-$(($(nproc) + 1))}
 [ "$JOBS" -lt 1 ] && JOBS=1
 TOPIC=/sensors/imu
 DURATION=2
+STEP=${TERRACE_SWEEP_STEP:-1}
+[[ "$STEP" =~ ^[1-9][0-9]*$ ]] || STEP=1
 
 section "making the logs (drop_settle.yaml --duration $DURATION, zstd and none)"
 declare -A MAKE
@@ -87,12 +92,12 @@ section "truncation: info / verify / export must exit 3 (never 0, never crash, w
 first_chunk=$($TOOL layout "$WORK/zstd.mcap" | awk '$2=="Chunk"{print $1; exit}')
 none_head=300
 if [ -n "$first_chunk" ] && [ "$first_chunk" -ge 300 ] && cmp -s -n "$first_chunk" "$WORK/zstd.mcap" "$WORK/none.mcap"; then none_head=0; fi
-sweep trunc "$T" "$WORK/zstd.mcap" "$TOPIC" --head 300 --spread 100 --repro "${MAKE[zstd]}"
-sweep trunc "$T" "$WORK/none.mcap" "$TOPIC" --head "$none_head" --spread 100 --repro "${MAKE[none]}"
+sweep trunc "$T" "$WORK/zstd.mcap" "$TOPIC" --head 300 --head-step "$STEP" --spread $((100 / STEP)) --repro "${MAKE[zstd]}"
+sweep trunc "$T" "$WORK/none.mcap" "$TOPIC" --head "$none_head" --head-step "$STEP" --spread $((100 / STEP)) --repro "${MAKE[none]}"
 
 section "bit flips: info exits 0 (content unchanged) or 3, never crashes; verify never passes a changed log"
-sweep flip "$T" "$WORK/zstd.mcap" --count 110 --repro "${MAKE[zstd]}"
-sweep flip "$T" "$WORK/none.mcap" --count 70 --repro "${MAKE[none]}"
+sweep flip "$T" "$WORK/zstd.mcap" --count $((110 / STEP)) --repro "${MAKE[zstd]}"
+sweep flip "$T" "$WORK/none.mcap" --count $((70 / STEP)) --repro "${MAKE[none]}"
 
 section "info --json on a corrupt log is valid UTF-8 JSON (a flipped high bit in terrace.fingerprint)"
 off=$(grep -aob 'terrace_version' "$WORK/none.mcap" | head -1 | cut -d: -f1)

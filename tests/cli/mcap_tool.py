@@ -120,12 +120,12 @@ def cmd_chunks(args):
         print(end, n, t)
 
 
-def trunc_offsets(d, table, head, spread):
-    """Every offset below `head`, `spread` evenly spread ones, both sides of each chunk end,
-    the Footer's fields, the trailing magic and size-1."""
+def trunc_offsets(d, table, head, spread, step=1):
+    """Every `step`-th offset below `head`, `spread` evenly spread ones, both sides of each
+    chunk end, the Footer's fields, the trailing magic and size-1."""
     n = len(d)
     fo = footer_offset(d)
-    offs = set(range(0, min(head, n)))
+    offs = set(range(0, min(head, n), step))
     offs.update(int(i * n / spread) for i in range(spread))
     offs.update([n - 1, n - 8, n - 9, fo, fo + 1, fo + 9, fo + 17, fo + 25, fo + 28])
     for end, _, _ in table:  # complete chunk with no MessageIndex yet, and one byte either side
