@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/scenario/scenario.hpp"
+
 namespace terrace {
 
 enum ExitCode { kExitOk = 0, kExitDiffers = 1, kExitBadInput = 2, kExitBadLog = 3 };
@@ -14,6 +16,8 @@ struct RunOptions {
   std::string scenario;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  std::vector<std::string> sets;    // KEY=VALUE scenario overrides
+  std::vector<std::string> faults;  // YAML fault entries appended to the scenario's
   std::string record;
   std::string summary_json;
   std::optional<double> snapshot_at_s;
@@ -24,16 +28,9 @@ struct RunOptions {
   bool quiet = false;
 };
 
-struct RunOutcome {
-  int exit_code = kExitOk;
-  std::string hash;
-  std::uint64_t messages = 0;
-  std::uint64_t seed = 0;
-  std::string scenario_name;
-  std::vector<std::pair<std::string, std::string>> platform;  // the log's build fingerprint (platform key)
-};
-
-RunOutcome runCommand(const RunOptions& o);
+int runCommand(const RunOptions& o);
+// --set KEY=VALUE and --fault YAML as scenario overrides (RunError on a malformed one).
+std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& sets, const std::vector<std::string>& faults);
 // mode: "auto" (bit for bit on the same build fingerprint; across fingerprints
 // identical hashes pass, else replay), "exact", "tolerance" (closed-loop logs
 // within the manifest's tolerances) or "replay" (the golden's inputs through
@@ -54,5 +51,13 @@ struct GoldenUpdateOptions {
   std::optional<double> duration_s;    // the golden's length; default: the manifest's, else the scenario's
 };
 int goldenUpdateCommand(const GoldenUpdateOptions& o);
+struct CampaignCommandOptions {
+  std::string file, dir, manifest = "golden/MANIFEST.yaml", keep_logs = "failed", partition;
+  int jobs = 1;
+  bool restart = false, slurm = false, collect = false, goldens = false;
+  std::string one_case, run_case;  // --case ID (supervised), --run-case ID (in this process)
+};
+// 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
+int campaignCommand(const CampaignCommandOptions& o);
 
 }  // namespace terrace

@@ -11,12 +11,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/grid_export.hpp"
-#include "cli/json.hpp"
-#include "cli/manifest.hpp"
+#include "logs/manifest.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "logs/compare.hpp"
 #include "logs/log_file.hpp"
 #include "replay/replay.hpp"
+#include "replay/verify.hpp"
+#include "run/json.hpp"
+#include "run/run.hpp"
 
 namespace terrace {
 namespace {
@@ -90,77 +92,6 @@ std::string csvCell(const std::string& v) {
   return v == "null" ? "" : v;
 }
 
-// Closed-loop comparison of two logs: bit for bit (`exact`, by hash checkpoints
-// first) or every message within its channel's tolerance.
-int compareAndReport(const std::string& cmd, const LogFile& a, const LogFile& b, const std::string& name_a,
-                     const std::string& name_b, const Tolerances& tol, bool exact) {
-  const std::vector<std::string> diffs = platformDifferences(a.platformKey(), b.platformKey());
-  if (!diffs.empty()) {
-    std::cout << cmd << ": build fingerprints differ, so bit-exactness is not promised; "
-              << (exact ? "comparing bit for bit as asked" : "comparing closed-loop logs within per-channel tolerances") << ":\n";
-    for (const auto& d : diffs) std::cout << "  " << d << "\n";
-  }
-  const Divergence d = compareLogs(a, b, exact, tol);
-  if (d.found) {
-    std::cout << cmd << ": FAILED — " << formatDivergence(d, name_a, name_b) << "\n";
-    return kExitDiffers;
-  }
-  std::cout << cmd << ": OK — " << a.path() << " matches " << b.path()
-            << (exact ? " bit for bit" : " within tolerances") << " (hash " << a.hash() << ", " << a.messages().size()
-            << " messages)\n";
-  return kExitOk;
-}
-
-// Across builds whose numbers differ: the golden's recorded inputs and timing
-// through this build's stack, every output within its tolerance (open loop:
-// nothing amplifies the last bit), then the log's own closed-loop verdict.
-int verifyByReplay(const LogFile& log, const LogFile& golden, const Tolerances& tol) {
-  for (const char* key : {"scenario_name", "seed", "duration_ns"})
-    if (log.metadataValue("terrace.run", key) != golden.metadataValue("terrace.run", key)) {
-      std::cout << "verify: FAILED — not the same case: " << key << " '" << log.metadataValue("terrace.run", key)
-                << "' in the log, '" << golden.metadataValue("terrace.run", key) << "' in the golden\n";
-      return kExitDiffers;
-    }
-  const std::string *sa = log.attachment("scenario.yaml"), *sb = golden.attachment("scenario.yaml");
-  if (!sa || !sb || *sa != *sb) {
-    std::cout << "verify: FAILED — not the same case: the scenario stored in the log differs from the golden's\n";
-    return kExitDiffers;
-  }
-  ReplayResult r;
-  try {
-    r = replayLog(golden, "", &tol);
-  } catch (const std::exception& e) {
-    std::cerr << "terrace verify: cannot replay the golden: " << e.what() << "\n";
-    return kExitBadLog;
-  }
-  if (r.divergence.found) {
-    std::cout << "verify: FAILED (replay) after " << r.outputs_checked << " outputs within tolerances — "
-              << formatDivergence(r.divergence, "golden", "this build") << "\n";
-    return kExitDiffers;
-  }
-  std::cout << "verify: replay of the golden through this build's stack: " << r.outputs_checked << " outputs from " << r.tasks_run
-            << " task runs, all within tolerances; largest difference per output:\n";
-  for (const auto& [topic, err] : r.max_error) {
-    const auto n = r.inexact.count(topic) ? r.inexact.at(topic) : 0;
-    std::printf("  %-28s max |d| %-10.3g (tolerance %.3g; %llu not bit-identical)\n", topic.c_str(), err, tol.forTopic(topic),
-                static_cast<unsigned long long>(n));
-  }
-  // Closed loop: the criteria of the run itself (today: it did not fall).
-  const std::string fell = log.metadataValue("terrace.result", "fell");
-  if (fell.empty()) {
-    std::cout << "verify: FAILED — the log records no closed-loop verdict (terrace.result fell); re-record it with this terrace\n";
-    return kExitDiffers;
-  }
-  if (fell == "true") {
-    std::cout << "verify: FAILED (closed loop) — the robot fell at " << log.metadataValue("terrace.result", "fell_at_ns") << " ns ("
-              << log.metadataValue("terrace.result", "fell_reason") << ")\n";
-    return kExitDiffers;
-  }
-  std::cout << "verify: OK — replay within tolerances and the closed loop meets its criteria (no fall); " << log.path() << " hash "
-            << log.hash() << ", golden " << golden.hash() << "\n";
-  return kExitOk;
-}
-
 }  // namespace
 
 int verifyCommand(const std::string& log_path, const std::string& golden_path, const std::string& manifest_path,
@@ -181,24 +112,7 @@ int verifyCommand(const std::string& log_path, const std::string& golden_path, c
     std::cerr << "terrace verify: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (mode == "exact") return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
-  if (mode == "tolerance") return compareAndReport("verify", *log, *golden, "log", "golden", tol, false);
-  if (mode == "replay") {
-    std::cout << "verify: replay mode (asked for)\n";
-    return verifyByReplay(*log, *golden, replay_tol);
-  }
-  const std::vector<std::string> diffs = platformDifferences(log->platformKey(), golden->platformKey());
-  if (diffs.empty()) return compareAndReport("verify", *log, *golden, "log", "golden", tol, true);
-  std::cout << "verify: build fingerprints differ:\n";
-  for (const auto& d : diffs) std::cout << "  " << d << "\n";
-  if (log->hash() == golden->hash()) {
-    std::cout << "verify: OK — the log hashes are identical (" << log->hash() << "), so " << log->path() << " matches "
-              << golden->path() << " bit for bit on this build too\n";
-    return kExitOk;
-  }
-  std::cout << "verify: replay mode — the hashes differ and a closed loop amplifies the last bit, so the golden's recorded inputs "
-               "are replayed open-loop through this build's stack and its outputs compared within per-channel tolerances\n";
-  return verifyByReplay(*log, *golden, replay_tol);
+  return verifyLogs(*log, *golden, tol, replay_tol, mode, std::cout);
 }
 
 int diffCommand(const std::string& a_path, const std::string& b_path) {
@@ -207,7 +121,7 @@ int diffCommand(const std::string& a_path, const std::string& b_path) {
   if (!a || !b) return kExitBadLog;
   if (reportProblem("diff", *a) | reportProblem("diff", *b)) return kExitBadLog;
   const bool same_build = platformDifferences(a->platformKey(), b->platformKey()).empty();
-  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build);
+  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build, std::cout);
 }
 
 int infoCommand(const std::string& path, bool json) {
@@ -395,22 +309,28 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     const std::string tmp = final_path + ".tmp";
     const GoldenEntry* old = manifest.find(name);
     const double duration = o.duration_s ? *o.duration_s : old && old->duration_s > 0 ? old->duration_s : 0.0;
-    RunOptions ro;
-    ro.scenario = scenarios[i];
-    ro.record = tmp;
-    ro.quiet = true;
-    ro.zstd_level = 19;
-    if (duration > 0) ro.duration_s = duration;
-    const RunOutcome r = runCommand(ro);
-    const auto check = r.exit_code == kExitOk ? LogFile::load(tmp) : nullptr;
+    RunRequest rq;
+    rq.scenario_path = scenarios[i];
+    rq.record = tmp;
+    rq.recorder.zstd_level = 19;
+    if (duration > 0) rq.duration_s = duration;
+    RunResult r;
+    int exit_code = kExitOk;
+    try {
+      r = runScenario(rq);
+    } catch (const RunError& e) {
+      std::cerr << "terrace golden update: " << scenarios[i] << ": " << e.what() << "\n";
+      exit_code = e.exit_code;
+    }
+    const auto check = exit_code == kExitOk ? LogFile::load(tmp) : nullptr;
     if (!check || !check->complete()) {
       std::remove(tmp.c_str());
       std::cerr << "terrace golden update: " << scenarios[i] << ": run failed; " << final_path << " left as it was\n";
-      return r.exit_code == kExitOk ? kExitBadLog : r.exit_code;
+      return exit_code == kExitOk ? kExitBadLog : exit_code;
     }
     // The same behaviour keeps its file, its reason and its history: a golden
     // is rewritten only when its log hash changed (or its file is missing).
-    const bool same = old && old->hash == r.hash && old->seed == r.seed && old->duration_s == duration &&
+    const bool same = old && old->hash == r.hash && old->seed == r.scenario.seed && old->duration_s == duration &&
                       old->scenario == scenarios[i] && fs::exists(final_path);
     if (same) {
       std::remove(tmp.c_str());
@@ -430,7 +350,7 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     }
     e->scenario = scenarios[i];
     e->log = name;
-    e->seed = r.seed;
+    e->seed = r.scenario.seed;
     e->duration_s = duration;
     e->hash = r.hash;
     e->messages = r.messages;

@@ -24,6 +24,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario, "scenario YAML file");
   run_cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(CLI::Range(0.0, 9007199254740992.0));
   run_cmd->add_option("--duration", run.duration_s, "override the duration [s]");
+  run_cmd->add_option("--set", run.sets, "KEY=VALUE: set a scenario key (YAML value), e.g. controller.kp=25 or commands[1].vx=0.6")
+      ->take_all();
+  run_cmd->add_option("--fault", run.faults,
+                      "append a fault (YAML), e.g. '{type: push, start: 3, duration: 0.2, parameters: {force: [0, 100, 0]}}'")
+      ->take_all();
   run_cmd->add_option("--record", run.record, "write the MCAP log here");
   run_cmd->add_option("--summary-json", run.summary_json, "write the run summary as JSON here");
   run_cmd->add_option("--snapshot-at", run.snapshot_at_s, "save the full state at this logical time [s]");
@@ -80,6 +85,22 @@ int main(int argc, char** argv) {
   update_cmd->add_option("--duration", gu.duration_s,
                          "record only the first S seconds (kept in the manifest; default: the manifest's, else the scenario's)");
 
+  CampaignCommandOptions camp;
+  auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");
+  campaign_cmd->add_option("campaign", camp.file, "campaign YAML file (docs/CAMPAIGNS.md)");
+  campaign_cmd->add_option("-o,--output", camp.dir, "results folder (resumable)")->required();
+  campaign_cmd->add_option("-j,--jobs", camp.jobs, "cases run at once")->check(CLI::Range(1, 256));
+  campaign_cmd->add_option("--keep-logs", camp.keep_logs, "which case logs to keep")->check(CLI::IsMember({"failed", "all", "none"}));
+  campaign_cmd->add_flag("--restart", camp.restart, "discard the folder's results (needed when the inputs changed)");
+  campaign_cmd->add_flag("--goldens", camp.goldens, "every golden of the manifest, each log verified against its golden");
+  campaign_cmd->add_option("--manifest", camp.manifest, "golden manifest for --goldens");
+  campaign_cmd->add_flag("--slurm", camp.slurm, "submit the cases as a Slurm job array (DIR on a shared file system)");
+  campaign_cmd->add_option("--partition", camp.partition, "Slurm partition");
+  campaign_cmd->add_flag("--collect", camp.collect, "merge finished case results (after --slurm) into results.jsonl and junit.xml");
+  campaign_cmd->add_option("--case", camp.one_case, "run one case under its timeout and write its result (Slurm array tasks)");
+  campaign_cmd->add_option("--run-case", camp.run_case, "run one case in this process (what each case's child does)")
+      ->group("");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -97,7 +118,7 @@ int main(int argc, char** argv) {
         std::cerr << "terrace run: give a SCENARIO or --resume FILE (one of them)\n";
         return kExitBadInput;
       }
-      return runCommand(run).exit_code;
+      return runCommand(run);
     }
     if (*verify_cmd) return verifyCommand(log, golden, manifest, verify_mode);
     if (*diff_cmd) return diffCommand(log, other);
@@ -108,6 +129,7 @@ int main(int argc, char** argv) {
     }
     if (*replay_cmd) return replayCommand(log, record);
     if (*update_cmd) return goldenUpdateCommand(gu);
+    if (*campaign_cmd) return campaignCommand(camp);
   } catch (const std::exception& e) {
     std::cerr << "terrace: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,4 +1,4 @@
-#include "cli/manifest.hpp"
+#include "logs/manifest.hpp"
 
 #include <yaml-cpp/yaml.h>
 

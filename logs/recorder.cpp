@@ -54,7 +54,8 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
                           {"seed", std::to_string(run.seed)},
                           {"duration_ns", std::to_string(run.duration)},
                           {"start_ns", std::to_string(run.start)},
-                          {"origin", run.origin}}});
+                          {"origin", run.origin},
+                          {"variations", run.variations}}});
   writer_.writeAttachment({0, 0, "scenario.yaml", "application/yaml", run.scenario_text});
   writer_.writeAttachment({0, 0, "robot.urdf", "application/xml", run.robot_text});
 

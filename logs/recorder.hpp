@@ -49,6 +49,7 @@ struct RunInfo {
   Time duration = 0;
   Time start = 0;       // > 0 when resumed from a snapshot
   std::string origin;   // "run", "resume", "replay"
+  std::string variations = "{}";  // the values drawn from the seed (JSON object)
 };
 
 class Recorder : public RecordSink, public ClockObserver {

@@ -41,14 +41,15 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   const std::string scenario_path = log.metadataValue("terrace.run", "scenario_path");
   Scenario scenario;
   RobotModel model;
+  LoadOptions load;  // the run's seed: the variations are drawn from it
+  const std::string seed = log.metadataValue("terrace.run", "seed");
+  if (!seed.empty()) load.seed = parseCount(seed);
   try {
-    scenario = parseScenario(scenario_path, *scenario_text);
+    scenario = parseScenario(scenario_path, *scenario_text, load);
     model = parseRobotModel(*robot_text, log.metadataValue("terrace.run", "robot_path"));
   } catch (const std::exception& e) {
     throw ReplayError(log.path() + ": stored scenario or robot rejected: " + e.what());
   }
-  const std::string seed = log.metadataValue("terrace.run", "seed");
-  if (!seed.empty()) scenario.seed = parseCount(seed);
 
   if (log.startTime() != 0)
     throw ReplayError(log.path() + ": the log starts at " + std::to_string(log.startTime()) +
@@ -90,6 +91,8 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   info.duration = log.endTime();
   info.start = log.startTime();
   info.origin = "replay";
+  info.variations = log.metadataValue("terrace.run", "variations");
+  if (info.variations.empty()) info.variations = "{}";
   Recorder recorder(record_path, RecorderOptions{}, info, buildFingerprint());
   ReplaySink sink(recorder, outputs);
   bus.setSink(&sink);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,5 +69,24 @@ class JsonWriter {
   std::vector<bool> first_;
   bool after_key_ = false;
 };
+
+// A parsed JSON document (campaign results are read back with this).
+struct JsonValue {
+  enum class Type { Null, Bool, Number, String, Array, Object };
+  Type type = Type::Null;
+  bool boolean = false;
+  double number = 0.0;
+  std::string text;  // a string's value, or a number as written
+  std::vector<JsonValue> items;
+  std::vector<std::pair<std::string, JsonValue>> fields;  // in document order
+
+  const JsonValue* get(const std::string& key) const;
+  std::string str(const std::string& key, const std::string& def = "") const;
+  double num(const std::string& key, double def = 0.0) const;
+  bool flag(const std::string& key, bool def = false) const;
+};
+
+// Strict RFC 8259 parse of a whole document; nullopt (and `error`) on anything else.
+std::optional<JsonValue> parseJson(const std::string& text, std::string* error = nullptr);
 
 }  // namespace terrace

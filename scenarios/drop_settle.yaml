@@ -19,3 +19,8 @@ controller:
   kd: 8
   stand_up_duration: 0.5
 faults: []
+# Pass/fail (docs/CAMPAIGNS.md); measured 2026-12-16: height error 2.1 mm, velocity 1.6 mm/s.
+criteria:
+  - {type: no_trunk_contact}
+  - {type: max_base_height_error, limit: 0.01}
+  - {type: max_velocity_error, limit: 0.02}

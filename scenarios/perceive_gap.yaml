@@ -31,3 +31,6 @@ perception:
     - {name: front, position: [0.32, 0.0, 0.0], rpy_deg: [0, 30, 0], noise_stddev_per_m2: 0.002, dropout: 0.01}
     - {name: rear, position: [-0.32, 0.0, 0.0], rpy_deg: [0, 30, 180], noise_stddev_per_m2: 0.002, dropout: 0.01}
 faults: []
+# Pass/fail (docs/CAMPAIGNS.md): standing still while the map builds.
+criteria:
+  - {type: no_trunk_contact}

@@ -22,3 +22,8 @@ controller:
   friction: 0.6
 faults:
   - {type: push, target: base, start: 3.0, duration: 0.2, parameters: {force: [0, 100, 0]}}
+# Pass/fail (docs/CAMPAIGNS.md): back within 0.05 m/s of the command 2 s after the push
+# (gait-averaged); measured 2026-12-16: 0.022 m/s.
+criteria:
+  - {type: no_trunk_contact}
+  - {type: max_velocity_error, name: recovered, from: 5.2, limit: 0.05}

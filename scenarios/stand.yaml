@@ -22,3 +22,8 @@ controller:
 faults: []
 recording:
   ground_truth_rate_hz: 50   # the robot is still after 2 s; keeps the golden log under 2 MB
+# Pass/fail (docs/CAMPAIGNS.md); measured 2026-12-16: height error 0.3 mm, velocity 0.3 mm/s.
+criteria:
+  - {type: no_trunk_contact}
+  - {type: max_base_height_error, limit: 0.01}
+  - {type: max_velocity_error, limit: 0.02}

@@ -22,3 +22,11 @@ controller:
   kd: 1.5
   friction: 0.6
 faults: []
+# Pass/fail (docs/CAMPAIGNS.md): the blind-locomotion targets (velocity rms < 0.1 m/s);
+# measured 2026-12-16 (20 s): x = 6 m at 14.2 s, velocity rms 0.070 m/s, height 2.5 cm, yaw rate 0.009 rad/s.
+criteria:
+  - {type: goal, x_min: 6.0, max_time: 18.0}
+  - {type: no_trunk_contact}
+  - {type: max_velocity_rms_error, limit: 0.1}
+  - {type: max_yaw_rate_error, limit: 0.05}
+  - {type: max_base_height_error, limit: 0.05}

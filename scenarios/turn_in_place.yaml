@@ -22,3 +22,10 @@ controller:
   kd: 1.5
   friction: 0.6
 faults: []
+# Pass/fail (docs/CAMPAIGNS.md); measured 2026-12-16 (20 s): velocity rms 0.041 m/s,
+# yaw rate 0.015 rad/s (gait-averaged), height 1.5 cm.
+criteria:
+  - {type: no_trunk_contact}
+  - {type: max_velocity_rms_error, limit: 0.08}
+  - {type: max_yaw_rate_error, limit: 0.05}
+  - {type: max_base_height_error, limit: 0.03}

@@ -24,3 +24,10 @@ controller:
   kd: 1.5
   friction: 0.6
 faults: []
+# Pass/fail (docs/CAMPAIGNS.md); 1 s to settle after each step (the run is 5 s); measured
+# 2026-12-16: velocity rms 0.071 m/s, gait-averaged 0.022 m/s, height 1.8 cm.
+criteria:
+  - {type: no_trunk_contact}
+  - {type: max_velocity_rms_error, settle: 1.0, limit: 0.12}
+  - {type: max_velocity_error, settle: 1.0, limit: 0.06}
+  - {type: max_base_height_error, settle: 1.0, limit: 0.04}

@@ -5,6 +5,26 @@
 #include "engine/core/archive.hpp"
 
 namespace terrace {
+namespace {
+
+// Every link with a collision shape but the feet: trunk, thighs, shanks.
+std::vector<int> bodyLinks(const RobotModel& model) {
+  std::vector<int> out;
+  for (std::size_t l = 0; l < model.links.size(); ++l) {
+    bool foot = false;
+    for (int leg = 0; leg < kNumLegs; ++leg) foot = foot || model.foot_link[leg] == static_cast<int>(l);
+    if (!foot && !model.links[l].collisions.empty()) out.push_back(static_cast<int>(l));
+  }
+  return out;
+}
+
+std::vector<std::string> linkNames(const RobotModel& model, const std::vector<int>& links) {
+  std::vector<std::string> out;
+  for (int l : links) out.push_back(model.links[l].name);
+  return out;
+}
+
+}  // namespace
 
 Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler)
     : scenario_(scenario),
@@ -17,7 +37,10 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       world_(std::make_unique<World>(model, scenario)),
       sensors_(scenario.noise, scenario.seed),
       faults_(scenario.faults),
-      stack_(model, scenario, stack_topics_) {
+      stack_(model, scenario, stack_topics_),
+      watched_links_(bodyLinks(model)),
+      watched_touching_(watched_links_.size(), false),
+      criteria_(scenario, linkNames(model, watched_links_)) {
   if (scenario.perception.enabled)
     cameras_ = std::make_unique<CameraRig>(world_->terrain(), cameraMounts(scenario.perception), scenario.seed);
   engine_.setProfiler(profiler);
@@ -90,6 +113,8 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       monitor_.fell_at = ctx.now();
       monitor_.fell_reason = "trunk touched the ground";
     }
+    for (std::size_t i = 0; i < watched_links_.size(); ++i) watched_touching_[i] = world_->linkContact()[watched_links_[i]];
+    criteria_.contacts(ctx.now(), watched_touching_);
   });
 }
 
@@ -129,10 +154,11 @@ void Simulation::sampleGroundTruth(TaskContext& ctx) {
   const CommandPoint* active = nullptr;
   for (const CommandPoint& c : scenario_.commands)
     if (c.t <= ctx.now()) active = &c;
+  const double yaw = std::atan2(b.orientation.toRotationMatrix()(1, 0), b.orientation.toRotationMatrix()(0, 0));
+  const double vf = std::cos(yaw) * b.linear_velocity.x() + std::sin(yaw) * b.linear_velocity.y();
+  const double vl = -std::sin(yaw) * b.linear_velocity.x() + std::cos(yaw) * b.linear_velocity.y();
+  criteria_.sample({ctx.now(), b.position.x(), b.position.y(), vf, vl, b.angular_velocity.z(), height, active});
   if (active && ctx.now() >= active->t + 2 * kSecond) {
-    const double yaw = std::atan2(b.orientation.toRotationMatrix()(1, 0), b.orientation.toRotationMatrix()(0, 0));
-    const double vf = std::cos(yaw) * b.linear_velocity.x() + std::sin(yaw) * b.linear_velocity.y();
-    const double vl = -std::sin(yaw) * b.linear_velocity.x() + std::cos(yaw) * b.linear_velocity.y();
     monitor_.forward_velocity_sum += vf;
     monitor_.velocity_sq_error_sum += (vf - active->vx) * (vf - active->vx) + (vl - active->vy) * (vl - active->vy);
     ++monitor_.velocity_samples;
@@ -166,6 +192,11 @@ void Simulation::save(ArchiveWriter& out) const {
   out.f64(monitor_.forward_velocity_sum);
   out.f64(monitor_.velocity_sq_error_sum);
   out.u64(monitor_.velocity_samples);
+  criteria_.save(out);
+}
+
+std::vector<CriterionResult> Simulation::criteria() const {
+  return criteria_.evaluate({monitor_.fell, monitor_.fell_at, monitor_.fell_reason}, engine_.now());
 }
 
 void Simulation::load(ArchiveReader& in) {
@@ -189,6 +220,7 @@ void Simulation::load(ArchiveReader& in) {
   monitor_.forward_velocity_sum = in.f64();
   monitor_.velocity_sq_error_sum = in.f64();
   monitor_.velocity_samples = in.u64();
+  criteria_.load(in);
 }
 
 }  // namespace terrace

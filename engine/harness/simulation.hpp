@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "engine/camera/camera_rig.hpp"
+#include "engine/harness/criteria.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/harness/stack.hpp"
 #include "engine/sensors/sensors.hpp"
@@ -41,6 +42,8 @@ class Simulation {
   const World& world() const { return *world_; }
   const Scenario& scenario() const { return scenario_; }
   const RunMonitor& monitor() const { return monitor_; }
+  // The scenario's criteria judged on the run so far.
+  std::vector<CriterionResult> criteria() const;
 
   void runUntil(Time t) { engine_.runUntil(t); }
 
@@ -67,6 +70,9 @@ class Simulation {
   std::size_t next_command_ = 0;
   Time physics_dt_ = 0;
   RunMonitor monitor_;
+  std::vector<int> watched_links_;  // links that must not touch the terrain (criteria)
+  std::vector<bool> watched_touching_;
+  CriteriaMonitor criteria_;
 };
 
 }  // namespace terrace

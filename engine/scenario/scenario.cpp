@@ -2,10 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/core/rng.hpp"
+#include "engine/scenario/yaml_fields.hpp"
+
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -19,96 +24,8 @@ ScenarioError::ScenarioError(const std::string& f, int l, const std::string& k, 
 
 namespace {
 
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-// Strict reader for one YAML mapping: typed fields with ranges, and every key
-// not asked for is an error.
-class Fields {
- public:
-  Fields(const std::string& file, const YAML::Node& node, std::string path)
-      : file_(file), node_(node), path_(std::move(path)) {
-    if (!node_.IsMap()) fail(node_, path_, "expected a mapping");
-    // YAML says keys are unique; yaml-cpp keeps the first silently. Reject repeats.
-    std::set<std::string> seen;
-    for (auto it = node_.begin(); it != node_.end(); ++it)
-      if (!seen.insert(it->first.Scalar()).second) fail(it->first, keyPath(it->first.Scalar()), "duplicate key");
-  }
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
-    throw ScenarioError(file_, lineOf(n), key, what);
-  }
-
-  std::string keyPath(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-
-  bool has(const std::string& k) {
-    used_.insert(k);
-    return static_cast<bool>(node_[k]);
-  }
-
-  YAML::Node node(const std::string& k) {
-    used_.insert(k);
-    return node_[k];
-  }
-
-  double number(const std::string& k, double def, double lo, double hi) {
-    if (!has(k)) return def;
-    return toNumber(node_[k], keyPath(k), lo, hi);
-  }
-  double requiredNumber(const std::string& k, double lo, double hi) {
-    if (!has(k)) fail(node_, keyPath(k), "required key is missing");
-    return toNumber(node_[k], keyPath(k), lo, hi);
-  }
-  std::string text(const std::string& k, const std::string& def) {
-    if (!has(k)) return def;
-    const YAML::Node n = node_[k];
-    if (!n.IsScalar()) fail(n, keyPath(k), "expected a string");
-    return n.Scalar();
-  }
-  std::string requiredText(const std::string& k) {
-    if (!has(k)) fail(node_, keyPath(k), "required key is missing");
-    return text(k, "");
-  }
-  template <std::size_t N>
-  std::array<double, N> vec(const std::string& k, const std::array<double, N>& def, double lo, double hi) {
-    if (!has(k)) return def;
-    const YAML::Node n = node_[k];
-    if (!n.IsSequence() || n.size() != N) fail(n, keyPath(k), "expected a list of " + std::to_string(N) + " numbers");
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) out[i] = toNumber(n[i], keyPath(k) + "[" + std::to_string(i) + "]", lo, hi);
-    return out;
-  }
-
-  double toNumber(const YAML::Node& n, const std::string& key, double lo, double hi) const {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
-      fail(n, key, "expected a number, found '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
-    if (v < lo || v > hi) {
-      std::ostringstream os;
-      os << "value " << v << " out of range [" << lo << ", " << hi << "]";
-      fail(n, key, os.str());
-    }
-    return v;
-  }
-
-  // Call after reading every field.
-  void finish() const {
-    for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (!used_.count(k)) fail(it->first, keyPath(k), "unknown key");
-    }
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-  YAML::Node node_;
-  std::string path_;
-  std::set<std::string> used_;
-};
-
 TerrainFeature parseFeature(const std::string& file, const YAML::Node& n, const std::string& path) {
-  Fields f(file, n, path);
+  YamlFields f(file, n, path);
   TerrainFeature t;
   const std::string type = f.requiredText("type");
   if (type == "plane") {
@@ -146,9 +63,9 @@ TerrainFeature parseFeature(const std::string& file, const YAML::Node& n, const 
   return t;
 }
 
-TaskTiming parseTiming(Fields& parent, const std::string& key, TaskTiming def, double max_rate) {
+TaskTiming parseTiming(YamlFields& parent, const std::string& key, TaskTiming def, double max_rate) {
   if (!parent.has(key)) return def;
-  Fields f(parent.file(), parent.node(key), parent.keyPath(key));
+  YamlFields f(parent.file(), parent.node(key), parent.keyPath(key));
   TaskTiming t;
   t.rate_hz = f.number("rate_hz", def.rate_hz, 1.0, max_rate);
   t.latency_ms = f.number("latency_ms", def.latency_ms, 0.0, 1000.0);
@@ -157,7 +74,7 @@ TaskTiming parseTiming(Fields& parent, const std::string& key, TaskTiming def, d
 }
 
 CameraSpec parseCamera(const std::string& file, const YAML::Node& n, const std::string& path) {
-  Fields f(file, n, path);
+  YamlFields f(file, n, path);
   CameraSpec c;
   c.line = lineOf(n);
   c.name = f.requiredText("name");
@@ -178,9 +95,9 @@ CameraSpec parseCamera(const std::string& file, const YAML::Node& n, const std::
   return c;
 }
 
-PerceptionSpec parsePerception(Fields& parent) {
+PerceptionSpec parsePerception(YamlFields& parent) {
   const std::string& file = parent.file();
-  Fields f(file, parent.node("perception"), "perception");
+  YamlFields f(file, parent.node("perception"), "perception");
   PerceptionSpec p;
   p.enabled = true;
   const YAML::Node cams = f.node("cameras");
@@ -204,28 +121,96 @@ PerceptionSpec parsePerception(Fields& parent) {
   return p;
 }
 
-}  // namespace
-
-Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, "", "cannot open scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScenario(path, ss.str());
+CriterionSpec parseCriterion(const std::string& file, const YAML::Node& n, const std::string& path, const Scenario& s) {
+  YamlFields f(file, n, path);
+  CriterionSpec c;
+  c.line = lineOf(n);
+  c.type = f.requiredText("type");
+  const CriterionType* t = nullptr;
+  std::string known;
+  for (const CriterionType& k : kCriterionTypes) {
+    if (c.type == k.type) t = &k;
+    known += std::string(known.empty() ? "" : ", ") + k.type;
+  }
+  if (!t) f.fail(f.node("type"), f.keyPath("type"), "unknown criterion type '" + c.type + "' (" + known + ")");
+  c.name = f.text("name", c.type);
+  if (c.name.empty() || c.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+    f.fail(f.node("name"), f.keyPath("name"), "expected lower-case letters, digits and '_'");
+  const auto takes = [&](const char* k) {
+    for (const char* x : t->keys)
+      if (std::string(x) == k) return true;
+    return false;
+  };
+  const double end = toSeconds(s.duration);
+  if (t->limit_required && !f.has("limit")) f.fail(n, f.keyPath("limit"), "required key is missing");
+  if (takes("limit")) c.limit = f.number("limit", 0.0, 0.0, 1e6);
+  if (takes("from")) c.from = fromSeconds(f.number("from", 0.0, 0.0, 3600.0));
+  if (takes("until")) {
+    if (f.has("until")) c.until = fromSeconds(f.number("until", 0.0, toSeconds(c.from), 3600.0));
+  }
+  // Settling after a command change: the stand-up for heights, 2 s for velocities.
+  const bool height = c.type == "max_base_height_error";
+  if (takes("settle")) c.settle = f.number("settle", height ? s.controller.stand_up_duration : 2.0, 0.0, 3600.0);
+  // Gait-averaged by default: a trot's trunk velocity swings within every cycle.
+  if (takes("average")) c.average = f.number("average", height ? 0.0 : s.controller.gait_cycle, 0.0, 60.0);
+  if (c.type == "no_trunk_contact") c.limit = f.number("max_count", 0.0, 0.0, 1e9);
+  if (c.type == "goal") {
+    c.limit = f.number("max_time", end, 0.0, 3600.0);
+    c.x_min = f.number("x_min", c.x_min, -1e6, 1e6);
+    c.x_max = f.number("x_max", c.x_max, -1e6, 1e6);
+    c.y_min = f.number("y_min", c.y_min, -1e6, 1e6);
+    c.y_max = f.number("y_max", c.y_max, -1e6, 1e6);
+    if (f.has("polygon")) {
+      const YAML::Node p = f.node("polygon");
+      if (!p.IsSequence() || p.size() < 3) f.fail(p, f.keyPath("polygon"), "expected a list of at least 3 [x, y] vertices");
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::string k = f.keyPath("polygon") + "[" + std::to_string(i) + "]";
+        if (!p[i].IsSequence() || p[i].size() != 2) f.fail(p[i], k, "expected [x, y]");
+        c.polygon.push_back({f.toNumber(p[i][0], k + "[0]", -1e6, 1e6), f.toNumber(p[i][1], k + "[1]", -1e6, 1e6)});
+      }
+    }
+    if (c.polygon.empty() && !f.has("x_min") && !f.has("x_max") && !f.has("y_min") && !f.has("y_max"))
+      f.fail(n, path, "a goal needs a region: x_min, x_max, y_min, y_max and/or polygon");
+    if (c.x_min > c.x_max || c.y_min > c.y_max) f.fail(n, path, "empty goal region (min above max)");
+  }
+  f.finish();
+  return c;
 }
 
-Scenario parseScenario(const std::string& path, const std::string& text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+VariationSpec parseVariation(const std::string& file, const YAML::Node& n, const std::string& path) {
+  YamlFields f(file, n, path);
+  VariationSpec v;
+  v.line = lineOf(n);
+  v.key = f.requiredText("key");
+  const std::vector<KeyStep> steps = splitKeyPath(v.key);
+  if (steps.empty()) f.fail(f.node("key"), f.keyPath("key"), "malformed key '" + v.key + "' (expected a.b[1].c)");
+  if (steps.front().name == "variations" || steps.front().name == "seed" || steps.front().name == "name")
+    f.fail(f.node("key"), f.keyPath("key"), "'" + steps.front().name + "' cannot vary");
+  const bool uniform = f.has("uniform"), choice = f.has("choice");
+  if (uniform == choice) f.fail(n, path, "give exactly one of uniform: [lo, hi] and choice: [...]");
+  if (uniform) {
+    const std::array<double, 2> r = f.vec<2>("uniform", {0, 0}, -1e9, 1e9);
+    if (r[0] > r[1]) f.fail(f.node("uniform"), f.keyPath("uniform"), "expected [lo, hi] with lo <= hi");
+    v.lo = r[0];
+    v.hi = r[1];
+  } else {
+    v.uniform = false;
+    const YAML::Node c = f.node("choice");
+    if (!c.IsSequence() || c.size() == 0) f.fail(c, f.keyPath("choice"), "expected a non-empty list of values");
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!c[i].IsScalar()) f.fail(c[i], f.keyPath("choice") + "[" + std::to_string(i) + "]", "expected a number or a string");
+      v.choice.push_back(c[i].Scalar());
+    }
   }
+  f.finish();
+  return v;
+}
+
+Scenario parseDocument(const std::string& path, const YAML::Node& root) {
   if (!root || root.IsNull()) throw ScenarioError(path, 0, "", "empty scenario file");
   Scenario s;
   s.path = path;
-  s.text = text;
-  Fields f(path, root, "");
+  YamlFields f(path, root, "");
   s.name = f.requiredText("name");
   s.description = f.text("description", "");
   s.robot_ref = f.requiredText("robot");
@@ -235,7 +220,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   s.seed = static_cast<std::uint64_t>(f.number("seed", 0, 0, 9007199254740992.0));
 
   if (f.has("terrain")) {
-    Fields t(path, f.node("terrain"), "terrain");
+    YamlFields t(path, f.node("terrain"), "terrain");
     s.terrain.friction = t.number("friction", s.terrain.friction, 0.0, 10.0);
     s.terrain.contact_erp = t.number("contact_erp", s.terrain.contact_erp, 0.01, 1.0);
     s.terrain.contact_cfm = t.number("contact_cfm", s.terrain.contact_cfm, 0.0, 1.0);
@@ -250,7 +235,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   if (s.terrain.features.empty()) throw ScenarioError(path, lineOf(root), "terrain.features", "at least one terrain feature is needed");
 
   if (f.has("initial")) {
-    Fields t(path, f.node("initial"), "initial");
+    YamlFields t(path, f.node("initial"), "initial");
     s.initial.base_position = t.vec<3>("base_position", s.initial.base_position, -1000, 1000);
     s.initial.base_rpy_deg = t.vec<3>("base_rpy_deg", s.initial.base_rpy_deg, -180, 180);
     if (t.has("joint_positions")) {
@@ -270,7 +255,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     if (!cs.IsSequence()) f.fail(cs, "commands", "expected a list");
     for (std::size_t i = 0; i < cs.size(); ++i) {
       const std::string key = "commands[" + std::to_string(i) + "]";
-      Fields c(path, cs[i], key);
+      YamlFields c(path, cs[i], key);
       CommandPoint p;
       p.t = fromSeconds(c.requiredNumber("t", 0.0, 3600.0));
       p.base_height = c.number("base_height", p.base_height, 0.2, 0.7);
@@ -286,7 +271,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   if (s.commands.empty()) s.commands.push_back(CommandPoint{});
 
   if (f.has("controller")) {
-    Fields c(path, f.node("controller"), "controller");
+    YamlFields c(path, f.node("controller"), "controller");
     s.controller.type = c.text("type", s.controller.type);
     if (s.controller.type != "stand" && s.controller.type != "mpc")
       c.fail(c.node("type"), "controller.type", "unknown controller '" + s.controller.type + "' (stand, mpc)");
@@ -306,7 +291,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   }
 
   if (f.has("timing")) {
-    Fields t(path, f.node("timing"), "timing");
+    YamlFields t(path, f.node("timing"), "timing");
     s.timing.physics = parseTiming(t, "physics", s.timing.physics, 20000.0);
     s.timing.sensors = parseTiming(t, "sensors", s.timing.sensors, 20000.0);
     s.timing.controller = parseTiming(t, "controller", s.timing.controller, 20000.0);
@@ -333,7 +318,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   checkRate("perception", s.timing.perception);
 
   if (f.has("noise")) {
-    Fields n(path, f.node("noise"), "noise");
+    YamlFields n(path, f.node("noise"), "noise");
     auto& z = s.noise;
     z.imu_gyro_stddev = n.number("imu_gyro_stddev", z.imu_gyro_stddev, 0.0, 10.0);
     z.imu_accel_stddev = n.number("imu_accel_stddev", z.imu_accel_stddev, 0.0, 100.0);
@@ -350,7 +335,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     if (!fs.IsSequence()) f.fail(fs, "faults", "expected a list");
     for (std::size_t i = 0; i < fs.size(); ++i) {
       const std::string key = "faults[" + std::to_string(i) + "]";
-      Fields c(path, fs[i], key);
+      YamlFields c(path, fs[i], key);
       FaultSpec spec;
       spec.line = lineOf(fs[i]);
       spec.type = c.requiredText("type");
@@ -360,7 +345,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
       spec.start = fromSeconds(c.requiredNumber("start", 0.0, 3600.0));
       spec.duration = fromSeconds(c.requiredNumber("duration", 0.0, 3600.0));
       if (c.has("parameters")) {
-        Fields p(path, c.node("parameters"), key + ".parameters");
+        YamlFields p(path, c.node("parameters"), key + ".parameters");
         spec.force = p.vec<3>("force", spec.force, -10000, 10000);
         p.finish();
       }
@@ -370,7 +355,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   }
 
   if (f.has("limits")) {
-    Fields l(path, f.node("limits"), "limits");
+    YamlFields l(path, f.node("limits"), "limits");
     s.limits.min_base_height = l.number("min_base_height", s.limits.min_base_height, 0.0, 2.0);
     s.limits.max_tilt_deg = l.number("max_tilt_deg", s.limits.max_tilt_deg, 1.0, 180.0);
     l.finish();
@@ -379,7 +364,7 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
   const bool gt_state = s.controller.type == "mpc" && s.controller.state_source == "ground_truth";
   if (gt_state) s.ground_truth_rate_hz = s.timing.estimator.rate_hz;
   if (f.has("recording")) {
-    Fields r(path, f.node("recording"), "recording");
+    YamlFields r(path, f.node("recording"), "recording");
     s.ground_truth_rate_hz = r.number("ground_truth_rate_hz", s.ground_truth_rate_hz, 1.0, s.timing.physics.rate_hz);
     if (gt_state && s.ground_truth_rate_hz < s.timing.estimator.rate_hz)
       r.fail(r.node("ground_truth_rate_hz"), "recording.ground_truth_rate_hz",
@@ -388,7 +373,295 @@ Scenario parseScenario(const std::string& path, const std::string& text) {
     r.finish();
   }
   checkRate("recording.ground_truth", TaskTiming{s.ground_truth_rate_hz, 0});
+  if (f.has("criteria")) {
+    const YAML::Node cs = f.node("criteria");
+    if (!cs.IsSequence()) f.fail(cs, "criteria", "expected a list of criteria ({type: ..., ...})");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      const std::string key = "criteria[" + std::to_string(i) + "]";
+      s.criteria.push_back(parseCriterion(path, cs[i], key, s));
+      if (!names.insert(s.criteria.back().name).second)
+        throw ScenarioError(path, lineOf(cs[i]), key + ".name", "duplicate criterion name '" + s.criteria.back().name + "'");
+    }
+  }
+  // Every run is judged on not falling; a scenario without criteria only on that.
+  bool has_no_fall = false;
+  for (const CriterionSpec& c : s.criteria) has_no_fall = has_no_fall || c.type == "no_fall";
+  if (!has_no_fall) {
+    CriterionSpec c;
+    c.type = c.name = "no_fall";
+    s.criteria.insert(s.criteria.begin(), c);
+  }
+  if (f.has("variations")) {
+    const YAML::Node vs = f.node("variations");
+    if (!vs.IsSequence()) f.fail(vs, "variations", "expected a list of {key, uniform: [lo, hi]} or {key, choice: [...]}");
+    for (std::size_t i = 0; i < vs.size(); ++i) s.variation_specs.push_back(parseVariation(path, vs[i], "variations[" + std::to_string(i) + "]"));
+  }
   f.finish();
+  return s;
+}
+
+// The node at `steps` below `root`, created (as mappings) where missing; an
+// index must name an existing element.
+YAML::Node nodeAt(YAML::Node root, const std::vector<KeyStep>& steps, const std::string& key, const std::string& file, int line) {
+  YAML::Node n;
+  n.reset(root);
+  std::string at;
+  for (const KeyStep& st : steps) {
+    if (st.index < 0) {
+      if (n.IsDefined() && !n.IsNull() && !n.IsMap())
+        throw ScenarioError(file, line, key, "'" + (at.empty() ? std::string("the document") : at) + "' is not a mapping");
+      YAML::Node next = n[st.name];
+      n.reset(next);
+      at += (at.empty() ? "" : ".") + st.name;
+    } else {
+      if (!n.IsSequence() || static_cast<std::size_t>(st.index) >= n.size())
+        throw ScenarioError(file, line, key,
+                            "'" + at + "' has no element [" + std::to_string(st.index) + "]" +
+                                (n.IsSequence() ? " (it has " + std::to_string(n.size()) + ")" : " (not a list)"));
+      YAML::Node next = n[static_cast<std::size_t>(st.index)];
+      n.reset(next);
+      at += "[" + std::to_string(st.index) + "]";
+    }
+  }
+  return n;
+}
+
+std::string joinKeyPath(const std::vector<KeyStep>& steps) {
+  std::string k;
+  for (const KeyStep& st : steps) k += st.index < 0 ? (k.empty() ? "" : ".") + st.name : "[" + std::to_string(st.index) + "]";
+  return k;
+}
+
+YAML::Node loadYaml(const std::string& file, int line, const std::string& key, const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file, line, key, "YAML syntax error in '" + text + "': " + e.msg);
+  }
+}
+
+YAML::Node unmarked(const YAML::Node& n) {
+  if (n.IsMap()) {
+    YAML::Node m(YAML::NodeType::Map);
+    for (auto it = n.begin(); it != n.end(); ++it) m[it->first.Scalar()] = unmarked(it->second);
+    return m;
+  }
+  if (n.IsSequence()) {
+    YAML::Node q(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < n.size(); ++i) q.push_back(unmarked(n[i]));
+    return q;
+  }
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  return YAML::Node();
+}
+
+void applyOverride(const std::string& path, YAML::Node& root, const ScenarioOverride& o) {
+  const std::vector<KeyStep> steps = splitKeyPath(o.key);
+  const std::string file = o.origin_file.empty() ? path : o.origin_file;
+  if (steps.empty()) throw ScenarioError(file, o.origin_line, o.key, "malformed key (expected a.b[1].c)");
+  if (steps.front().name == "variations" || steps.front().name == "seed" || steps.front().name == "name")
+    throw ScenarioError(file, o.origin_line, o.key, "'" + steps.front().name + "' cannot be overridden");
+  // Rebuilt without line marks: errors inside it are then the override's.
+  const YAML::Node value = unmarked(loadYaml(file, o.origin_line, o.key, o.value));
+  YAML::Node target = nodeAt(root, steps, o.key, file, o.origin_line);
+  if (!o.append) {
+    target = value;
+    return;
+  }
+  if (!value.IsSequence()) throw ScenarioError(file, o.origin_line, o.key, "expected a list to append");
+  if (target.IsDefined() && !target.IsNull() && !target.IsSequence())
+    throw ScenarioError(file, o.origin_line, o.key, "is not a list");
+  if (!target.IsSequence()) target = YAML::Node(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < value.size(); ++i) target.push_back(value[i]);
+}
+
+// Errors inside a node an override or a variation wrote (it has no line in
+// the scenario file) are reported where that value came from.
+bool writtenBy(const ScenarioError& e, const std::string& key) {
+  return e.line == 0 && (e.key == key || e.key.rfind(key + ".", 0) == 0 || e.key.rfind(key + "[", 0) == 0);
+}
+
+std::string shortestDouble(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+const std::vector<CriterionType> kCriterionTypes = {
+    {"no_fall", {}, false},
+    {"goal", {"x_min", "x_max", "y_min", "y_max", "polygon", "max_time"}, false},
+    {"no_trunk_contact", {"max_count"}, false},
+    {"max_base_height_error", {"limit", "from", "until", "settle", "average"}, true},
+    {"max_velocity_rms_error", {"limit", "from", "until", "settle"}, true},
+    {"max_velocity_error", {"limit", "from", "until", "settle", "average"}, true},
+    {"max_yaw_rate_error", {"limit", "from", "until", "settle", "average"}, true},
+};
+
+namespace {
+
+void canonical(const YAML::Node& n, std::string& out) {
+  if (n.IsMap()) {
+    std::map<std::string, YAML::Node> sorted;
+    for (auto it = n.begin(); it != n.end(); ++it) sorted.emplace(it->first.Scalar(), it->second);
+    out += "{";
+    for (const auto& [k, v] : sorted) {
+      out += k + ":";
+      canonical(v, out);
+      out += ",";
+    }
+    out += "}";
+  } else if (n.IsSequence()) {
+    out += "[";
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      canonical(n[i], out);
+      out += ",";
+    }
+    out += "]";
+  } else if (n.IsScalar()) {
+    out += std::to_string(n.Scalar().size()) + "'" + n.Scalar();
+  } else {
+    out += "~";
+  }
+}
+
+}  // namespace
+
+std::string behaviourOfScenario(const std::string& text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    return text;
+  }
+  if (!root.IsMap()) return text;
+  root.remove("criteria");
+  root.remove("description");
+  std::string out;
+  canonical(root, out);
+  return out;
+}
+
+std::vector<KeyStep> splitKeyPath(const std::string& key) {
+  std::vector<KeyStep> out;
+  std::size_t i = 0;
+  const auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  while (i < key.size()) {
+    if (key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      if (close == std::string::npos || close == i + 1 || out.empty()) return {};
+      const std::string digits = key.substr(i + 1, close - i - 1);
+      if (digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) return {};
+      out.push_back({"", std::stoi(digits)});
+      i = close + 1;
+    } else {
+      if (key[i] == '.') {
+        if (out.empty()) return {};
+        ++i;
+      }
+      const std::size_t start = i;
+      while (i < key.size() && ident(key[i])) ++i;
+      if (i == start) return {};
+      out.push_back({key.substr(start, i - start), -1});
+    }
+  }
+  return out;
+}
+
+Scenario loadScenario(const std::string& path, const LoadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, "", "cannot open scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseScenario(path, ss.str(), options);
+}
+
+Scenario parseScenario(const std::string& path, const std::string& text, const LoadOptions& options) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    // The usual cause in a {...} mapping: an unquoted key path with [i].
+    const bool flow = e.msg.find("flow") != std::string::npos;
+    throw ScenarioError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg +
+                                                       (flow ? " (inside {...} or [...], quote values with [ ] , { }: key: 'a[1].b')" : ""));
+  }
+  if (!root || root.IsNull()) throw ScenarioError(path, 0, "", "empty scenario file");
+  if (!root.IsMap()) throw ScenarioError(path, lineOf(root), "", "expected a mapping");
+  for (const ScenarioOverride& o : options.overrides) applyOverride(path, root, o);
+  // A copy that keeps the file's line numbers (YAML::Clone drops them).
+  const auto copyOfRoot = [&] {
+    YAML::Node doc = YAML::Load(text);
+    for (const ScenarioOverride& o : options.overrides) applyOverride(path, doc, o);
+    return doc;
+  };
+  const auto parse = [&](const YAML::Node& doc) {
+    try {
+      return parseDocument(path, doc);
+    } catch (const ScenarioError& e) {
+      for (auto it = options.overrides.rbegin(); it != options.overrides.rend(); ++it)
+        if (writtenBy(e, joinKeyPath(splitKeyPath(it->key))))
+          throw ScenarioError(it->origin_file.empty() ? path : it->origin_file, it->origin_line, e.key,
+                              std::string(e.what()).substr(std::string(e.what()).rfind(": ") + 2) + " (set by " +
+                                  (it->append ? "appending " : "") + it->key + "=" + it->value + ")");
+      throw;
+    }
+  };
+  Scenario s = parse(root);
+  if (options.seed) s.seed = *options.seed;
+  if (!s.variation_specs.empty()) {
+    // Every value a variation can take must give a valid scenario (not only
+    // the one this seed draws), so a bad range fails on every seed.
+    const auto parseWith = [&](const VariationSpec& v, std::size_t i, const std::string& value, YAML::Node doc) {
+      const std::string key = "variations[" + std::to_string(i) + "].key";
+      nodeAt(doc, splitKeyPath(v.key), key, path, v.line) = YAML::Node(value);
+      try {
+        return parseDocument(path, doc);
+      } catch (const ScenarioError& e) {
+        if (!writtenBy(e, joinKeyPath(splitKeyPath(v.key)))) throw;
+        const std::string what = std::string(e.what()).substr(std::string(e.what()).rfind(": ") + 2);
+        throw ScenarioError(path, v.line, key, v.key + " = " + value + ": " + what);
+      }
+    };
+    for (std::size_t i = 0; i < s.variation_specs.size(); ++i) {
+      const VariationSpec& v = s.variation_specs[i];
+      const std::vector<std::string> values = v.uniform ? std::vector<std::string>{shortestDouble(v.lo), shortestDouble(v.hi)} : v.choice;
+      for (const std::string& value : values) parseWith(v, i, value, copyOfRoot());
+    }
+    Rng rng(deriveSeed(s.seed, "variations"));
+    YAML::Node varied = copyOfRoot();
+    std::vector<DrawnVariation> drawn;
+    for (const VariationSpec& v : s.variation_specs) {
+      DrawnVariation d;
+      d.key = v.key;
+      const double u = rng.uniform();  // one draw per variation, in file order
+      if (v.uniform) {
+        d.value = shortestDouble(v.lo + (v.hi - v.lo) * u);
+        d.numeric = true;
+      } else {
+        d.value = v.choice[std::min(v.choice.size() - 1, static_cast<std::size_t>(u * static_cast<double>(v.choice.size())))];
+        double ignored = 0.0;
+        d.numeric = YAML::convert<double>::decode(YAML::Node(d.value), ignored);
+      }
+      nodeAt(varied, splitKeyPath(v.key), v.key, path, v.line) = YAML::Node(d.value);
+      drawn.push_back(d);
+    }
+    const std::vector<VariationSpec> specs = s.variation_specs;
+    const std::uint64_t seed = s.seed;
+    s = parseDocument(path, varied);
+    s.seed = seed;
+    s.variation_specs = specs;
+    s.variations = drawn;
+  }
+  if (options.overrides.empty()) {
+    s.text = text;
+  } else {
+    YAML::Emitter e;
+    e << root;
+    s.text = "# " + path + " with overrides (terrace run --set/--fault, or a campaign case)\n" + e.c_str() + "\n";
+  }
   return s;
 }
 

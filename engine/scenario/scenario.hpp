@@ -137,6 +137,63 @@ struct FaultSpec {
   int line = 0;        // where it was declared, for messages
 };
 
+// A pass/fail criterion of the run, evaluated by the run itself
+// (engine/harness/criteria.hpp; docs/CAMPAIGNS.md lists the types). `value` is
+// compared with `limit`; the error criteria look only at samples inside
+// [from, until] and at least `settle` after each command change, optionally
+// averaged over `average` seconds.
+struct CriterionSpec {
+  std::string type;            // see kCriterionTypes
+  std::string name;            // unique in the scenario; default: the type
+  double limit = 0.0;          // goal: max_time [s]; no_trunk_contact: max_count
+  Time from = 0, until = -1;   // until < 0: the end of the run
+  double settle = 0.0;         // [s]
+  double average = 0.0;        // [s], 0 = every sample as it is
+  // goal: the trunk's (x, y) inside these bounds and, if given, the polygon
+  double x_min = -1e300, x_max = 1e300, y_min = -1e300, y_max = 1e300;
+  std::vector<std::array<double, 2>> polygon;
+  int line = 0;
+};
+
+// The criterion types and the keys each takes besides `type` and `name`.
+struct CriterionType {
+  const char* type;
+  std::vector<const char*> keys;
+  bool limit_required;
+};
+extern const std::vector<CriterionType> kCriterionTypes;
+
+// A parameter drawn from the run's seed (`variations:`): uniform in
+// [lo, hi] or one of `choice`, written into the scenario at `key`.
+struct VariationSpec {
+  std::string key;
+  bool uniform = true;
+  double lo = 0.0, hi = 0.0;
+  std::vector<std::string> choice;  // YAML scalars
+  int line = 0;
+};
+struct DrawnVariation {
+  std::string key;
+  std::string value;   // as written into the scenario (YAML scalar)
+  bool numeric = false;
+};
+
+// A change to the scenario before it is parsed: `key` (a.b[1].c) set to the
+// YAML `value`, or with `append`, the YAML list `value` appended to the list at
+// `key`. Errors in what it wrote name origin_file:origin_line (a campaign file;
+// empty: the scenario, line 0: the command line).
+struct ScenarioOverride {
+  std::string key, value;
+  bool append = false;
+  std::string origin_file;
+  int origin_line = 0;
+};
+
+struct LoadOptions {
+  std::optional<std::uint64_t> seed;        // replaces the file's seed (variations draw from it)
+  std::vector<ScenarioOverride> overrides;  // applied in order, before the variations
+};
+
 struct Limits {
   double min_base_height = 0.18;  // trunk origin above the terrain under it [m]
   double max_tilt_deg = 60.0;
@@ -144,7 +201,9 @@ struct Limits {
 
 struct Scenario {
   std::string path;  // as given
-  std::string text;  // the file's bytes
+  // The file's bytes; with overrides, the overridden document (emitted YAML),
+  // so a log's stored scenario replays without them.
+  std::string text;
   std::string name;
   std::string description;
   std::string robot;  // resolved path to the URDF
@@ -161,12 +220,28 @@ struct Scenario {
   Limits limits;
   PerceptionSpec perception;
   double ground_truth_rate_hz = 100.0;
+  std::vector<CriterionSpec> criteria;  // no_fall first, always
+  std::vector<VariationSpec> variation_specs;
+  std::vector<DrawnVariation> variations;  // drawn from `seed`, in file order
 };
 
 // Parses and validates. `text_override` parses given bytes as if they were the
 // file (replay and resume read the scenario stored in a log or snapshot); the
 // robot path still resolves relative to `path`'s directory.
-Scenario loadScenario(const std::string& path);
-Scenario parseScenario(const std::string& path, const std::string& text);
+Scenario loadScenario(const std::string& path, const LoadOptions& options = {});
+Scenario parseScenario(const std::string& path, const std::string& text, const LoadOptions& options = {});
+
+// The scenario document without what does not change a run (criteria,
+// description), in a canonical form: two texts that give the same run give the
+// same string. A text that is not YAML is returned as it is.
+std::string behaviourOfScenario(const std::string& text);
+
+// "terrain.features[1].size[2]" -> {"terrain", "features", 1, "size", 2}; empty
+// on a malformed key.
+struct KeyStep {
+  std::string name;  // a mapping key, or empty for an index
+  int index = -1;
+};
+std::vector<KeyStep> splitKeyPath(const std::string& key);
 
 }  // namespace terrace

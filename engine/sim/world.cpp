@@ -48,7 +48,8 @@ World::World(const RobotModel& model, const Scenario& scenario)
       terrain_(scenario.terrain),
       friction_(scenario.terrain.friction),
       soft_erp_(scenario.terrain.contact_erp),
-      soft_cfm_(scenario.terrain.contact_cfm) {
+      soft_cfm_(scenario.terrain.contact_cfm),
+      link_contact_(model.links.size(), false) {
   initOde();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -kGravity);
@@ -148,7 +149,7 @@ void World::buildRobot() {
       dMatrix3 R;
       toOdeR(off.linear(), R);
       dGeomSetOffsetRotation(g, R);
-      Collider col{g, -1, l == 0};
+      Collider col{g, -1, l == 0, static_cast<int>(l)};
       for (int leg = 0; leg < kNumLegs; ++leg)
         if (model_.foot_link[leg] == static_cast<int>(l)) col.leg = leg;
       colliders_.push_back(col);
@@ -248,6 +249,7 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
   feedback_.clear();
   feedback_leg_.clear();
   trunk_contact_ = false;
+  link_contact_.assign(model_.links.size(), false);
   dContactGeom cg[kMaxContactsPerPair];
   struct Made {
     dJointID joint;
@@ -268,6 +270,7 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
         dJointAttach(j, dGeomGetBody(c.geom), nullptr);
         made.push_back({j, c.leg});
         if (c.trunk) trunk_contact_ = true;
+        link_contact_[c.link] = true;
       }
     }
   }

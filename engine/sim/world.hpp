@@ -55,6 +55,8 @@ class World {
   const std::array<bool, kNumLegs>& footContact() const { return foot_contact_; }
   const std::array<double, kNumLegs>& footNormalForce() const { return foot_force_; }
   bool trunkContact() const { return trunk_contact_; }
+  // By link index: the link has a collision shape touching the terrain.
+  const std::vector<bool>& linkContact() const { return link_contact_; }
   // Base acceleration over the last step (world frame), for the IMU.
   const Eigen::Vector3d& baseAcceleration() const { return base_accel_; }
   const TerrainModel& terrain() const { return terrain_; }
@@ -73,6 +75,7 @@ class World {
     dGeomID geom = nullptr;
     int leg = -1;  // foot of this leg, or -1
     bool trunk = false;
+    int link = 0;
   };
 
   void buildRobot();
@@ -98,6 +101,7 @@ class World {
   std::array<bool, kNumLegs> foot_contact_{};
   std::array<double, kNumLegs> foot_force_{};
   bool trunk_contact_ = false;
+  std::vector<bool> link_contact_;
   Eigen::Vector3d base_accel_ = Eigen::Vector3d::Zero();
 };
 

@@ -1,6 +1,8 @@
 <?xml version="1.0"?>
 <!-- terrace quadruped: an ANYmal-class robot (trunk 0.6 x 0.3 x 0.2 m, 38.8 kg,
      thigh and shank 0.3 m, sphere feet r = 0.03 m, 80 N m drives).
+     Collision shapes: the trunk box, the feet, and thigh / knee / shank shapes
+     that only touch the terrain when something went wrong (criteria count them).
      Joint zero = legs straight down. Positive HFE swings the foot backwards,
      KFE is negative with the knee bent (knee behind the hip-foot line).
      Inertias: solid box for the trunk, solid cylinders for the limbs. -->
@@ -42,6 +44,10 @@
       <mass value="2.0"/>
       <inertia ixx="0.0158" ixy="0" ixz="0" iyy="0.0158" iyz="0" izz="0.0016"/>
     </inertial>
+    <collision name="LF_thigh">
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.26"/></geometry>
+    </collision>
   </link>
   <joint name="LF_HFE" type="revolute">
     <parent link="LF_HIP"/><child link="LF_THIGH"/>
@@ -56,6 +62,14 @@
       <mass value="0.6"/>
       <inertia ixx="0.0046" ixy="0" ixz="0" iyy="0.0046" iyz="0" izz="0.0002"/>
     </inertial>
+    <collision name="LF_knee">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="LF_shank">
+      <origin xyz="0 0 -0.14" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.2"/></geometry>
+    </collision>
   </link>
   <joint name="LF_KFE" type="revolute">
     <parent link="LF_THIGH"/><child link="LF_SHANK"/>
@@ -95,6 +109,10 @@
       <mass value="2.0"/>
       <inertia ixx="0.0158" ixy="0" ixz="0" iyy="0.0158" iyz="0" izz="0.0016"/>
     </inertial>
+    <collision name="RF_thigh">
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.26"/></geometry>
+    </collision>
   </link>
   <joint name="RF_HFE" type="revolute">
     <parent link="RF_HIP"/><child link="RF_THIGH"/>
@@ -109,6 +127,14 @@
       <mass value="0.6"/>
       <inertia ixx="0.0046" ixy="0" ixz="0" iyy="0.0046" iyz="0" izz="0.0002"/>
     </inertial>
+    <collision name="RF_knee">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="RF_shank">
+      <origin xyz="0 0 -0.14" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.2"/></geometry>
+    </collision>
   </link>
   <joint name="RF_KFE" type="revolute">
     <parent link="RF_THIGH"/><child link="RF_SHANK"/>
@@ -148,6 +174,10 @@
       <mass value="2.0"/>
       <inertia ixx="0.0158" ixy="0" ixz="0" iyy="0.0158" iyz="0" izz="0.0016"/>
     </inertial>
+    <collision name="LH_thigh">
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.26"/></geometry>
+    </collision>
   </link>
   <joint name="LH_HFE" type="revolute">
     <parent link="LH_HIP"/><child link="LH_THIGH"/>
@@ -162,6 +192,14 @@
       <mass value="0.6"/>
       <inertia ixx="0.0046" ixy="0" ixz="0" iyy="0.0046" iyz="0" izz="0.0002"/>
     </inertial>
+    <collision name="LH_knee">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="LH_shank">
+      <origin xyz="0 0 -0.14" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.2"/></geometry>
+    </collision>
   </link>
   <joint name="LH_KFE" type="revolute">
     <parent link="LH_THIGH"/><child link="LH_SHANK"/>
@@ -201,6 +239,10 @@
       <mass value="2.0"/>
       <inertia ixx="0.0158" ixy="0" ixz="0" iyy="0.0158" iyz="0" izz="0.0016"/>
     </inertial>
+    <collision name="RH_thigh">
+      <origin xyz="0 0 -0.15" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.04" length="0.26"/></geometry>
+    </collision>
   </link>
   <joint name="RH_HFE" type="revolute">
     <parent link="RH_HIP"/><child link="RH_THIGH"/>
@@ -215,6 +257,14 @@
       <mass value="0.6"/>
       <inertia ixx="0.0046" ixy="0" ixz="0" iyy="0.0046" iyz="0" izz="0.0002"/>
     </inertial>
+    <collision name="RH_knee">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.04"/></geometry>
+    </collision>
+    <collision name="RH_shank">
+      <origin xyz="0 0 -0.14" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.2"/></geometry>
+    </collision>
   </link>
   <joint name="RH_KFE" type="revolute">
     <parent link="RH_THIGH"/><child link="RH_SHANK"/>

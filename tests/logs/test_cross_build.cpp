@@ -117,7 +117,7 @@ TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopCompa
   EXPECT_NE(out.find("build_variant: 'engine/mpc/kinodynamic_model.cpp with -mfpmath=387"), std::string::npos) << out;
   EXPECT_NE(out.find("replay mode — the hashes differ"), std::string::npos) << out;
   EXPECT_NE(out.find("all within tolerances"), std::string::npos) << out;
-  EXPECT_NE(out.find("closed loop meets its criteria (no fall)"), std::string::npos) << out;
+  EXPECT_NE(out.find("closed loop meets its criteria"), std::string::npos) << out;
   // The replay really compared different numbers: some policies were not bit-identical.
   const std::string report = out;
   std::smatch m;

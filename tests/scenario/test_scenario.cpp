@@ -2,6 +2,8 @@
 // rejected with the file, line and key named.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "engine/scenario/scenario.hpp"
 
 using namespace terrace;
@@ -123,4 +125,156 @@ TEST(Scenario, GroundTruthStateSourceRaisesTheGroundTruthRate) {
             "estimator's rate (400 Hz)");
   EXPECT_EQ(errorOf(kGood + "controller: {type: mpc, state_source: oracle}\n"),
             "dir/s.yaml:14: controller.state_source: expected estimate or ground_truth, found 'oracle'");
+}
+
+// --- criteria, variations, overrides (campaigns) -----------------------------
+
+namespace {
+
+std::string errorOf(const std::string& text, const LoadOptions& lo) {
+  try {
+    parseScenario("dir/s.yaml", text, lo);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Scenario, CriteriaParseWithDefaultsAndNoFallAlwaysFirst) {
+  const Scenario s = parseScenario("dir/s.yaml", kGood + R"(criteria:
+  - {type: goal, x_min: 4.0, max_time: 2.0}
+  - {type: max_velocity_error, name: recovered, from: 1.5, limit: 0.05}
+  - {type: max_base_height_error, limit: 0.02}
+  - {type: no_trunk_contact, max_count: 2}
+)");
+  ASSERT_EQ(s.criteria.size(), 5u);
+  EXPECT_EQ(s.criteria[0].type, "no_fall");
+  EXPECT_EQ(s.criteria[1].type, "goal");
+  EXPECT_EQ(s.criteria[1].limit, 2.0);
+  EXPECT_EQ(s.criteria[1].x_min, 4.0);
+  EXPECT_EQ(s.criteria[2].name, "recovered");
+  EXPECT_EQ(s.criteria[2].from, fromSeconds(1.5));
+  EXPECT_EQ(s.criteria[2].settle, 2.0);
+  EXPECT_EQ(s.criteria[2].average, s.controller.gait_cycle);  // gait-averaged by default
+  EXPECT_EQ(s.criteria[3].settle, s.controller.stand_up_duration);
+  EXPECT_EQ(s.criteria[3].average, 0.0);
+  EXPECT_EQ(s.criteria[4].limit, 2.0);
+  // Without a criteria section: not falling is the only criterion.
+  const Scenario plain = parseScenario("dir/s.yaml", kGood);
+  ASSERT_EQ(plain.criteria.size(), 1u);
+  EXPECT_EQ(plain.criteria[0].type, "no_fall");
+}
+
+TEST(Scenario, BadCriteriaNameFileLineAndKey) {
+  const std::string head = kGood + "criteria:\n";  // kGood has 13 lines
+  EXPECT_NE(errorOf(head + "  - {type: fastest}\n").find("dir/s.yaml:15: criteria[0].type: unknown criterion type 'fastest'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {type: max_velocity_rms_error}\n").find("dir/s.yaml:15: criteria[0].limit: required key is missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {type: no_fall, limit: 3}\n").find("criteria[0].limit: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {type: goal, max_time: 3}\n").find("a goal needs a region"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {type: goal, polygon: [[0, 0], [1, 0]]}\n").find("at least 3"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {type: no_trunk_contact}\n  - {type: no_trunk_contact}\n").find("dir/s.yaml:16: criteria[1].name: duplicate"),
+            std::string::npos);
+}
+
+namespace {
+const std::string kVaried = kGood + R"(variations:
+  - {key: 'terrain.features[1].slope_deg', uniform: [10, 20]}
+  - key: commands[1].base_height
+    choice: [0.45, 0.5, 0.55]
+)";
+}  // namespace
+
+TEST(Scenario, VariationsAreDrawnFromTheSeedAndWrittenIntoTheScenario) {
+  LoadOptions a;
+  a.seed = 3;
+  const Scenario s = parseScenario("dir/s.yaml", kVaried, a);
+  ASSERT_EQ(s.variations.size(), 2u);
+  EXPECT_EQ(s.variations[0].key, "terrain.features[1].slope_deg");
+  const double slope = std::stod(s.variations[0].value);
+  EXPECT_GE(slope, 10.0);
+  EXPECT_LT(slope, 20.0);
+  EXPECT_EQ(s.terrain.features[1].slope_deg, slope);  // the drawn value is the one the run uses, bit for bit
+  EXPECT_EQ(s.commands[1].base_height, std::stod(s.variations[1].value));
+  EXPECT_EQ(s.text, kVaried);  // the stored text is the file: the seed redraws the same values
+  // The same seed draws the same values; other seeds draw others.
+  EXPECT_EQ(parseScenario("dir/s.yaml", kVaried, a).variations[0].value, s.variations[0].value);
+  std::set<std::string> slopes;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    LoadOptions o;
+    o.seed = seed;
+    slopes.insert(parseScenario("dir/s.yaml", kVaried, o).variations[0].value);
+  }
+  EXPECT_EQ(slopes.size(), 8u);
+  // Without a seed override, the file's seed (7) draws.
+  LoadOptions seven;
+  seven.seed = 7;
+  EXPECT_EQ(parseScenario("dir/s.yaml", kVaried).variations[0].value, parseScenario("dir/s.yaml", kVaried, seven).variations[0].value);
+}
+
+TEST(Scenario, BadVariationsNameFileLineAndKey) {
+  const std::string head = kGood + "variations:\n";
+  // A range the parser rejects at one end fails on every seed, naming the variation's line.
+  EXPECT_NE(errorOf(head + "  - {key: 'commands[1].base_height', uniform: [0.4, 0.9]}\n")
+                .find("dir/s.yaml:15: variations[0].key: commands[1].base_height = 0.9: value 0.9 out of range [0.2, 0.7]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: 'commands[5].vx', uniform: [0, 1]}\n").find("dir/s.yaml:15: variations[0].key: 'commands' has no element [5]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: controller.kpp, uniform: [0, 1]}\n").find("dir/s.yaml:15: variations[0].key: controller.kpp = 0: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: controller.type, choice: [stand, walk]}\n").find("controller.type = walk: unknown controller 'walk'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: 'a..b', uniform: [0, 1]}\n").find("malformed key"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: seed, uniform: [0, 1]}\n").find("'seed' cannot vary"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: duration, uniform: [2, 1]}\n").find("lo <= hi"), std::string::npos);
+  EXPECT_NE(errorOf(head + "  - {key: duration, uniform: [1, 2], choice: [1]}\n").find("exactly one of"), std::string::npos);
+}
+
+TEST(Scenario, OverridesSetKeysAppendFaultsAndNameTheirOrigin) {
+  LoadOptions o;
+  o.overrides = {{"controller.kp", "25", false, "", 0},
+                 {"commands[1].vx", "0.3", false, "", 0},
+                 {"faults", "[{type: push, start: 2.0, duration: 0.1, parameters: {force: [10, 0, 0]}}]", true, "", 0}};
+  const Scenario s = parseScenario("dir/s.yaml", kGood, o);
+  EXPECT_EQ(s.controller.kp, 25.0);
+  EXPECT_EQ(s.commands[1].vx, 0.3);
+  ASSERT_EQ(s.faults.size(), 2u);
+  EXPECT_EQ(s.faults[1].force[0], 10.0);
+  // The stored text is the overridden document: it parses to the same scenario without the overrides.
+  const Scenario again = parseScenario("dir/s.yaml", s.text);
+  EXPECT_EQ(again.controller.kp, 25.0);
+  EXPECT_EQ(again.faults.size(), 2u);
+  // Errors in what an override wrote name where the override came from.
+  LoadOptions bad;
+  bad.overrides = {{"controller.kp", "-3", false, "camp.yaml", 12}};
+  EXPECT_NE(errorOf(kGood, bad).find("camp.yaml:12: controller.kp: value -3 out of range"), std::string::npos) << errorOf(kGood, bad);
+  bad.overrides = {{"controller.kpp", "3", false, "camp.yaml", 4}};
+  EXPECT_NE(errorOf(kGood, bad).find("camp.yaml:4: controller.kpp: unknown key"), std::string::npos) << errorOf(kGood, bad);
+  bad.overrides = {{"commands[9].vx", "3", false, "", 0}};
+  EXPECT_NE(errorOf(kGood, bad).find("'commands' has no element [9]"), std::string::npos);
+  bad.overrides = {{"seed", "3", false, "", 0}};
+  EXPECT_NE(errorOf(kGood, bad).find("'seed' cannot be overridden"), std::string::npos);
+  bad.overrides = {{"faults", "{type: push}", true, "", 0}};
+  EXPECT_NE(errorOf(kGood, bad).find("expected a list to append"), std::string::npos);
+  bad.overrides = {{"controller.kp", "[1, 2", false, "", 0}};
+  EXPECT_NE(errorOf(kGood, bad).find("YAML syntax error"), std::string::npos);
+}
+
+TEST(Scenario, BehaviourIgnoresCriteriaAndDescriptionOnly) {
+  const std::string judged = kGood + "description: other words\ncriteria:\n  - {type: no_trunk_contact}\n";
+  EXPECT_EQ(behaviourOfScenario(kGood), behaviourOfScenario(judged));
+  EXPECT_NE(behaviourOfScenario(kGood), behaviourOfScenario(replaced("seed: 7", "seed: 8")));
+  EXPECT_NE(behaviourOfScenario(kGood), behaviourOfScenario(replaced("base_height: 0.5", "base_height: 0.51")));
+}
+
+TEST(Scenario, KeyPaths) {
+  const auto k = splitKeyPath("terrain.features[1].size[2]");
+  ASSERT_EQ(k.size(), 5u);
+  EXPECT_EQ(k[0].name, "terrain");
+  EXPECT_EQ(k[2].index, 1);
+  EXPECT_EQ(k[4].index, 2);
+  for (const char* bad : {"", ".a", "a.", "a..b", "[1]", "a[x]", "a[]", "a b", "a[1"}) EXPECT_TRUE(splitKeyPath(bad).empty()) << bad;
 }

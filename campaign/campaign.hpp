@@ -1,0 +1,72 @@
+#pragma once
+// A campaign: scenarios × variants × fault plans × seeds, each case a run with
+// its criteria, run in its own child process (docs/CAMPAIGNS.md).
+//
+//   DIR/campaign.json   what the results belong to (the inputs' hash)
+//   DIR/cases/ID.json   one finished case, written atomically by its process
+//   DIR/results.jsonl   every finished case, one line each (rewritten atomically)
+//   DIR/junit.xml       one testcase per case
+//   DIR/logs/ID.mcap    the case's log, kept per --keep-logs
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/scenario/scenario.hpp"
+
+namespace terrace {
+
+struct CampaignCase {
+  std::string id;             // scenario.variant.fault_plan.sSEED: stable across runs
+  std::string scenario_path;  // as the campaign's user would type it (relative to the working directory)
+  std::string scenario_name;
+  std::uint64_t seed = 0;
+  std::string variant, fault_plan;
+  std::vector<ScenarioOverride> overrides;  // the variant's, then the fault plan's faults
+  std::optional<double> duration_s;         // the campaign's duration, if it sets one
+  double timeout_s = 0.0;
+  // golden cases (--goldens): the golden log the run must reproduce
+  std::string golden;
+};
+
+struct Campaign {
+  std::string path;  // the campaign file ("" for --goldens)
+  std::string name;
+  std::string inputs_hash;  // campaign file + every scenario file it names
+  std::vector<CampaignCase> cases;
+};
+
+// Parses and validates a campaign file and every case's scenario (with its
+// overrides); bad input throws ScenarioError naming file, line and key.
+Campaign loadCampaign(const std::string& path);
+// Every entry of a golden manifest, with its seed and duration; each case's
+// log is verified against its golden.
+Campaign goldenCampaign(const std::string& manifest_path);
+
+struct CampaignOptions {
+  std::string dir;
+  int jobs = 1;
+  std::string keep_logs = "failed";  // failed | all | none
+  bool restart = false;
+  bool slurm = false, collect = false;
+  std::string partition;
+  std::string self;  // this terrace binary (children run `self campaign ... --case ID`)
+  bool goldens = false;
+  std::string campaign_arg;  // the campaign file as given, for child command lines
+};
+
+// `terrace campaign`: exit 0 all passed, 1 a case failed, 2 bad campaign file,
+// 3 unreadable results.
+int runCampaign(const Campaign& c, const CampaignOptions& o);
+// `terrace campaign ... --run-case ID`: runs one case in this process and
+// writes DIR/cases/ID.json (what every case's child process does).
+int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id);
+// `terrace campaign ... --case ID` (a Slurm array task): runs the case in a
+// child process under its timeout and writes its result, whatever happens.
+int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id);
+
+// A shell word: the string itself when it is safe, else single-quoted.
+std::string shellQuote(const std::string& s);
+
+}  // namespace terrace

@@ -1,0 +1,292 @@
+// Campaign files and the golden campaign: the cases, validated before any runs.
+#include <fnmatch.h>
+#include <glob.h>
+#include <xxhash.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "campaign/campaign.hpp"
+#include "engine/scenario/yaml_fields.hpp"
+#include "logs/manifest.hpp"
+
+namespace terrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, 0, "", "cannot open " + what);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Hasher {
+  XXH3_state_t* s = XXH3_createState();
+  Hasher() { XXH3_64bits_reset(s); }
+  ~Hasher() { XXH3_freeState(s); }
+  void add(const std::string& name, const std::string& text) {
+    for (const std::string* p : {&name, &text}) {
+      const std::uint64_t n = p->size();
+      XXH3_64bits_update(s, &n, sizeof n);
+      XXH3_64bits_update(s, p->data(), p->size());
+    }
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(XXH3_64bits_digest(s)));
+    return buf;
+  }
+};
+
+// A variant or a fault plan: its overrides and the scenarios (names, globs) it applies to.
+struct Axis {
+  std::string name;
+  std::vector<ScenarioOverride> overrides;
+  std::vector<std::string> only;
+  bool appliesTo(const std::string& scenario) const {
+    if (only.empty()) return true;
+    for (const std::string& g : only)
+      if (fnmatch(g.c_str(), scenario.c_str(), 0) == 0) return true;
+    return false;
+  }
+};
+
+void checkName(YamlFields& f, const YAML::Node& key, const std::string& path, const std::string& name) {
+  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+    f.fail(key, path, "name '" + name + "': expected lower-case letters, digits, '_' and '-' (it is part of case ids)");
+}
+
+std::vector<std::string> stringList(YamlFields& f, const std::string& key) {
+  const YAML::Node n = f.node(key);
+  std::vector<std::string> out;
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) f.fail(n, f.keyPath(key), "expected a list of strings");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) f.fail(n[i], f.keyPath(key) + "[" + std::to_string(i) + "]", "expected a string");
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+std::vector<std::uint64_t> parseSeeds(YamlFields& f) {
+  const YAML::Node n = f.node("seeds");
+  const std::string key = f.keyPath("seeds");
+  const auto number = [&](const YAML::Node& v, const std::string& k) {
+    return static_cast<std::uint64_t>(f.toNumber(v, k, 0, 9007199254740992.0));
+  };
+  std::vector<std::uint64_t> out;
+  if (n.IsScalar() && n.Scalar().find("..") != std::string::npos) {
+    const std::string s = n.Scalar();
+    const std::size_t dots = s.find("..");
+    unsigned long long a = 0, b = 0;
+    char tail = 0;
+    if (std::sscanf(s.substr(0, dots).c_str(), "%llu%c", &a, &tail) != 1 || std::sscanf(s.substr(dots + 2).c_str(), "%llu%c", &b, &tail) != 1 ||
+        a > b || b - a >= 100000)
+      f.fail(n, key, "expected a range FIRST..LAST (at most 100000 seeds), found '" + s + "'");
+    for (unsigned long long v = a; v <= b; ++v) out.push_back(v);
+  } else if (n.IsScalar()) {
+    out.push_back(number(n, key));
+  } else if (n.IsSequence() && n.size() > 0) {
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
+  } else {
+    f.fail(n, key, "expected a list of seeds or a range like 1..20");
+  }
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t s : out)
+    if (!seen.insert(s).second) f.fail(n, key, "seed " + std::to_string(s) + " is listed twice");
+  return out;
+}
+
+// variants: {NAME: {KEY: VALUE, ...}} or {NAME: {scenarios: [...], set: {KEY: VALUE}}}
+std::vector<Axis> parseVariants(const std::string& file, YamlFields& f) {
+  std::vector<Axis> out;
+  const YAML::Node n = f.node("variants");
+  YamlFields all(file, n, "variants");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    Axis a;
+    a.name = it->first.Scalar();
+    const std::string path = "variants." + a.name;
+    checkName(all, it->first, path, a.name);
+    all.has(a.name);
+    // reset(), not '=': assigning to a Node handle overwrites the document node.
+    YAML::Node set;
+    set.reset(it->second.IsNull() ? YAML::Node(YAML::NodeType::Map) : it->second);
+    if (set.IsMap() && (set["set"] || set["scenarios"])) {
+      YamlFields v(file, set, path);
+      if (v.has("scenarios")) a.only = stringList(v, "scenarios");
+      set.reset(v.has("set") ? v.node("set") : YAML::Node(YAML::NodeType::Map));
+      v.finish();
+    }
+    if (!set.IsMap()) all.fail(set, path, "expected a mapping of scenario keys to values, e.g. {controller.kp: 25}");
+    for (auto kv = set.begin(); kv != set.end(); ++kv)
+      a.overrides.push_back({kv->first.Scalar(), YAML::Dump(kv->second), false, file, lineOf(kv->first)});
+    out.push_back(a);
+  }
+  return out;
+}
+
+// fault_plans: {NAME: [FAULT, ...]} or {NAME: {scenarios: [...], faults: [...]}}; none = no faults.
+std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f) {
+  std::vector<Axis> out;
+  const YAML::Node n = f.node("fault_plans");
+  YamlFields all(file, n, "fault_plans");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    Axis a;
+    a.name = it->first.Scalar();
+    const std::string path = "fault_plans." + a.name;
+    checkName(all, it->first, path, a.name);
+    all.has(a.name);
+    YAML::Node faults;
+    faults.reset(it->second);
+    if (faults.IsMap()) {
+      YamlFields p(file, faults, path);
+      if (p.has("scenarios")) a.only = stringList(p, "scenarios");
+      faults.reset(p.has("faults") ? p.node("faults") : YAML::Node(YAML::NodeType::Sequence));
+      p.finish();
+    }
+    if (faults.IsNull()) faults.reset(YAML::Node(YAML::NodeType::Sequence));
+    if (!faults.IsSequence()) all.fail(faults, path, "expected a list of faults in the scenario's fault syntax");
+    if (a.name == "none" && faults.size() > 0) all.fail(faults, path, "the plan 'none' means no faults");
+    if (faults.size() > 0) a.overrides.push_back({"faults", YAML::Dump(faults), true, file, lineOf(it->second)});
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::string displayPath(const fs::path& p) { return p.lexically_normal().string(); }
+
+}  // namespace
+
+std::string shellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Campaign loadCampaign(const std::string& path) {
+  const std::string text = readText(path, "campaign file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root || !root.IsMap()) throw ScenarioError(path, 0, "", "expected a mapping (name, scenarios, seeds, variants, fault_plans)");
+  YamlFields f(path, root, "");
+  Campaign c;
+  c.path = path;
+  c.name = f.text("name", fs::path(path).stem().string());
+  if (!f.has("scenarios")) f.fail(root, "scenarios", "required key is missing");
+  const std::vector<std::string> patterns = stringList(f, "scenarios");
+  const std::optional<std::vector<std::uint64_t>> seeds =
+      f.has("seeds") ? std::optional(parseSeeds(f)) : std::nullopt;
+  std::optional<double> duration;
+  if (f.has("duration")) duration = f.number("duration", 0, 0.001, 3600);
+  std::optional<double> timeout;
+  if (f.has("timeout")) timeout = f.number("timeout", 0, 0.1, 86400 * 7);
+  std::vector<Axis> variants = f.has("variants") ? parseVariants(path, f) : std::vector<Axis>{};
+  if (variants.empty()) variants.push_back({"default", {}, {}});
+  std::vector<Axis> plans = f.has("fault_plans") ? parseFaultPlans(path, f) : std::vector<Axis>{};
+  if (plans.empty()) plans.push_back({"none", {}, {}});
+  f.finish();
+
+  // Scenario files, in the order given; each glob sorted.
+  const fs::path dir = fs::path(path).parent_path();
+  std::vector<std::string> files;
+  std::set<std::string> seen_files;
+  const YAML::Node list = root["scenarios"];
+  for (std::size_t i = 0; i < patterns.size(); ++i) {
+    const std::string pattern = (dir / patterns[i]).string();
+    glob_t g{};
+    const int rc = glob(pattern.c_str(), 0, nullptr, &g);
+    if (rc != 0 || g.gl_pathc == 0) {
+      globfree(&g);
+      throw ScenarioError(path, lineOf(list.IsSequence() ? list[i] : list), "scenarios[" + std::to_string(i) + "]",
+                          "'" + patterns[i] + "' matches no file (looked for " + pattern + ")");
+    }
+    for (std::size_t k = 0; k < g.gl_pathc; ++k) {
+      const std::string p = displayPath(g.gl_pathv[k]);
+      if (seen_files.insert(p).second) files.push_back(p);
+    }
+    globfree(&g);
+  }
+
+  Hasher h;
+  h.add(path, text);
+  std::map<std::string, std::string> names;  // scenario name -> file
+  for (const std::string& file : files) {
+    const Scenario plain = loadScenario(file);
+    h.add(file, plain.text);
+    if (names.count(plain.name))
+      throw ScenarioError(path, lineOf(list), "scenarios",
+                          "two scenario files are named '" + plain.name + "': " + names[plain.name] + " and " + file);
+    names[plain.name] = file;
+    for (const Axis& v : variants) {
+      if (!v.appliesTo(plain.name)) continue;
+      for (const Axis& p : plans) {
+        if (!p.appliesTo(plain.name)) continue;
+        LoadOptions lo;
+        lo.overrides = v.overrides;
+        lo.overrides.insert(lo.overrides.end(), p.overrides.begin(), p.overrides.end());
+        // Validates the overrides on this scenario (file, line and key on error).
+        const Scenario with = loadScenario(file, lo);
+        const double length = duration ? *duration : toSeconds(with.duration);
+        for (std::uint64_t seed : seeds ? *seeds : std::vector<std::uint64_t>{plain.seed}) {
+          CampaignCase cc;
+          cc.scenario_path = file;
+          cc.scenario_name = plain.name;
+          cc.seed = seed;
+          cc.variant = v.name;
+          cc.fault_plan = p.name;
+          cc.overrides = lo.overrides;
+          cc.duration_s = duration;
+          cc.timeout_s = timeout ? *timeout : 10.0 * length;
+          cc.id = plain.name + "." + v.name + "." + p.name + ".s" + std::to_string(seed);
+          c.cases.push_back(cc);
+        }
+      }
+    }
+  }
+  if (c.cases.empty()) throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
+  c.inputs_hash = h.hex();
+  return c;
+}
+
+Campaign goldenCampaign(const std::string& manifest_path) {
+  const Manifest m = loadManifest(manifest_path);
+  if (m.entries.empty()) throw ScenarioError(manifest_path, 0, "", "no goldens in the manifest");
+  Campaign c;
+  c.name = "goldens";
+  Hasher h;
+  h.add(manifest_path, readText(manifest_path, "golden manifest"));
+  // Scenario paths in the manifest are relative to the repository: the manifest's parent folder.
+  const fs::path dir = fs::path(manifest_path).parent_path();
+  for (const GoldenEntry& e : m.entries) {
+    CampaignCase cc;
+    cc.scenario_path = displayPath(dir / ".." / e.scenario);
+    const Scenario s = loadScenario(cc.scenario_path);
+    h.add(cc.scenario_path, s.text);
+    cc.scenario_name = s.name;
+    cc.seed = e.seed;
+    cc.variant = "default";
+    cc.fault_plan = "none";
+    if (e.duration_s > 0) cc.duration_s = e.duration_s;
+    cc.timeout_s = 10.0 * (e.duration_s > 0 ? e.duration_s : toSeconds(s.duration));
+    cc.golden = displayPath(dir / e.log);
+    cc.id = "golden." + fs::path(e.log).stem().string();
+    c.cases.push_back(cc);
+  }
+  c.inputs_hash = h.hex();
+  return c;
+}
+
+}  // namespace terrace

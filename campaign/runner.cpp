@@ -1,0 +1,511 @@
+// Running a campaign: one child process per case, results merged, JUnit, table.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "campaign/campaign.hpp"
+#include "campaign/report.hpp"
+#include "logs/log_file.hpp"
+#include "logs/manifest.hpp"
+#include "replay/verify.hpp"
+#include "run/json.hpp"
+#include "run/run.hpp"
+
+namespace terrace {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kBadResults = 3;  // cli/commands.hpp
+
+double nowMs() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string casePath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "cases" / (id + ".json")).string(); }
+std::string logPath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "logs" / (id + ".mcap")).string(); }
+std::string stderrPath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "cases" / (id + ".stderr")).string(); }
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A YAML value in flow style, one line (for command lines).
+std::string flowYaml(const std::string& text) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << YAML::Load(text);
+  return e.c_str();
+}
+
+std::string reproduceCommand(const CampaignCase& c) {
+  std::string cmd = "terrace run " + shellQuote(c.scenario_path) + " --seed " + std::to_string(c.seed);
+  if (c.duration_s) cmd += " --duration " + jsonNumber(*c.duration_s);
+  for (const ScenarioOverride& o : c.overrides) {
+    if (o.append) {
+      const YAML::Node list = YAML::Load(o.value);
+      for (std::size_t i = 0; i < list.size(); ++i) cmd += " --fault " + shellQuote(flowYaml(YAML::Dump(list[i])));
+    } else {
+      cmd += " --set " + shellQuote(o.key + "=" + flowYaml(o.value));
+    }
+  }
+  cmd += " --record " + shellQuote(c.id + ".mcap");
+  if (!c.golden.empty()) cmd += " && terrace verify " + shellQuote(c.id + ".mcap") + " --golden " + shellQuote(c.golden);
+  return cmd;
+}
+
+void caseHeader(JsonWriter& j, const CampaignCase& c) {
+  j.field("id", c.id);
+  j.field("scenario", c.scenario_name);
+  j.field("scenario_path", c.scenario_path);
+  j.field("seed", c.seed);
+  j.field("variant", c.variant);
+  j.field("fault_plan", c.fault_plan);
+}
+
+// The result of a case that produced none itself (timeout, crash, bad exit).
+std::string brokenResult(const CampaignCase& c, const std::string& status, const std::string& error,
+                         const std::string& stderr_tail, const std::string& log, double wall_s) {
+  JsonWriter j;
+  j.begin();
+  caseHeader(j, c);
+  j.field("status", status);
+  j.field("passed", false);
+  j.key("variations");
+  j.raw("{}");
+  j.key("criteria");
+  j.raw("[]");
+  j.field("error", error);
+  j.field("stderr_tail", stderr_tail);
+  j.key("log");
+  if (log.empty()) j.raw("null"); else j.value(log);
+  j.key("log_hash");
+  j.raw("null");
+  j.field("reproduce", reproduceCommand(c));
+  j.field("wall_time_s", wall_s);
+  j.end();
+  return j.str();
+}
+
+std::string tail(const std::string& text, std::size_t max_bytes = 2000) {
+  if (text.size() <= max_bytes) return text;
+  std::string t = text.substr(text.size() - max_bytes);
+  const std::size_t nl = t.find('\n');
+  return nl == std::string::npos ? t : t.substr(nl + 1);
+}
+
+// --- the results folder ------------------------------------------------------
+
+struct Results {
+  std::vector<std::string> lines;         // in completion order
+  std::map<std::string, std::size_t> by_id;
+  void add(const std::string& id, const std::string& line) {
+    if (by_id.count(id)) {
+      lines[by_id[id]] = line;
+      return;
+    }
+    by_id[id] = lines.size();
+    lines.push_back(line);
+  }
+};
+
+struct ResultsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string idOf(const std::string& line, std::string* why = nullptr) {
+  const auto v = parseJson(line, why);
+  if (!v || v->type != JsonValue::Type::Object) return "";
+  const std::string id = v->str("id");
+  if (id.empty() && why) *why = "no \"id\"";
+  return v->get("status") ? id : "";
+}
+
+// results.jsonl (a last line without its newline is an interrupted write and
+// is dropped), then every case file not in it yet.
+Results readResults(const Campaign& c, const std::string& dir) {
+  Results r;
+  std::set<std::string> known;
+  for (const CampaignCase& k : c.cases) known.insert(k.id);
+  const std::string path = (fs::path(dir) / "results.jsonl").string();
+  if (fs::exists(path)) {
+    const std::string text = readFile(path);
+    std::size_t start = 0, line_no = 0;
+    while (start < text.size()) {
+      const std::size_t nl = text.find('\n', start);
+      ++line_no;
+      if (nl == std::string::npos) break;  // torn tail
+      const std::string line = text.substr(start, nl - start);
+      std::string why;
+      const std::string id = idOf(line, &why);
+      if (id.empty()) throw ResultsError(path + ":" + std::to_string(line_no) + ": not a case result (" + (why.empty() ? "no status" : why) + ")");
+      if (known.count(id)) r.add(id, line);
+      start = nl + 1;
+    }
+  }
+  for (const CampaignCase& k : c.cases) {
+    if (r.by_id.count(k.id)) continue;
+    const std::string file = casePath(dir, k.id);
+    if (!fs::exists(file)) continue;
+    std::string line = readFile(file);
+    while (!line.empty() && line.back() == '\n') line.pop_back();
+    if (idOf(line) == k.id) r.add(k.id, line);
+  }
+  return r;
+}
+
+void writeResults(const std::string& dir, const Results& r) {
+  std::string text;
+  for (const std::string& l : r.lines) text += l + "\n";
+  writeFileAtomically((fs::path(dir) / "results.jsonl").string(), text);
+}
+
+// DIR/campaign.json: which inputs the results belong to.
+std::string stateJson(const Campaign& c) {
+  JsonWriter j;
+  j.begin();
+  j.field("name", c.name);
+  j.field("campaign_file", c.path);
+  j.field("inputs_hash", c.inputs_hash);
+  j.field("cases", static_cast<std::uint64_t>(c.cases.size()));
+  j.end();
+  return j.str() + "\n";
+}
+
+// --- one case, in its own process -------------------------------------------
+
+std::vector<std::string> childArgs(const CampaignOptions& o, const std::string& mode, const std::string& id) {
+  std::vector<std::string> a = {o.self, "campaign"};
+  if (o.goldens) {
+    a.insert(a.end(), {"--goldens", "--manifest", o.campaign_arg});
+  } else {
+    a.push_back(o.campaign_arg);
+  }
+  a.insert(a.end(), {"-o", o.dir, mode, id, "--keep-logs", o.keep_logs});
+  return a;
+}
+
+// Child processes running cases: started, watched against their deadline,
+// and turned into result lines (their own, or timeout / error).
+class Supervisor {
+ public:
+  Supervisor(const Campaign& c, const CampaignOptions& o) : c_(c), o_(o) {}
+  ~Supervisor() {
+    for (const auto& [pid, r] : running_) {
+      kill(-pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+
+  void start(const CampaignCase& k) {
+    const std::vector<std::string> args = childArgs(o_, "--run-case", k.id);
+    const std::string err = stderrPath(o_.dir, k.id);
+    std::remove(casePath(o_.dir, k.id).c_str());
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed");
+    if (pid == 0) {
+      setpgid(0, 0);  // its own group: a timeout kills the case and anything it started
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
+      const int devnull = open("/dev/null", O_RDWR);
+      const int errfd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(devnull, STDIN_FILENO);
+      dup2(devnull, STDOUT_FILENO);
+      dup2(errfd >= 0 ? errfd : devnull, STDERR_FILENO);
+      std::vector<char*> argv;
+      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(args[0].c_str(), argv.data());
+      std::fprintf(stderr, "cannot execute %s\n", args[0].c_str());
+      _exit(127);
+    }
+    setpgid(pid, pid);
+    running_[pid] = {&k, nowMs(), nowMs() + k.timeout_s * 1e3};
+  }
+
+  std::size_t running() const { return running_.size(); }
+
+  // Waits up to `wait_ms` for cases to end; returns the ended cases' result lines.
+  std::vector<std::pair<std::string, std::string>> reap(double wait_ms) {
+    std::vector<std::pair<std::string, std::string>> done;
+    const double until = nowMs() + wait_ms;
+    while (true) {
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, WNOHANG);
+      if (pid > 0 && running_.count(pid)) {
+        const Run r = running_[pid];
+        running_.erase(pid);
+        done.emplace_back(r.k->id, finished(*r.k, status, (nowMs() - r.start) * 1e-3, false));
+        continue;
+      }
+      const double now = nowMs();
+      for (auto it = running_.begin(); it != running_.end();) {
+        if (now < it->second.deadline) {
+          ++it;
+          continue;
+        }
+        kill(-it->first, SIGKILL);
+        waitpid(it->first, &status, 0);
+        done.emplace_back(it->second.k->id, finished(*it->second.k, status, (now - it->second.start) * 1e-3, true));
+        it = running_.erase(it);
+      }
+      if (!done.empty() || running_.empty() || now >= until) return done;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+
+ private:
+  struct Run {
+    const CampaignCase* k;
+    double start, deadline;
+  };
+
+  std::string finished(const CampaignCase& k, int status, double wall_s, bool timed_out) {
+    const std::string file = casePath(o_.dir, k.id), err = stderrPath(o_.dir, k.id);
+    const std::string log = fs::exists(logPath(o_.dir, k.id)) && o_.keep_logs != "none" ? logPath(o_.dir, k.id) : "";
+    if (o_.keep_logs == "none") std::remove(logPath(o_.dir, k.id).c_str());
+    std::string line;
+    if (timed_out) {
+      char what[96];
+      std::snprintf(what, sizeof what, "timed out after %.1f s (the case's limit)", k.timeout_s);
+      line = brokenResult(k, "timeout", what, tail(readFile(err)), log, wall_s);
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(file)) {
+      line = readFile(file);
+      while (!line.empty() && line.back() == '\n') line.pop_back();
+      if (idOf(line) != k.id) line = brokenResult(k, "error", "the case wrote a result that cannot be read", tail(readFile(err)), log, wall_s);
+      else line = line.substr(0, line.size() - 1) + ",\"wall_time_s\":" + jsonNumber(wall_s) + "}";
+    } else {
+      const std::string what = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
+                                                   : "exited with status " + std::to_string(WEXITSTATUS(status)) + " without a result";
+      line = brokenResult(k, "error", what, tail(readFile(err)), log, wall_s);
+    }
+    writeFileAtomically(file, line + "\n");
+    std::error_code ec;
+    if (readFile(err).empty() || line.find("\"status\":\"error\"") == std::string::npos) fs::remove(err, ec);
+    return line;
+  }
+
+  const Campaign& c_;
+  const CampaignOptions& o_;
+  std::map<pid_t, Run> running_;
+};
+
+std::string clock(double s) {
+  char buf[32];
+  const long t = std::lround(s);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+}  // namespace
+
+int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id) {
+  const CampaignCase* k = nullptr;
+  for (const CampaignCase& x : c.cases)
+    if (x.id == id) k = &x;
+  if (!k) {
+    std::cerr << "terrace campaign: no case '" << id << "' in " << (c.path.empty() ? "the golden manifest" : c.path) << "\n";
+    return kBadInput;
+  }
+  fs::create_directories(fs::path(o.dir) / "cases");
+  fs::create_directories(fs::path(o.dir) / "logs");
+  RunRequest rq;
+  rq.scenario_path = k->scenario_path;
+  rq.load.seed = k->seed;
+  rq.load.overrides = k->overrides;
+  rq.duration_s = k->duration_s;
+  rq.record = logPath(o.dir, k->id);
+  RunResult r;
+  try {
+    r = runScenario(rq);
+  } catch (const RunError& e) {
+    std::cerr << "terrace campaign: " << k->id << ": " << e.what() << "\n";
+    return e.exit_code;
+  }
+  bool passed = r.passed;
+  std::string verify;
+  if (!k->golden.empty()) {
+    std::ostringstream report;
+    int code = kBadResults;
+    try {
+      const auto log = LogFile::load(rq.record);
+      const auto golden = LogFile::load(k->golden);
+      const Manifest m = loadManifest((fs::path(k->golden).parent_path() / "MANIFEST.yaml").string());
+      const GoldenEntry* e = m.find(fs::path(k->golden).filename().string());
+      code = verifyLogs(*log, *golden, e ? e->tolerances : defaultTolerances(), e ? e->replay_tolerances : defaultReplayTolerances(),
+                        "auto", report);
+    } catch (const std::exception& e) {
+      report << "verify: " << e.what() << "\n";
+    }
+    std::string text = report.str();
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    verify = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+    passed = passed && code == kOk;
+  }
+  const bool keep = o.keep_logs == "all" || (o.keep_logs == "failed" && !passed);
+  if (!keep) std::remove(rq.record.c_str());
+  JsonWriter j;
+  j.begin();
+  caseHeader(j, *k);
+  j.field("status", passed ? "passed" : "failed");
+  j.field("passed", passed);
+  j.key("variations");
+  j.raw(variationsJson(r.scenario.variations));
+  j.key("criteria");
+  j.raw(criteriaJson(r.criteria));
+  if (!k->golden.empty()) {
+    j.field("golden", k->golden);
+    j.field("verify", verify);
+  }
+  j.key("summary");
+  j.raw(r.summary_json);
+  j.key("log");
+  if (keep) j.value(rq.record); else j.raw("null");
+  j.field("log_hash", r.hash);
+  j.field("run_wall_time_s", r.wall_s);
+  j.field("reproduce", reproduceCommand(*k));
+  j.end();
+  writeFileAtomically(casePath(o.dir, k->id), j.str() + "\n");
+  return kOk;
+}
+
+int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id) {
+  for (const CampaignCase& k : c.cases) {
+    if (k.id != id) continue;
+    fs::create_directories(fs::path(o.dir) / "cases");
+    fs::create_directories(fs::path(o.dir) / "logs");
+    Supervisor sup(c, o);
+    sup.start(k);
+    while (sup.running() > 0) sup.reap(1e9);
+    return kOk;
+  }
+  std::cerr << "terrace campaign: no case '" << id << "' in " << (c.path.empty() ? "the golden manifest" : c.path) << "\n";
+  return kBadInput;
+}
+
+int runCampaign(const Campaign& c, const CampaignOptions& o) {
+  std::error_code ec;
+  fs::create_directories(fs::path(o.dir) / "cases", ec);
+  fs::create_directories(fs::path(o.dir) / "logs", ec);
+  if (ec) {
+    std::cerr << "terrace campaign: cannot create " << o.dir << ": " << ec.message() << "\n";
+    return kBadInput;
+  }
+  // The results belong to one set of inputs.
+  const std::string state_path = (fs::path(o.dir) / "campaign.json").string();
+  if (fs::exists(state_path)) {
+    const auto state = parseJson(readFile(state_path));
+    if (!state) {
+      std::cerr << "terrace campaign: " << state_path << ": unreadable\n";
+      return kBadResults;
+    }
+    if (state->str("inputs_hash") != c.inputs_hash && !o.restart) {
+      std::cerr << "terrace campaign: " << o.dir << " holds results of other inputs (campaign file or scenario files changed since: "
+                << "inputs hash " << state->str("inputs_hash") << ", now " << c.inputs_hash
+                << "); rerun with --restart to discard them, or use another -o folder\n";
+      return kBadInput;
+    }
+  }
+  if (o.restart) {
+    fs::remove_all(fs::path(o.dir) / "cases", ec);
+    fs::remove_all(fs::path(o.dir) / "logs", ec);
+    fs::remove(fs::path(o.dir) / "results.jsonl", ec);
+    fs::remove(fs::path(o.dir) / "junit.xml", ec);
+    fs::create_directories(fs::path(o.dir) / "cases", ec);
+    fs::create_directories(fs::path(o.dir) / "logs", ec);
+  }
+  writeFileAtomically(state_path, stateJson(c));
+
+  Results results;
+  try {
+    results = readResults(c, o.dir);
+  } catch (const ResultsError& e) {
+    std::cerr << "terrace campaign: " << e.what() << "\n";
+    return kBadResults;
+  }
+  std::vector<const CampaignCase*> todo;
+  for (const CampaignCase& k : c.cases)
+    if (!results.by_id.count(k.id)) todo.push_back(&k);
+  const std::size_t total = c.cases.size();
+  const std::size_t skipped = total - todo.size();
+
+  if (o.slurm && !o.collect && !todo.empty()) return submitSlurm(c, o, todo);
+  if (o.collect || o.slurm) {
+    writeResults(o.dir, results);
+    writeJunit(c, o.dir, results.lines);
+    printTable(c, results.lines, std::cout);
+    if (results.lines.size() < total) {
+      std::cout << "campaign: " << total - results.lines.size() << " of " << total << " cases have no result yet\n";
+      return kFailed;
+    }
+    return allCasesPassed(results.lines) ? kOk : kFailed;
+  }
+
+  if (skipped > 0) std::cout << "campaign: " << skipped << " of " << total << " cases already have results in " << o.dir << "\n";
+  const bool tty = isatty(STDOUT_FILENO);
+  Supervisor sup(c, o);
+  std::size_t next = 0, finished = 0, n_pass = 0, n_fail = 0, n_err = 0;
+  for (const std::string& l : results.lines) {
+    const auto v = parseJson(l);
+    const std::string st = v ? v->str("status") : "";
+    (st == "passed" ? n_pass : st == "failed" ? n_fail : n_err)++;
+  }
+  const double t0 = nowMs();
+  double last_write = t0;
+  while (next < todo.size() || sup.running() > 0) {
+    while (next < todo.size() && sup.running() < static_cast<std::size_t>(std::max(1, o.jobs))) sup.start(*todo[next++]);
+    for (const auto& [id, line] : sup.reap(tty ? 250 : 1e9)) {
+      results.add(id, line);
+      ++finished;
+      const auto v = parseJson(line);
+      const std::string st = v ? v->str("status") : "error";
+      (st == "passed" ? n_pass : st == "failed" ? n_fail : n_err)++;
+      if (!tty)
+        std::printf("[%zu/%zu] %s %s %.1f s\n", skipped + finished, total, id.c_str(), st.c_str(), v ? v->num("wall_time_s") : 0.0);
+    }
+    // results.jsonl is replaced, never appended in place: a kill leaves the
+    // old file or the new one (and the case files hold what it lacks).
+    if (nowMs() - last_write > 1000 || (next >= todo.size() && sup.running() == 0)) {
+      writeResults(o.dir, results);
+      last_write = nowMs();
+    }
+    if (tty) {
+      const double el = (nowMs() - t0) * 1e-3;
+      const double left = finished > 0 ? el / finished * (todo.size() - finished) : 0.0;
+      std::printf("\r[campaign] %zu/%zu done · %zu passed · %zu failed · %zu error · %s elapsed · ~%s left   ", skipped + finished,
+                  total, n_pass, n_fail, n_err, clock(el).c_str(), clock(left).c_str());
+      std::fflush(stdout);
+    }
+    std::fflush(stdout);
+  }
+  if (tty) std::printf("\n");
+  writeResults(o.dir, results);
+  writeJunit(c, o.dir, results.lines);
+  printTable(c, results.lines, std::cout);
+  std::printf("campaign: %zu cases in %.1f s (%zu run now, -j %d); results in %s/results.jsonl, %s/junit.xml\n", total,
+              (nowMs() - t0) * 1e-3, todo.size(), o.jobs, o.dir.c_str(), o.dir.c_str());
+  return allCasesPassed(results.lines) ? kOk : kFailed;
+}
+
+}  // namespace terrace

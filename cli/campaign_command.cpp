@@ -1,0 +1,45 @@
+// terrace campaign: many runs at once (campaign/campaign.hpp).
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "campaign/campaign.hpp"
+#include "cli/commands.hpp"
+
+namespace terrace {
+
+int campaignCommand(const CampaignCommandOptions& a) {
+  CampaignOptions o;
+  o.dir = a.dir;
+  o.jobs = a.jobs;
+  o.keep_logs = a.keep_logs;
+  o.restart = a.restart;
+  o.slurm = a.slurm;
+  o.collect = a.collect;
+  o.partition = a.partition;
+  o.goldens = a.goldens;
+  o.campaign_arg = a.goldens ? a.manifest : a.file;
+  std::error_code ec;
+  o.self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+  if (ec) {
+    std::cerr << "terrace campaign: cannot find this executable: " << ec.message() << "\n";
+    return kExitBadInput;
+  }
+  if (a.goldens == !a.file.empty()) {
+    std::cerr << "terrace campaign: give a CAMPAIGN.yaml file or --goldens (one of them)\n";
+    return kExitBadInput;
+  }
+  Campaign c;
+  try {
+    c = a.goldens ? goldenCampaign(a.manifest) : loadCampaign(a.file);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace campaign: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!a.run_case.empty()) return runCampaignCase(c, o, a.run_case);
+  if (!a.one_case.empty()) return superviseCampaignCase(c, o, a.one_case);
+  return runCampaign(c, o);
+}
+
+}  // namespace terrace

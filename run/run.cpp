@@ -1,0 +1,246 @@
+#include "run/run.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "engine/core/profiler.hpp"
+#include "engine/harness/simulation.hpp"
+#include "replay/snapshot.hpp"
+#include "run/json.hpp"
+
+namespace terrace {
+namespace {
+
+constexpr int kBadInput = 2;  // commands.hpp's kExitBadInput
+
+void writeCriteria(JsonWriter& j, const std::vector<CriterionResult>& criteria) {
+  j.beginArray();
+  for (const CriterionResult& c : criteria) {
+    j.begin();
+    j.field("name", c.name);
+    j.field("type", c.type);
+    j.field("passed", c.passed);
+    if (!c.judged) j.field("judged", false);
+    j.key("value");
+    if (c.value)
+      j.value(*c.value);
+    else
+      j.raw("null");
+    j.field("limit", c.limit);
+    j.field("detail", c.detail);
+    j.end();
+  }
+  j.endArray();
+}
+
+std::string summaryJson(const RunResult& r, const Simulation& sim, const Profiler& prof) {
+  const Scenario& s = r.scenario;
+  const RunMonitor& m = sim.monitor();
+  JsonWriter j;
+  j.begin();
+  j.field("scenario", s.name);
+  j.field("scenario_path", s.path);
+  j.field("seed", s.seed);
+  j.key("variations");
+  j.raw(variationsJson(s.variations));
+  j.field("passed", r.passed);
+  j.key("criteria");
+  writeCriteria(j, r.criteria);
+  j.field("sim_time_s", toSeconds(r.simulated));
+  j.field("wall_time_s", r.wall_s);
+  j.field("realtime_factor", r.wall_s > 0 ? toSeconds(r.simulated) / r.wall_s : 0.0);
+  j.field("fell", m.fell);
+  if (m.fell) {
+    j.field("fell_at_s", toSeconds(m.fell_at));
+    j.field("fell_reason", m.fell_reason);
+  }
+  j.key("final_base_position");
+  j.array({r.final_base_position[0], r.final_base_position[1], r.final_base_position[2]});
+  j.field("base_height_rms_error", m.height_samples ? std::sqrt(m.height_sq_error_sum / m.height_samples) : 0.0);
+  j.field("base_height_max_error", m.max_height_error);
+  j.field("mean_forward_velocity", m.velocity_samples ? m.forward_velocity_sum / m.velocity_samples : 0.0);
+  j.field("velocity_rms_error", m.velocity_samples ? std::sqrt(m.velocity_sq_error_sum / m.velocity_samples) : 0.0);
+  std::uint64_t nonconverged = 0;
+  if (const TopicId id = sim.bus().find("/mpc/status"))
+    if (const MpcStatus* st = sim.bus().latest<MpcStatus>(id)) nonconverged = st->nonconverged_count();
+  j.field("mpc_nonconverged_count", nonconverged);
+  // The newest perception update, for scripts (campaigns, certification).
+  if (const TopicId id = sim.bus().find("/perception/snapshot"))
+    if (const PerceptionOutput* p = sim.bus().latest<PerceptionOutput>(id)) {
+      j.key("perception");
+      j.begin();
+      j.field("stamp_s", toSeconds(p->stamp_ns()));
+      j.key("flags");
+      j.beginArray();
+      for (const std::string& f : p->flags()) j.value(f);
+      j.endArray();
+      j.field("observed_cells", static_cast<std::uint64_t>(p->observed_cells()));
+      j.field("steppable_cells", static_cast<std::uint64_t>(p->steppable_cells()));
+      j.field("planes", static_cast<std::uint64_t>(p->planes_size()));
+      j.field("any_free", p->any_free());
+      j.field("torso_reference_height", p->torso_reference_height());
+      j.end();
+    }
+  j.field("log_hash", r.hash);
+  j.field("message_count", r.messages);
+  j.key("timing");
+  j.begin();
+  // Task names, plus the names the locomotion benchmarks use for the same tasks.
+  const auto alias = [](const std::string& task) -> std::string {
+    if (task == "mpc") return "mpc_iteration";
+    if (task == "controller") return "wbc";
+    return "";
+  };
+  std::vector<std::pair<std::string, TimingStats>> entries;
+  for (const TimingStats& t : prof.stats()) {
+    entries.emplace_back(t.name, t);
+    if (s.controller.type == "mpc" && !alias(t.name).empty()) entries.emplace_back(alias(t.name), t);
+  }
+  for (const auto& [name, t] : entries) {
+    j.key(name);
+    j.begin();
+    j.field("count", static_cast<std::uint64_t>(t.count));
+    j.field("median_ms", t.median_ms);
+    j.field("p99_ms", t.p99_ms);
+    j.field("total_ms", t.total_ms);
+    j.end();
+  }
+  j.end();
+  j.end();
+  return j.str();
+}
+
+}  // namespace
+
+std::string variationsJson(const std::vector<DrawnVariation>& vs) {
+  JsonWriter j;
+  j.begin();
+  for (const DrawnVariation& v : vs) {
+    j.key(v.key);
+    if (v.numeric)
+      j.value(std::strtod(v.value.c_str(), nullptr));
+    else
+      j.value(v.value);
+  }
+  j.end();
+  return j.str();
+}
+
+std::string criteriaJson(const std::vector<CriterionResult>& criteria) {
+  JsonWriter j;
+  writeCriteria(j, criteria);
+  return j.str();
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  std::ofstream f(tmp, std::ios::trunc | std::ios::binary);
+  f << text;
+  f.close();
+  if (!f || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write");
+  }
+}
+
+RunResult runScenario(const RunRequest& rq) {
+  RunResult out;
+  Scenario& scenario = out.scenario;
+  RobotModel model;
+  std::optional<SnapshotFile> snapshot;
+  try {
+    if (!rq.resume.empty()) {
+      snapshot.emplace(rq.resume);
+      const SnapshotHeader& h = snapshot->header();
+      LoadOptions lo;
+      lo.seed = h.seed;
+      scenario = parseScenario(h.scenario_path, h.scenario_text, lo);
+      scenario.duration = h.duration;
+      model = parseRobotModel(h.robot_text, h.robot_path);
+    } else {
+      scenario = loadScenario(rq.scenario_path, rq.load);
+      model = loadRobotModel(scenario.robot);
+    }
+  } catch (const std::exception& e) {
+    throw RunError(kBadInput, e.what());
+  }
+  if (rq.duration_s) {
+    if (!(*rq.duration_s > 0) || *rq.duration_s > 3600) throw RunError(kBadInput, "--duration must be in (0, 3600] s");
+    scenario.duration = fromSeconds(*rq.duration_s);
+  }
+  const Time end = scenario.duration;
+  std::optional<Time> snap_at;
+  if (rq.snapshot_at_s) {
+    snap_at = fromSeconds(*rq.snapshot_at_s);
+    if (rq.snapshot.empty() || *snap_at < 0 || *snap_at > end)
+      throw RunError(kBadInput, "--snapshot-at needs --snapshot FILE and a time within the run");
+  }
+
+  Profiler prof;
+  Simulation sim(scenario, model, &prof);
+  const std::string robot_text = snapshot ? snapshot->header().robot_text : readRobotDescription(scenario.robot);
+  RunInfo info{scenario.name, scenario.path,  scenario.text,       scenario.robot, robot_text, scenario.seed,
+               end,           snapshot ? snapshot->header().time : 0, snapshot ? "resume" : "run",
+               variationsJson(scenario.variations)};
+  // The fingerprint of this run: the Mesa it rendered with, if any, as loaded.
+  Fingerprint fp = buildFingerprint();
+  if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
+  out.platform = fp.platform;
+  std::unique_ptr<Recorder> rec;
+  try {
+    rec = std::make_unique<Recorder>(rq.record, rq.recorder, info, fp);
+  } catch (const std::exception& e) {
+    throw RunError(kBadInput, e.what());
+  }
+  sim.bus().setSink(rec.get());
+  sim.engine().setObserver(rec.get());
+  if (snapshot) {
+    try {
+      snapshot->restore(sim, *rec);
+    } catch (const std::exception& e) {
+      throw RunError(kBadInput, e.what());
+    }
+  }
+
+  const double t0 = Profiler::nowMs();
+  const auto runTo = [&](Time target) {
+    // Slices of one logical second, only for the progress callback.
+    while (sim.engine().now() < target) {
+      const Time next = std::min(target, (sim.engine().now() / kSecond + 1) * kSecond);
+      sim.runUntil(next);
+      if (rq.progress) rq.progress(scenario, next, end);
+    }
+  };
+  if (snap_at) {
+    runTo(*snap_at);
+    SnapshotHeader h{scenario.path, scenario.text, scenario.robot, robot_text, scenario.seed, end, *snap_at, fp.platform};
+    writeSnapshot(rq.snapshot, h, sim, *rec);
+  }
+  runTo(end);
+  // The closed-loop verdict goes into the log, so verify can check it on a log alone.
+  const RunMonitor& mon = sim.monitor();
+  out.criteria = sim.criteria();
+  out.passed = allPassed(out.criteria);
+  KeyValues verdict = {{"fell", mon.fell ? "true" : "false"}};
+  if (mon.fell) {
+    verdict.emplace_back("fell_at_ns", std::to_string(mon.fell_at));
+    verdict.emplace_back("fell_reason", mon.fell_reason);
+  }
+  verdict.emplace_back("passed", out.passed ? "true" : "false");
+  verdict.emplace_back("criteria", criteriaJson(out.criteria));
+  rec->finish(end, verdict);
+  out.wall_s = (Profiler::nowMs() - t0) * 1e-3;
+  out.simulated = end - (snapshot ? snapshot->header().time : 0);
+  out.hash = rec->chain().hex();
+  out.messages = rec->messageCount();
+  out.fell = mon.fell;
+  const BaseState b = sim.world().base();
+  out.final_base_position = {b.position.x(), b.position.y(), b.position.z()};
+  out.summary_json = summaryJson(out, sim, prof);
+  return out;
+}
+
+}  // namespace terrace

@@ -1,0 +1,62 @@
+#pragma once
+// One closed-loop run as a function: scenario + seed + overrides in, log and
+// summary out. `terrace run`, campaigns, golden updates and (later) reports
+// and bisection call this; the CLI only parses flags and prints.
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/core/time.hpp"
+#include "engine/harness/criteria.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "logs/recorder.hpp"
+
+namespace terrace {
+
+// A run that could not start or finish; `exit_code` is the CLI's (commands.hpp).
+struct RunError : std::runtime_error {
+  RunError(int code, const std::string& what) : std::runtime_error(what), exit_code(code) {}
+  int exit_code;
+};
+
+struct RunRequest {
+  std::string scenario_path;             // or resume
+  LoadOptions load;                      // seed, overrides
+  std::optional<double> duration_s;      // replaces the scenario's
+  std::string record;                    // MCAP log path; empty: hash only
+  RecorderOptions recorder;
+  std::optional<double> snapshot_at_s;   // with `snapshot`
+  std::string snapshot;
+  std::string resume;                    // a snapshot file to continue from
+  // Called after every logical second (progress lines).
+  std::function<void(const Scenario&, Time now, Time end)> progress;
+};
+
+struct RunResult {
+  Scenario scenario;                     // as run: seed, duration, drawn variations
+  std::string hash;                      // the log hash (XXH3-128 tick chain)
+  std::uint64_t messages = 0;
+  bool fell = false;
+  std::vector<CriterionResult> criteria;
+  bool passed = false;                   // every criterion passed
+  double wall_s = 0.0;
+  Time simulated = 0;
+  std::vector<double> final_base_position;
+  std::vector<std::pair<std::string, std::string>> platform;  // the log's build fingerprint (platform key)
+  std::string summary_json;              // the --summary-json document
+};
+
+RunResult runScenario(const RunRequest& request);
+
+// Writes `text` to `path` through a temporary file and a rename: readers see
+// the old file or the new one, never a part.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+// The criteria as a JSON array [{name, type, passed, value, limit, detail}].
+std::string criteriaJson(const std::vector<CriterionResult>& criteria);
+// The drawn variations as a JSON object {key: value}.
+std::string variationsJson(const std::vector<DrawnVariation>& variations);
+
+}  // namespace terrace
