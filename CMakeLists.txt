@@ -109,6 +109,7 @@ endif()
 terrace_test(test_replay_snapshot SOURCES tests/replay/test_replay_snapshot.cpp LIBS terrace_logs)
 add_dependencies(test_replay_snapshot terrace)
 add_test(NAME golden_logs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/verify_goldens.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden_logs PROPERTIES PROCESSORS 2)  # a campaign, two cases at a time
 add_test(NAME golden_budget COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/budget.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME golden_update COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/golden_update.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
 add_test(NAME golden_cpu_levels COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/cpu_levels.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR} perceive_step)
@@ -124,7 +125,9 @@ if(TERRACE_SANITIZE)
   # In the same libraries UBSan's object-size and pointer-overflow checks on
   # every coefficient access doubled compile time (sqp.cpp: 112 s, 64 s
   # without them); ASan's shadow memory still checks every access there.
-  foreach(lib terrace_dynamics terrace_qp terrace_estimation terrace_mpc terrace_wbc terrace_control terrace_perception)
+  # terrace_harness too: the linker keeps one copy of each Eigen kernel, and
+  # it took perception_task.cpp's (madd and loadRhs called, not inlined).
+  foreach(lib terrace_dynamics terrace_qp terrace_estimation terrace_mpc terrace_wbc terrace_control terrace_perception terrace_harness)
     target_compile_definitions(${lib} PRIVATE "EIGEN_STRONG_INLINE=__attribute__((always_inline)) inline")
     target_compile_options(${lib} PRIVATE -fno-sanitize=object-size,pointer-overflow)
   endforeach()

@@ -26,6 +26,7 @@ struct CampaignCase {
   std::vector<ScenarioOverride> overrides;  // the variant's, then the fault plan's faults
   std::optional<double> duration_s;         // the campaign's duration, if it sets one
   double timeout_s = 0.0;
+  double length_s = 0.0;  // simulated seconds: the longest cases start first
   // golden cases (--goldens): the golden log the run must reproduce
   std::string golden;
 };

@@ -250,6 +250,7 @@ Campaign loadCampaign(const std::string& path) {
           cc.overrides = lo.overrides;
           cc.duration_s = duration;
           cc.timeout_s = timeout ? *timeout : 10.0 * length;
+          cc.length_s = length;
           cc.id = plain.name + "." + v.name + "." + p.name + ".s" + std::to_string(seed);
           c.cases.push_back(cc);
         }
@@ -280,7 +281,8 @@ Campaign goldenCampaign(const std::string& manifest_path) {
     cc.variant = "default";
     cc.fault_plan = "none";
     if (e.duration_s > 0) cc.duration_s = e.duration_s;
-    cc.timeout_s = 10.0 * (e.duration_s > 0 ? e.duration_s : toSeconds(s.duration));
+    cc.length_s = e.duration_s > 0 ? e.duration_s : toSeconds(s.duration);
+    cc.timeout_s = 10.0 * cc.length_s;
     cc.golden = displayPath(dir / e.log);
     cc.id = "golden." + fs::path(e.log).stem().string();
     c.cases.push_back(cc);

@@ -17,5 +17,7 @@ void printTable(const Campaign& c, const std::vector<std::string>& results, std:
 bool allCasesPassed(const std::vector<std::string>& results);
 // Writes DIR/campaign.sbatch (an array task per case in `todo`) and submits it.
 int submitSlurm(const Campaign& c, const CampaignOptions& o, const std::vector<const CampaignCase*>& todo);
+// The job id in DIR/slurm/job_id while squeue still lists it, else "".
+std::string activeSlurmJob(const std::string& dir);
 
 }  // namespace terrace

@@ -7,6 +7,8 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,7 +62,11 @@ std::string flowYaml(const std::string& text) {
 
 std::string reproduceCommand(const CampaignCase& c) {
   std::string cmd = "terrace run " + shellQuote(c.scenario_path) + " --seed " + std::to_string(c.seed);
-  if (c.duration_s) cmd += " --duration " + jsonNumber(*c.duration_s);
+  if (c.duration_s) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, *c.duration_s);  // shortest exact form
+    cmd += " --duration " + std::string(buf, r.ptr);
+  }
   for (const ScenarioOverride& o : c.overrides) {
     if (o.append) {
       const YAML::Node list = YAML::Load(o.value);
@@ -169,7 +175,13 @@ Results readResults(const Campaign& c, const std::string& dir) {
     if (!fs::exists(file)) continue;
     std::string line = readFile(file);
     while (!line.empty() && line.back() == '\n') line.pop_back();
-    if (idOf(line) == k.id) r.add(k.id, line);
+    const auto v = parseJson(line);
+    if (!v || v->str("id") != k.id || !v->get("status")) continue;
+    // Finished after its supervisor was killed: the run's own time stands in for the process's.
+    if (!v->get("wall_time_s")) line = line.substr(0, line.size() - 1) + ",\"wall_time_s\":" + jsonNumber(v->num("run_wall_time_s")) + "}";
+    r.add(k.id, line);
+    std::error_code ec;
+    if (fs::exists(stderrPath(dir, k.id)) && fs::file_size(stderrPath(dir, k.id), ec) == 0) fs::remove(stderrPath(dir, k.id), ec);
   }
   return r;
 }
@@ -383,7 +395,7 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   j.key("log");
   if (keep) j.value(rq.record); else j.raw("null");
   j.field("log_hash", r.hash);
-  j.field("run_wall_time_s", r.wall_s);
+  j.field("run_wall_time_s", r.total_wall_s);  // wall_time_s (the process) minus this is the campaign's overhead
   j.field("reproduce", reproduceCommand(*k));
   j.end();
   writeFileAtomically(casePath(o.dir, k->id), j.str() + "\n");
@@ -449,8 +461,14 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
     if (!results.by_id.count(k.id)) todo.push_back(&k);
   const std::size_t total = c.cases.size();
   const std::size_t skipped = total - todo.size();
+  // Longest first, so -j N does not end with one long case on one core.
+  std::stable_sort(todo.begin(), todo.end(), [](const CampaignCase* a, const CampaignCase* b) { return a->length_s > b->length_s; });
 
-  if (o.slurm && !o.collect && !todo.empty()) return submitSlurm(c, o, todo);
+  if (o.slurm && !o.collect && !todo.empty()) {
+    const std::string job = activeSlurmJob(o.dir);
+    if (job.empty()) return submitSlurm(c, o, todo);
+    std::cout << "campaign: Slurm job " << job << " is still running; collecting the cases that finished\n";
+  }
   if (o.collect || o.slurm) {
     writeResults(o.dir, results);
     writeJunit(c, o.dir, results.lines);

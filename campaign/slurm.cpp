@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "campaign/report.hpp"
@@ -13,6 +14,19 @@
 namespace terrace {
 
 namespace fs = std::filesystem;
+
+std::string activeSlurmJob(const std::string& dir) {
+  std::ifstream in((fs::path(dir) / "slurm" / "job_id").string());
+  std::string id;
+  if (!(in >> id) || id.find_first_not_of("0123456789_") != std::string::npos) return "";
+  FILE* p = popen(("squeue -h -j " + id + " -o %i 2>/dev/null").c_str(), "r");
+  if (!p) return "";
+  char buf[256];
+  bool any = false;
+  while (fgets(buf, sizeof buf, p)) any = true;
+  pclose(p);
+  return any ? id : "";
+}
 
 int submitSlurm(const Campaign& c, const CampaignOptions& o, const std::vector<const CampaignCase*>& todo) {
   const fs::path dir = fs::absolute(o.dir);

@@ -64,8 +64,9 @@ std::string jsonNumber(double v) {
 }
 
 const JsonValue* JsonValue::get(const std::string& key) const {
-  for (const auto& [k, v] : fields)
-    if (k == key) return &v;
+  if (type != Type::Object) return nullptr;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] == key) return &items[i];
   return nullptr;
 }
 std::string JsonValue::str(const std::string& key, const std::string& def) const {
@@ -140,8 +141,9 @@ class JsonParser {
       if (i_ >= t_.size() || t_[i_] != '"' || !string(key)) return fail("expected a key");
       space();
       if (i_ >= t_.size() || t_[i_++] != ':') return fail("expected ':'");
-      v.fields.emplace_back(key, JsonValue{});
-      if (!value(v.fields.back().second, depth + 1)) return false;
+      v.keys.push_back(key);
+      v.items.emplace_back();
+      if (!value(v.items.back(), depth + 1)) return false;
       space();
       if (i_ < t_.size() && t_[i_] == ',') {
         ++i_;

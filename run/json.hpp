@@ -77,8 +77,8 @@ struct JsonValue {
   bool boolean = false;
   double number = 0.0;
   std::string text;  // a string's value, or a number as written
-  std::vector<JsonValue> items;
-  std::vector<std::pair<std::string, JsonValue>> fields;  // in document order
+  std::vector<JsonValue> items;     // an array's elements; an object's values
+  std::vector<std::string> keys;    // an object's keys, in document order, beside items
 
   const JsonValue* get(const std::string& key) const;
   std::string str(const std::string& key, const std::string& def = "") const;

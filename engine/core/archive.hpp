@@ -36,7 +36,9 @@ class ArchiveWriter {
   const std::string& bytes() const { return buf_; }
 
  private:
-  void raw(const void* p, std::size_t n) { buf_.append(static_cast<const char*>(p), n); }
+  void raw(const void* p, std::size_t n) {
+    if (n > 0) buf_.append(static_cast<const char*>(p), n);
+  }
   std::string buf_;
 };
 
@@ -61,6 +63,7 @@ class ArchiveReader {
     if (m != n)
       throw ArchiveError("snapshot: expected " + std::to_string(n) + " values, found " + std::to_string(m));
     need(n * sizeof(double));
+    if (n == 0) return;  // v may be null (an empty vector's data())
     std::memcpy(v, data_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
   }

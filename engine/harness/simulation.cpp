@@ -28,7 +28,6 @@ std::vector<std::string> linkNames(const RobotModel& model, const std::vector<in
 
 Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler)
     : scenario_(scenario),
-      model_(model),
       engine_(bus_),
       stack_topics_(declareStackTopics(bus_, scenario)),
       // The stack declared it already when its perception runs on ground truth.

@@ -54,7 +54,6 @@ class Simulation {
   void sampleGroundTruth(TaskContext& ctx);
 
   const Scenario& scenario_;
-  const RobotModel& model_;
   Bus bus_;
   Engine engine_;
   StackTopics stack_topics_;

@@ -20,6 +20,11 @@ if(TERRACE_SANITIZE)
   set_tests_properties(cli_bad_logs PROPERTIES ENVIRONMENT TERRACE_SWEEP_STEP=3)
 endif()
 terrace_cli_test(cli_sigkill sigkill.sh 90)
+# Runs its cases two at a time.
+terrace_cli_test(cli_campaign campaign.sh 240 PROCESSORS 2)
+# Starts a one-node Slurm (munged, slurmctld, slurmd) and stops it; 77 = skipped where it cannot.
+terrace_cli_test(cli_slurm slurm.sh 300)
+set_tests_properties(cli_slurm PROPERTIES SKIP_RETURN_CODE 77)
 terrace_cli_test(cli_exit_codes exit_codes.sh 60)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)

@@ -79,7 +79,8 @@ TEST(Criteria, GoalInBoundsOrPolygonBeforeMaxTime) {
   // A run that ends before max_time cannot judge an unreached goal.
   CriteriaMonitor shortened(s, {});
   feed(shortened, s, 0, 3, [](CriteriaSample& x) { x.x = 0.0; });
-  const CriterionResult& far = named(shortened.evaluate({}, fromSeconds(3.0)), "far");
+  const auto early = shortened.evaluate({}, fromSeconds(3.0));
+  const CriterionResult& far = named(early, "far");
   EXPECT_TRUE(far.passed);
   EXPECT_FALSE(far.judged);
 }
