@@ -40,7 +40,8 @@ struct Campaign {
 
 // Parses and validates a campaign file and every case's scenario (with its
 // overrides); bad input throws ScenarioError naming file, line and key.
-Campaign loadCampaign(const std::string& path);
+// `only_case`: parse just enough for that case (what each case's process does).
+Campaign loadCampaign(const std::string& path, const std::string& only_case = "");
 // Every entry of a golden manifest, with its seed and duration; each case's
 // log is verified against its golden.
 Campaign goldenCampaign(const std::string& manifest_path);

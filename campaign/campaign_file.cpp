@@ -172,7 +172,7 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-Campaign loadCampaign(const std::string& path) {
+Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   const std::string text = readText(path, "campaign file");
   YAML::Node root;
   try {
@@ -237,6 +237,8 @@ Campaign loadCampaign(const std::string& path) {
         LoadOptions lo;
         lo.overrides = v.overrides;
         lo.overrides.insert(lo.overrides.end(), p.overrides.begin(), p.overrides.end());
+        const std::string prefix = plain.name + "." + v.name + "." + p.name + ".s";
+        if (!only_case.empty() && only_case.rfind(prefix, 0) != 0) continue;  // a case's own process needs only its case
         // Validates the overrides on this scenario (file, line and key on error).
         const Scenario with = loadScenario(file, lo);
         const double length = duration ? *duration : toSeconds(with.duration);
@@ -251,13 +253,14 @@ Campaign loadCampaign(const std::string& path) {
           cc.duration_s = duration;
           cc.timeout_s = timeout ? *timeout : 10.0 * length;
           cc.length_s = length;
-          cc.id = plain.name + "." + v.name + "." + p.name + ".s" + std::to_string(seed);
+          cc.id = prefix + std::to_string(seed);
           c.cases.push_back(cc);
         }
       }
     }
   }
-  if (c.cases.empty()) throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
+  if (c.cases.empty() && only_case.empty())
+    throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
   c.inputs_hash = h.hex();
   return c;
 }

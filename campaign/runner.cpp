@@ -349,12 +349,15 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   rq.duration_s = k->duration_s;
   rq.record = logPath(o.dir, k->id);
   RunResult r;
+  // The run itself: loading, setup, the loop, the log, and tearing the simulation down.
+  const double run_start = nowMs();
   try {
     r = runScenario(rq);
   } catch (const RunError& e) {
     std::cerr << "terrace campaign: " << k->id << ": " << e.what() << "\n";
     return e.exit_code;
   }
+  const double run_wall_s = (nowMs() - run_start) * 1e-3;
   bool passed = r.passed;
   std::string verify;
   if (!k->golden.empty()) {
@@ -395,7 +398,7 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   j.key("log");
   if (keep) j.value(rq.record); else j.raw("null");
   j.field("log_hash", r.hash);
-  j.field("run_wall_time_s", r.total_wall_s);  // wall_time_s (the process) minus this is the campaign's overhead
+  j.field("run_wall_time_s", run_wall_s);  // wall_time_s (the process) minus this is the campaign's overhead
   j.field("reproduce", reproduceCommand(*k));
   j.end();
   writeFileAtomically(casePath(o.dir, k->id), j.str() + "\n");

@@ -32,7 +32,7 @@ int campaignCommand(const CampaignCommandOptions& a) {
   }
   Campaign c;
   try {
-    c = a.goldens ? goldenCampaign(a.manifest) : loadCampaign(a.file);
+    c = a.goldens ? goldenCampaign(a.manifest) : loadCampaign(a.file, a.run_case.empty() ? a.one_case : a.run_case);
   } catch (const std::exception& e) {
     std::cerr << "terrace campaign: " << e.what() << "\n";
     return kExitBadInput;

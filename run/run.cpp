@@ -147,7 +147,6 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
 }
 
 RunResult runScenario(const RunRequest& rq) {
-  const double entry_ms = Profiler::nowMs();
   RunResult out;
   Scenario& scenario = out.scenario;
   RobotModel model;
@@ -241,7 +240,6 @@ RunResult runScenario(const RunRequest& rq) {
   const BaseState b = sim.world().base();
   out.final_base_position = {b.position.x(), b.position.y(), b.position.z()};
   out.summary_json = summaryJson(out, sim, prof);
-  out.total_wall_s = (Profiler::nowMs() - entry_ms) * 1e-3;
   return out;
 }
 

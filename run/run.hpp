@@ -41,8 +41,7 @@ struct RunResult {
   bool fell = false;
   std::vector<CriterionResult> criteria;
   bool passed = false;                   // every criterion passed
-  double wall_s = 0.0;        // the closed loop (the summary's wall_time_s)
-  double total_wall_s = 0.0;  // all of runScenario: loading, setup, loop, finishing the log
+  double wall_s = 0.0;  // the closed loop (the summary's wall_time_s)
   Time simulated = 0;
   std::vector<double> final_base_position;
   std::vector<std::pair<std::string, std::string>> platform;  // the log's build fingerprint (platform key)
