@@ -116,7 +116,10 @@ add_test(NAME golden_cpu_levels COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/
 add_executable(bench_mcap_writer bench/bench_mcap_writer.cpp)
 target_link_libraries(bench_mcap_writer PRIVATE terrace_mcap)
 add_test(NAME determinism_scan COMMAND bash ${PROJECT_SOURCE_DIR}/tests/determinism_scan.sh ${PROJECT_SOURCE_DIR})
-# Benchmarks time the Release build; the sanitizer build does not build them.
+# Benchmarks are not tests: built by `make bench` (target `benches`), not by default.
+set(TERRACE_BENCHES bench_camera bench_dynamics bench_estimation bench_mcap_writer bench_perception bench_qp bench_wbc)
+set_target_properties(${TERRACE_BENCHES} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+add_custom_target(benches DEPENDS ${TERRACE_BENCHES} terrace)
 if(TERRACE_SANITIZE)
   # UBSan's checks are added before inlining, so Eigen's small kernels (madd,
   # loadRhs, ...) stop being inlined and the MPC ran 16x slower than Release.
@@ -130,8 +133,5 @@ if(TERRACE_SANITIZE)
   foreach(lib terrace_dynamics terrace_qp terrace_estimation terrace_mpc terrace_wbc terrace_control terrace_perception terrace_harness)
     target_compile_definitions(${lib} PRIVATE "EIGEN_STRONG_INLINE=__attribute__((always_inline)) inline")
     target_compile_options(${lib} PRIVATE -fno-sanitize=object-size,pointer-overflow)
-  endforeach()
-  foreach(b bench_camera bench_dynamics bench_estimation bench_mcap_writer bench_perception bench_qp bench_wbc)
-    set_target_properties(${b} PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endforeach()
 endif()

@@ -35,6 +35,7 @@ test-clang: clang-build
 test: test-gcc test-clang
 
 bench: build
+	@cmake --build $(BUILD) -j $(JOBS) --target benches
 	@bash bench/run.sh $(BUILD)
 
 clean:

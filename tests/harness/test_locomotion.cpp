@@ -10,11 +10,14 @@ using namespace terrace;
 
 namespace {
 
+// Runs a standard scenario to its end; it must meet its own criteria.
 RunMonitor run(const char* name) {
   const Scenario s = loadScenario(std::string(TERRACE_SOURCE_DIR) + "/scenarios/" + name);
   const RobotModel model = loadRobotModel(s.robot);
   Simulation sim(s, model);
   sim.runUntil(s.duration);
+  for (const CriterionResult& c : sim.criteria())
+    EXPECT_TRUE(c.passed && c.judged) << name << ": criterion " << c.name << " " << c.detail << " (reproduce with seed=" << s.seed << ")";
   return sim.monitor();
 }
 
