@@ -23,6 +23,7 @@
 
 #include "campaign/campaign.hpp"
 #include "campaign/report.hpp"
+#include "engine/core/profiler.hpp"
 #include "logs/log_file.hpp"
 #include "logs/manifest.hpp"
 #include "replay/verify.hpp"
@@ -35,10 +36,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kBadResults = 3;  // cli/commands.hpp
-
-double nowMs() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::string casePath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "cases" / (id + ".json")).string(); }
 std::string logPath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "logs" / (id + ".mcap")).string(); }
@@ -221,7 +218,7 @@ std::vector<std::string> childArgs(const CampaignOptions& o, const std::string& 
 // and turned into result lines (their own, or timeout / error).
 class Supervisor {
  public:
-  Supervisor(const Campaign& c, const CampaignOptions& o) : c_(c), o_(o) {}
+  explicit Supervisor(const CampaignOptions& o) : o_(o) {}
   ~Supervisor() {
     for (const auto& [pid, r] : running_) {
       kill(-pid, SIGKILL);
@@ -253,7 +250,8 @@ class Supervisor {
       _exit(127);
     }
     setpgid(pid, pid);
-    running_[pid] = {&k, nowMs(), nowMs() + k.timeout_s * 1e3};
+    const double now = Profiler::nowMs();
+    running_[pid] = {&k, now, now + k.timeout_s * 1e3};
   }
 
   std::size_t running() const { return running_.size(); }
@@ -261,17 +259,17 @@ class Supervisor {
   // Waits up to `wait_ms` for cases to end; returns the ended cases' result lines.
   std::vector<std::pair<std::string, std::string>> reap(double wait_ms) {
     std::vector<std::pair<std::string, std::string>> done;
-    const double until = nowMs() + wait_ms;
+    const double until = Profiler::nowMs() + wait_ms;
     while (true) {
       int status = 0;
       const pid_t pid = waitpid(-1, &status, WNOHANG);
       if (pid > 0 && running_.count(pid)) {
         const Run r = running_[pid];
         running_.erase(pid);
-        done.emplace_back(r.k->id, finished(*r.k, status, (nowMs() - r.start) * 1e-3, false));
+        done.emplace_back(r.k->id, finished(*r.k, status, (Profiler::nowMs() - r.start) * 1e-3, false));
         continue;
       }
-      const double now = nowMs();
+      const double now = Profiler::nowMs();
       for (auto it = running_.begin(); it != running_.end();) {
         if (now < it->second.deadline) {
           ++it;
@@ -297,28 +295,28 @@ class Supervisor {
     const std::string file = casePath(o_.dir, k.id), err = stderrPath(o_.dir, k.id);
     const std::string log = fs::exists(logPath(o_.dir, k.id)) && o_.keep_logs != "none" ? logPath(o_.dir, k.id) : "";
     if (o_.keep_logs == "none") std::remove(logPath(o_.dir, k.id).c_str());
+    const std::string stderr_text = readFile(err);
     std::string line;
     if (timed_out) {
       char what[96];
       std::snprintf(what, sizeof what, "timed out after %.1f s (the case's limit)", k.timeout_s);
-      line = brokenResult(k, "timeout", what, tail(readFile(err)), log, wall_s);
+      line = brokenResult(k, "timeout", what, tail(stderr_text), log, wall_s);
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(file)) {
       line = readFile(file);
       while (!line.empty() && line.back() == '\n') line.pop_back();
-      if (idOf(line) != k.id) line = brokenResult(k, "error", "the case wrote a result that cannot be read", tail(readFile(err)), log, wall_s);
+      if (idOf(line) != k.id) line = brokenResult(k, "error", "the case wrote a result that cannot be read", tail(stderr_text), log, wall_s);
       else line = line.substr(0, line.size() - 1) + ",\"wall_time_s\":" + jsonNumber(wall_s) + "}";
     } else {
       const std::string what = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")"
                                                    : "exited with status " + std::to_string(WEXITSTATUS(status)) + " without a result";
-      line = brokenResult(k, "error", what, tail(readFile(err)), log, wall_s);
+      line = brokenResult(k, "error", what, tail(stderr_text), log, wall_s);
     }
     writeFileAtomically(file, line + "\n");
     std::error_code ec;
-    if (readFile(err).empty() || line.find("\"status\":\"error\"") == std::string::npos) fs::remove(err, ec);
+    if (stderr_text.empty() || line.find("\"status\":\"error\"") == std::string::npos) fs::remove(err, ec);
     return line;
   }
 
-  const Campaign& c_;
   const CampaignOptions& o_;
   std::map<pid_t, Run> running_;
 };
@@ -350,14 +348,14 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   rq.record = logPath(o.dir, k->id);
   RunResult r;
   // The run itself: loading, setup, the loop, the log, and tearing the simulation down.
-  const double run_start = nowMs();
+  const double run_start = Profiler::nowMs();
   try {
     r = runScenario(rq);
   } catch (const RunError& e) {
     std::cerr << "terrace campaign: " << k->id << ": " << e.what() << "\n";
     return e.exit_code;
   }
-  const double run_wall_s = (nowMs() - run_start) * 1e-3;
+  const double run_wall_s = (Profiler::nowMs() - run_start) * 1e-3;
   bool passed = r.passed;
   std::string verify;
   if (!k->golden.empty()) {
@@ -410,7 +408,7 @@ int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std
     if (k.id != id) continue;
     fs::create_directories(fs::path(o.dir) / "cases");
     fs::create_directories(fs::path(o.dir) / "logs");
-    Supervisor sup(c, o);
+    Supervisor sup(o);
     sup.start(k);
     while (sup.running() > 0) sup.reap(1e9);
     return kOk;
@@ -485,14 +483,15 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
 
   if (skipped > 0) std::cout << "campaign: " << skipped << " of " << total << " cases already have results in " << o.dir << "\n";
   const bool tty = isatty(STDOUT_FILENO);
-  Supervisor sup(c, o);
+  Supervisor sup(o);
   std::size_t next = 0, finished = 0, n_pass = 0, n_fail = 0, n_err = 0;
-  for (const std::string& l : results.lines) {
-    const auto v = parseJson(l);
-    const std::string st = v ? v->str("status") : "";
+  const auto count = [&](const std::optional<JsonValue>& v) {
+    const std::string st = v ? v->str("status") : "error";
     (st == "passed" ? n_pass : st == "failed" ? n_fail : n_err)++;
-  }
-  const double t0 = nowMs();
+    return st;
+  };
+  for (const std::string& l : results.lines) count(parseJson(l));
+  const double t0 = Profiler::nowMs();
   double last_write = t0;
   while (next < todo.size() || sup.running() > 0) {
     while (next < todo.size() && sup.running() < static_cast<std::size_t>(std::max(1, o.jobs))) sup.start(*todo[next++]);
@@ -500,19 +499,18 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
       results.add(id, line);
       ++finished;
       const auto v = parseJson(line);
-      const std::string st = v ? v->str("status") : "error";
-      (st == "passed" ? n_pass : st == "failed" ? n_fail : n_err)++;
+      const std::string st = count(v);
       if (!tty)
         std::printf("[%zu/%zu] %s %s %.1f s\n", skipped + finished, total, id.c_str(), st.c_str(), v ? v->num("wall_time_s") : 0.0);
     }
     // results.jsonl is replaced, never appended in place: a kill leaves the
     // old file or the new one (and the case files hold what it lacks).
-    if (nowMs() - last_write > 1000 || (next >= todo.size() && sup.running() == 0)) {
+    if (Profiler::nowMs() - last_write > 1000 || (next >= todo.size() && sup.running() == 0)) {
       writeResults(o.dir, results);
-      last_write = nowMs();
+      last_write = Profiler::nowMs();
     }
     if (tty) {
-      const double el = (nowMs() - t0) * 1e-3;
+      const double el = (Profiler::nowMs() - t0) * 1e-3;
       const double left = finished > 0 ? el / finished * (todo.size() - finished) : 0.0;
       std::printf("\r[campaign] %zu/%zu done · %zu passed · %zu failed · %zu error · %s elapsed · ~%s left   ", skipped + finished,
                   total, n_pass, n_fail, n_err, clock(el).c_str(), clock(left).c_str());
@@ -525,7 +523,7 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
   writeJunit(c, o.dir, results.lines);
   printTable(c, results.lines, std::cout);
   std::printf("campaign: %zu cases in %.1f s (%zu run now, -j %d); results in %s/results.jsonl, %s/junit.xml\n", total,
-              (nowMs() - t0) * 1e-3, todo.size(), o.jobs, o.dir.c_str(), o.dir.c_str());
+              (Profiler::nowMs() - t0) * 1e-3, todo.size(), o.jobs, o.dir.c_str(), o.dir.c_str());
   return allCasesPassed(results.lines) ? kOk : kFailed;
 }
 
