@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -104,60 +105,54 @@ std::vector<std::uint64_t> parseSeeds(YamlFields& f) {
   return out;
 }
 
-// variants: {NAME: {KEY: VALUE, ...}} or {NAME: {scenarios: [...], set: {KEY: VALUE}}}
-std::vector<Axis> parseVariants(const std::string& file, YamlFields& f) {
+// SECTION: {NAME: BODY, ...}, or in the long form {NAME: {scenarios: [...], BODY_KEY: BODY}};
+// `toOverrides` checks BODY (null when absent) and turns it into the axis's overrides.
+using BodyParser = std::function<void(Axis&, YamlFields& section, const YAML::Node& body, const YAML::Node& entry, const std::string& path)>;
+std::vector<Axis> parseAxes(const std::string& file, YamlFields& f, const std::string& section, const std::string& body_key,
+                            const BodyParser& toOverrides) {
   std::vector<Axis> out;
-  const YAML::Node n = f.node("variants");
-  YamlFields all(file, n, "variants");
+  const YAML::Node n = f.node(section);
+  YamlFields all(file, n, section);
   for (auto it = n.begin(); it != n.end(); ++it) {
     Axis a;
     a.name = it->first.Scalar();
-    const std::string path = "variants." + a.name;
+    const std::string path = section + "." + a.name;
     checkName(all, it->first, path, a.name);
     all.has(a.name);
     // reset(), not '=': assigning to a Node handle overwrites the document node.
-    YAML::Node set;
-    set.reset(it->second.IsNull() ? YAML::Node(YAML::NodeType::Map) : it->second);
-    if (set.IsMap() && (set["set"] || set["scenarios"])) {
-      YamlFields v(file, set, path);
-      if (v.has("scenarios")) a.only = stringList(v, "scenarios");
-      set.reset(v.has("set") ? v.node("set") : YAML::Node(YAML::NodeType::Map));
-      v.finish();
+    YAML::Node body;
+    body.reset(it->second);
+    if (body.IsMap() && (body["scenarios"] || body[body_key])) {
+      YamlFields longForm(file, body, path);
+      if (longForm.has("scenarios")) a.only = stringList(longForm, "scenarios");
+      body.reset(longForm.has(body_key) ? longForm.node(body_key) : YAML::Node());
+      longForm.finish();
     }
-    if (!set.IsMap()) all.fail(set, path, "expected a mapping of scenario keys to values, e.g. {controller.kp: 25}");
-    for (auto kv = set.begin(); kv != set.end(); ++kv)
-      a.overrides.push_back({kv->first.Scalar(), YAML::Dump(kv->second), false, file, lineOf(kv->first)});
+    toOverrides(a, all, body, it->second, path);
     out.push_back(a);
   }
   return out;
 }
 
+// variants: {NAME: {KEY: VALUE, ...}} or {NAME: {scenarios: [...], set: {KEY: VALUE}}}
+std::vector<Axis> parseVariants(const std::string& file, YamlFields& f) {
+  return parseAxes(file, f, "variants", "set", [&](Axis& a, YamlFields& all, const YAML::Node& set, const YAML::Node&, const std::string& path) {
+    if (!set || set.IsNull()) return;
+    if (!set.IsMap()) all.fail(set, path, "expected a mapping of scenario keys to values, e.g. {controller.kp: 25}");
+    for (auto kv = set.begin(); kv != set.end(); ++kv)
+      a.overrides.push_back({kv->first.Scalar(), YAML::Dump(kv->second), false, file, lineOf(kv->first)});
+  });
+}
+
 // fault_plans: {NAME: [FAULT, ...]} or {NAME: {scenarios: [...], faults: [...]}}; none = no faults.
 std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f) {
-  std::vector<Axis> out;
-  const YAML::Node n = f.node("fault_plans");
-  YamlFields all(file, n, "fault_plans");
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    Axis a;
-    a.name = it->first.Scalar();
-    const std::string path = "fault_plans." + a.name;
-    checkName(all, it->first, path, a.name);
-    all.has(a.name);
-    YAML::Node faults;
-    faults.reset(it->second);
-    if (faults.IsMap()) {
-      YamlFields p(file, faults, path);
-      if (p.has("scenarios")) a.only = stringList(p, "scenarios");
-      faults.reset(p.has("faults") ? p.node("faults") : YAML::Node(YAML::NodeType::Sequence));
-      p.finish();
-    }
-    if (faults.IsNull()) faults.reset(YAML::Node(YAML::NodeType::Sequence));
-    if (!faults.IsSequence()) all.fail(faults, path, "expected a list of faults in the scenario's fault syntax");
-    if (a.name == "none" && faults.size() > 0) all.fail(faults, path, "the plan 'none' means no faults");
-    if (faults.size() > 0) a.overrides.push_back({"faults", YAML::Dump(faults), true, file, lineOf(it->second)});
-    out.push_back(a);
-  }
-  return out;
+  return parseAxes(file, f, "fault_plans", "faults",
+                   [&](Axis& a, YamlFields& all, const YAML::Node& faults, const YAML::Node& entry, const std::string& path) {
+                     if (!faults || faults.IsNull()) return;
+                     if (!faults.IsSequence()) all.fail(faults, path, "expected a list of faults in the scenario's fault syntax");
+                     if (a.name == "none" && faults.size() > 0) all.fail(faults, path, "the plan 'none' means no faults");
+                     if (faults.size() > 0) a.overrides.push_back({"faults", YAML::Dump(faults), true, file, lineOf(entry)});
+                   });
 }
 
 std::string displayPath(const fs::path& p) { return p.lexically_normal().string(); }
