@@ -20,7 +20,8 @@ ScenarioError::ScenarioError(const std::string& f, int l, const std::string& k, 
     : std::runtime_error(f + (l > 0 ? ":" + std::to_string(l) : "") + (k.empty() ? "" : ": " + k) + ": " + what),
       file(f),
       key(k),
-      line(l) {}
+      line(l),
+      problem(what) {}
 
 namespace {
 
@@ -604,7 +605,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
       for (auto it = options.overrides.rbegin(); it != options.overrides.rend(); ++it)
         if (writtenBy(e, joinKeyPath(splitKeyPath(it->key))))
           throw ScenarioError(it->origin_file.empty() ? path : it->origin_file, it->origin_line, e.key,
-                              std::string(e.what()).substr(std::string(e.what()).rfind(": ") + 2) + " (set by " +
+                              e.problem + " (set by " +
                                   (it->append ? "appending " : "") + it->key + "=" + it->value + ")");
       throw;
     }
@@ -621,8 +622,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
         return parseDocument(path, doc);
       } catch (const ScenarioError& e) {
         if (!writtenBy(e, joinKeyPath(splitKeyPath(v.key)))) throw;
-        const std::string what = std::string(e.what()).substr(std::string(e.what()).rfind(": ") + 2);
-        throw ScenarioError(path, v.line, key, v.key + " = " + value + ": " + what);
+        throw ScenarioError(path, v.line, key, v.key + " = " + value + ": " + e.problem);
       }
     };
     for (std::size_t i = 0; i < s.variation_specs.size(); ++i) {

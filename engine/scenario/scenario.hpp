@@ -17,6 +17,7 @@ struct ScenarioError : std::runtime_error {
   ScenarioError(const std::string& file, int line, const std::string& key, const std::string& what);
   std::string file, key;
   int line;
+  std::string problem;  // `what` alone, without file, line and key
 };
 
 struct TerrainFeature {
