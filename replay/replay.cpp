@@ -69,7 +69,7 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   }
   StackTopics topics;
   try {
-    topics = findStackTopics(bus, scenario);
+    topics = declareStackInternalTopics(bus, scenario, findStackTopics(bus, scenario));
   } catch (const std::exception& e) {
     throw ReplayError(log.path() + ": " + e.what());
   }

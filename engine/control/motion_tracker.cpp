@@ -49,6 +49,9 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
     ref.foot_velocity[leg] = footVelocityWorld(params_, x, u, leg);
     ref.foot_acceleration[leg].setZero();
     ref.contact_force[leg] = u.segment<3>(su::f + 3 * leg);
+    if (policy.contact_normal_size() == 3 * kNumLegs)
+      ref.contact_normal[leg] = Eigen::Vector3d(policy.contact_normal(3 * leg), policy.contact_normal(3 * leg + 1),
+                                                policy.contact_normal(3 * leg + 2)).normalized();
   }
   ref.joint_position = x.segment<12>(sx::q);
   ref.joint_velocity = u.segment<12>(su::qd);

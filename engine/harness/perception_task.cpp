@@ -8,6 +8,9 @@
 #include "engine/estimation/state_estimator.hpp"
 
 namespace terrace {
+namespace {
+constexpr double kFootRadius = 0.03;  // [m] the estimate's feet are the foot spheres' centres
+}
 
 const std::array<MapLayer, 11> kMapLayers = {{
     {"elevation", "m, NaN = unobserved"},
@@ -147,6 +150,31 @@ foxglove::SceneUpdate planeScene(const PerceptionSnapshot& s) {
   return u;
 }
 
+TerrainMap terrainMessage(const PerceptionSnapshot& s) {
+  TerrainMap m;
+  m.set_stamp_ns(s.stamp);
+  m.set_status(s.status);
+  m.set_size(s.grid.size);
+  m.set_resolution(s.grid.resolution);
+  m.add_origin(s.grid.origin.x());
+  m.add_origin(s.grid.origin.y());
+  m.mutable_height()->Add(s.terrain.centre_height.begin(), s.terrain.centre_height.end());
+  m.mutable_obstacle_height()->Add(s.obstacle_height.begin(), s.obstacle_height.end());
+  m.mutable_sdf()->Add(s.sdf.value.begin(), s.sdf.value.end());
+  for (std::size_t i = 0; i < s.planes.planes.size(); ++i) {
+    const PlaneSegment& p = s.planes.planes[i];
+    for (const ConvexPolygon& poly : p.polygons) {
+      TerrainRegion* r = m.add_regions();
+      r->set_plane(static_cast<std::int32_t>(i));
+      for (int k = 0; k < 3; ++k) r->add_normal(p.normal[k]);
+      r->set_offset(p.offset);
+      for (const Eigen::Vector2d& v : poly.vertices) r->add_vertices(v.x()), r->add_vertices(v.y());
+    }
+  }
+  m.set_nominal_height(s.nominal_height);
+  return m;
+}
+
 std::vector<std::string> perceptionFlagNames(std::uint32_t status) {
   static const std::pair<std::uint32_t, const char*> names[] = {
       {PerceptionStatus::NO_POINTS, "no_points"},       {PerceptionStatus::INVALID_POINTS, "invalid_points"},
@@ -169,7 +197,8 @@ PerceptionTask::PerceptionTask(const RobotModel& model, const PerceptionSpec& sp
       depth_(mounts_.size()),
       points_(mounts_.size()) {}
 
-bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen::Vector2d, 4>& feet) const {
+bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen::Vector2d, 4>& feet,
+                          std::array<double, 4>& feet_z) const {
   EstimatedState from_truth;
   const EstimatedState* e = nullptr;
   if (topics_.pose_is_estimate) {
@@ -186,7 +215,10 @@ bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen
   T.linear() = Eigen::Quaterniond(e->base_orientation(0), e->base_orientation(1), e->base_orientation(2), e->base_orientation(3))
                    .normalized()
                    .toRotationMatrix();
-  for (int leg = 0; leg < 4; ++leg) feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
+  for (int leg = 0; leg < 4; ++leg) {
+    feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
+    feet_z[leg] = e->foot_position(3 * leg + 2);
+  }
   return true;
 }
 
@@ -194,7 +226,8 @@ void PerceptionTask::run(TaskContext& ctx) {
   const Bus& bus = ctx.bus();
   Eigen::Isometry3d world_T_base;
   std::array<Eigen::Vector2d, 4> feet;
-  if (!pose(bus, world_T_base, feet)) return;  // no pose yet: nothing to place points with
+  std::array<double, 4> feet_z;
+  if (!pose(bus, world_T_base, feet, feet_z)) return;  // no pose yet: nothing to place points with
 
   std::vector<CloudView> clouds;
   struct {
@@ -217,7 +250,14 @@ void PerceptionTask::run(TaskContext& ctx) {
     clouds.push_back({world_T_base * mounts_[i].base_T_camera, &points_[i]});
     ++images.used;
   }
-  const std::shared_ptr<const PerceptionSnapshot> snap = pipeline_.update(ctx.now(), world_T_base.translation().head<2>(), clouds);
+  // The footprint at the estimated feet's mean height less the foot radius.
+  Footprint fp;
+  fp.centre = world_T_base.translation().head<2>();
+  const Eigen::Vector3d heading = world_T_base.linear().col(0);
+  fp.yaw = std::atan2(heading.y(), heading.x());
+  fp.ground = 0.25 * (feet_z[0] + feet_z[1] + feet_z[2] + feet_z[3]) - kFootRadius;
+  const std::shared_ptr<const PerceptionSnapshot> snap =
+      pipeline_.update(ctx.now(), world_T_base.translation().head<2>(), clouds, &fp);
 
   const foxglove::Grid grid = mapGrid(*snap);
   const XXH128_hash_t h = XXH3_128bits(grid.data().data(), grid.data().size());
@@ -265,6 +305,7 @@ void PerceptionTask::run(TaskContext& ctx) {
   if (updates_++ % static_cast<std::uint64_t>(map_every_) == 0) ctx.publish(topics_.map, grid);
   ctx.publish(topics_.planes, planeScene(*snap));
   ctx.publish(topics_.snapshot, msg);
+  if (topics_.terrain) ctx.publish(topics_.terrain, terrainMessage(*snap));
 }
 
 void PerceptionTask::save(ArchiveWriter& out) const {

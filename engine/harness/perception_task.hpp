@@ -44,6 +44,9 @@ foxglove::Grid mapGrid(const PerceptionSnapshot& s);
 // The planes for Foxglove's 3D panel: delete everything older, then one entity
 // per plane (id "plane/<index>").
 foxglove::SceneUpdate planeScene(const PerceptionSnapshot& s);
+// What the MPC solves against (/perception/terrain): the snapshot's ground
+// heights, obstacle heights, SDF and every plane's foothold regions.
+TerrainMap terrainMessage(const PerceptionSnapshot& s);
 // Names of the set PerceptionStatus bits.
 std::vector<std::string> perceptionFlagNames(std::uint32_t status);
 
@@ -52,6 +55,7 @@ struct PerceptionTopics {
   TopicId pose = 0;            // /estimation/state or /sim/ground_truth
   bool pose_is_estimate = true;
   TopicId map = 0, planes = 0, snapshot = 0;  // outputs
+  TopicId terrain = 0;                        // the MPC's terrain (0: no MPC reads it)
 };
 
 class PerceptionTask {
@@ -64,8 +68,9 @@ class PerceptionTask {
   void load(ArchiveReader& in);
 
  private:
-  // Pose (world <- base) and foot x-y of the newest pose message; false before the first.
-  bool pose(const Bus& bus, Eigen::Isometry3d& world_T_base, std::array<Eigen::Vector2d, 4>& feet) const;
+  // Pose (world <- base) and the feet of the newest pose message; false before the first.
+  bool pose(const Bus& bus, Eigen::Isometry3d& world_T_base, std::array<Eigen::Vector2d, 4>& feet,
+            std::array<double, 4>& feet_z) const;
 
   const RobotModel& model_;
   std::vector<CameraMount> mounts_;

@@ -36,7 +36,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       world_(std::make_unique<World>(model, scenario)),
       sensors_(scenario.noise, scenario.seed),
       faults_(scenario.faults),
-      stack_(model, scenario, stack_topics_),
+      stack_(model, scenario, stack_topics_ = declareStackInternalTopics(bus_, scenario, stack_topics_)),
       watched_links_(bodyLinks(model)),
       watched_touching_(watched_links_.size(), false),
       criteria_(scenario, linkNames(model, watched_links_)) {

@@ -86,6 +86,11 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
   return t;
 }
 
+StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t) {
+  if (scenario.perception.enabled && isMpc(scenario.controller)) t.terrain = bus.declare<TerrainMap>("/perception/terrain", false);
+  return t;
+}
+
 Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopics& topics)
     : model_(model), topics_(topics), config_(scenario.controller), timing_(scenario.timing), stand_(model, holdConfig(scenario.controller)) {
   if (isMpc(config_)) {
@@ -93,7 +98,8 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     ec.initial_x = scenario.initial.base_position[0];
     ec.initial_y = scenario.initial.base_position[1];
     estimator_ = std::make_unique<StateEstimator>(model, ec);
-    planner_ = std::make_unique<MpcPlanner>(model, config_);
+    const bool perceptive = scenario.perception.enabled && scenario.perception.use_in_mpc;
+    planner_ = std::make_unique<MpcPlanner>(model, config_, perceptive ? 1.0 : 0.0);
     tracker_ = std::make_unique<MotionTracker>(model, config_, planner_->params());
   }
   if (scenario.perception.enabled) {
@@ -104,6 +110,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     pt.map = topics_.perception_map;
     pt.planes = topics_.perception_planes;
     pt.snapshot = topics_.perception_output;
+    pt.terrain = topics_.terrain;
     perception_ = std::make_unique<PerceptionTask>(model, scenario.perception, pt);
   }
 }
@@ -136,9 +143,10 @@ void Stack::run(const std::string& name, TaskContext& ctx) {
     const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
     const JointState* js = bus.latest<JointState>(topics_.joint_state);
     const BaseCommand* cmd = bus.latest<BaseCommand>(topics_.command);
+    const TerrainMap* terrain = topics_.terrain ? bus.latest<TerrainMap>(topics_.terrain) : nullptr;
     MpcPolicy policy;
     MpcStatus status;
-    if (est && js && planner_->plan(ctx.now(), *est, *js, cmd ? *cmd : BaseCommand{}, policy, status)) {
+    if (est && js && planner_->plan(ctx.now(), *est, *js, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
       if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
       ctx.publish(topics_.mpc_status, status);
     }

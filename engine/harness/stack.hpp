@@ -29,6 +29,7 @@ struct StackTopics {
   std::vector<TopicId> depth;                  // perception inputs, one per camera
   TopicId ground_truth = 0;                    // perception's pose without an estimator
   TopicId perception_map = 0, perception_planes = 0, perception_output = 0;  // perception outputs
+  TopicId terrain = 0;  // perception -> MPC, not recorded (declareStackInternalTopics)
 };
 
 // Declares the stack's topics on a bus, in the canonical order (perception's
@@ -36,6 +37,10 @@ struct StackTopics {
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario);
 // Finds them on a bus rebuilt from a log; throws std::runtime_error naming the missing one.
 StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
+// Declares the stack's unrecorded topics (after every recorded one, so a log's
+// channel ids do not depend on them) — /perception/terrain, the MPC's terrain
+// snapshot, when perception feeds an MPC — and returns `t` with their ids.
+StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t);
 
 class Stack {
  public:

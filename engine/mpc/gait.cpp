@@ -40,18 +40,28 @@ double Gait::swingProgress(int leg, double t) const {
   return (p - lift_off[leg]) / (touch_down[leg] - lift_off[leg]);
 }
 
-bool Gait::inContact(int leg, double t) const { return swingProgress(leg, t) < 0; }
-
-double SwingProfile::z(double s, double T) const {
-  const double half = 0.5 * T;  // slopes below are per unit of the half-swing
-  if (s < 0.5) return hermite(2 * s, 0.0, lift_off_velocity * half, height, 0.0);
-  return hermite(2 * s - 1, height, 0.0, 0.0, touch_down_velocity * half);
+std::vector<Gait::Window> Gait::swings(int leg, double from, double to) const {
+  std::vector<Window> out;
+  if (touch_down[leg] <= lift_off[leg]) return out;
+  for (double k = std::floor(from / cycle) - 1; k * cycle < to + cycle; ++k) {
+    const Window w{(k + lift_off[leg]) * cycle, (k + touch_down[leg]) * cycle};
+    if (w.touch_down > from && w.lift_off < to) out.push_back(w);
+  }
+  return out;
 }
 
-double SwingProfile::zdot(double s, double T) const {
+bool Gait::inContact(int leg, double t) const { return swingProgress(leg, t) < 0; }
+
+double SwingProfile::z(double s, double T, const SwingHeights& h) const {
+  const double half = 0.5 * T;  // slopes below are per unit of the half-swing
+  if (s < 0.5) return hermite(2 * s, h.lift_off, lift_off_velocity * half, h.apex, 0.0);
+  return hermite(2 * s - 1, h.apex, 0.0, h.touch_down, touch_down_velocity * half);
+}
+
+double SwingProfile::zdot(double s, double T, const SwingHeights& h) const {
   const double half = 0.5 * T;
-  if (s < 0.5) return hermiteRate(2 * s, 0.0, lift_off_velocity * half, height, 0.0) / half;
-  return hermiteRate(2 * s - 1, height, 0.0, 0.0, touch_down_velocity * half) / half;
+  if (s < 0.5) return hermiteRate(2 * s, h.lift_off, lift_off_velocity * half, h.apex, 0.0) / half;
+  return hermiteRate(2 * s - 1, h.apex, 0.0, h.touch_down, touch_down_velocity * half) / half;
 }
 
 }  // namespace terrace

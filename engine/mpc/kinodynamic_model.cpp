@@ -163,6 +163,22 @@ void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVec
   B = 0.5 * dt * (F1u + F2u + dt * F21u);
 }
 
+namespace {
+
+// World position of a point r on leg `leg` (base frame, from the COM) with
+// ∂r/∂q_leg = J, and its Jacobian: p_W + R r; ∂/∂θ_k = R (a_k × r), ∂/∂q = R J.
+Eigen::Vector3d legPointWorld(const StateVector& x, const Eigen::Matrix3d& R, int leg, const Eigen::Vector3d& r,
+                              const Eigen::Matrix3d& J, Eigen::Matrix<double, 3, kNx>& Jx) {
+  const std::array<Eigen::Vector3d, 3> axes = eulerAxes(R, x(sx::theta + 2));
+  Jx.setZero();
+  Jx.block<3, 3>(0, sx::p).setIdentity();
+  for (int k = 0; k < 3; ++k) Jx.col(sx::theta + k) = R * axes[k].cross(r);
+  Jx.block<3, 3>(0, sx::q + 3 * leg) = R * J;
+  return x.segment<3>(sx::p) + R * r;
+}
+
+}  // namespace
+
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
   const double zero[3] = {0, 0, 0};
   const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
@@ -172,13 +188,14 @@ Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, in
     return x.segment<3>(sx::p) + R * (p - m.com);
   }
   const LegKinematics t = legTerms(m, leg, x.data() + sx::q + 3 * leg, zero);
-  // p_W + R r:  ∂/∂θ_k = R (a_k × r),  ∂/∂q = R J.
-  const std::array<Eigen::Vector3d, 3> axes = eulerAxes(R, x(sx::theta + 2));
-  Jx->setZero();
-  Jx->block<3, 3>(0, sx::p).setIdentity();
-  for (int k = 0; k < 3; ++k) Jx->col(sx::theta + k) = R * axes[k].cross(t.p);
-  Jx->block<3, 3>(0, sx::q + 3 * leg) = R * t.J;
-  return x.segment<3>(sx::p) + R * t.p;
+  return legPointWorld(x, R, leg, t.p, t.J, *Jx);
+}
+
+Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
+  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
+  const KneeKinematics k = kneeKinematics(m.legs[leg], x.data() + sx::q + 3 * leg);
+  if (!Jx) return x.segment<3>(sx::p) + R * (k.p - m.com);
+  return legPointWorld(x, R, leg, k.p - m.com, k.J, *Jx);
 }
 
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,

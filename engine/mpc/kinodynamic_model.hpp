@@ -73,6 +73,8 @@ void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVec
 
 // World-frame position of foot `leg`, and its Jacobian (3 × 24) when Jx is given.
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
+// World-frame position of the knee of `leg` (KFE origin), and its Jacobian when Jx is given.
+Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
 // World-frame velocity of foot `leg`: v_W + R (ω_B × r_i + J_i q̇_i), and its
 // Jacobians (3 × 24 each) when C, D are given.
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,

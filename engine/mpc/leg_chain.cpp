@@ -25,19 +25,34 @@ LegChain legChain(const RobotModel& m, int leg) {
   return c;
 }
 
-LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd) {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d o = Eigen::Vector3d::Zero();
+namespace {
+
+// Joint axes and origins (base frame) and the last joint's frame after its rotation.
+struct ChainFrames {
   std::array<Eigen::Vector3d, kJointsPerLeg> axes, origins;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+};
+ChainFrames chainFrames(const LegChain& c, const double* q) {
+  ChainFrames f;
+  Eigen::Vector3d o = Eigen::Vector3d::Zero();
   for (int k = 0; k < kJointsPerLeg; ++k) {
-    o += R * c.origin_translation[k];
-    R = R * c.origin_rotation[k];
-    axes[k] = R * c.axis[k];
-    origins[k] = o;
-    R = R * detail::axisRotation<double>(c.axis[k], q[k]);
+    o += f.R * c.origin_translation[k];
+    f.R = f.R * c.origin_rotation[k];
+    f.axes[k] = f.R * c.axis[k];
+    f.origins[k] = o;
+    f.R = f.R * detail::axisRotation<double>(c.axis[k], q[k]);
   }
+  return f;
+}
+
+}  // namespace
+
+LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd) {
+  const ChainFrames f = chainFrames(c, q);
+  const auto& axes = f.axes;
+  const auto& origins = f.origins;
   LegKinematics t;
-  t.p = o + R * c.foot;
+  t.p = origins[kJointsPerLeg - 1] + f.R * c.foot;
   for (int k = 0; k < kJointsPerLeg; ++k) t.J.col(k) = axes[k].cross(t.p - origins[k]);
   t.Jqd = t.J * Eigen::Map<const Eigen::Vector3d>(qd);
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Σ_{k≤i} q̇_k a_k
@@ -47,6 +62,16 @@ LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd
     for (int k = i + 1; k < kJointsPerLeg; ++k) after += qd[k] * t.J.col(k);
     t.dJqd.col(i) = omega.cross(t.J.col(i)) + axes[i].cross(after);
   }
+  return t;
+}
+
+KneeKinematics kneeKinematics(const LegChain& c, const double* q) {
+  const ChainFrames f = chainFrames(c, q);
+  const auto& axes = f.axes;
+  const auto& origins = f.origins;
+  KneeKinematics t;
+  t.p = origins[kJointsPerLeg - 1];
+  for (int k = 0; k < kJointsPerLeg; ++k) t.J.col(k) = k + 1 < kJointsPerLeg ? axes[k].cross(t.p - origins[k]) : Eigen::Vector3d::Zero();
   return t;
 }
 

@@ -64,4 +64,11 @@ struct LegKinematics {
 };
 LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd);
 
+// The knee (the KFE joint's origin) in the base frame and ∂p/∂q (its KFE column is zero).
+struct KneeKinematics {
+  Eigen::Vector3d p;
+  Eigen::Matrix3d J;
+};
+KneeKinematics kneeKinematics(const LegChain& c, const double* q);
+
 }  // namespace terrace

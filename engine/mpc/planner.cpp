@@ -1,6 +1,7 @@
 #include "engine/mpc/planner.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/core/archive.hpp"
 #include "engine/mpc/arkode_rollout.hpp"
@@ -67,7 +68,8 @@ void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVect
   x = rolloutArkode(m, xi, input, span, RolloutOptions{0.0025});
 }
 
-MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings)
+MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, double perceptive_weight,
+                       const MpcSettings& settings)
     : params_(modelParams(model, standingJoints(model, kNominalHeight))),
       gait_(gaitOf(config)),
       dt_(settings.dt),
@@ -75,10 +77,11 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
         MpcSettings s = settings;
         s.friction = config.friction;
         return s;
-      }(), standingJoints(model, kNominalHeight)) {}
+      }(), standingJoints(model, kNominalHeight)),
+      perceptive_weight_(perceptive_weight) {}
 
-bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, MpcPolicy& policy,
-                      MpcStatus& status) {
+bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd,
+                      const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status) {
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
     return false;
@@ -87,7 +90,15 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   c.vy = cmd.vy();
   c.yaw_rate = cmd.yaw_rate();
   c.height = cmd.base_height();
-  const SqpStatus st = sqp_.iterate(toSeconds(t), mpcState(params_, est, joints), c, gait_);
+  if (terrain && perceptive_weight_ > 0.0 && (!terrain_ || terrain_->stamp != terrain->stamp_ns())) {
+    try {
+      terrain_ = PerceivedTerrain::fromMessage(*terrain);
+    } catch (const std::invalid_argument&) {
+      terrain_.reset();  // a malformed map: blind until a good one arrives
+    }
+  }
+  const PerceivedTerrain* view = perceptive_weight_ > 0.0 ? terrain_.get() : nullptr;
+  const SqpStatus st = sqp_.iterate(toSeconds(t), mpcState(params_, est, joints), c, gait_, view, perceptive_weight_);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);
@@ -99,6 +110,20 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_alpha(st.alpha);
   status.set_line_search_steps(static_cast<std::uint32_t>(st.line_search_steps));
   status.set_nonconverged_count(nonconverged_);
+  status.set_rejected(st.rejected);
+  status.set_head_violation(st.head_violation);
+  status.set_terrain_stamp_ns(view ? view->stamp : -1);
+  status.set_perceptive_weight(view ? perceptive_weight_ : 0.0);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const PlannedFoothold& f = sqp_.footholds()[leg];
+    if (f.time <= 0.0) continue;  // a leg that never swings
+    MpcFoothold* out = status.add_footholds();
+    out->set_leg(static_cast<std::uint32_t>(leg));
+    out->set_time(f.time);
+    for (int i = 0; i < 3; ++i) out->add_target(f.target(i));
+    out->set_region(f.region);
+    out->set_held(f.held);
+  }
   const Trajectory& tr = sqp_.solution();
   bool finite = st.qp_ok;
   for (int k = 0; finite && k < kPolicyNodes && k < static_cast<int>(tr.u.size()); ++k)
@@ -113,6 +138,9 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
     for (int i = 0; i < kNx; ++i) policy.add_state(static_cast<float>(tr.x[k](i)));
     for (int i = 0; i < kNu; ++i) policy.add_input(static_cast<float>(tr.u[k](i)));
   }
+  if (view)
+    for (const Eigen::Vector3d& nrm : sqp_.contactNormals())
+      for (int i = 0; i < 3; ++i) policy.add_contact_normal(nrm(i));
   return true;
 }
 

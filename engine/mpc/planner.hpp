@@ -3,6 +3,8 @@
 // iteration → the head of the new plan as an MpcPolicy, and its status.
 // Also the conversions between the estimator's and the MPC's state that the
 // MRT shares.
+#include <memory>
+
 #include "engine/core/time.hpp"
 #include "engine/mpc/sqp.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
@@ -24,12 +26,16 @@ void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVect
 
 class MpcPlanner {
  public:
-  MpcPlanner(const RobotModel& model, const ControllerConfig& config, const MpcSettings& settings = {});
+  // perceptive_weight: the weight of the perceptive terms when a terrain map is
+  // given (0: blind even with one).
+  MpcPlanner(const RobotModel& model, const ControllerConfig& config, double perceptive_weight = 0.0,
+             const MpcSettings& settings = {});
   // False (nothing to publish) until the estimate is usable. When the QP fails
   // the status is filled and the policy left empty (nodes = 0): not published,
-  // so the MRT keeps the last good one.
-  bool plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, MpcPolicy& policy,
-            MpcStatus& status);
+  // so the MRT keeps the last good one. `terrain`: the newest complete
+  // perception snapshot (null: none yet, or no perception).
+  bool plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, const TerrainMap* terrain,
+            MpcPolicy& policy, MpcStatus& status);
   const ModelParams& params() const { return params_; }
 
   void save(ArchiveWriter& out) const;
@@ -40,7 +46,11 @@ class MpcPlanner {
   Gait gait_;
   double dt_;
   SqpSolver sqp_;
+  double perceptive_weight_;
   std::uint64_t nonconverged_ = 0;
+  // The solver's view of the terrain message of that stamp (derived from the
+  // message, so not snapshot state: rebuilt after a load).
+  std::shared_ptr<const PerceivedTerrain> terrain_;
 };
 
 }  // namespace terrace

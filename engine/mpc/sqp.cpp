@@ -13,6 +13,7 @@ namespace {
 using Eigen::Dynamic;
 using MatX = Eigen::Matrix<double, Dynamic, Dynamic, 0, kNu, kNu>;  // ≤ 24 x 24, no heap
 using VecX = Eigen::Matrix<double, Dynamic, 1, 0, kNu, 1>;
+constexpr int kMaxEq = 16;  // equality rows of a stage: 3 per stance leg, 4 per swing leg
 
 // OCS2's relaxed log barrier for h ≥ 0 and its first two derivatives.
 struct Barrier {
@@ -22,6 +23,11 @@ Barrier relaxedLog(double h, double mu, double delta) {
   if (h > delta) return {-mu * std::log(h), -mu / h, mu / (h * h)};
   const double z = (h - 2 * delta) / delta;
   return {mu * (-std::log(delta) + 0.5 * z * z - 0.5), mu * z / delta, mu / (delta * delta)};
+}
+
+Eigen::Matrix2d yawRotation(double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return (Eigen::Matrix2d() << c, -s, s, c).finished();
 }
 
 }  // namespace
@@ -43,6 +49,52 @@ struct SqpSolver::Stage {
   VecX kff;
 };
 
+// A stage's Gauss–Newton model as the terms add to it (costs already × dt),
+// and its equalities C δx + D δu + e = 0.
+struct SqpSolver::StageModel {
+  StateVector q = StateVector::Zero();
+  StateMatrix Q = StateMatrix::Zero();
+  InputVector r = InputVector::Zero();
+  Eigen::Matrix<double, kNu, kNu> R = Eigen::Matrix<double, kNu, kNu>::Zero();
+  Eigen::Matrix<double, kMaxEq, kNx> C = Eigen::Matrix<double, kMaxEq, kNx>::Zero();
+  Eigen::Matrix<double, kMaxEq, kNu> D = Eigen::Matrix<double, kMaxEq, kNu>::Zero();
+  Eigen::Matrix<double, kMaxEq, 1> e = Eigen::Matrix<double, kMaxEq, 1>::Zero();
+  int m = 0;
+};
+
+// One swing of one leg inside the horizon, as planned this iteration.
+struct SqpSolver::Swing {
+  double lift_off = 0, touch_down = 0;  // gait times [s]
+  Eigen::Vector3d start = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero();  // foot sphere centre
+  Eigen::Vector2d pull = Eigen::Vector2d::Zero();  // the foothold the last node is pulled to (blended)
+  SwingHeights heights;                            // absolute [m]
+  const FootholdRegion* region = nullptr;          // of the stance that follows; null: none
+  int region_index = -1;                           // into this iteration's terrain regions; -1 none or held
+};
+
+struct SqpSolver::LegNode {
+  bool contact = true;
+  double progress = -1, duration = 0;  // swing
+  const Swing* swing = nullptr;        // the swing this node is in, or (stance) the one before
+  bool last_swing_node = false;        // pulled to the foothold
+  bool planned_stance = false;         // a stance after a swing inside the horizon (region barrier)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // contact normal (stance)
+};
+
+struct SqpSolver::NodePlan {
+  StateVector xr;
+  InputVector ur;
+  std::array<LegNode, kNumLegs> legs;
+};
+
+// The stage terms, in the order their values are summed. A new term is one
+// member function and one entry here.
+const SqpSolver::StageTerm SqpSolver::kStageTerms[] = {
+    &SqpSolver::trackingTerm,       &SqpSolver::jointLimitTerm,     &SqpSolver::frictionConeTerm,
+    &SqpSolver::footholdPullTerm,   &SqpSolver::footholdRegionTerm, &SqpSolver::swingClearanceTerm,
+    &SqpSolver::kneeClearanceTerm,  &SqpSolver::bodyClearanceTerm,
+};
+
 SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal)
     : model_(model), s_(settings), q_nominal_(nominal), n_(static_cast<int>(std::lround(settings.horizon / settings.dt))) {
   StateVector x = StateVector::Zero();
@@ -60,48 +112,11 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
   stages_.resize(n_);
   dx_.resize(n_ + 1);
   du_.resize(n_);
+  plan_.resize(n_ + 1);
+  normals_.fill(Eigen::Vector3d::UnitZ());
 }
 
 SqpSolver::~SqpSolver() = default;
-
-double SqpSolver::jointLimitBarriers(const StateVector& x, const InputVector& u, StateVector* q, StateMatrix* Q, InputVector* r,
-                                     Eigen::Matrix<double, kNu, kNu>* R) const {
-  double value = 0;
-  for (int i = 0; i < kNumJoints; ++i) {
-    // Position: h = q − q_min ≥ 0 and q_max − q ≥ 0 (∂h/∂q = ±1).
-    const Barrier lo = relaxedLog(x(sx::q + i) - model_.joint_lower[i], s_.joint_limit_mu, s_.joint_limit_delta);
-    const Barrier hi = relaxedLog(model_.joint_upper[i] - x(sx::q + i), s_.joint_limit_mu, s_.joint_limit_delta);
-    // Velocity: q̇_max − q̇ ≥ 0 and q̇ + q̇_max ≥ 0.
-    const double vmax = model_.joint_velocity_limit[i];
-    const Barrier vhi = relaxedLog(vmax - u(su::qd + i), s_.joint_velocity_mu, s_.joint_velocity_delta);
-    const Barrier vlo = relaxedLog(u(su::qd + i) + vmax, s_.joint_velocity_mu, s_.joint_velocity_delta);
-    value += lo.value + hi.value + vhi.value + vlo.value;
-    if (q) {
-      (*q)(sx::q + i) += s_.dt * (lo.d1 - hi.d1);
-      (*Q)(sx::q + i, sx::q + i) += s_.dt * (lo.d2 + hi.d2);
-      (*r)(su::qd + i) += s_.dt * (vlo.d1 - vhi.d1);
-      (*R)(su::qd + i, su::qd + i) += s_.dt * (vlo.d2 + vhi.d2);
-    }
-  }
-  return s_.dt * value;
-}
-
-bool SqpSolver::footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
-                               Eigen::Vector2d& target) const {
-  const double t = t0 + tau;
-  const double sp = gait.swingProgress(leg, t);
-  if (sp < 0 || !gait.inContact(leg, t + s_.dt)) return false;  // not the swing's last node
-  StateVector xr;
-  InputVector ur;
-  reference(t0, tau, x0, cmd, gait, xr, ur);
-  const double yaw = xr(sx::theta), c = std::cos(yaw), s = std::sin(yaw);
-  const Eigen::Vector3d hip = nominal_foot_[leg];
-  const double stance = (1.0 - (gait.touch_down[leg] - gait.lift_off[leg])) * gait.cycle;
-  const Eigen::Vector2d v_ref = xr.segment<2>(sx::v), v = x0.segment<2>(sx::v);
-  target = xr.segment<2>(sx::p) + Eigen::Vector2d(c * hip.x() - s * hip.y(), s * hip.x() + c * hip.y()) + 0.5 * stance * v_ref +
-           s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
-  return true;
-}
 
 void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait,
                           StateVector& xr, InputVector& ur) const {
@@ -129,6 +144,378 @@ void SqpSolver::reference(double t0, double tau, const StateVector& x0, const Mp
   for (int leg = 0; leg < kNumLegs; ++leg) stance += gait.inContact(leg, t0 + tau);
   for (int leg = 0; leg < kNumLegs; ++leg)
     if (stance > 0 && gait.inContact(leg, t0 + tau)) ur(su::f + 3 * leg + 2) = model_.mass * model_.gravity / stance;
+}
+
+Eigen::Vector2d SqpSolver::heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd,
+                                             const Gait& gait, int leg) const {
+  StateVector xr;
+  InputVector ur;
+  reference(t0, tau, x0, cmd, gait, xr, ur);
+  const Eigen::Vector2d v_ref = xr.segment<2>(sx::v), v = x0.segment<2>(sx::v);
+  return xr.segment<2>(sx::p) + yawRotation(xr(sx::theta)) * nominal_foot_[leg].head<2>() +
+         0.5 * gait.stanceDuration(leg) * v_ref + s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
+}
+
+void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait) {
+  const PerceptiveSettings& ps = s_.perceptive;
+  const bool perceptive = terrain_ && w_ > 0.0;
+  const double horizon = n_ * s_.dt;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegMemory& mem = legs_[leg];
+    const Eigen::Vector3d foot = footPositionWorld(model_, x0, leg);
+    // Lift-off and touch-down as they happen on the gait clock.
+    const bool swinging = !gait.inContact(leg, t0);
+    if (swinging && !mem.swinging) {
+      mem.lift_off = foot;
+      mem.has_region = mem.has_planned;  // the region chosen before lift-off is held
+      mem.region = mem.planned;
+      mem.has_planned = false;
+    }
+    mem.swinging = swinging;
+    if (!perceptive) mem.has_region = mem.has_planned = false;
+
+    std::vector<Swing>& out = swings_[leg];
+    out.clear();
+    for (const Gait::Window& w : gait.swings(leg, t0, t0 + horizon)) {
+      Swing sw;
+      sw.lift_off = w.lift_off;
+      sw.touch_down = w.touch_down;
+      const bool current = w.lift_off <= t0;
+      sw.start = current ? mem.lift_off : out.empty() ? foot : out.back().target;
+      // The heuristic foothold at the swing's last node (inside the horizon).
+      const double tau_last = std::clamp(std::ceil((w.touch_down - t0) / s_.dt - 1e-9) - 1.0, 0.0, n_ - 1.0) * s_.dt;
+      const Eigen::Vector2d heuristic = heuristicFoothold(t0, tau_last, x0, cmd, gait, leg);
+      sw.pull = heuristic;
+      sw.target << heuristic, sw.start.z();
+      sw.heights = {sw.start.z(), sw.start.z() + s_.swing.height, sw.start.z()};
+      if (perceptive) {
+        // The region: held for the swing in progress, else chosen now (for the
+        // next swing of a leg in stance, remembered as the planned one).
+        // (A swing in progress without one — no map before lift-off — chooses
+        // now and holds that.)
+        const FootholdRegion* region = nullptr;
+        if (current && mem.has_region) {
+          region = &mem.region;
+        } else {
+          const Eigen::Vector3d hip(heuristic.x(), heuristic.y(), x0(sx::p + 2));  // hip height ≈ the COM's
+          const FootholdChoice choice = terrain_->chooseFoothold(heuristic, hip, ps.selection);
+          if (choice.region >= 0) {
+            region = &terrain_->regions[static_cast<std::size_t>(choice.region)];
+            sw.region_index = choice.region;
+            if (current) {
+              mem.region = *region;
+              mem.has_region = true;
+              region = &mem.region;
+            } else if (out.empty() && !swinging) {
+              mem.planned = *region;
+              mem.has_planned = true;
+            }
+          }
+        }
+        const Eigen::Vector2d xy = region ? region->polygon.project(heuristic) : heuristic;
+        const double ground = region ? region->heightAt(xy) : terrain_->groundHeight(xy);
+        const double nz = region ? region->normal.z() : 1.0;
+        sw.region = region;
+        sw.pull = heuristic + w_ * (xy - heuristic);
+        sw.target << xy, ground + ps.foot_radius / nz;
+        const double high = std::max(sw.start.z(), sw.target.z());
+        const double obstacle = terrain_->maxHeightAlong(sw.start.head<2>(), xy) + ps.foot_radius + ps.swing_clearance;
+        sw.heights = {sw.start.z(), std::min(std::max(high + s_.swing.height, obstacle), high + ps.max_swing_height),
+                      sw.target.z()};
+      }
+      out.push_back(sw);
+    }
+    PlannedFoothold& f = footholds_[leg];
+    f = PlannedFoothold{};
+    if (!out.empty()) {
+      const Swing& next = out.front().touch_down > t0 ? out.front() : out.back();
+      f.time = next.touch_down;
+      f.target = next.target;
+      f.held = next.lift_off <= t0 && next.region;
+      f.region = next.region_index;
+    }
+  }
+}
+
+void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait) {
+  planSwings(t0, x0, cmd, gait);
+  const bool perceptive = terrain_ && w_ > 0.0;
+  for (int k = 0; k <= n_; ++k) {
+    NodePlan& node = plan_[k];
+    const double tau = k * s_.dt, t = t0 + tau;
+    reference(t0, tau, x0, cmd, gait, node.xr, node.ur);
+    if (perceptive) {
+      // Body height and pitch from the terrain under the nominal feet of the
+      // reference pose, each foot averaged over ±10 cm along the heading (so a
+      // step edge ramps the reference in over 20 cm of travel).
+      const Eigen::Matrix2d Rz = yawRotation(node.xr(sx::theta));
+      const Eigen::Vector2d base = node.xr.segment<2>(sx::p), ahead = Rz.col(0);
+      double front = 0, hind = 0;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const Eigen::Vector2d xy = base + Rz * nominal_foot_[leg].head<2>();
+        double h = 0;
+        for (const double d : {-0.1, 0.0, 0.1}) h += terrain_->groundHeight(xy + d * ahead) / 3.0;
+        (nominal_foot_[leg].x() > 0 ? front : hind) += 0.5 * h;
+      }
+      const double length = nominal_foot_[0].x() - nominal_foot_[2].x();
+      node.xr(sx::p + 2) += w_ * 0.5 * (front + hind);
+      node.xr(sx::theta + 1) = w_ * -std::atan2(front - hind, length);
+    }
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegNode& l = node.legs[leg];
+      l = LegNode{};
+      l.contact = gait.inContact(leg, t);
+      // The swing this node is in (nearest by mid-time), or the last one before it.
+      const Swing* in = nullptr;
+      const Swing* before = nullptr;
+      for (const Swing& sw : swings_[leg]) {
+        if (sw.touch_down <= t) before = &sw;
+        if (!in || std::fabs(t - 0.5 * (sw.lift_off + sw.touch_down)) < std::fabs(t - 0.5 * (in->lift_off + in->touch_down))) in = &sw;
+      }
+      if (!l.contact) {
+        l.swing = in;
+        l.progress = gait.swingProgress(leg, t);
+        l.duration = gait.swingDuration(leg);
+        l.last_swing_node = k < n_ && gait.inContact(leg, t + s_.dt);
+        continue;
+      }
+      l.swing = before;
+      l.planned_stance = before && before->touch_down > t0;
+      if (!perceptive) continue;
+      const FootholdRegion* region = l.planned_stance ? before->region : legs_[leg].has_region ? &legs_[leg].region : nullptr;
+      if (region) l.normal = (Eigen::Vector3d::UnitZ() + w_ * (region->normal - Eigen::Vector3d::UnitZ())).normalized();
+    }
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // The normal of the stance the leg is in now, or (swinging) of the next one.
+    normals_[leg] = plan_[0].legs[leg].normal;
+    if (!plan_[0].legs[leg].contact)
+      for (int k = 1; k <= n_; ++k)
+        if (plan_[k].legs[leg].contact) {
+          normals_[leg] = plan_[k].legs[leg].normal;
+          break;
+        }
+  }
+}
+
+double SqpSolver::trackingTerm(const NodePlan& p, const StateVector& x, const InputVector& u, StageModel* lq) const {
+  const StateVector dx = x - p.xr;
+  const InputVector du = u - p.ur;
+  if (lq) {
+    lq->Q.diagonal() += s_.dt * wq_;
+    lq->q += s_.dt * wq_.cwiseProduct(dx);
+    lq->R.diagonal() += s_.dt * wr_;
+    lq->r += s_.dt * wr_.cwiseProduct(du);
+  }
+  return 0.5 * s_.dt * (wq_.cwiseProduct(dx.cwiseAbs2()).sum() + wr_.cwiseProduct(du.cwiseAbs2()).sum());
+}
+
+double SqpSolver::jointLimitTerm(const NodePlan&, const StateVector& x, const InputVector& u, StageModel* lq) const {
+  double value = 0;
+  for (int i = 0; i < kNumJoints; ++i) {
+    // Position: h = q − q_min ≥ 0 and q_max − q ≥ 0 (∂h/∂q = ±1).
+    const Barrier lo = relaxedLog(x(sx::q + i) - model_.joint_lower[i], s_.joint_limit_mu, s_.joint_limit_delta);
+    const Barrier hi = relaxedLog(model_.joint_upper[i] - x(sx::q + i), s_.joint_limit_mu, s_.joint_limit_delta);
+    // Velocity: q̇_max − q̇ ≥ 0 and q̇ + q̇_max ≥ 0.
+    const double vmax = model_.joint_velocity_limit[i];
+    const Barrier vhi = relaxedLog(vmax - u(su::qd + i), s_.joint_velocity_mu, s_.joint_velocity_delta);
+    const Barrier vlo = relaxedLog(u(su::qd + i) + vmax, s_.joint_velocity_mu, s_.joint_velocity_delta);
+    value += lo.value + hi.value + vhi.value + vlo.value;
+    if (lq) {
+      lq->q(sx::q + i) += s_.dt * (lo.d1 - hi.d1);
+      lq->Q(sx::q + i, sx::q + i) += s_.dt * (lo.d2 + hi.d2);
+      lq->r(su::qd + i) += s_.dt * (vlo.d1 - vhi.d1);
+      lq->R(su::qd + i, su::qd + i) += s_.dt * (vlo.d2 + vhi.d2);
+    }
+  }
+  return s_.dt * value;
+}
+
+double SqpSolver::frictionConeTerm(const NodePlan& p, const StateVector&, const InputVector& u, StageModel* lq) const {
+  // h = μ f·n − sqrt(‖f_t‖² + ε²) ≥ 0 with f_t = f − (f·n) n;  ∂h/∂f = μ n − f_t / sqrt(…).
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = p.legs[leg];
+    if (!l.contact) continue;
+    const Eigen::Vector3d f = u.segment<3>(su::f + 3 * leg);
+    const double fn = f.dot(l.normal);
+    const Eigen::Vector3d ft = f - fn * l.normal;
+    const double n = std::sqrt(ft.squaredNorm() + s_.cone_eps * s_.cone_eps);
+    const Barrier bar = relaxedLog(s_.friction * fn - n, s_.barrier_mu, s_.barrier_delta);
+    value += bar.value;
+    if (lq) {
+      const Eigen::Vector3d dh = s_.friction * l.normal - ft / n;
+      lq->r.segment<3>(su::f + 3 * leg) += s_.dt * bar.d1 * dh;
+      lq->R.block<3, 3>(su::f + 3 * leg, su::f + 3 * leg) += s_.dt * bar.d2 * dh * dh.transpose();
+    }
+  }
+  return s_.dt * value;
+}
+
+double SqpSolver::footholdPullTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // At a swing's last node: ½ w ‖p_xy − target‖² (not × dt: a point cost).
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = p.legs[leg];
+    if (!l.last_swing_node || !l.swing) continue;
+    Eigen::Matrix<double, 3, kNx> Jp;
+    const Eigen::Vector2d res = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).head<2>() - l.swing->pull;
+    value += 0.5 * s_.w_foothold * res.squaredNorm();
+    if (lq) {
+      lq->Q += s_.w_foothold * Jp.topRows<2>().transpose() * Jp.topRows<2>();
+      lq->q += s_.w_foothold * Jp.topRows<2>().transpose() * res;
+    }
+  }
+  return value;
+}
+
+double SqpSolver::footholdRegionTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // Every node of a planned stance: Σ_rows B(a_i·p_xy + b_i), a relaxed barrier per polygon edge.
+  if (!(w_ > 0.0)) return 0.0;
+  const PerceptiveSettings& ps = s_.perceptive;
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = p.legs[leg];
+    if (!l.contact || !l.planned_stance || !l.swing->region) continue;
+    const ConvexPolygon& poly = l.swing->region->polygon;
+    Eigen::Matrix<double, 3, kNx> Jp;
+    const Eigen::Vector2d xy = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).head<2>();
+    for (Eigen::Index i = 0; i < poly.A.rows(); ++i) {
+      const Eigen::Vector2d a = poly.A.row(i).transpose();
+      const Barrier bar = relaxedLog(a.dot(xy) + poly.b(i), ps.foothold_mu, ps.foothold_delta);
+      value += bar.value;
+      if (lq) {
+        const Eigen::Matrix<double, 1, kNx> g = a.transpose() * Jp.topRows<2>();
+        lq->q += s_.dt * w_ * bar.d1 * g.transpose();
+        lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+      }
+    }
+  }
+  return s_.dt * w_ * value;
+}
+
+double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // Swing feet: B(clearance(p_foot) − r_foot − margin(s)), margin a bump from the ends to mid-swing.
+  if (!(w_ > 0.0) || !terrain_) return 0.0;
+  const PerceptiveSettings& ps = s_.perceptive;
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = p.legs[leg];
+    if (l.contact) continue;
+    Eigen::Matrix<double, 3, kNx> Jp;
+    Eigen::Vector3d grad;
+    const double c = terrain_->clearance(footPositionWorld(model_, x, leg, lq ? &Jp : nullptr), lq ? &grad : nullptr);
+    const double bump = 4.0 * l.progress * (1.0 - l.progress);
+    const double margin = ps.swing_margin_end + (ps.swing_margin_mid - ps.swing_margin_end) * bump;
+    const Barrier bar = relaxedLog(c - ps.foot_radius - margin, ps.sdf_mu, ps.sdf_delta);
+    value += bar.value;
+    if (lq) {
+      const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jp;
+      lq->q += s_.dt * w_ * bar.d1 * g.transpose();
+      lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+    }
+  }
+  return s_.dt * w_ * value;
+}
+
+double SqpSolver::kneeClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // Every knee, every node: B(clearance(p_knee) − r_knee).
+  if (!(w_ > 0.0) || !terrain_) return 0.0;
+  const PerceptiveSettings& ps = s_.perceptive;
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Eigen::Matrix<double, 3, kNx> Jk;
+    Eigen::Vector3d grad;
+    const double c = terrain_->clearance(kneePositionWorld(model_, x, leg, lq ? &Jk : nullptr), lq ? &grad : nullptr);
+    const Barrier bar = relaxedLog(c - ps.knee_radius, ps.sdf_mu, ps.sdf_delta);
+    value += bar.value;
+    if (lq) {
+      const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jk;
+      lq->q += s_.dt * w_ * bar.d1 * g.transpose();
+      lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+    }
+  }
+  return s_.dt * w_ * value;
+}
+
+double SqpSolver::bodyClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // Trunk underside points b (base frame, yaw only): w_b max(0, d − clearance(p))², p = c + R_z(ψ)(b − com).
+  if (!(w_ > 0.0) || !terrain_) return 0.0;
+  const PerceptiveSettings& ps = s_.perceptive;
+  const double yaw = x(sx::theta), c = std::cos(yaw), s = std::sin(yaw);
+  double value = 0;
+  for (const double bx : ps.body_points_x) {
+    const Eigen::Vector3d r = Eigen::Vector3d(bx, 0.0, ps.body_points_z) - model_.com;
+    const Eigen::Vector3d p = x.segment<3>(sx::p) + Eigen::Vector3d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
+    Eigen::Vector3d grad;
+    const double gap = ps.body_clearance - terrain_->clearance(p, lq ? &grad : nullptr);
+    if (gap <= 0.0) continue;
+    value += gap * gap;
+    if (lq) {
+      Eigen::Matrix<double, 1, kNx> g = Eigen::Matrix<double, 1, kNx>::Zero();  // ∂clearance/∂x
+      g.segment<3>(sx::p) = grad.transpose();
+      g(sx::theta) = grad.x() * (-s * r.x() - c * r.y()) + grad.y() * (c * r.x() - s * r.y());
+      lq->q += s_.dt * w_ * ps.w_body_clearance * 2.0 * -gap * g.transpose();
+      lq->Q += s_.dt * w_ * ps.w_body_clearance * 2.0 * g.transpose() * g;
+    }
+  }
+  return s_.dt * w_ * ps.w_body_clearance * value;
+}
+
+double SqpSolver::terminalCost(const StateVector& dx) const {
+  return 0.5 * s_.terminal_scale * wq_.cwiseProduct(dx.cwiseAbs2()).sum();
+}
+
+double SqpSolver::stageCost(int k, const StateVector& x, const InputVector& u, StageModel* lq) const {
+  double cost = 0;
+  for (const StageTerm term : kStageTerms) cost += (this->*term)(plan_[k], x, u, lq);
+  return cost;
+}
+
+double SqpSolver::stageEqualities(int k, const StateVector& x, const InputVector& u, StageModel* lq) const {
+  // Stance: v_foot = 0. Swing: f = 0 and v_z = ż_blind + w (ż_terrain + k (z_terrain − z_foot) − ż_blind).
+  const PerceptiveSettings& ps = s_.perceptive;
+  double violation = 0;
+  int m = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = plan_[k].legs[leg];
+    Eigen::Matrix<double, 3, kNx> Cl;
+    Eigen::Matrix<double, 3, kNu> Dl;
+    const Eigen::Vector3d v = footVelocityWorld(model_, x, u, leg, lq ? &Cl : nullptr, lq ? &Dl : nullptr);
+    if (l.contact) {
+      violation += v.lpNorm<1>();
+      if (lq) {
+        lq->C.middleRows<3>(m) = Cl;
+        lq->D.middleRows<3>(m) = Dl;
+        lq->e.segment<3>(m) = v;
+      }
+      m += 3;
+      continue;
+    }
+    const Eigen::Vector3d f = u.segment<3>(su::f + 3 * leg);
+    double target = s_.swing.zdot(l.progress, l.duration);
+    Eigen::Matrix<double, 3, kNx> Jp;
+    const bool terrain_swing = w_ > 0.0 && terrain_ && l.swing;
+    if (terrain_swing) {
+      const double z_ref = s_.swing.z(l.progress, l.duration, l.swing->heights);
+      const double zdot_ref = s_.swing.zdot(l.progress, l.duration, l.swing->heights);
+      const double z = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).z();
+      target += w_ * (zdot_ref + ps.swing_gain * (z_ref - z) - target);
+    }
+    const double ez = v.z() - target;
+    violation += f.lpNorm<1>() + std::fabs(ez);
+    if (lq) {
+      for (int i = 0; i < 3; ++i) lq->D(m + i, su::f + 3 * leg + i) = 1.0;
+      lq->e.segment<3>(m) = f;
+      lq->C.row(m + 3) = Cl.row(2);
+      if (terrain_swing) lq->C.row(m + 3) += w_ * ps.swing_gain * Jp.row(2);
+      lq->D.row(m + 3) = Dl.row(2);
+      lq->e(m + 3) = ez;
+    }
+    m += 4;
+  }
+  if (lq) lq->m = m;
+  return violation;
 }
 
 void SqpSolver::initialise(double t0, const StateVector& x, const Gait& gait) {
@@ -159,50 +546,27 @@ void SqpSolver::shift(double t0) {
   traj_.t0 = t0;
 }
 
-double SqpSolver::trackingCost(const StateVector& dx, const InputVector& du) const {
-  return 0.5 * s_.dt * (wq_.cwiseProduct(dx.cwiseAbs2()).sum() + wr_.cwiseProduct(du.cwiseAbs2()).sum());
-}
-
-double SqpSolver::terminalCost(const StateVector& dx) const {
-  return 0.5 * s_.terminal_scale * wq_.cwiseProduct(dx.cwiseAbs2()).sum();
-}
-
-double SqpSolver::evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
-                           double& eq) const {
+double SqpSolver::evaluate(const Trajectory& tr, double& defect, double& eq, double* head) const {
   double cost = 0;
   defect = 0;
   eq = 0;
-  StateVector xr, xn;
-  InputVector ur;
+  if (head) *head = 0;
+  StateVector xn;
   for (int k = 0; k < n_; ++k) {
-    const double tau = k * s_.dt, t = tr.t0 + tau;
-    reference(tr.t0, tau, x0, cmd, gait, xr, ur);
-    cost += trackingCost(tr.x[k] - xr, tr.u[k] - ur);
-    cost += jointLimitBarriers(tr.x[k], tr.u[k], nullptr, nullptr, nullptr, nullptr);
+    cost += stageCost(k, tr.x[k], tr.u[k], nullptr);
     rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
-    defect += (xn - tr.x[k + 1]).lpNorm<1>();
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Eigen::Vector3d f = tr.u[k].segment<3>(su::f + 3 * leg);
-      if (gait.inContact(leg, t)) {
-        eq += footVelocityWorld(model_, tr.x[k], tr.u[k], leg).lpNorm<1>();
-        const double h = s_.friction * f.z() - std::sqrt(f.x() * f.x() + f.y() * f.y() + s_.cone_eps * s_.cone_eps);
-        cost += s_.dt * relaxedLog(h, s_.barrier_mu, s_.barrier_delta).value;
-      } else {
-        const double sp = gait.swingProgress(leg, t);
-        Eigen::Vector2d target;
-        if (footholdTarget(tr.t0, tau, x0, cmd, gait, leg, target))
-          cost += 0.5 * s_.w_foothold * (footPositionWorld(model_, tr.x[k], leg).head<2>() - target).squaredNorm();
-        eq += f.lpNorm<1>();
-        eq += std::fabs(footVelocityWorld(model_, tr.x[k], tr.u[k], leg).z() - s_.swing.zdot(sp, gait.swingDuration(leg)));
-      }
-    }
+    const double d = (xn - tr.x[k + 1]).lpNorm<1>();
+    const double e = stageEqualities(k, tr.x[k], tr.u[k], nullptr);
+    defect += d;
+    eq += e;
+    if (head && k < s_.head_nodes) *head += d + e;
   }
-  reference(tr.t0, n_ * s_.dt, x0, cmd, gait, xr, ur);
-  cost += terminalCost(tr.x[n_] - xr);
+  cost += terminalCost(tr.x[n_] - plan_[n_].xr);
   return cost;
 }
 
-SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait) {
+SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait,
+                             const PerceivedTerrain* terrain, double perceptive_weight) {
   if (!initialised_) initialise(t0, x_measured, gait);
   else shift(t0);
   // The estimate's yaw lives in (−π, π]; the plan's is continuous. Unwrap the
@@ -210,104 +574,66 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   StateVector x0 = x_measured;
   x0(sx::theta) += 2 * M_PI * std::round((traj_.x[0](sx::theta) - x0(sx::theta)) / (2 * M_PI));
   traj_.x[0] = x0;  // the initial condition holds exactly; δx_0 = 0
+  terrain_ = terrain;
+  w_ = terrain ? std::clamp(perceptive_weight, 0.0, 1.0) : 0.0;
+  planNodes(t0, x0, cmd, gait);
 
-  const StateVector& wq = wq_;
-  const InputVector& wr = wr_;
   std::vector<Stage>& st = stages_;
-  StateVector xr, xn;
-  InputVector ur;
   // The merit of the current iterate, from the same evaluations as the linearisation.
   double cost0 = 0, defect0 = 0, eq0 = 0;
   for (int k = 0; k < n_; ++k) {
     Stage& g = st[k];
-    const double tau = k * s_.dt, t = t0 + tau;
     const StateVector& x = traj_.x[k];
     const InputVector& u = traj_.u[k];
     StateMatrix A;
     InputMatrix B;
+    StateVector xn;
     rk2Linearization(model_, x, u, s_.dt, xn, A, B);
     const StateVector defect = xn - traj_.x[k + 1];
     defect0 += defect.lpNorm<1>();
-    reference(t0, tau, x0, cmd, gait, xr, ur);
-    cost0 += trackingCost(x - xr, u - ur);
+    StageModel lq;
+    cost0 += stageCost(k, x, u, &lq);
+    eq0 += stageEqualities(k, x, u, &lq);
+    const int m = lq.m;
 
-    // Quadratic cost model (Gauss–Newton), per unit time × dt.
-    StateMatrix Q = (s_.dt * wq).asDiagonal();
-    StateVector q = s_.dt * wq.cwiseProduct(x - xr);
-    Eigen::Matrix<double, kNu, kNu> R = (s_.dt * wr).asDiagonal();
-    InputVector r = s_.dt * wr.cwiseProduct(u - ur);
-    cost0 += jointLimitBarriers(x, u, &q, &Q, &r, &R);
-
-    // Equalities C δx + D δu + e = 0 and the friction barrier, leg by leg.
-    Eigen::Matrix<double, 16, kNx> C = Eigen::Matrix<double, 16, kNx>::Zero();
-    Eigen::Matrix<double, 16, kNu> D = Eigen::Matrix<double, 16, kNu>::Zero();
-    Eigen::Matrix<double, 16, 1> e = Eigen::Matrix<double, 16, 1>::Zero();
-    int m = 0;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      Eigen::Matrix<double, 3, kNx> Cl;
-      Eigen::Matrix<double, 3, kNu> Dl;
-      const Eigen::Vector3d v = footVelocityWorld(model_, x, u, leg, &Cl, &Dl);
-      const Eigen::Vector3d f = u.segment<3>(su::f + 3 * leg);
-      if (gait.inContact(leg, t)) {
-        C.middleRows<3>(m) = Cl;
-        D.middleRows<3>(m) = Dl;
-        e.segment<3>(m) = v;
-        eq0 += v.lpNorm<1>();
-        m += 3;
-        const double n = std::sqrt(f.x() * f.x() + f.y() * f.y() + s_.cone_eps * s_.cone_eps);
-        const double h = s_.friction * f.z() - n;
-        const Eigen::Vector3d dh(-f.x() / n, -f.y() / n, s_.friction);
-        const Barrier bar = relaxedLog(h, s_.barrier_mu, s_.barrier_delta);
-        cost0 += s_.dt * bar.value;
-        r.segment<3>(su::f + 3 * leg) += s_.dt * bar.d1 * dh;
-        R.block<3, 3>(su::f + 3 * leg, su::f + 3 * leg) += s_.dt * bar.d2 * dh * dh.transpose();
-      } else {
-        for (int i = 0; i < 3; ++i) D(m + i, su::f + 3 * leg + i) = 1.0;
-        e.segment<3>(m) = f;
-        m += 3;
-        Eigen::Vector2d target;
-        if (footholdTarget(t0, tau, x0, cmd, gait, leg, target)) {
-          Eigen::Matrix<double, 3, kNx> Jp;
-          const Eigen::Vector2d res = footPositionWorld(model_, x, leg, &Jp).head<2>() - target;
-          Q += s_.w_foothold * Jp.topRows<2>().transpose() * Jp.topRows<2>();
-          q += s_.w_foothold * Jp.topRows<2>().transpose() * res;
-          cost0 += 0.5 * s_.w_foothold * res.squaredNorm();
-        }
-        const double sp = gait.swingProgress(leg, t);
-        C.row(m) = Cl.row(2);
-        D.row(m) = Dl.row(2);
-        e(m) = v.z() - s_.swing.zdot(sp, gait.swingDuration(leg));
-        eq0 += f.lpNorm<1>() + std::fabs(e(m));
-        ++m;
-      }
-    }
-    // Projection: D = [R_qr 0] Qᵀ over Dᵀ's QR; δu = −Q1 R⁻ᵀ (C δx + e) + Q2 ũ.
-    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, 16> Dt = D.topRows(m).transpose();
-    Eigen::HouseholderQR<Eigen::Matrix<double, kNu, Dynamic, 0, kNu, 16>> qr(Dt);
+    // Projection with a rank-revealing QR of Dᵀ = Q R Πᵀ: the first r pivoted
+    // rows of D are independent, D_Π = R₁ᵀ Q₁ᵀ on them, and
+    // δu = −Q₁ R₁⁻ᵀ (Πᵀ (C δx + e))₁..r + Q₂ ũ. Rows beyond the rank are dropped.
+    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq> Dt = lq.D.topRows(m).transpose();
+    Eigen::ColPivHouseholderQR<Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq>> qr(Dt);
+    qr.setThreshold(1e-9);
+    const int rank = static_cast<int>(qr.rank());
     const Eigen::Matrix<double, kNu, kNu> Qf = qr.householderQ();
-    const auto Rqr = qr.matrixQR().topRows(m).template triangularView<Eigen::Upper>();
-    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, 16> Q1 = Qf.leftCols(m);
-    // Dpinv = Q1 R⁻ᵀ  (24 x m)
-    Eigen::Matrix<double, Dynamic, kNu, 0, 16, kNu> RtInvQ1t = Rqr.transpose().solve(Q1.transpose());
-    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, 16> Dpinv = RtInvQ1t.transpose();
-    g.Px_full = -Dpinv * C.topRows(m);
-    g.p0 = -Dpinv * e.head(m);
-    g.Pu = Qf.rightCols(kNu - m);
+    const Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxEq, kMaxEq> R1 =
+        qr.matrixR().topLeftCorner(rank, rank).template triangularView<Eigen::Upper>();
+    Eigen::Matrix<double, Dynamic, kNx, 0, kMaxEq, kNx> Cp(rank, kNx);
+    Eigen::Matrix<double, Dynamic, 1, 0, kMaxEq, 1> ep(rank);
+    for (int i = 0; i < rank; ++i) {
+      const int row = qr.colsPermutation().indices()(i);
+      Cp.row(i) = lq.C.row(row);
+      ep(i) = lq.e(row);
+    }
+    // Dpinv = Q₁ R₁⁻ᵀ = (R₁⁻¹ Q₁ᵀ)ᵀ  (24 x r), so that D_Π,1..r Dpinv = R₁ᵀ Q₁ᵀ Q₁ R₁⁻ᵀ = I.
+    const Eigen::Matrix<double, Dynamic, kNu, 0, kMaxEq, kNu> RinvQ1t =
+        R1.template triangularView<Eigen::Upper>().solve(Qf.leftCols(rank).transpose());
+    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq> Dpinv = RinvQ1t.transpose();
+    g.Px_full = -Dpinv * Cp;
+    g.p0 = -Dpinv * ep;
+    g.Pu = Qf.rightCols(kNu - rank);
 
     g.A = A + B * g.Px_full;
     g.B = B * g.Pu;
     g.b = defect + B * g.p0;
-    const InputVector Rp0r = R * g.p0 + r;
-    g.Q = Q + g.Px_full.transpose() * R * g.Px_full;
-    g.S = g.Pu.transpose() * R * g.Px_full;
-    g.R = g.Pu.transpose() * R * g.Pu;
-    g.q = q + g.Px_full.transpose() * Rp0r;
+    const InputVector Rp0r = lq.R * g.p0 + lq.r;
+    g.Q = lq.Q + g.Px_full.transpose() * lq.R * g.Px_full;
+    g.S = g.Pu.transpose() * lq.R * g.Px_full;
+    g.R = g.Pu.transpose() * lq.R * g.Pu;
+    g.q = lq.q + g.Px_full.transpose() * Rp0r;
     g.r = g.Pu.transpose() * Rp0r;
   }
-  reference(t0, n_ * s_.dt, x0, cmd, gait, xr, ur);
-  cost0 += terminalCost(traj_.x[n_] - xr);
-  StateMatrix P = (s_.terminal_scale * wq).asDiagonal();
-  StateVector sv = s_.terminal_scale * wq.cwiseProduct(traj_.x[n_] - xr);
+  cost0 += terminalCost(traj_.x[n_] - plan_[n_].xr);
+  StateMatrix P = (s_.terminal_scale * wq_).asDiagonal();
+  StateVector sv = s_.terminal_scale * wq_.cwiseProduct(traj_.x[n_] - plan_[n_].xr);
 
   // Riccati backward pass.
   SqpStatus status;
@@ -345,7 +671,11 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     status.step_norm = std::max(status.step_norm, du[k].lpNorm<Eigen::Infinity>());
   }
 
-  // Backtracking line search on the ℓ1 merit function.
+  // Backtracking line search on the ℓ1 merit function. Sufficient decrease is
+  // measured on the infeasibility the step removes (the ℓ1 merit's directional
+  // derivative has that term; near a feasible optimum any decrease is accepted
+  // rather than a relative one that cannot happen). No trial down to α's floor
+  // lowering the merit: the step is rejected and the current iterate kept.
   const double merit0 = cost0 + s_.merit_penalty * (defect0 + eq0);
   Trajectory& trial = trial_;
   trial = traj_;
@@ -353,21 +683,27 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   for (;; alpha *= 0.5, ++status.line_search_steps) {
     for (int k = 0; k <= n_; ++k) trial.x[k] = traj_.x[k] + alpha * dx[k];
     for (int k = 0; k < n_; ++k) trial.u[k] = traj_.u[k] + alpha * du[k];
-    double dt, et;
-    const double ct = evaluate(trial, x0, cmd, gait, dt, et);
+    double dt, et, head;
+    const double ct = evaluate(trial, dt, et, &head);
     const double merit = ct + s_.merit_penalty * (dt + et);
-    // Sufficient decrease measured on the infeasibility the step removes (the
-    // ℓ1 merit's directional derivative has that term; near a feasible optimum
-    // any decrease is accepted rather than a relative one that cannot happen).
-    if (merit <= merit0 - s_.armijo * alpha * s_.merit_penalty * (defect0 + eq0) || alpha <= s_.alpha_min) {
-      status.cost = ct, status.defect = dt, status.eq_violation = et, status.merit = merit;
+    if (merit <= merit0 - s_.armijo * alpha * s_.merit_penalty * (defect0 + eq0)) {
+      status.cost = ct, status.defect = dt, status.eq_violation = et, status.merit = merit, status.head_violation = head;
+      status.alpha = alpha;
+      traj_ = trial;
+      break;
+    }
+    if (alpha <= s_.alpha_min) {
+      status.rejected = true;
+      status.alpha = 0.0;
+      double dk, ek, head_k;
+      status.cost = evaluate(traj_, dk, ek, &head_k);
+      status.defect = dk, status.eq_violation = ek, status.head_violation = head_k;
+      status.merit = merit0;
       break;
     }
   }
-  status.alpha = alpha;
-  traj_ = trial;
-  status.converged = status.qp_ok && alpha >= s_.converged_alpha && status.defect < s_.converged_violation * n_ &&
-                     status.eq_violation < s_.converged_violation * n_;
+  status.converged = status.qp_ok && !status.rejected && status.alpha > s_.alpha_min &&
+                     status.head_violation < s_.converged_violation * s_.head_nodes;
   return status;
 }
 
@@ -379,6 +715,21 @@ void SqpSolver::save(ArchiveWriter& out) const {
   for (const auto& x : traj_.x) out.f64s(x.data(), kNx);
   out.u64(traj_.u.size());
   for (const auto& u : traj_.u) out.f64s(u.data(), kNu);
+  const auto region = [&](const FootholdRegion& r) {
+    out.u64(r.polygon.vertices.size());
+    for (const Eigen::Vector2d& v : r.polygon.vertices) out.f64s(v.data(), 2);
+    out.f64s(r.normal.data(), 3);
+    out.f64(r.offset);
+    out.i64(r.plane);
+  };
+  for (const LegMemory& m : legs_) {
+    out.boolean(m.swinging);
+    out.f64s(m.lift_off.data(), 3);
+    out.boolean(m.has_region);
+    region(m.region);
+    out.boolean(m.has_planned);
+    region(m.planned);
+  }
 }
 
 void SqpSolver::load(ArchiveReader& in) {
@@ -393,6 +744,24 @@ void SqpSolver::load(ArchiveReader& in) {
   if (nu > 100000) throw ArchiveError("snapshot: bad MPC trajectory length");
   traj_.u.assign(nu, InputVector::Zero());
   for (auto& u : traj_.u) in.f64s(u.data(), kNu);
+  const auto region = [&](FootholdRegion& r) {
+    const std::uint64_t nv = in.u64();
+    if (nv > 1000) throw ArchiveError("snapshot: bad foothold region");
+    std::vector<Eigen::Vector2d> v(nv);
+    for (Eigen::Vector2d& p : v) in.f64s(p.data(), 2);
+    r.polygon = nv >= 3 ? ConvexPolygon::fromVertices(std::move(v)) : ConvexPolygon{};
+    in.f64s(r.normal.data(), 3);
+    r.offset = in.f64();
+    r.plane = static_cast<int>(in.i64());
+  };
+  for (LegMemory& m : legs_) {
+    m.swinging = in.boolean();
+    in.f64s(m.lift_off.data(), 3);
+    m.has_region = in.boolean();
+    region(m.region);
+    m.has_planned = in.boolean();
+    region(m.planned);
+  }
 }
 
 }  // namespace terrace

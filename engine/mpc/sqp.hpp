@@ -3,23 +3,33 @@
 // model, solved by SQP with a Gauss–Newton Hessian in real-time iteration (one
 // iteration per MPC cycle, warm-started by shifting the previous solution).
 //
-//   min  Σ_k ½‖x_k − x_ref,k‖²_Q + ½‖u_k − u_ref,k‖²_R + Σ_stance B(h_friction) + ½‖x_N − x_ref,N‖²_Q_N
-//        + Σ_joints B(q − q_min) + B(q_max − q) + B(q̇_max − q̇) + B(q̇ + q̇_max)
+//   min  Σ_k Σ_terms ℓ_term(x_k, u_k) dt + ½‖x_N − x_ref,N‖²_Q_N
 //   s.t. x_{k+1} = F_RK2(x_k, u_k, dt),  x_0 = x̂
 //        stance foot i: v_foot,i(x_k, u_k) = 0
-//        swing foot i:  f_i = 0,  v_foot,i,z = ż_swing(t_k)
+//        swing foot i:  f_i = 0,  v_foot,i,z = ż_swing(t_k)   (+ w k (z_swing − z_foot,i) perceptive)
 //
-// Equalities (all involve u with full row rank) are projected out per stage
-// (u = P_x x + P_u ũ + p_0 from a QR of Dᵀ); the remaining QP is solved by a
+// The stage terms (kStageTerms in sqp.cpp; docs/CONTROL.md has each formula):
+//   blind      tracking ½‖x − x_ref‖²_Q + ½‖u − u_ref‖²_R, joint position and
+//              velocity limit barriers, friction cone barrier about the contact
+//              normal, foothold pull at a swing's last node
+//   perceptive foothold region barrier (every node of a planned stance), swing
+//              foot SDF clearance, knee SDF clearance, body clearance
+// Each perceptive term (and the terrain parts of the references: body height
+// and pitch, swing heights, foothold targets, contact normals) is scaled or
+// blended by the perceptive weight w ∈ [0, 1]: w = 0 is the blind problem
+// exactly, and the degradation logic may ramp w at run time.
+//
+// Equalities (all involve u) are projected out per stage with a
+// rank-revealing QR of Dᵀ (u = P_x x + P_u ũ + p_0; dependent rows dropped, so
+// a singular leg Jacobian gives no NaN); the remaining QP is solved by a
 // Riccati recursion; a backtracking line search on the ℓ1 merit function
-// (cost + ν·(defects + equality violation)) picks the step. The friction cone
-// h = μ f_z − sqrt(f_x² + f_y² + ε²) ≥ 0 enters as OCS2's relaxed log barrier
-// with (μ_B, δ). Each cost and constraint is a term of the stage, so perceptive
-// terms of a later issue are added beside them with their own weights.
+// (cost + ν·(defects + equality violation)) picks the step or rejects it.
+// Barriers are OCS2's relaxed log barrier with (μ, δ).
 #include <vector>
 
 #include "engine/mpc/gait.hpp"
 #include "engine/mpc/kinodynamic_model.hpp"
+#include "engine/mpc/perceived_terrain.hpp"
 
 namespace terrace {
 
@@ -29,6 +39,31 @@ class ArchiveReader;
 struct MpcCommand {
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
   double height = 0.48;                       // trunk height [m]
+};
+
+// The perceptive terms' parameters (at weight 1).
+struct PerceptiveSettings {
+  double foot_radius = 0.03;  // [m] the model's foot point is the foot sphere's centre
+  // Footholds (seed §67.3): the chosen region's polygon as a relaxed barrier on
+  // the foot's x-y at every node of the stance (OCS2: μ 0.1, δ 0.01 m).
+  FootholdSelection selection;
+  double foothold_mu = 0.1, foothold_delta = 0.01;
+  // Swing (seed §67.6): apex max(higher end + swing.height, highest obstacle
+  // on the step line + foot radius + swing_clearance), at most
+  // max_swing_height above the higher end; z tracked as v_z = ż + k (z − z_foot).
+  double swing_clearance = 0.05, max_swing_height = 0.3;  // [m]
+  double swing_gain = 20.0;                               // [1/s] (OCS2's normal-direction gain)
+  // SDF clearance (seed §67.4; OCS2: μ 2.5, δ 5 mm): swing feet need
+  // clearance − foot radius ≥ a bump from swing_margin_end at lift-off and
+  // touch-down to swing_margin_mid at mid-swing; knees ≥ knee_radius always.
+  double sdf_mu = 2.5, sdf_delta = 0.005;
+  double swing_margin_mid = 0.04, swing_margin_end = -0.02, knee_radius = 0.04;  // [m]
+  // Body (seed §67.5): trunk height over the terrain under the nominal feet,
+  // pitch from the fore-aft slope; a soft cost w max(0, d − clearance)² on the
+  // trunk's front, middle and rear underside points (base frame, yaw only).
+  double w_body_clearance = 50.0, body_clearance = 0.08;  // [1/m² s], [m]
+  std::array<double, 3> body_points_x{-0.25, 0.0, 0.25};   // [m]
+  double body_points_z = -0.1;                             // [m]
 };
 
 struct MpcSettings {
@@ -46,15 +81,18 @@ struct MpcSettings {
   double joint_limit_mu = 0.1, joint_limit_delta = 0.01;          // joint position limits (OCS2's values)
   double joint_velocity_mu = 0.1, joint_velocity_delta = 0.1;     // joint velocity limits
   SwingProfile swing;
+  PerceptiveSettings perceptive;
   // Line search
   double merit_penalty = 50.0;
   double alpha_min = 1.0 / 64;
   double armijo = 1e-4;
-  // Convergence (the logged status the degradation logic uses): a usable step
-  // (α ≥ converged_alpha) and dynamics defects and equality residuals below
-  // converged_violation per node. Real-time iteration chases a moving target,
-  // so the step itself never vanishes and is not part of the test.
-  double converged_alpha = 0.25, converged_violation = 0.05;
+  // Convergence (the logged status the degradation logic uses), judged on the
+  // head of the plan the MRT executes (head_nodes): the QP solved, a step was
+  // accepted above α's floor, and the head's defects and equality residuals
+  // are below converged_violation per node. Real-time iteration chases a
+  // moving target, so the step itself never vanishes and is not part of it.
+  int head_nodes = 4;
+  double converged_violation = 0.05;
 };
 
 struct Trajectory {
@@ -68,10 +106,20 @@ struct SqpStatus {
   double defect = 0;        // Σ ‖x_{k+1} − F(x_k, u_k)‖₁ after the step
   double eq_violation = 0;  // Σ |equality residuals| after the step
   double step_norm = 0;     // max ‖δu_k‖∞ of the full step
-  double alpha = 0;
+  double alpha = 0;          // accepted step; 0 when rejected
   int line_search_steps = 0;
   bool converged = false;
-  bool qp_ok = true;  // Riccati succeeded (H positive definite after regularisation)
+  bool qp_ok = true;      // Riccati succeeded (H positive definite after regularisation)
+  bool rejected = false;  // no trial met the sufficient decrease: the shifted previous plan is kept
+  double head_violation = 0;  // defects + equality residuals over the first head_nodes nodes
+};
+
+// A leg's next planned touch-down (for /mpc/status).
+struct PlannedFoothold {
+  double time = 0;                  // gait time [s]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // world, foot sphere centre
+  int region = -1;                  // index into the terrain's regions, -1 none
+  bool held = false;                // the region was chosen before lift-off and is held
 };
 
 class SqpSolver {
@@ -82,34 +130,61 @@ class SqpSolver {
   SqpSolver& operator=(const SqpSolver&) = delete;
 
   int nodes() const { return n_; }
-  // One real-time iteration at gait time t0 from the measured state.
-  SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait);
+  // One real-time iteration at gait time t0 from the measured state, against
+  // `terrain` (null: blind) with the perceptive terms at `perceptive_weight`.
+  SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait,
+                    const PerceivedTerrain* terrain = nullptr, double perceptive_weight = 0.0);
   const Trajectory& solution() const { return traj_; }
+  // Each leg's next touch-down as planned by the last iteration.
+  const std::array<PlannedFoothold, kNumLegs>& footholds() const { return footholds_; }
+  // Contact normal of each leg's current (or, swinging, next) stance, as used by the last iteration.
+  const std::array<Eigen::Vector3d, kNumLegs>& contactNormals() const { return normals_; }
   // The warm start is the solver's whole state: saved in snapshots.
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
   // Initial guess: standing still at the measured state with weight shared by the stance feet.
   void initialise(double t0, const StateVector& x_measured, const Gait& gait);
 
-  // The reference the costs track at gait time t0 + tau, anchored at the measured state x0.
-  void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, StateVector& xr,
-                 InputVector& ur) const;
-
  private:
   struct Stage;
-  // Joint position and velocity limit barriers: value, and (when the pointers
-  // are given) their Gauss–Newton gradient and diagonal Hessian added in.
-  double jointLimitBarriers(const StateVector& x, const InputVector& u, StateVector* q, StateMatrix* Q, InputVector* r,
-                            Eigen::Matrix<double, kNu, kNu>* R) const;
-  // True and the xy target when node time t is the last node of a swing of `leg`.
-  bool footholdTarget(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, int leg,
-                      Eigen::Vector2d& target) const;
-  // ½‖dx‖²_Q dt + ½‖du‖²_R dt of one stage, and the terminal ½‖dx‖²_{Q_N}.
-  double trackingCost(const StateVector& dx, const InputVector& du) const;
+  struct StageModel;
+  struct Swing;
+  struct LegNode;
+  struct NodePlan;
+  // What the solver remembers of each leg between iterations (saved in snapshots).
+  struct LegMemory {
+    bool swinging = false;                                  // at the last iteration
+    Eigen::Vector3d lift_off = Eigen::Vector3d::Zero();     // foot when the current (or last) swing began
+    bool has_region = false, has_planned = false;
+    FootholdRegion region;   // held: chosen before lift-off, kept through the swing and the stance after it
+    FootholdRegion planned;  // chosen in stance for the next touch-down
+  };
+  using StageTerm = double (SqpSolver::*)(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  static const StageTerm kStageTerms[];
+
+  // The references, contact modes, swings and footholds of every node (once per iteration).
+  void planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait);
+  void planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait);
+  // The heuristic foothold (Raibert + capture point) for a touch-down at t0 + tau.
+  Eigen::Vector2d heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait,
+                                    int leg) const;
+  void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, StateVector& xr,
+                 InputVector& ur) const;
+  // Stage k's cost (and, with `lq`, its Gauss–Newton model added in), and its equalities.
+  double stageCost(int k, const StateVector& x, const InputVector& u, StageModel* lq) const;
+  double stageEqualities(int k, const StateVector& x, const InputVector& u, StageModel* lq) const;
+  // The terms (kStageTerms).
+  double trackingTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double jointLimitTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double frictionConeTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double footholdPullTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double footholdRegionTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double swingClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double kneeClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double bodyClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double terminalCost(const StateVector& dx) const;
-  // Cost, defects and equality violation of a candidate trajectory.
-  double evaluate(const Trajectory& tr, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, double& defect,
-                  double& eq) const;
+  // Cost, defects and equality violation (all nodes, and the head's) of a candidate trajectory.
+  double evaluate(const Trajectory& tr, double& defect, double& eq, double* head = nullptr) const;
   void shift(double t0);
 
   ModelParams model_;
@@ -120,6 +195,14 @@ class SqpSolver {
   std::array<Eigen::Vector3d, kNumLegs> nominal_foot_;  // foot under the hip at the nominal stance, base frame, from the COM
   int n_;
   Trajectory traj_;
+  std::array<LegMemory, kNumLegs> legs_;
+  // Per iteration (rebuilt by planNodes; not state).
+  const PerceivedTerrain* terrain_ = nullptr;
+  double w_ = 0.0;
+  std::vector<NodePlan> plan_;                           // n + 1
+  std::array<std::vector<Swing>, kNumLegs> swings_;
+  std::array<PlannedFoothold, kNumLegs> footholds_;
+  std::array<Eigen::Vector3d, kNumLegs> normals_;
   std::vector<Stage> stages_;                     // workspace, reused every iteration
   std::vector<StateVector> dx_;
   std::vector<InputVector> du_;

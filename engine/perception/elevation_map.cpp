@@ -133,6 +133,26 @@ int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
   return k.fused;
 }
 
+int ElevationMap::initialiseFootprint(Time t, const Eigen::Vector2d& centre, double yaw, double half_length,
+                                      double half_width, double height, double variance) {
+  const Eigen::Vector2d ax(std::cos(yaw), std::sin(yaw)), ay(-ax.y(), ax.x());
+  const float h = static_cast<float>(height);
+  const float var = static_cast<float>(std::clamp(variance, c_.min_variance, c_.max_variance));
+  int set = 0;
+  for (int row = 0; row < c_.size; ++row)
+    for (int col = 0; col < c_.size; ++col) {
+      const Eigen::Vector2d d = cellCenter(row, col) - centre;
+      const std::size_t i = static_cast<std::size_t>(row) * c_.size + col;
+      if (std::fabs(d.dot(ax)) > half_length || std::fabs(d.dot(ay)) > half_width || !std::isnan(s_.height[i])) continue;
+      s_.height[i] = h;
+      s_.variance[i] = var;
+      s_.offset_x[i] = s_.offset_y[i] = 0.0f;
+      s_.update_time[i] = t;
+      ++set;
+    }
+  return set;
+}
+
 void ElevationMap::predict(Time t) {
   if (s_.stamp < 0) {
     s_.stamp = t;

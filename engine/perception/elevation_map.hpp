@@ -107,6 +107,12 @@ class ElevationMap {
 
   // Adds process noise for the time since the last predict (see above).
   void predict(Time t);
+  // Footprint initialisation (as ANYmal's elevation mapping does at start-up):
+  // every UNOBSERVED cell whose centre lies in the rectangle centre ± (half_length,
+  // half_width) along (cos yaw, sin yaw) and its normal gets h = height, σ² =
+  // variance (clamped), zero offset, update_time = t. Returns the cells set.
+  int initialiseFootprint(Time t, const Eigen::Vector2d& centre, double yaw, double half_length, double half_width,
+                          double height, double variance);
 
   // Height of the cell containing (x, y); NaN when unobserved or outside.
   double heightAt(double x, double y) const;

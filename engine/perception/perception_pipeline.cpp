@@ -71,9 +71,14 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& c) : c_(c), map_(
 }
 
 std::shared_ptr<const PerceptionSnapshot> PerceptionPipeline::update(Time t, const Eigen::Vector2d& robot_xy,
-                                                                     const std::vector<CloudView>& clouds) {
+                                                                     const std::vector<CloudView>& clouds,
+                                                                     const Footprint* footprint) {
   map_.predict(t);
   map_.recenter(robot_xy.x(), robot_xy.y());
+  const std::vector<std::int64_t>& updated = map_.state().update_time;
+  if (footprint && std::all_of(updated.begin(), updated.end(), [](std::int64_t u) { return u < 0; }))
+    map_.initialiseFootprint(t, footprint->centre, footprint->yaw, c_.footprint_half_length, c_.footprint_half_width,
+                             footprint->ground, c_.footprint_variance);
   PerceptionCounters k;
   for (const CloudView& v : clouds) {
     if (!v.points_camera) continue;

@@ -3,7 +3,8 @@
 // point clouds in, one immutable PerceptionSnapshot out.
 //
 // update(t, robot_xy, clouds):
-//   1. map.predict(t); map.recenter(robot_xy); map.fuse(t, ...) for each cloud in order;
+//   1. map.predict(t); map.recenter(robot_xy); on the first update the footprint;
+//      map.fuse(t, ...) for each cloud in order;
 //   2. analyseTerrain (steppability, filled heights);
 //   3. segmentPlanes (refined steppable, planes, boundary and convex polygons);
 //   4. signedDistance on the refined steppable cells, obstacleHeights;
@@ -19,7 +20,7 @@
 
 #include "engine/core/time.hpp"
 #include "engine/perception/elevation_map.hpp"
-#include "engine/perception/grid.hpp"
+#include "engine/geometry/grid.hpp"
 #include "engine/perception/plane_segmentation.hpp"
 #include "engine/perception/terrain_analysis.hpp"
 
@@ -35,6 +36,18 @@ struct PerceptionConfig {
   SdfConfig sdf;
   double nominal_height = 0.48;            // [m] torso above the foot planes (§67.5, ANYmal)
   Time stale_after = kSecond;  // MAP_STALE when no cell was updated for longer (DESIGN.md: map stale after 1 s)
+  // The cameras do not see the ground under the robot: the first update fills
+  // the unobserved cells of the robot's footprint at the feet's height
+  // (ElevationMap::initialiseFootprint), 1.0 m x 0.6 m, σ = 2 cm.
+  double footprint_half_length = 0.5, footprint_half_width = 0.3;  // [m]
+  double footprint_variance = 4e-4;                                 // [m²]
+};
+
+// Where the robot stands, for the footprint initialisation.
+struct Footprint {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+  double ground = 0.0;  // [m] height of the ground under the feet
 };
 
 // One camera's points of this update. A null `points_camera` is an empty cloud.
@@ -99,8 +112,10 @@ class PerceptionPipeline {
   // steppability window, plane or SDF parameters, stale_after < 0).
   explicit PerceptionPipeline(const PerceptionConfig& c = {});
 
+  // `footprint`: given, and the map never observed anything yet, the footprint
+  // is initialised before the clouds are fused.
   std::shared_ptr<const PerceptionSnapshot> update(Time t, const Eigen::Vector2d& robot_xy,
-                                                   const std::vector<CloudView>& clouds);
+                                                   const std::vector<CloudView>& clouds, const Footprint* footprint = nullptr);
 
   const PerceptionConfig& config() const { return c_; }
   const ElevationMap& map() const { return map_; }

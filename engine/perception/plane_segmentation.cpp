@@ -13,51 +13,6 @@ namespace terrace {
 
 namespace {
 
-// Inclusive cell rectangle in local (bounding-box) coordinates.
-struct CellRect {
-  int r0 = 0, c0 = 0, r1 = -1, c1 = -1;
-  int area() const { return (r1 - r0 + 1) * (c1 - c0 + 1); }
-};
-
-// Largest-area rectangle of available cells with both sides ≥ min_side (0 area: none), by the
-// histogram-and-stack method per bottom row: it meets every maximal rectangle, and the optimum under
-// the side limits is maximal (growing a rectangle never shortens a side).
-CellRect largestRectangle(const std::vector<std::uint8_t>& avail, int h, int w, int min_side) {
-  CellRect best;
-  int best_area = 0;
-  std::vector<int> height(static_cast<std::size_t>(w), 0), stack;
-  stack.reserve(static_cast<std::size_t>(w) + 1);
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) height[c] = avail[static_cast<std::size_t>(r) * w + c] ? height[c] + 1 : 0;
-    stack.clear();
-    for (int c = 0; c <= w; ++c) {
-      const int hc = c < w ? height[c] : 0;
-      while (!stack.empty() && height[stack.back()] >= hc) {
-        const int hh = height[stack.back()];
-        stack.pop_back();
-        const int left = stack.empty() ? 0 : stack.back() + 1, width = c - left;
-        if (hh >= min_side && width >= min_side && hh * width > best_area) {
-          best_area = hh * width;
-          best = {r - hh + 1, left, r, c - 1};
-        }
-      }
-      stack.push_back(c);
-    }
-  }
-  return best;
-}
-
-// Signed area (positive = counter-clockwise) of a closed polygon.
-double signedArea(const std::vector<Eigen::Vector2d>& v) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Eigen::Vector2d& p = v[i];
-    const Eigen::Vector2d& q = v[(i + 1) % v.size()];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * a;
-}
-
 // A region's mask cropped to its bounding box, 1 = member.
 struct RegionMask {
   int top = 0, left = 0, h = 0, w = 0;
@@ -91,16 +46,80 @@ std::vector<Eigen::Vector2d> boundaryPolygon(const RegionMask& k, const GridGeom
   return out;
 }
 
-std::vector<ConvexPolygon> convexPieces(RegionMask k, const GridGeometry& g, const PlaneConfig& c) {
+// Convex foothold regions grown inside the region inset by c.foothold_inset
+// (see PlaneSegment::polygons).
+std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeometry& g, const PlaneConfig& c) {
+  // The mask on a square crop with two cells of margin, as a grid of its own.
+  const int pad = 2, n = std::max(k.h, k.w) + 2 * pad;
+  cv::Mat member = cv::Mat::zeros(n, n, CV_8UC1);
+  for (int r = 0; r < k.h; ++r)
+    for (int col = 0; col < k.w; ++col) member.at<std::uint8_t>(r + pad, col + pad) = k.m[static_cast<std::size_t>(r) * k.w + col];
+  const int top = k.top - pad, left = k.left - pad;
+  GridGeometry crop{n, g.resolution, g.cellCenter(top + n / 2, left + n / 2)};
+  // Distance of each member centre to the nearest non-member centre [cells];
+  // the region's edge runs half a cell before that centre.
+  cv::Mat dt;
+  cv::distanceTransform(member, dt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  std::vector<float> edge(crop.cells());
+  for (int i = 0; i < n * n; ++i) edge[static_cast<std::size_t>(i)] = static_cast<float>((dt.ptr<float>(0)[i] - 0.5) * g.resolution);
+  const auto free = [&](const Eigen::Vector2d& p) { return crop.interpolate(edge, p.x(), p.y()) >= c.foothold_inset; };
+  // Holes: non-member cells the crop's border cannot reach through non-members.
+  cv::Mat outside = member.clone();
+  cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(2), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
+  std::vector<Eigen::Vector2d> holes;
+  for (int r = 0; r < n; ++r)
+    for (int col = 0; col < n; ++col)
+      if (outside.at<std::uint8_t>(r, col) == 0) holes.push_back(g.cellCenter(top + r, left + col));
+
   std::vector<ConvexPolygon> out;
+  const double room = c.foothold_inset + 0.25 * g.resolution;  // a seed needs this much distance to the edge
+  const auto covered = [&](const Eigen::Vector2d& p) {
+    return std::any_of(out.begin(), out.end(), [&](const ConvexPolygon& q) { return q.contains(p); });
+  };
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);  // free and not yet covered
+  std::vector<int> queue;
   while (static_cast<int>(out.size()) < c.max_polygons) {
-    const CellRect R = largestRectangle(k.m, k.h, k.w, c.min_polygon_side);
-    if (R.area() <= 0) break;
-    for (int r = R.r0; r <= R.r1; ++r)
-      for (int col = R.c0; col <= R.c1; ++col) k.m[static_cast<std::size_t>(r) * k.w + col] = 0;
-    const Eigen::Vector2d lo = g.cellCenter(k.top + R.r0, k.left + R.c0), hi = g.cellCenter(k.top + R.r1, k.left + R.c1);
-    out.push_back(ConvexPolygon::fromVertices({lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}}));
+    // The member cell deepest inside the region among those no polygon covers
+    // (first in scan order on ties).
+    int best = -1;
+    double best_d = room;
+    for (int i = 0; i < n * n; ++i) {
+      const double d = edge[static_cast<std::size_t>(i)];
+      open[static_cast<std::size_t>(i)] = d >= c.foothold_inset && !covered(g.cellCenter(top + i / n, left + i % n));
+      if (open[static_cast<std::size_t>(i)] && d >= best_d && !(best >= 0 && d == best_d)) {
+        best = i;
+        best_d = d;
+      }
+    }
+    if (best < 0) break;
+    // Start elongated like the free, uncovered cells 4-connected to the seed
+    // (principal axes, √ of the spread ratio).
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+    queue.assign(1, best);
+    open[static_cast<std::size_t>(best)] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int i = queue[head], r = i / n, col = i % n;
+      const Eigen::Vector2d p = g.cellCenter(top + r, left + col);
+      mean += p;
+      second += p * p.transpose();
+      for (const int j : {i - n, i - 1, i + 1, i + n}) {
+        if (j < 0 || j >= n * n || (std::abs(j - i) == 1 && j / n != r) || !open[static_cast<std::size_t>(j)]) continue;
+        open[static_cast<std::size_t>(j)] = 0;
+        queue.push_back(j);
+      }
+    }
+    mean /= static_cast<double>(queue.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(second / static_cast<double>(queue.size()) - mean * mean.transpose());
+    const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(1e-12);
+    const Eigen::Matrix2d shape = es.eigenvectors() * Eigen::Vector2d(std::sqrt(ev(0) / ev(1)), 1.0).asDiagonal();
+    const Eigen::Vector2d seed = g.cellCenter(top + best / n, left + best % n);
+    ConvexPolygon poly = growConvexRegion(seed, 0.5 * (best_d - c.foothold_inset), free, holes, c.growing, shape);
+    if (poly.area() < c.min_polygon_area) break;
+    out.push_back(std::move(poly));
   }
+  // Largest first (stable: equal areas keep the order they were grown in).
+  std::stable_sort(out.begin(), out.end(), [](const ConvexPolygon& a, const ConvexPolygon& b) { return a.area() > b.area(); });
   return out;
 }
 
@@ -183,44 +202,6 @@ std::vector<std::vector<int>> splitByNormals(const std::vector<int>& cells, cons
 
 }  // namespace
 
-ConvexPolygon ConvexPolygon::fromVertices(std::vector<Eigen::Vector2d> ccw) {
-  ConvexPolygon p;
-  const int m = static_cast<int>(ccw.size());
-  p.A.resize(m, 2);
-  p.b.resize(m);
-  for (int i = 0; i < m; ++i) {
-    const Eigen::Vector2d d = ccw[static_cast<std::size_t>((i + 1) % m)] - ccw[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d inward = Eigen::Vector2d(-d.y(), d.x()).normalized();  // left of the edge
-    p.A.row(i) = inward.transpose();
-    p.b(i) = -inward.dot(ccw[static_cast<std::size_t>(i)]);
-  }
-  p.vertices = std::move(ccw);
-  return p;
-}
-
-bool ConvexPolygon::contains(const Eigen::Vector2d& p) const {
-  return vertices.size() >= 3 && ((A * p + b).array() >= 0.0).all();
-}
-
-Eigen::Vector2d ConvexPolygon::project(const Eigen::Vector2d& p) const {
-  if (contains(p) || vertices.empty()) return p;
-  // Outside a convex polygon the nearest point lies on its boundary: the nearest over the edges.
-  Eigen::Vector2d best = vertices.front();
-  double best_d2 = (p - best).squaredNorm();
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const Eigen::Vector2d& a = vertices[i];
-    const Eigen::Vector2d e = vertices[(i + 1) % vertices.size()] - a;
-    const double t = std::clamp(e.dot(p - a) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
-    const Eigen::Vector2d q = a + t * e;
-    const double d2 = (p - q).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = q;
-    }
-  }
-  return best;
-}
-
 double PlaneSegment::heightAt(double x, double y) const {
   if (!(normal.z() >= 1e-6)) return std::numeric_limits<double>::quiet_NaN();
   return (offset - normal.x() * x - normal.y() * y) / normal.z();
@@ -261,7 +242,8 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
       layers.gradient_y.size() != cells || layers.roughness.size() != cells || map.height.size() != cells ||
       (!map.offset_x.empty() && (map.offset_x.size() != cells || map.offset_y.size() != cells)))
     throw std::invalid_argument("segmentPlanes: layers and map sizes disagree");
-  if (c.min_cells < 1 || c.min_polygon_side < 1 || c.max_polygons < 0 || !(c.max_plane_rms >= 0.0) ||
+  if (c.min_cells < 1 || c.max_polygons < 0 || !(c.foothold_inset >= 0.0) || !(c.min_polygon_area > 0.0) ||
+      c.growing.vertices < 3 || !(c.growing.growth > 1.0) || !(c.growing.sample_step > 0.0) || !(c.max_plane_rms >= 0.0) ||
       !(c.max_normal_deviation_deg >= 0.0))
     throw std::invalid_argument("segmentPlanes: bad PlaneConfig");
   PlaneSegmentation out;
@@ -292,7 +274,7 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
     if (s.rms > c.max_plane_rms) return Verdict::TooRough;
     const RegionMask k = regionMask(s.cells, n);
     s.boundary = boundaryPolygon(k, out.grid);
-    s.polygons = convexPieces(k, out.grid, c);
+    s.polygons = footholdRegions(k, out.grid, c);
     const int seg = static_cast<int>(out.planes.size());
     for (int idx : s.cells) {
       out.segment[static_cast<std::size_t>(idx)] = seg;

@@ -29,7 +29,8 @@
 #include <vector>
 
 #include "engine/perception/elevation_map.hpp"
-#include "engine/perception/grid.hpp"
+#include "engine/geometry/convex_polygon.hpp"
+#include "engine/geometry/grid.hpp"
 #include "engine/perception/terrain_analysis.hpp"
 
 namespace terrace {
@@ -38,21 +39,12 @@ struct PlaneConfig {
   int min_cells = 4;            // smaller components are rejected
   double max_plane_rms = 0.02;  // [m] √λ_min above this: split by normals, then rejected (a curved or stepped region)
   double max_normal_deviation_deg = 5.0;  // [deg] local normal vs the region seed's, when splitting
-  int min_polygon_side = 2;     // [cells] each side of a convex piece covers at least this many cells
-  int max_polygons = 8;         // convex pieces per plane at most
-};
-
-// A convex polygon in world x-y, as vertices and as half-planes.
-struct ConvexPolygon {
-  std::vector<Eigen::Vector2d> vertices;       // counter-clockwise (x right, y up)
-  Eigen::Matrix<double, Eigen::Dynamic, 2> A;  // row i: inward unit normal of edge (v_i, v_i+1)
-  Eigen::VectorXd b;                           // p inside  ⇔  A·p + b ≥ 0 (every row)
-
-  // From counter-clockwise vertices (at least 3, convex; not checked).
-  static ConvexPolygon fromVertices(std::vector<Eigen::Vector2d> ccw);
-  bool contains(const Eigen::Vector2d& p) const;
-  // The nearest point of the polygon (p itself when inside).
-  Eigen::Vector2d project(const Eigen::Vector2d& p) const;
+  // Foothold regions: inset from the region's edge by the foot radius (0.03 m)
+  // plus a margin, at most max_polygons per plane, none smaller than min_polygon_area.
+  double foothold_inset = 0.04;       // [m]
+  int max_polygons = 3;
+  double min_polygon_area = 0.0025;   // [m²] (5 cm x 5 cm)
+  RegionGrowing growing;
 };
 
 struct PlaneSegment {
@@ -71,14 +63,19 @@ struct PlaneSegment {
   // corners are cut diagonally between the two cells next to them. Holes are
   // not part of it (the convex pieces avoid them).
   std::vector<Eigen::Vector2d> boundary;
-  // Inner approximation of the region by convex pieces: greedy maximal
-  // rectangles of the cell mask — repeatedly the largest-area axis-aligned
-  // rectangle of not yet covered cells of the component with both sides ≥
-  // min_polygon_side cells (ties: the first found — lowest bottom row, then
-  // lowest right column, then the taller), until none is left or max_polygons
-  // are taken. Each piece is the
-  // rectangle spanned by the CENTRES of its corner cells: inside the region
-  // with a half-cell margin, pieces disjoint, largest first.
+  // Convex foothold regions (seed §67.3 step 3; OCS2's region growing): the
+  // free space is the region inset by foothold_inset — the bilinear
+  // interpolant of each member cell's distance to the nearest non-member cell
+  // (cv::distanceTransform, exact Euclidean, between centres) minus half a
+  // cell, ≥ the inset — with the region's holes as obstacle points. Repeatedly:
+  // the member cell deepest inside the region (largest distance, first in scan
+  // order) whose centre no earlier polygon covers seeds growConvexRegion with
+  // half its free distance as the start radius, the start elongated along the
+  // principal axes of the free, uncovered cells 4-connected to the seed
+  // (aspect √(λ_min/λ_max));
+  // stops when no cell has a quarter cell of room beyond the inset, a polygon
+  // comes out smaller than min_polygon_area, or max_polygons are taken.
+  // Largest first (stable sort); pieces may overlap.
   std::vector<ConvexPolygon> polygons;
 
   // z of the plane at (x, y); NaN if the plane is (near) vertical, n_z < 1e-6.
@@ -114,8 +111,9 @@ struct PlaneSegmentation {
 // `layers` supplies the steppable mask and the resolution, `map` the heights,
 // offsets and origin (same grid). Every steppable cell is observed, so all
 // heights used are finite. Throws std::invalid_argument when the sizes
-// disagree or the config is invalid (min_cells < 1, min_polygon_side < 1,
-// max_polygons < 0, max_plane_rms or max_normal_deviation_deg not ≥ 0).
+// disagree or the config is invalid (min_cells < 1, max_polygons < 0,
+// foothold_inset < 0, min_polygon_area ≤ 0, a bad RegionGrowing, max_plane_rms
+// or max_normal_deviation_deg not ≥ 0).
 PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapState& map, const PlaneConfig& c = {});
 
 }  // namespace terrace

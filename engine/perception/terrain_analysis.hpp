@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "engine/perception/elevation_map.hpp"
-#include "engine/perception/grid.hpp"
+#include "engine/geometry/grid.hpp"
 
 namespace terrace {
 

@@ -118,6 +118,7 @@ PerceptionSpec parsePerception(YamlFields& parent) {
   p.nominal_height = f.number("nominal_height", p.nominal_height, 0.2, 0.7);
   p.map_every = static_cast<int>(f.number("map_every", p.map_every, 1, 1000));
   p.stale_after_s = f.number("stale_after_s", p.stale_after_s, 0.0, 3600.0);
+  p.use_in_mpc = f.flag("use_in_mpc", p.use_in_mpc);
   f.finish();
   return p;
 }

@@ -127,6 +127,9 @@ struct PerceptionSpec {
   // included); /perception/snapshot, with the layers' hash, carries every update.
   int map_every = 1;
   double stale_after_s = 1.0;  // MAP_STALE when no cell was updated for longer (DESIGN.md)
+  // The MPC solves against the newest snapshot with its perceptive terms on;
+  // false: the same cameras and perception, the blind MPC (the baseline).
+  bool use_in_mpc = true;
 };
 
 struct FaultSpec {

@@ -59,6 +59,12 @@ class YamlFields {
     if (!n.IsScalar()) fail(n, keyPath(k), "expected a string");
     return n.Scalar();
   }
+  bool flag(const std::string& k, bool def) {
+    if (!has(k)) return def;
+    const YAML::Node n = node_[k];
+    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
+    fail(n, keyPath(k), "expected true or false, found '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
+  }
   std::string requiredText(const std::string& k) {
     if (!has(k)) fail(node_, keyPath(k), "required key is missing");
     return text(k, "");

@@ -273,18 +273,19 @@ WbcOutput WholeBodyController::compute(const RobotState& measured, const WbcRefe
   }
 
   // ---- inequalities -------------------------------------------------------
-  const double mu = config_.friction;
+  // The inner pyramid of the cone |λ_t| ≤ μ λ·n about the contact normal n:
+  // |λ·t_i| ≤ (μ/√2) λ·n on two orthogonal tangents (so |λ_t| ≤ μ λ·n holds
+  // at the pyramid's corners too), and λ·n ≥ f_min.
+  const double mu = config_.friction / std::sqrt(2.0);
   for (int k = 0; k < ns; ++k) {
     const int c = kNv + 3 * k, r = 5 * k;
-    p.A_in(r + 0, c + 0) = -1.0;  // μ λz − λx ≥ 0
-    p.A_in(r + 0, c + 2) = mu;
-    p.A_in(r + 1, c + 0) = 1.0;   // μ λz + λx ≥ 0
-    p.A_in(r + 1, c + 2) = mu;
-    p.A_in(r + 2, c + 1) = -1.0;  // μ λz − λy ≥ 0
-    p.A_in(r + 2, c + 2) = mu;
-    p.A_in(r + 3, c + 1) = 1.0;   // μ λz + λy ≥ 0
-    p.A_in(r + 3, c + 2) = mu;
-    p.A_in(r + 4, c + 2) = 1.0;   // λz ≥ f_min
+    const Eigen::Vector3d& nrm = ref.contact_normal[legs[k]];
+    const Eigen::Vector3d t1 = (Eigen::Vector3d::UnitX() - nrm.x() * nrm).normalized(), t2 = nrm.cross(t1);
+    p.A_in.block<1, 3>(r + 0, c) = (mu * nrm - t1).transpose();
+    p.A_in.block<1, 3>(r + 1, c) = (mu * nrm + t1).transpose();
+    p.A_in.block<1, 3>(r + 2, c) = (mu * nrm - t2).transpose();
+    p.A_in.block<1, 3>(r + 3, c) = (mu * nrm + t2).transpose();
+    p.A_in.block<1, 3>(r + 4, c) = nrm.transpose();
     p.b_in[r + 4] = config_.min_normal_force;
   }
   // τ(z) = T z + h_j with T = [M_j, −J_jᵀ]:  T z ≥ −τ_max − h_j  and  −T z ≥ h_j − τ_max.

@@ -22,7 +22,8 @@
 //    is the rotation vector of R_ref Rᵀ;
 //  * each swing foot: J_i v̇ + J̇_i v (footJacobianWorld / footDriftWorld);
 //  * joint posture (weak): q̈_des = Kp (q_ref − q) + Kd (q̇_ref − q̇).
-// The friction pyramid uses the world z axis as the contact normal (flat ground).
+// Friction: the inner pyramid of the cone about each stance foot's contact
+// normal (the MPC's, from the chosen plane; vertical on flat ground).
 //
 // When the QP returns anything but Optimal (or the inputs are not finite) the
 // output is the defined safe fallback: gravity compensation for the stance at
@@ -63,6 +64,8 @@ struct WbcReference {  // what the MPC plan asks for at this instant (world fram
   std::array<Eigen::Vector3d, kNumLegs> foot_velocity{};
   std::array<Eigen::Vector3d, kNumLegs> foot_acceleration{};
   std::array<Eigen::Vector3d, kNumLegs> contact_force{};      // MPC forces on the robot (stance feet)
+  std::array<Eigen::Vector3d, kNumLegs> contact_normal{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(),
+                                                       Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};  // unit
   JointVector joint_position = JointVector::Zero();            // for the joint posture task
   JointVector joint_velocity = JointVector::Zero();
 };

@@ -52,31 +52,49 @@ Synthetic synthetic(int n, const Eigen::Vector2d& origin, double z0, double gx, 
   return s;
 }
 
-// Every point of every piece lies in a cell of its plane (sampled on a fine lattice), the pieces are
-// disjoint, and the half-planes agree with the vertices. Returns the pieces' cell count.
-int checkPieces(const PlaneSegmentation& seg, int k) {
+// Every piece is a strictly convex counter-clockwise polygon of at most 16 vertices with unit half-plane
+// rows agreeing with its vertices, and every point of it (sampled every half cell) lies in a cell of its
+// plane at least the inset (less 1 cm: the bilinear distance between cell centres cuts corners) from
+// every cell that is not.
+// Returns the area the pieces cover (their union, by the samples) [m²].
+double checkPieces(const PlaneSegmentation& seg, int k, const PlaneConfig& c = {}) {
   const PlaneSegment& p = seg.planes[static_cast<std::size_t>(k)];
-  int covered = 0;
-  for (std::size_t j = 0; j < p.polygons.size(); ++j) {
-    const ConvexPolygon& q = p.polygons[j];
-    EXPECT_EQ(q.vertices.size(), 4u);
-    EXPECT_EQ(q.A.rows(), 4);
-    for (int i = 0; i < q.A.rows(); ++i) EXPECT_NEAR(q.A.row(i).norm(), 1.0, 1e-12);
-    for (const Eigen::Vector2d& v : q.vertices) EXPECT_GE((q.A * v + q.b).minCoeff(), -1e-12);
-    const Eigen::Vector2d lo = q.vertices[0], hi = q.vertices[2];
-    EXPECT_GE(hi.x() - lo.x(), kRes - 1e-12);  // ≥ 2 cells a side: spans ≥ 1 cell between centres
-    EXPECT_GE(hi.y() - lo.y(), kRes - 1e-12);
-    covered += static_cast<int>(std::lround((hi.x() - lo.x()) / kRes + 1) * std::lround((hi.y() - lo.y()) / kRes + 1));
-    for (double u = 0.0; u <= 1.0; u += 0.05)
-      for (double w = 0.0; w <= 1.0; w += 0.05) {
-        const Eigen::Vector2d x = lo + Eigen::Vector2d(u * (hi.x() - lo.x()), w * (hi.y() - lo.y()));
-        EXPECT_TRUE(q.contains(x));
-        EXPECT_EQ(seg.planeAt(x.x(), x.y()), k) << "piece " << j << " at " << x.transpose();
-        for (std::size_t o = 0; o < p.polygons.size(); ++o)
-          if (o != j && p.polygons[o].contains(x)) ADD_FAILURE() << "pieces " << j << " and " << o << " overlap";
-      }
+  const GridGeometry& g = seg.grid;
+  std::vector<Eigen::Vector2d> outside;  // centres of the cells not in the plane
+  for (int i = 0; i < g.size * g.size; ++i)
+    if (seg.segment[static_cast<std::size_t>(i)] != k) outside.push_back(g.cellCenter(i / g.size, i % g.size));
+  const double step = 0.5 * kRes;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+  for (const ConvexPolygon& q : p.polygons) {
+    const std::size_t m = q.vertices.size();
+    EXPECT_GE(m, 3u);
+    EXPECT_LE(m, 16u);
+    EXPECT_EQ(q.A.rows(), static_cast<Eigen::Index>(m));
+    EXPECT_GE(q.area(), c.min_polygon_area);
+    for (std::size_t i = 0; i < m; ++i) {
+      const Eigen::Vector2d a = q.vertices[i], b = q.vertices[(i + 1) % m], d = q.vertices[(i + 2) % m];
+      EXPECT_GT((b - a).x() * (d - b).y() - (b - a).y() * (d - b).x(), 0.0) << "not convex at vertex " << (i + 1) % m;
+      EXPECT_NEAR(q.A.row(static_cast<Eigen::Index>(i)).norm(), 1.0, 1e-12);
+      EXPECT_GE((q.A * a + q.b).minCoeff(), -1e-9);
+      lo = lo.cwiseMin(a);
+      hi = hi.cwiseMax(a);
+    }
   }
-  return covered;
+  int covered = 0;
+  for (double x = lo.x(); x <= hi.x(); x += step)
+    for (double y = lo.y(); y <= hi.y(); y += step) {
+      const Eigen::Vector2d pt(x, y);
+      bool in = false;
+      for (const ConvexPolygon& q : p.polygons) in = in || q.contains(pt);
+      if (!in) continue;
+      ++covered;
+      EXPECT_EQ(seg.planeAt(x, y), k) << "at " << pt.transpose();
+      double nearest = 1e9;  // to the squares of the cells not in the plane
+      for (const Eigen::Vector2d& o : outside)
+        nearest = std::min(nearest, ((pt - o).cwiseAbs().array() - 0.5 * kRes).cwiseMax(0.0).matrix().norm());
+      EXPECT_GE(nearest, c.foothold_inset - 0.01) << "at " << pt.transpose();
+    }
+  return covered * step * step;
 }
 
 }  // namespace
@@ -112,7 +130,7 @@ TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
   EXPECT_TRUE(strip.degenerate);
   EXPECT_GT(strip.normal.z(), 0.0);
   EXPECT_NEAR(strip.normal.dot(Eigen::Vector3d(1.0, 0.0, 0.2).normalized()), 0.0, 1e-6);
-  EXPECT_TRUE(strip.polygons.empty());  // one cell wide: no piece with both sides ≥ 2 cells
+  EXPECT_TRUE(strip.polygons.empty());  // one cell wide: no room inside the inset
   const PlaneSegment& right = seg.planes[2];
   EXPECT_EQ(right.cell_count, 9 * 24);
   EXPECT_GT(right.normal.dot(truth), 1.0 - 1e-9);
@@ -123,12 +141,7 @@ TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
   EXPECT_EQ(seg.segment[20], -1);  // wall
   for (std::size_t i = 0; i < seg.segment.size(); ++i) ASSERT_EQ(seg.refined_steppable[i], seg.segment[i] >= 0);
 
-  // Rectangular regions: one piece each, spanned by the corner cells' centres; the boundary is the
-  // four corner cells' centres, counter-clockwise.
-  ASSERT_EQ(left.polygons.size(), 1u);
-  const ConvexPolygon& L = left.polygons[0];
-  EXPECT_TRUE(L.vertices[0].isApprox(s.grid.cellCenter(0, 0)));
-  EXPECT_TRUE(L.vertices[2].isApprox(s.grid.cellCenter(n - 1, 19)));
+  // The left region's boundary is the four corner cells' centres, counter-clockwise.
   ASSERT_EQ(left.boundary.size(), 4u);
   double area = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -142,16 +155,25 @@ TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
     for (const Eigen::Vector2d& b : left.boundary) found |= b.isApprox(corner);
     EXPECT_TRUE(found) << corner.transpose();
   }
-  ASSERT_EQ(right.polygons.size(), 1u);
-  EXPECT_EQ(checkPieces(seg, 0), 20 * n);
-  EXPECT_EQ(checkPieces(seg, 2), 9 * 24);
+  // Foothold regions grown inside the inset rectangles: the first (largest) covers most of each.
+  const PlaneConfig c;
+  const double inset_left = (20 * kRes - 2 * c.foothold_inset) * (n * kRes - 2 * c.foothold_inset);
+  const double inset_right = (9 * kRes - 2 * c.foothold_inset) * (24 * kRes - 2 * c.foothold_inset);
+  ASSERT_FALSE(left.polygons.empty());
+  ASSERT_FALSE(right.polygons.empty());
+  std::printf("[ planes ] grown regions: left %zu (first %.0f%% of the inset), right %zu (first %.0f%%)\n",
+              left.polygons.size(), 100 * left.polygons[0].area() / inset_left, right.polygons.size(),
+              100 * right.polygons[0].area() / inset_right);
+  EXPECT_GT(left.polygons[0].area(), 0.8 * inset_left);
+  EXPECT_GT(right.polygons[0].area(), 0.8 * inset_right);
+  EXPECT_GT(checkPieces(seg, 0), 0.9 * inset_left);
+  EXPECT_GT(checkPieces(seg, 2), 0.85 * inset_right);
   std::printf("[ planes ] synthetic: %zu planes, normal error left %.2e rad right %.2e rad\n", seg.planes.size(),
               std::acos(std::min(1.0, left.normal.dot(truth))), std::acos(std::min(1.0, right.normal.dot(truth))));
 }
 
-// An L-shaped region and a square ring: the greedy rectangles lie inside, avoid the hole, are disjoint,
-// largest first.
-TEST(PlaneSegmentation, ConvexPiecesOfNonConvexRegions) {
+// An L-shaped region and a square ring: regions grown inside, avoiding the hole, largest first.
+TEST(PlaneSegmentation, ConvexRegionsOfNonConvexRegions) {
   const int n = 40;
   // L: rows 2..21 x cols 2..7 plus rows 2..7 x cols 8..21. Ring: rows 25..38 x cols 25..38 minus 29..34.
   auto inL = [](int r, int c) { return r >= 2 && c >= 2 && ((r <= 21 && c <= 7) || (r <= 7 && c <= 21)); };
@@ -165,20 +187,22 @@ TEST(PlaneSegmentation, ConvexPiecesOfNonConvexRegions) {
   const PlaneSegment& ring = seg.planes[1];
   EXPECT_EQ(l.cell_count, 20 * 6 + 6 * 14);
   EXPECT_EQ(ring.cell_count, 14 * 14 - 6 * 6);
-  // L: two rectangles of 120 cells tie (the 20 x 6 bar, the 6 x 20 top; the first found wins), then the
-  // rest of the L is one more rectangle.
-  ASSERT_EQ(l.polygons.size(), 2u);
-  EXPECT_EQ(checkPieces(seg, 0), l.cell_count);  // the pieces cover the L exactly
-  // Ring: four bars around the hole, nothing inside the hole.
-  EXPECT_EQ(ring.polygons.size(), 4u);
-  EXPECT_EQ(checkPieces(seg, 1), ring.cell_count);
-  const Eigen::Vector2d hole = s.grid.cellCenter(31, 31);
-  for (const ConvexPolygon& q : ring.polygons) EXPECT_FALSE(q.contains(hole));
-  // Pieces are sorted largest first.
-  auto cellsOf = [](const ConvexPolygon& q) {
-    return std::lround(((q.vertices[2] - q.vertices[0]).array() / kRes + 1.0).prod());
-  };
-  for (std::size_t j = 1; j < ring.polygons.size(); ++j) EXPECT_GE(cellsOf(ring.polygons[j - 1]), cellsOf(ring.polygons[j]));
+  // L: one region per bar (convex pieces cannot turn the corner), covering most of the inset L.
+  const PlaneConfig c;
+  const double bar = 6 * kRes - 2 * c.foothold_inset;
+  const double inset_l = bar * (20 * kRes - 2 * c.foothold_inset) + bar * (14 * kRes);
+  ASSERT_GE(l.polygons.size(), 2u);
+  const double l_area = checkPieces(seg, 0);
+  std::printf("[ planes ] L: %zu regions covering %.0f%% of the inset; ring: %zu regions\n", l.polygons.size(),
+              100 * l_area / inset_l, ring.polygons.size());
+  EXPECT_GT(l_area, 0.75 * inset_l);
+  // Ring: regions along its sides, none over the hole.
+  EXPECT_GE(ring.polygons.size(), 2u);
+  checkPieces(seg, 1);
+  for (const ConvexPolygon& q : ring.polygons)
+    for (int r = 29; r <= 34; ++r)
+      for (int col = 29; col <= 34; ++col) EXPECT_FALSE(q.contains(s.grid.cellCenter(r, col)));
+  for (std::size_t j = 1; j < ring.polygons.size(); ++j) EXPECT_GE(ring.polygons[j - 1].area(), ring.polygons[j].area() - 1e-12);
   // The L's boundary (outer contour through the boundary cells' centres): its 6 corners, the inner one
   // cut diagonally by the 8-connected trace (cells (7, 8) -> (8, 7)), so 7 vertices.
   ASSERT_EQ(l.boundary.size(), 7u);
@@ -189,7 +213,7 @@ TEST(PlaneSegmentation, ConvexPiecesOfNonConvexRegions) {
     for (const Eigen::Vector2d& b : l.boundary) found |= b.isApprox(corner);
     EXPECT_TRUE(found) << corner.transpose();
   }
-  // max_polygons caps the pieces.
+  // max_polygons caps the regions.
   PlaneConfig one;
   one.max_polygons = 1;
   EXPECT_EQ(segmentPlanes(s.layers, s.map, one).planes[1].polygons.size(), 1u);
@@ -208,51 +232,53 @@ TEST(PlaneSegmentation, FootholdQueriesAndProjection) {
     for (int c = 18; c < n; ++c) s.map.height[static_cast<std::size_t>(r) * n + c] = 0.1f;
   const PlaneSegmentation seg = segmentPlanes(s.layers, s.map);
   ASSERT_EQ(seg.planes.size(), 3u);
-  ASSERT_EQ(seg.planes[0].polygons.size(), 1u);
-  ASSERT_EQ(seg.planes[1].polygons.size(), 1u);
+  ASSERT_FALSE(seg.planes[0].polygons.empty());
+  ASSERT_FALSE(seg.planes[1].polygons.empty());
   EXPECT_TRUE(seg.planes[2].polygons.empty());
   EXPECT_NEAR(seg.planes[1].heightAt(0.5, 0.3), 0.1, 1e-6);
+  checkPieces(seg, 0);
+  checkPieces(seg, 1);
   const ConvexPolygon& A = seg.planes[0].polygons[0];
-  const Eigen::Vector2d lo = s.grid.cellCenter(2, 2), hi = s.grid.cellCenter(12, 12);
+  const Eigen::Vector2d centre = s.grid.cellCenter(7, 7);
 
   // Inside a piece: the point itself.
-  const Eigen::Vector2d in = 0.5 * (lo + hi);
-  Foothold f = seg.foothold(in);
+  Foothold f = seg.foothold(centre);
   EXPECT_EQ(f.plane, 0);
   EXPECT_EQ(f.polygon, 0);
   EXPECT_TRUE(f.under);
   EXPECT_EQ(f.distance, 0.0);
-  EXPECT_EQ(f.projection, in);
-  // On the plane's cells but outside its piece (the half-cell rim): projected onto the piece.
-  const Eigen::Vector2d rim = lo - Eigen::Vector2d(0.4 * kRes, 0.3 * kRes);
+  EXPECT_EQ(f.projection, centre);
+  // On the plane's border cell, outside its (inset) piece: projected onto the piece, from under it.
+  const Eigen::Vector2d rim = s.grid.cellCenter(2, 7);
   f = seg.foothold(rim);
   EXPECT_EQ(f.plane, 0);
   EXPECT_TRUE(f.under);
-  EXPECT_TRUE(f.projection.isApprox(lo));
-  EXPECT_NEAR(f.distance, 0.5 * kRes, 1e-12);
+  EXPECT_GT(f.distance, 0.0);
+  EXPECT_LT(f.distance, 0.05);
+  EXPECT_NEAR((f.projection - rim).norm(), f.distance, 1e-12);
   // Off every plane, in the gap nearer the second rectangle: its piece, not under.
   const Eigen::Vector2d gap = s.grid.cellCenter(7, 16);
   f = seg.foothold(gap);
   EXPECT_EQ(f.plane, 1);
   EXPECT_FALSE(f.under);
-  EXPECT_TRUE(f.projection.isApprox(Eigen::Vector2d(s.grid.cellCenter(7, 18))));
-  EXPECT_NEAR(f.distance, 2 * kRes, 1e-12);
+  EXPECT_GT(f.projection.x(), gap.x());
   // On the strip (a plane without pieces): the nearest piece elsewhere.
   const Eigen::Vector2d on_strip = s.grid.cellCenter(22, 5);
   EXPECT_EQ(seg.planeAt(on_strip.x(), on_strip.y()), 2);
   f = seg.foothold(on_strip);
   EXPECT_EQ(f.plane, 0);
   EXPECT_FALSE(f.under);
-  EXPECT_TRUE(f.projection.isApprox(Eigen::Vector2d(on_strip.x(), hi.y())));
   // Far outside the grid: still the nearest piece, finite.
   f = seg.foothold({-50.0, -50.0});
   EXPECT_EQ(f.plane, 0);
-  EXPECT_TRUE(f.projection.isApprox(lo));
+  EXPECT_TRUE(f.projection.allFinite());
   EXPECT_EQ(seg.planeAt(-50.0, -50.0), -1);
-  // The projection is the clamp for a rectangle, and A·p + b ≥ 0 holds exactly for inside points.
+  // The projection of an outside point is on the polygon's boundary and no farther than any vertex;
+  // A·p + b ≥ 0 decides containment.
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(-1.0, 0.2), Eigen::Vector2d(0.3, 5.0), Eigen::Vector2d(0.2, 0.25)}) {
     const Eigen::Vector2d q = A.project(p);
-    EXPECT_TRUE(q.isApprox(p.cwiseMax(lo).cwiseMin(hi)) || (q - p.cwiseMax(lo).cwiseMin(hi)).norm() < 1e-12);
+    EXPECT_GE((A.A * q + A.b).minCoeff(), -1e-9);
+    for (const Eigen::Vector2d& v : A.vertices) EXPECT_LE((q - p).norm(), (v - p).norm() + 1e-12);
     EXPECT_EQ(A.contains(p), ((A.A * p + A.b).array() >= 0.0).all());
   }
   // Nothing steppable: no plane, no piece.

@@ -1,4 +1,4 @@
-#include "engine/perception/grid.hpp"
+#include "engine/geometry/grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The geometry shared by every perception layer: a square size x size grid,
+// The geometry of every perception layer (and of the terrain the MPC sees): a square size x size grid,
 // row-major (index row·size + col), row = y, col = x, cell side `resolution`,
 // `origin` = world (x, y) of the centre of cell (size/2, size/2)
 // (ElevationMapState::origin). The centre of cell (row, col) is

@@ -1,0 +1,86 @@
+#include "engine/mpc/perceived_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/msgs/terrace_msgs.pb.h"
+
+namespace terrace {
+
+std::shared_ptr<const PerceivedTerrain> PerceivedTerrain::fromMessage(const TerrainMap& m) {
+  auto t = std::make_shared<PerceivedTerrain>();
+  t->stamp = m.stamp_ns();
+  t->status = m.status();
+  if (m.size() < 2 || !(m.resolution() > 0) || m.origin_size() != 2)
+    throw std::invalid_argument("terrain map: bad grid");
+  t->grid = GridGeometry{m.size(), m.resolution(), Eigen::Vector2d(m.origin(0), m.origin(1))};
+  const std::size_t n = t->grid.cells();
+  if (static_cast<std::size_t>(m.height_size()) != n || static_cast<std::size_t>(m.obstacle_height_size()) != n ||
+      static_cast<std::size_t>(m.sdf_size()) != n)
+    throw std::invalid_argument("terrain map: layer sizes differ from the grid");
+  t->height.assign(m.height().begin(), m.height().end());
+  t->obstacle_height.assign(m.obstacle_height().begin(), m.obstacle_height().end());
+  t->sdf.assign(m.sdf().begin(), m.sdf().end());
+  for (const TerrainRegion& r : m.regions()) {
+    if (r.normal_size() != 3 || r.vertices_size() < 6 || r.vertices_size() % 2 != 0 || !(r.normal(2) > 1e-3))
+      throw std::invalid_argument("terrain map: bad region");
+    FootholdRegion f;
+    std::vector<Eigen::Vector2d> v;
+    for (int i = 0; i < r.vertices_size(); i += 2) v.emplace_back(r.vertices(i), r.vertices(i + 1));
+    f.polygon = ConvexPolygon::fromVertices(std::move(v));
+    f.normal = Eigen::Vector3d(r.normal(0), r.normal(1), r.normal(2));
+    f.offset = r.offset();
+    f.plane = r.plane();
+    t->regions.push_back(std::move(f));
+  }
+  t->nominal_height = m.nominal_height();
+  return t;
+}
+
+double PerceivedTerrain::groundHeight(const Eigen::Vector2d& xy, Eigen::Vector2d* gradient) const {
+  return grid.interpolate(height, xy.x(), xy.y(), gradient);
+}
+
+double PerceivedTerrain::clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+  Eigen::Vector2d gs, gh;
+  const double horizontal = grid.interpolate(sdf, p.x(), p.y(), gradient ? &gs : nullptr);
+  const double vertical = p.z() - grid.interpolate(obstacle_height, p.x(), p.y(), gradient ? &gh : nullptr);
+  if (horizontal >= vertical) {
+    if (gradient) *gradient << gs, 0.0;
+    return horizontal;
+  }
+  if (gradient) *gradient << -gh, 1.0;
+  return vertical;
+}
+
+double PerceivedTerrain::maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * grid.resolution))));
+  double top = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
+    top = std::max(top, grid.interpolate(obstacle_height, p.x(), p.y()));
+  }
+  return top;
+}
+
+FootholdChoice PerceivedTerrain::chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip,
+                                                const FootholdSelection& s) const {
+  FootholdChoice best;
+  best.cost = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const FootholdRegion& r = regions[i];
+    const Eigen::Vector2d q = r.polygon.project(target);
+    const double d2 = (q - target).squaredNorm();
+    if (!(d2 < best.cost)) continue;  // the other terms are ≥ 0
+    const Eigen::Vector3d p(q.x(), q.y(), r.heightAt(q));
+    const double over = std::max(0.0, (p - hip).norm() - s.max_reach);
+    const double cost = d2 + s.w_reach * over * over + s.w_tilt * (1.0 - r.normal.z());
+    if (cost < best.cost) best = {static_cast<int>(i), p, cost};
+  }
+  if (best.region < 0) best.cost = 0.0;
+  return best;
+}
+
+}  // namespace terrace

@@ -1,0 +1,69 @@
+#pragma once
+// The terrain as the MPC sees it: one immutable perception snapshot (the
+// newest complete one, /perception/terrain), with the queries the perceptive
+// terms make — ground height, 3-D clearance, the highest obstacle along a
+// swing, foothold regions and the choice among them. The MPC's own view: it
+// never includes perception (the harness converts the snapshot).
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "engine/core/time.hpp"
+#include "engine/geometry/convex_polygon.hpp"
+#include "engine/geometry/grid.hpp"
+
+namespace terrace {
+
+class TerrainMap;
+
+struct FootholdRegion {
+  ConvexPolygon polygon;  // world x-y, already inset by the foot radius and margin
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // of the plane, unit, z ≥ 0
+  double offset = 0.0;                                // plane: normal·p = offset
+  int plane = -1;
+  double heightAt(const Eigen::Vector2d& xy) const { return (offset - normal.head<2>().dot(xy)) / normal.z(); }
+};
+
+// How a foothold is chosen (OCS2's region scoring, re-derived): the heuristic
+// target is projected (along gravity) onto every region; the cost of a region
+// is ‖target − projection‖² + w_reach·max(0, ‖projection − hip‖ − max_reach)²
+// + w_tilt·(1 − n_z). The cheapest wins; ties go to the lower index.
+struct FootholdSelection {
+  double max_reach = 0.55;  // [m] hip to foot beyond which the leg is over-extended
+  double w_reach = 5.0;
+  double w_tilt = 0.05;     // [m²] per unit of (1 − n_z): a 15° plane costs 0.0017 m², as (4 cm)² of distance
+};
+
+struct FootholdChoice {
+  int region = -1;  // -1: no region
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // projection, on the plane
+  double cost = 0.0;
+};
+
+class PerceivedTerrain {
+ public:
+  // Throws std::invalid_argument when the message's layers do not match its grid.
+  static std::shared_ptr<const PerceivedTerrain> fromMessage(const TerrainMap& m);
+
+  Time stamp = -1;
+  std::uint32_t status = 0;
+  GridGeometry grid;
+  std::vector<float> height, obstacle_height, sdf;
+  std::vector<FootholdRegion> regions;
+  double nominal_height = 0.48;
+
+  // Ground height (bilinear, clamped at the border) and its gradient.
+  double groundHeight(const Eigen::Vector2d& xy, Eigen::Vector2d* gradient = nullptr) const;
+  // Clearance of a point from the terrain's obstacles, the 2-D SDF read as
+  // columns standing on the non-steppable cells up to obstacle_height:
+  // max(sdf(xy), z − obstacle_height(xy)) — a point is clear by its horizontal
+  // distance to the columns or by its height above them, whichever is larger
+  // (a lower bound of the Euclidean distance to the columns). The gradient is
+  // that of the larger term.
+  double clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
+  // Highest obstacle_height on the segment a → b (samples half a cell apart, both ends included).
+  double maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  FootholdChoice chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip, const FootholdSelection& s) const;
+};
+
+}  // namespace terrace

@@ -1,0 +1,176 @@
+// The MPC's terrain view and its perceptive terms (engine/mpc/perceived_terrain, sqp): queries on a
+// synthetic step, weight 0 = the blind problem bit for bit, footholds chosen inside regions, swings
+// over the step edge, the body following the terrain, and a singular leg that gives no NaN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "engine/mpc/sqp.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/robot/kinematics.hpp"
+
+using namespace terrace;
+
+namespace {
+
+const RobotModel& model() {
+  static const RobotModel m = loadRobotModel(std::string(TERRACE_SOURCE_DIR) + "/scenarios/robots/quadruped.urdf");
+  return m;
+}
+
+StateVector standingState(const ModelParams& p, const JointVector& q, double height) {
+  StateVector x = StateVector::Zero();
+  x.segment<12>(sx::q) = q;
+  x(sx::p + 2) = height + p.com.z();
+  return x;
+}
+
+// A 4 m map (4 cm cells) centred at the origin: ground z = 0 for x < edge, z = rise beyond; the two
+// cells around the edge are obstacles (raised by 2 cm); one region per level, inset 4 cm from them.
+TerrainMap stepMap(double edge, double rise) {
+  TerrainMap m;
+  const int n = 100;
+  const double res = 0.04;
+  m.set_stamp_ns(1);
+  m.set_size(n);
+  m.set_resolution(res);
+  m.add_origin(0.0);
+  m.add_origin(0.0);
+  m.set_nominal_height(0.48);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      const double x = (c - n / 2) * res;
+      const bool top = x >= edge;
+      const double d = std::fabs(x - edge);  // distance to the edge line
+      const bool obstacle = d < res;
+      m.add_height(static_cast<float>(top ? rise : 0.0));
+      m.add_obstacle_height(static_cast<float>(obstacle ? rise + 0.02 : top ? rise : 0.0));
+      m.add_sdf(static_cast<float>(obstacle ? -res : d - res));
+    }
+  const auto region = [&](double x0, double x1, double z, int plane) {
+    TerrainRegion* r = m.add_regions();
+    r->set_plane(plane);
+    r->add_normal(0), r->add_normal(0), r->add_normal(1);
+    r->set_offset(z);
+    for (const auto& v : {std::array<double, 2>{x0, -1.5}, {x1, -1.5}, {x1, 1.5}, {x0, 1.5}}) r->add_vertices(v[0]), r->add_vertices(v[1]);
+  };
+  region(-1.9, edge - res - 0.04, 0.0, 0);
+  region(edge + res + 0.04, 1.9, rise, 1);
+  return m;
+}
+
+}  // namespace
+
+TEST(PerceivedTerrain, QueriesOnAStep) {
+  const auto t = PerceivedTerrain::fromMessage(stepMap(0.5, 0.15));
+  ASSERT_EQ(t->regions.size(), 2u);
+  EXPECT_NEAR(t->groundHeight({0.0, 0.0}), 0.0, 1e-9);
+  EXPECT_NEAR(t->groundHeight({1.0, 0.3}), 0.15, 1e-6);
+  // Clearance: a point over the lower level far from the edge is clear by its horizontal distance; one
+  // above the edge by its height over the raised edge.
+  Eigen::Vector3d g;
+  EXPECT_NEAR(t->clearance({-0.5, 0.0, 0.03}, &g), 0.96, 0.02);
+  EXPECT_NEAR(g.x(), -1.0, 1e-6);  // more clearance away from the edge
+  EXPECT_EQ(g.z(), 0.0);
+  const double above = t->clearance({0.5, 0.0, 0.30}, &g);
+  EXPECT_NEAR(above, 0.30 - 0.17, 1e-6);
+  EXPECT_EQ(g.z(), 1.0);
+  EXPECT_NEAR(t->maxHeightAlong({0.0, 0.0}, {1.0, 0.0}), 0.17, 1e-6);
+  // Foothold choice: a target just before the edge goes to the lower region, one just after to the upper.
+  FootholdSelection sel;
+  const FootholdChoice lo = t->chooseFoothold({0.45, 0.0}, {0.3, 0.0, 0.5}, sel);
+  EXPECT_EQ(lo.region, 0);
+  EXPECT_LE(lo.point.x(), 0.5 - 0.08 + 1e-9);
+  const FootholdChoice hi = t->chooseFoothold({0.58, 0.0}, {0.4, 0.0, 0.5}, sel);
+  EXPECT_EQ(hi.region, 1);
+  EXPECT_NEAR(hi.point.z(), 0.15, 1e-9);
+  // A malformed message is refused.
+  TerrainMap bad = stepMap(0.5, 0.15);
+  bad.mutable_sdf()->RemoveLast();
+  EXPECT_THROW(PerceivedTerrain::fromMessage(bad), std::invalid_argument);
+}
+
+TEST(PerceptiveMpc, WeightZeroIsTheBlindProblemExactly) {
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  const auto terrain = PerceivedTerrain::fromMessage(stepMap(0.3, 0.15));
+  SqpSolver blind(p, MpcSettings{}, q0), zero(p, MpcSettings{}, q0);
+  const StateVector x = standingState(p, q0, 0.48);
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  for (int it = 0; it < 5; ++it) {
+    const SqpStatus a = blind.iterate(0.01 * it, x, cmd, Gait::trot());
+    const SqpStatus b = zero.iterate(0.01 * it, x, cmd, Gait::trot(), terrain.get(), 0.0);
+    EXPECT_EQ(a.merit, b.merit) << "iteration " << it;
+  }
+  for (int k = 0; k <= blind.nodes(); ++k) ASSERT_EQ(blind.solution().x[k], zero.solution().x[k]) << "node " << k;
+}
+
+TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
+  // The robot stands 0.1 m before a 15 cm step and trots forward: the front feet's next touch-downs go
+  // into a region (not onto the edge), the swing that crosses the edge clears it, and the body rises.
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  MpcSettings settings;
+  SqpSolver sqp(p, settings, q0);
+  const double edge = 0.45, rise = 0.15;
+  const auto terrain = PerceivedTerrain::fromMessage(stepMap(edge, rise));
+  const StateVector x = standingState(p, q0, 0.48);
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  SqpStatus st;
+  for (int it = 0; it < 30; ++it) {
+    st = sqp.iterate(0.0, x, cmd, Gait::trot(), terrain.get(), 1.0);
+    ASSERT_TRUE(st.qp_ok) << "iteration " << it;
+  }
+  const Trajectory& tr = sqp.solution();
+  for (const StateVector& xk : tr.x) ASSERT_TRUE(xk.allFinite());
+  // Every planned touch-down lies in a region (inset from the edge), at that region's height: the
+  // swinging legs' held ones (chosen at the first iteration), the others' chosen now.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const PlannedFoothold& f = sqp.footholds()[leg];
+    EXPECT_EQ(f.held, leg == 0 || leg == 3) << "leg " << leg;  // LF and RH swing first
+    if (!f.held) EXPECT_GE(f.region, 0) << "leg " << leg;
+    int in = -1;
+    for (std::size_t r = 0; r < terrain->regions.size(); ++r)
+      if (terrain->regions[r].polygon.contains(f.target.head<2>())) in = static_cast<int>(r);
+    ASSERT_GE(in, 0) << "leg " << leg;
+    EXPECT_NEAR(f.target.z(), terrain->regions[static_cast<std::size_t>(in)].heightAt(f.target.head<2>()) + 0.03, 1e-9);
+    EXPECT_GT(std::fabs(f.target.x() - edge), 0.07) << "leg " << leg;
+  }
+  // LF (swinging first, from x ≈ 0.28) steps up onto the top: its plan clears the edge by the foot
+  // radius and stands on the top at touch-down.
+  double min_clear = 1e9;
+  bool crossed = false;
+  for (int k = 0; k * settings.dt < 0.4; ++k) {
+    const Eigen::Vector3d foot = footPositionWorld(p, tr.x[k], 0);
+    min_clear = std::min(min_clear, terrain->clearance(foot) - 0.03);
+    crossed |= foot.x() > edge;
+  }
+  const Eigen::Vector3d td = footPositionWorld(p, tr.x[static_cast<int>(0.4 / settings.dt) + 1], 0);
+  std::printf("[perceptive] LF swing over a 15 cm edge: min clearance %.3f m, touch-down at x %.3f z %.3f; alpha %.3f\n",
+              min_clear, td.x(), td.z(), st.alpha);
+  if (crossed) {
+    EXPECT_NEAR(td.z(), rise + 0.03, 0.02);
+  }
+  EXPECT_GT(min_clear, -0.005);
+  // The body reference climbs with the terrain: the plan's end is higher than its start.
+  EXPECT_GT(tr.x.back()(sx::p + 2), tr.x.front()(sx::p + 2) + 0.02);
+}
+
+TEST(PerceptiveMpc, StraightLegsGiveNoNaN) {
+  // Knees straight (the leg Jacobian loses rank along the leg): the rank-revealing projection keeps
+  // the plan finite.
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  SqpSolver sqp(p, MpcSettings{}, q0);
+  JointVector straight = JointVector::Zero();
+  StateVector x = standingState(p, straight, 0.59);
+  for (int it = 0; it < 3; ++it) {
+    const SqpStatus st = sqp.iterate(0.0, x, MpcCommand{}, Gait::trot());
+    for (const StateVector& xk : sqp.solution().x) ASSERT_TRUE(xk.allFinite()) << "iteration " << it;
+    for (const InputVector& uk : sqp.solution().u) ASSERT_TRUE(uk.allFinite()) << "iteration " << it;
+    EXPECT_TRUE(std::isfinite(st.merit));
+  }
+}
