@@ -122,10 +122,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "2bc2ed728b49f6d15fccc2948f3a31fa"
+    hash: "22c96e0057f7cff42acf83fc7449fa86"
     messages: 17963
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
+    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -162,10 +162,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "1a0ea2f060a48b9d0968573b0ef32c6b"
+    hash: "9a6ac9ccb4bd5eac50fa34deb0ea3292"
     messages: 17964
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
+    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -202,10 +202,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "3c4d7fe0886cc842dd9508dbaf2d3874"
+    hash: "9c860e730978c78ae432b075e1d5a4d1"
     messages: 17964
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
+    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -241,10 +241,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "20f6fa5cce86aef329785c197e01d8d1"
+    hash: "48241ab88cee3124fa3ed8db188303d8"
     messages: 17965
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
+    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -281,10 +281,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "3ed568bbd827eaf0f2c48f3285507420"
+    hash: "58f036601d0fde210950b0e311c099a3"
     messages: 17965
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
+    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

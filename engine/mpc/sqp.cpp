@@ -259,7 +259,7 @@ void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cm
       }
       const double length = nominal_foot_[0].x() - nominal_foot_[2].x();
       node.xr(sx::p + 2) += w_ * 0.5 * (front + hind);
-      node.xr(sx::theta + 1) = w_ * -std::atan2(front - hind, length);
+      node.xr(sx::theta + 1) = w_ * s_.perceptive.pitch_from_slope * -std::atan2(front - hind, length);
     }
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegNode& l = node.legs[leg];
@@ -407,7 +407,7 @@ double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, co
     const double c = terrain_->clearance(footPositionWorld(model_, x, leg, lq ? &Jp : nullptr), lq ? &grad : nullptr);
     const double bump = 4.0 * l.progress * (1.0 - l.progress);
     const double margin = ps.swing_margin_end + (ps.swing_margin_mid - ps.swing_margin_end) * bump;
-    const Barrier bar = relaxedLog(c - ps.foot_radius - margin, ps.sdf_mu, ps.sdf_delta);
+    const Barrier bar = relaxedLog(c - ps.foot_radius - margin, ps.swing_sdf_mu, ps.sdf_delta);
     value += bar.value;
     if (lq) {
       const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jp;
@@ -427,7 +427,7 @@ double SqpSolver::kneeClearanceTerm(const NodePlan&, const StateVector& x, const
     Eigen::Matrix<double, 3, kNx> Jk;
     Eigen::Vector3d grad;
     const double c = terrain_->clearance(kneePositionWorld(model_, x, leg, lq ? &Jk : nullptr), lq ? &grad : nullptr);
-    const Barrier bar = relaxedLog(c - ps.knee_radius, ps.sdf_mu, ps.sdf_delta);
+    const Barrier bar = relaxedLog(c - ps.knee_radius, ps.knee_sdf_mu, ps.sdf_delta);
     value += bar.value;
     if (lq) {
       const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jk;

@@ -56,12 +56,15 @@ struct PerceptiveSettings {
   // SDF clearance (seed §67.4; OCS2: μ 2.5, δ 5 mm): swing feet need
   // clearance − foot radius ≥ a bump from swing_margin_end at lift-off and
   // touch-down to swing_margin_mid at mid-swing; knees ≥ knee_radius always.
-  double sdf_mu = 2.5, sdf_delta = 0.005;
+  // μ: a tenth of OCS2's 2.5 — with the column model's crude lower bound of
+  // the distance the full barrier bent the knees off the stairs (stairs_10 fell).
+  double swing_sdf_mu = 0.25, knee_sdf_mu = 0.25, sdf_delta = 0.005;
   double swing_margin_mid = 0.04, swing_margin_end = -0.02, knee_radius = 0.04;  // [m]
   // Body (seed §67.5): trunk height over the terrain under the nominal feet,
   // pitch from the fore-aft slope; a soft cost w max(0, d − clearance)² on the
   // trunk's front, middle and rear underside points (base frame, yaw only).
   double w_body_clearance = 50.0, body_clearance = 0.08;  // [1/m² s], [m]
+  double pitch_from_slope = 0.5;  // the trunk pitches by this fraction of the fore-aft terrain slope
   std::array<double, 3> body_points_x{-0.25, 0.0, 0.25};   // [m]
   double body_points_z = -0.1;                             // [m]
 };

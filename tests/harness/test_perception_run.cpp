@@ -155,12 +155,14 @@ TEST(PerceptionRun, CameraLookingAtTheSkyIsALoggedStatusNotACrash) {
   for (const Recorded& r : snaps) {
     PerceptionOutput out;
     ASSERT_TRUE(out.ParseFromString(r.bytes));
+    // Nothing seen: the map holds only the footprint filled at the first update
+    // (1.0 m x 0.6 m of 4 cm cells, ≤ 375), one plane under the robot.
     EXPECT_TRUE(out.status() & PerceptionStatus::NO_POINTS);
-    EXPECT_TRUE(out.status() & PerceptionStatus::MAP_EMPTY);
-    EXPECT_TRUE(out.status() & PerceptionStatus::NO_STEPPABLE);
-    EXPECT_FALSE(out.any_free());
-    EXPECT_EQ(out.planes_size(), 0);
-    EXPECT_EQ(out.observed_cells(), 0u);
+    EXPECT_FALSE(out.status() & PerceptionStatus::MAP_EMPTY);
+    EXPECT_EQ(out.points_fused(), 0u);
+    EXPECT_GT(out.observed_cells(), 300u);
+    EXPECT_LE(out.observed_cells(), 375u);
+    EXPECT_LE(out.planes_size(), 1);
     EXPECT_TRUE(std::isfinite(out.torso_reference_height()));
   }
 }

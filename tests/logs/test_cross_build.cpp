@@ -118,10 +118,11 @@ TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopCompa
   EXPECT_NE(out.find("replay mode — the hashes differ"), std::string::npos) << out;
   EXPECT_NE(out.find("all within tolerances"), std::string::npos) << out;
   EXPECT_NE(out.find("closed loop meets its criteria"), std::string::npos) << out;
-  // The replay really compared different numbers: some policies were not bit-identical.
+  // The replay really compared different numbers: some MPC statuses (float64 costs and residuals; the
+  // policy's float32 nodes can round the x87 differences away) were not bit-identical.
   const std::string report = out;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(report, m, std::regex(R"(/mpc/policy +max \|d\| (\S+) .*; (\d+) not bit-identical)"))) << report;
+  ASSERT_TRUE(std::regex_search(report, m, std::regex(R"(/mpc/status +max \|d\| (\S+) .*; (\d+) not bit-identical)"))) << report;
   EXPECT_GT(std::stod(m[1]), 0.0) << out;
   EXPECT_GT(std::stoi(m[2]), 0) << out;
 }
