@@ -31,6 +31,11 @@ option(TERRACE_SANITIZE "Build everything with -fsanitize=address,undefined" OFF
 if(TERRACE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Line tables are all a sanitizer report needs (file:line in every frame);
+  # full debug info cost a quarter of the build's compile time (sqp.cpp 59 -> 44 s).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-gline-tables-only)
+  endif()
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -98,6 +103,11 @@ terrace_test(test_simulation SOURCES tests/harness/test_simulation.cpp LIBS terr
 terrace_test(test_criteria SOURCES tests/harness/test_criteria.cpp LIBS terrace_harness)
 terrace_test(test_locomotion SOURCES tests/harness/test_locomotion.cpp LIBS terrace_harness)
 terrace_test(test_courses SOURCES tests/harness/test_courses.cpp LIBS terrace_harness)
+if(TERRACE_SANITIZE)
+  # The flat course's 20 s of tracking is arithmetic the gcc build judges; the
+  # sanitizers get the stairs (every perceptive term, up and down, and the blind fall).
+  set_tests_properties(test_courses PROPERTIES ENVIRONMENT GTEST_FILTER=Courses.PerceptiveStairs*)
+endif()
 terrace_test(test_perception_run SOURCES tests/harness/test_perception_run.cpp LIBS terrace_harness PkgConfig::XXHASH)
 terrace_test(test_core SOURCES tests/core/test_core.cpp LIBS terrace_core)
 terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)

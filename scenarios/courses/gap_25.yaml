@@ -1,0 +1,39 @@
+# Course (issue 10): a 25 cm gap between two platforms over a 1 m deep pit.
+name: gap_25
+description: Trot at 0.5 m/s across a 25 cm gap, perceptive.
+robot: ../robots/quadruped.urdf
+duration: 12.0
+seed: 104
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: -1.0}
+    - {type: box, center: [-0.5000, 0.0, -0.5], size: [5.0000, 3.0, 1.0]}
+    - {type: box, center: [4.6250, 0.0, -0.5], size: [4.7500, 3.0, 1.0]}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+  - {t: 1.0, base_height: 0.48, vx: 0.5}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+perception:
+  map_every: 20  # the map grid once a second; every update's layers are hashed in /perception/snapshot
+  cameras:
+    # ANYmal-like: a RealSense D435 depth stream downsampled to 212 x 120, front and rear, 30° down.
+    - {name: front, position: [0.32, 0.0, 0.0], rpy_deg: [0, 30, 0], width: 212, height: 120, noise_stddev_per_m2: 0.002, dropout: 0.01}
+    - {name: rear, position: [-0.32, 0.0, 0.0], rpy_deg: [0, 30, 180], width: 212, height: 120, noise_stddev_per_m2: 0.002, dropout: 0.01}
+faults: []
+variations:
+  - {key: 'initial.base_position[0]', uniform: [-0.1, 0.1]}
+  - {key: 'initial.base_position[1]', uniform: [-0.1, 0.1]}
+  - {key: 'terrain.features[2].center[0]', uniform: [4.6125, 4.6375]}
+criteria:
+  - {type: goal, x_min: 4.0, max_time: 11.0}
+  - {type: no_trunk_contact}
