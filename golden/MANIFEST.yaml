@@ -320,10 +320,10 @@ goldens:
   - scenario: scenarios/perceive_step.yaml
     log: perceive_step.mcap
     seed: 21
-    hash: "6a35592a6fc1115c615e8642e2dcd444"
+    hash: "4ac031ba8247fd812d1b96f32aa5534a"
     messages: 7373
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -359,10 +359,10 @@ goldens:
   - scenario: scenarios/perceive_slope.yaml
     log: perceive_slope.mcap
     seed: 22
-    hash: "955d81119c2a935b529a1307bae7a90e"
+    hash: "dc01ee9f73ec14ffd37e16c9a4a0df22"
     messages: 7373
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -398,10 +398,10 @@ goldens:
   - scenario: scenarios/perceive_gap.yaml
     log: perceive_gap.mcap
     seed: 23
-    hash: "66f9c975ddd083000063369452011ad6"
+    hash: "1481d097d8b1a181ac70442e10bb5d6b"
     messages: 7373
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

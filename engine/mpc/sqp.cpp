@@ -92,7 +92,7 @@ struct SqpSolver::NodePlan {
 const SqpSolver::StageTerm SqpSolver::kStageTerms[] = {
     &SqpSolver::trackingTerm,       &SqpSolver::jointLimitTerm,     &SqpSolver::frictionConeTerm,
     &SqpSolver::footholdPullTerm,   &SqpSolver::footholdRegionTerm, &SqpSolver::swingClearanceTerm,
-    &SqpSolver::kneeClearanceTerm,  &SqpSolver::bodyClearanceTerm,
+    &SqpSolver::legClearanceTerm,   &SqpSolver::bodyClearanceTerm,
 };
 
 SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal)
@@ -418,21 +418,29 @@ double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, co
   return s_.dt * w_ * value;
 }
 
-double SqpSolver::kneeClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
-  // Every knee, every node: B(clearance(p_knee) − r_knee).
+double SqpSolver::legClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
+  // Every leg, every node: B(clearance(p) − r) at the knee and at shank points
+  // p = (1 − λ) knee + λ foot (points of one rigid link: J = (1 − λ) J_knee + λ J_foot).
   if (!(w_ > 0.0) || !terrain_) return 0.0;
   const PerceptiveSettings& ps = s_.perceptive;
   double value = 0;
+  Eigen::Matrix<double, 3, kNx> Jk, Jf, J;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    Eigen::Matrix<double, 3, kNx> Jk;
-    Eigen::Vector3d grad;
-    const double c = terrain_->clearance(kneePositionWorld(model_, x, leg, lq ? &Jk : nullptr), lq ? &grad : nullptr);
-    const Barrier bar = relaxedLog(c - ps.knee_radius, ps.knee_sdf_mu, ps.sdf_delta);
-    value += bar.value;
-    if (lq) {
-      const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jk;
-      lq->q += s_.dt * w_ * bar.d1 * g.transpose();
-      lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+    const Eigen::Vector3d knee = kneePositionWorld(model_, x, leg, lq ? &Jk : nullptr);
+    const Eigen::Vector3d foot = footPositionWorld(model_, x, leg, lq ? &Jf : nullptr);
+    for (int i = 0; i <= static_cast<int>(ps.shank_points.size()); ++i) {
+      const double lambda = i == 0 ? 0.0 : ps.shank_points[static_cast<std::size_t>(i - 1)];
+      const double radius = i == 0 ? ps.knee_radius : ps.shank_radius;
+      Eigen::Vector3d grad;
+      const double c = terrain_->clearance((1.0 - lambda) * knee + lambda * foot, lq ? &grad : nullptr);
+      const Barrier bar = relaxedLog(c - radius, ps.knee_sdf_mu, ps.sdf_delta);
+      value += bar.value;
+      if (lq) {
+        J = (1.0 - lambda) * Jk + lambda * Jf;
+        const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * J;
+        lq->q += s_.dt * w_ * bar.d1 * g.transpose();
+        lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+      }
     }
   }
   return s_.dt * w_ * value;

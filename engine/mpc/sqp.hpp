@@ -13,7 +13,7 @@
 //              velocity limit barriers, friction cone barrier about the contact
 //              normal, foothold pull at a swing's last node
 //   perceptive foothold region barrier (every node of a planned stance), swing
-//              foot SDF clearance, knee SDF clearance, body clearance
+//              foot SDF clearance, knee and shank SDF clearance, body clearance
 // Each perceptive term (and the terrain parts of the references: body height
 // and pitch, swing heights, foothold targets, contact normals) is scaled or
 // blended by the perceptive weight w ∈ [0, 1]: w = 0 is the blind problem
@@ -59,7 +59,12 @@ struct PerceptiveSettings {
   // μ: a tenth of OCS2's 2.5 — with the column model's crude lower bound of
   // the distance the full barrier bent the knees off the stairs (stairs_10 fell).
   double swing_sdf_mu = 0.25, knee_sdf_mu = 0.25, sdf_delta = 0.005;
-  double swing_margin_mid = 0.04, swing_margin_end = -0.02, knee_radius = 0.04;  // [m]
+  double swing_margin_mid = 0.04, swing_margin_end = -0.02;  // [m]
+  // Every leg at every node: the knee sphere (URDF r 0.04 at the KFE origin)
+  // and points of the shank cylinder (r 0.025) at these fractions of the way
+  // from the knee to the foot (the URDF's shank collision spans 0.13–0.8).
+  double knee_radius = 0.04, shank_radius = 0.025;  // [m]
+  std::array<double, 2> shank_points{0.4, 0.75};
   // Body (seed §67.5): trunk height over the terrain under the nominal feet,
   // pitch from the fore-aft slope; a soft cost w max(0, d − clearance)² on the
   // trunk's front, middle and rear underside points (base frame, yaw only).
@@ -183,7 +188,7 @@ class SqpSolver {
   double footholdPullTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double footholdRegionTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double swingClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double kneeClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  double legClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double bodyClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double terminalCost(const StateVector& dx) const;
   // Cost, defects and equality violation (all nodes, and the head's) of a candidate trajectory.
