@@ -322,7 +322,7 @@ goldens:
     seed: 21
     hash: "4ac031ba8247fd812d1b96f32aa5534a"
     messages: 7373
-    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
     commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
@@ -361,7 +361,7 @@ goldens:
     seed: 22
     hash: "dc01ee9f73ec14ffd37e16c9a4a0df22"
     messages: 7373
-    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
     commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
@@ -400,7 +400,7 @@ goldens:
     seed: 23
     hash: "1481d097d8b1a181ac70442e10bb5d6b"
     messages: 7373
-    reason: "issue 10: the perceptive MPC's knee and shank clearance (the shank cylinder's points joined the knee sphere in the SDF barrier; perceive_* run the perceptive terms at weight 1)"
+    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
     commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
     platform:
       compiler: "GNU 12.2.0"
