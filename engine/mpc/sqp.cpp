@@ -60,6 +60,12 @@ struct SqpSolver::StageModel {
   Eigen::Matrix<double, kMaxEq, kNu> D = Eigen::Matrix<double, kMaxEq, kNu>::Zero();
   Eigen::Matrix<double, kMaxEq, 1> e = Eigen::Matrix<double, kMaxEq, 1>::Zero();
   int m = 0;
+
+  // A cost ℓ(h(x)) × scale with ∂h/∂x = g: gradient scale ℓ′ gᵀ, Gauss–Newton Hessian scale ℓ″ gᵀg.
+  void addStateScalar(const Eigen::Matrix<double, 1, kNx>& g, double d1, double d2, double scale) {
+    q += scale * d1 * g.transpose();
+    Q += scale * d2 * g.transpose() * g;
+  }
 };
 
 // One swing of one leg inside the horizon, as planned this iteration.
@@ -386,8 +392,7 @@ double SqpSolver::footholdRegionTerm(const NodePlan& p, const StateVector& x, co
       value += bar.value;
       if (lq) {
         const Eigen::Matrix<double, 1, kNx> g = a.transpose() * Jp.topRows<2>();
-        lq->q += s_.dt * w_ * bar.d1 * g.transpose();
-        lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+        lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
       }
     }
   }
@@ -411,8 +416,7 @@ double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, co
     value += bar.value;
     if (lq) {
       const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jp;
-      lq->q += s_.dt * w_ * bar.d1 * g.transpose();
-      lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+      lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
     }
   }
   return s_.dt * w_ * value;
@@ -438,8 +442,7 @@ double SqpSolver::legClearanceTerm(const NodePlan&, const StateVector& x, const 
       if (lq) {
         J = (1.0 - lambda) * Jk + lambda * Jf;
         const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * J;
-        lq->q += s_.dt * w_ * bar.d1 * g.transpose();
-        lq->Q += s_.dt * w_ * bar.d2 * g.transpose() * g;
+        lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
       }
     }
   }
@@ -463,8 +466,7 @@ double SqpSolver::bodyClearanceTerm(const NodePlan&, const StateVector& x, const
       Eigen::Matrix<double, 1, kNx> g = Eigen::Matrix<double, 1, kNx>::Zero();  // ∂clearance/∂x
       g.segment<3>(sx::p) = grad.transpose();
       g(sx::theta) = grad.x() * (-s * r.x() - c * r.y()) + grad.y() * (c * r.x() - s * r.y());
-      lq->q += s_.dt * w_ * ps.w_body_clearance * 2.0 * -gap * g.transpose();
-      lq->Q += s_.dt * w_ * ps.w_body_clearance * 2.0 * g.transpose() * g;
+      lq->addStateScalar(g, -gap, 1.0, s_.dt * w_ * ps.w_body_clearance * 2.0);
     }
   }
   return s_.dt * w_ * ps.w_body_clearance * value;

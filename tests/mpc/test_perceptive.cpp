@@ -9,22 +9,13 @@
 #include "engine/mpc/sqp.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/robot/kinematics.hpp"
+#include "tests/mpc/mpc_fixtures.hpp"
 
 using namespace terrace;
+using namespace terrace::fixtures;
 
 namespace {
 
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(std::string(TERRACE_SOURCE_DIR) + "/scenarios/robots/quadruped.urdf");
-  return m;
-}
-
-StateVector standingState(const ModelParams& p, const JointVector& q, double height) {
-  StateVector x = StateVector::Zero();
-  x.segment<12>(sx::q) = q;
-  x(sx::p + 2) = height + p.com.z();
-  return x;
-}
 
 // A 4 m map (4 cm cells) centred at the origin: ground z = 0 for x < edge, z = rise beyond; the two
 // cells around the edge are obstacles (raised by 2 cm); one region per level, inset 4 cm from them.

@@ -8,24 +8,10 @@
 
 #include "engine/mpc/sqp.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "tests/mpc/mpc_fixtures.hpp"
 
 using namespace terrace;
-
-namespace {
-
-const RobotModel& model() {
-  static const RobotModel m = loadRobotModel(std::string(TERRACE_SOURCE_DIR) + "/scenarios/robots/quadruped.urdf");
-  return m;
-}
-
-StateVector standingState(const ModelParams& p, const JointVector& q, double height) {
-  StateVector x = StateVector::Zero();
-  x.segment<12>(sx::q) = q;
-  x(sx::p + 2) = height + p.com.z();
-  return x;
-}
-
-}  // namespace
+using namespace terrace::fixtures;
 
 TEST(Sqp, StanceConvergesToTheCommandedHeight) {
   const JointVector q0 = standingJoints(model(), 0.48);
