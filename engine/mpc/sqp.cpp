@@ -408,18 +408,21 @@ double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, co
     const LegNode& l = p.legs[leg];
     if (l.contact) continue;
     Eigen::Matrix<double, 3, kNx> Jp;
-    Eigen::Vector3d grad;
-    const double c = terrain_->clearance(footPositionWorld(model_, x, leg, lq ? &Jp : nullptr), lq ? &grad : nullptr);
+    const Eigen::Vector3d foot = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr);
     const double bump = 4.0 * l.progress * (1.0 - l.progress);
     const double margin = ps.swing_margin_end + (ps.swing_margin_mid - ps.swing_margin_end) * bump;
-    const Barrier bar = relaxedLog(c - ps.foot_radius - margin, ps.swing_sdf_mu, ps.sdf_delta);
-    value += bar.value;
-    if (lq) {
-      const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * Jp;
-      lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
-    }
+    value += clearanceBarrier(foot, Jp, ps.foot_radius, margin, ps.swing_sdf_mu, lq);
   }
   return s_.dt * w_ * value;
+}
+
+double SqpSolver::clearanceBarrier(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, kNx>& J, double radius, double margin, double mu,
+                                   StageModel* lq) const {
+  // B(clearance(p) − radius − margin), and with `lq` its Gauss–Newton model through ∂p/∂x = J (× dt w).
+  Eigen::Vector3d grad;
+  const Barrier bar = relaxedLog(terrain_->clearance(p, lq ? &grad : nullptr) - radius - margin, mu, s_.perceptive.sdf_delta);
+  if (lq) lq->addStateScalar(grad.transpose() * J, bar.d1, bar.d2, s_.dt * w_);
+  return bar.value;
 }
 
 double SqpSolver::legClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
@@ -435,15 +438,8 @@ double SqpSolver::legClearanceTerm(const NodePlan&, const StateVector& x, const 
     for (int i = 0; i <= static_cast<int>(ps.shank_points.size()); ++i) {
       const double lambda = i == 0 ? 0.0 : ps.shank_points[static_cast<std::size_t>(i - 1)];
       const double radius = i == 0 ? ps.knee_radius : ps.shank_radius;
-      Eigen::Vector3d grad;
-      const double c = terrain_->clearance((1.0 - lambda) * knee + lambda * foot, lq ? &grad : nullptr);
-      const Barrier bar = relaxedLog(c - radius, ps.knee_sdf_mu, ps.sdf_delta);
-      value += bar.value;
-      if (lq) {
-        J = (1.0 - lambda) * Jk + lambda * Jf;
-        const Eigen::Matrix<double, 1, kNx> g = grad.transpose() * J;
-        lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
-      }
+      if (lq) J = (1.0 - lambda) * Jk + lambda * Jf;
+      value += clearanceBarrier((1.0 - lambda) * knee + lambda * foot, J, radius, 0.0, ps.knee_sdf_mu, lq);
     }
   }
   return s_.dt * w_ * value;

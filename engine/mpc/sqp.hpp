@@ -188,6 +188,9 @@ class SqpSolver {
   double footholdPullTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double footholdRegionTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double swingClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  // One point's SDF barrier B(clearance(p) − radius − margin) (see swingClearanceTerm), its model added to lq.
+  double clearanceBarrier(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, kNx>& J, double radius, double margin, double mu,
+                          StageModel* lq) const;
   double legClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double bodyClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double terminalCost(const StateVector& dx) const;
