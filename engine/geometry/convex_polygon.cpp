@@ -23,7 +23,10 @@ ConvexPolygon ConvexPolygon::fromVertices(std::vector<Eigen::Vector2d> ccw) {
 }
 
 bool ConvexPolygon::contains(const Eigen::Vector2d& p) const {
-  return vertices.size() >= 3 && ((A * p + b).array() >= 0.0).all();
+  if (vertices.size() < 3) return false;
+  for (Eigen::Index i = 0; i < A.rows(); ++i)  // row by row: no temporary on the heap
+    if (!(A(i, 0) * p.x() + A(i, 1) * p.y() + b(i) >= 0.0)) return false;
+  return true;
 }
 
 Eigen::Vector2d ConvexPolygon::project(const Eigen::Vector2d& p) const {
@@ -95,11 +98,17 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
       if (blocked[static_cast<std::size_t>(i)]) continue;
       const Eigen::Vector2d old = at(i);
       at(i) = centroid + c.growth * (old - centroid);
-      bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && edgeFree(at(i - 1), at(i), free, c.sample_step) &&
+      bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) && edgeFree(at(i - 1), at(i), free, c.sample_step) &&
                 edgeFree(at(i), at(i + 1), free, c.sample_step);
       if (ok && !obstacles.empty()) {
-        const ConvexPolygon trial = ConvexPolygon::fromVertices(v);
-        ok = std::none_of(obstacles.begin(), obstacles.end(), [&](const Eigen::Vector2d& o) { return trial.contains(o); });
+        // The polygon held no obstacle before the move and the new one is the
+        // old one's other vertices' hull plus the triangle the move spans:
+        // only that triangle can have taken one in.
+        const ConvexPolygon gained = ConvexPolygon::fromVertices({at(i - 1), at(i), at(i + 1)});
+        const Eigen::Vector2d lo = at(i - 1).cwiseMin(at(i)).cwiseMin(at(i + 1)), hi = at(i - 1).cwiseMax(at(i)).cwiseMax(at(i + 1));
+        ok = std::none_of(obstacles.begin(), obstacles.end(), [&](const Eigen::Vector2d& o) {
+          return (o.array() >= lo.array()).all() && (o.array() <= hi.array()).all() && gained.contains(o);
+        });
       }
       if (!ok) {
         at(i) = old;

@@ -30,7 +30,7 @@ struct RegionGrowing {
   int vertices = 16;       // of the polygon (OCS2: 16)
   double growth = 1.05;    // each sweep moves a free vertex this factor further from the centroid
   int max_sweeps = 200;    // a bound on the work; growth from 1 cm to 1 m takes ≈ 95 sweeps
-  double sample_step = 0.01;  // [m] edges are tested at points this far apart (and at their ends)
+  double sample_step = 0.02;  // [m] edges are tested at points this far apart (and at their ends): half a 4 cm map cell
 };
 
 // Grows a convex polygon from `seed` (OCS2's scheme): an n-gon inscribed in the

@@ -20,8 +20,8 @@ std::array<Eigen::Vector3d, 3> eulerAxes(const Eigen::Matrix3d& R, double roll) 
 }
 
 // Leg terms relative to the COM.
-LegKinematics legTerms(const ModelParams& m, int leg, const double* q, const double* qd) {
-  LegKinematics t = legKinematics(m.legs[leg], q, qd);
+LegKinematics legTerms(const ModelParams& m, int leg, const double* q, const double* qd, bool velocity_derivative = true) {
+  LegKinematics t = legKinematics(m.legs[leg], q, qd, velocity_derivative);
   t.p -= m.com;
   return t;
 }
@@ -163,63 +163,71 @@ void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVec
   B = 0.5 * dt * (F1u + F2u + dt * F21u);
 }
 
-namespace {
-
-// World position of a point r on leg `leg` (base frame, from the COM) with
-// ∂r/∂q_leg = J, and its Jacobian: p_W + R r; ∂/∂θ_k = R (a_k × r), ∂/∂q = R J.
-Eigen::Vector3d legPointWorld(const StateVector& x, const Eigen::Matrix3d& R, int leg, const Eigen::Vector3d& r,
-                              const Eigen::Matrix3d& J, Eigen::Matrix<double, 3, kNx>& Jx) {
+void legPoints(const ModelParams& m, const StateVector& x, const InputVector& u, bool derivatives, NodePoints& out) {
+  // Positions p_W + R r:  ∂/∂p = I, ∂/∂θ_k = R (a_k × r), ∂/∂q = R J.
+  // Velocity v_W + R b, b = ω × r + J q̇:  ∂/∂θ_k = R (a_k × b), ∂/∂ω = −R [r]×,
+  // ∂/∂q = R ([ω]× J + ∂(J q̇)/∂q), ∂/∂q̇ = R J.
+  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
   const std::array<Eigen::Vector3d, 3> axes = eulerAxes(R, x(sx::theta + 2));
-  Jx.setZero();
-  Jx.block<3, 3>(0, sx::p).setIdentity();
-  for (int k = 0; k < 3; ++k) Jx.col(sx::theta + k) = R * axes[k].cross(r);
-  Jx.block<3, 3>(0, sx::q + 3 * leg) = R * J;
-  return x.segment<3>(sx::p) + R * r;
+  const Eigen::Vector3d w = x.segment<3>(sx::w), p = x.segment<3>(sx::p);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints& o = out[leg];
+    const LegKinematics t = legTerms(m, leg, x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg, derivatives);
+    const Eigen::Vector3d knee = t.knee - m.com, b = w.cross(t.p) + t.Jqd;
+    o.foot = p + R * t.p;
+    o.knee = p + R * knee;
+    o.foot_velocity = x.segment<3>(sx::v) + R * b;
+    if (!derivatives) continue;
+    o.J_foot.leftCols<3>().setIdentity();
+    o.J_knee.leftCols<3>().setIdentity();
+    o.C_velocity.setZero();
+    o.D_velocity.setZero();
+    o.C_velocity.block<3, 3>(0, sx::v).setIdentity();
+    for (int k = 0; k < 3; ++k) {
+      o.J_foot.col(3 + k) = R * axes[k].cross(t.p);
+      o.J_knee.col(3 + k) = R * axes[k].cross(knee);
+      o.C_velocity.col(sx::theta + k) = R * axes[k].cross(b);
+    }
+    o.J_foot.rightCols<3>() = R * t.J;
+    o.J_knee.rightCols<3>() = R * t.J_knee;
+    o.C_velocity.block<3, 3>(0, sx::w) = -R * skew(t.p);
+    o.C_velocity.block<3, 3>(0, sx::q + 3 * leg) = R * (skew(w) * t.J + t.dJqd);
+    o.D_velocity.block<3, 3>(0, su::qd + 3 * leg) = o.J_foot.rightCols<3>();
+  }
 }
 
+Eigen::Matrix<double, 3, kNx> scatter(const Eigen::Matrix<double, 3, LegPoints::kCols>& J, int leg) {
+  Eigen::Matrix<double, 3, kNx> full = Eigen::Matrix<double, 3, kNx>::Zero();
+  full.middleCols<6>(sx::p) = J.leftCols<6>();  // p and θ are adjacent
+  full.middleCols<3>(sx::q + 3 * leg) = J.rightCols<3>();
+  return full;
+}
+
+namespace {
+NodePoints pointsAt(const ModelParams& m, const StateVector& x, const InputVector& u, bool derivatives) {
+  NodePoints points;
+  legPoints(m, x, u, derivatives, points);
+  return points;
+}
 }  // namespace
 
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
-  const double zero[3] = {0, 0, 0};
-  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
-  if (!Jx) {
-    Eigen::Vector3d p, v;
-    footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, zero, p, v);
-    return x.segment<3>(sx::p) + R * (p - m.com);
-  }
-  const LegKinematics t = legTerms(m, leg, x.data() + sx::q + 3 * leg, zero);
-  return legPointWorld(x, R, leg, t.p, t.J, *Jx);
+  const NodePoints points = pointsAt(m, x, InputVector::Zero(), Jx != nullptr);
+  if (Jx) *Jx = scatter(points[leg].J_foot, leg);
+  return points[leg].foot;
 }
 
 Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
-  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
-  const KneeKinematics k = kneeKinematics(m.legs[leg], x.data() + sx::q + 3 * leg);
-  if (!Jx) return x.segment<3>(sx::p) + R * (k.p - m.com);
-  return legPointWorld(x, R, leg, k.p - m.com, k.J, *Jx);
+  const NodePoints points = pointsAt(m, x, InputVector::Zero(), Jx != nullptr);
+  if (Jx) *Jx = scatter(points[leg].J_knee, leg);
+  return points[leg].knee;
 }
 
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,
                                   Eigen::Matrix<double, 3, kNx>* C, Eigen::Matrix<double, 3, kNu>* D) {
-  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
-  const Eigen::Vector3d w = x.segment<3>(sx::w);
-  if (!C || !D) {  // value only: no derivatives to carry
-    Eigen::Vector3d p, jqd;
-    footKinematics<double>(m.legs[leg], x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg, p, jqd);
-    return x.segment<3>(sx::v) + R * (w.cross(p - m.com) + jqd);
-  }
-  const LegKinematics t = legTerms(m, leg, x.data() + sx::q + 3 * leg, u.data() + su::qd + 3 * leg);
-  // v_W + R b with b = ω × r + J q̇:  ∂/∂θ_k = R (a_k × b),  ∂/∂ω = −R [r]×,
-  // ∂/∂q = R ([ω]× J + ∂(J q̇)/∂q),  ∂/∂q̇ = R J.
-  const Eigen::Vector3d b = w.cross(t.p) + t.Jqd;
-  const std::array<Eigen::Vector3d, 3> axes = eulerAxes(R, x(sx::theta + 2));
-  C->setZero();
-  D->setZero();
-  C->block<3, 3>(0, sx::v).setIdentity();
-  for (int k = 0; k < 3; ++k) C->col(sx::theta + k) = R * axes[k].cross(b);
-  C->block<3, 3>(0, sx::w) = -R * skew(t.p);
-  C->block<3, 3>(0, sx::q + 3 * leg) = R * (skew(w) * t.J + t.dJqd);
-  D->block<3, 3>(0, su::qd + 3 * leg) = R * t.J;
-  return x.segment<3>(sx::v) + R * b;
+  const NodePoints points = pointsAt(m, x, u, C && D);
+  if (C && D) *C = points[leg].C_velocity, *D = points[leg].D_velocity;
+  return points[leg].foot_velocity;
 }
 
 }  // namespace terrace

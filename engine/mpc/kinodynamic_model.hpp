@@ -71,12 +71,28 @@ void rk2Step(const ModelParams& m, const StateVector& x, const InputVector& u, d
 void rk2Linearization(const ModelParams& m, const StateVector& x, const InputVector& u, double dt, StateVector& x_next,
                       StateMatrix& A, InputMatrix& B);
 
-// World-frame position of foot `leg`, and its Jacobian (3 × 24) when Jx is given.
+// The points of one leg the MPC's costs and constraints use, at one (x, u),
+// world frame: the foot (sphere centre), the knee (KFE origin) and the foot's
+// velocity v_W + R (ω_B × r + J q̇). Positions depend on p, θ and the leg's
+// joints only, so their Jacobians are kept on those nine state entries
+// (columns: p, θ, q_leg — see scatter); the velocity's are full.
+struct LegPoints {
+  static constexpr int kCols = 9;
+  Eigen::Vector3d foot, knee, foot_velocity;
+  Eigen::Matrix<double, 3, kCols> J_foot, J_knee;  // when computed with derivatives
+  Eigen::Matrix<double, 3, kNx> C_velocity;         // ∂v/∂x
+  Eigen::Matrix<double, 3, kNu> D_velocity;         // ∂v/∂u
+};
+// Every leg's points at (x, u), with derivatives or without.
+using NodePoints = std::array<LegPoints, kNumLegs>;
+void legPoints(const ModelParams& m, const StateVector& x, const InputVector& u, bool derivatives, NodePoints& out);
+// A compact position Jacobian (3 × 9) of `leg` as the full 3 × 24 one.
+Eigen::Matrix<double, 3, kNx> scatter(const Eigen::Matrix<double, 3, LegPoints::kCols>& J, int leg);
+
+// One point's position (and full Jacobian when Jx is given), for callers outside the solver's hot path.
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
-// World-frame position of the knee of `leg` (KFE origin), and its Jacobian when Jx is given.
 Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
-// World-frame velocity of foot `leg`: v_W + R (ω_B × r_i + J_i q̇_i), and its
-// Jacobians (3 × 24 each) when C, D are given.
+// World-frame velocity of foot `leg`, and its Jacobians when C, D are given.
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,
                                   Eigen::Matrix<double, 3, kNx>* C = nullptr, Eigen::Matrix<double, 3, kNu>* D = nullptr);
 

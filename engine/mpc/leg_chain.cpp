@@ -47,14 +47,20 @@ ChainFrames chainFrames(const LegChain& c, const double* q) {
 
 }  // namespace
 
-LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd) {
+LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd, bool velocity_derivative) {
   const ChainFrames f = chainFrames(c, q);
   const auto& axes = f.axes;
   const auto& origins = f.origins;
   LegKinematics t;
   t.p = origins[kJointsPerLeg - 1] + f.R * c.foot;
-  for (int k = 0; k < kJointsPerLeg; ++k) t.J.col(k) = axes[k].cross(t.p - origins[k]);
+  t.knee = origins[kJointsPerLeg - 1];
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    t.J.col(k) = axes[k].cross(t.p - origins[k]);
+    t.J_knee.col(k) = k + 1 < kJointsPerLeg ? axes[k].cross(t.knee - origins[k]) : Eigen::Vector3d::Zero();
+  }
   t.Jqd = t.J * Eigen::Map<const Eigen::Vector3d>(qd);
+  t.dJqd.setZero();
+  if (!velocity_derivative) return t;
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // Σ_{k≤i} q̇_k a_k
   for (int i = 0; i < kJointsPerLeg; ++i) {
     omega += qd[i] * axes[i];
@@ -62,16 +68,6 @@ LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd
     for (int k = i + 1; k < kJointsPerLeg; ++k) after += qd[k] * t.J.col(k);
     t.dJqd.col(i) = omega.cross(t.J.col(i)) + axes[i].cross(after);
   }
-  return t;
-}
-
-KneeKinematics kneeKinematics(const LegChain& c, const double* q) {
-  const ChainFrames f = chainFrames(c, q);
-  const auto& axes = f.axes;
-  const auto& origins = f.origins;
-  KneeKinematics t;
-  t.p = origins[kJointsPerLeg - 1];
-  for (int k = 0; k < kJointsPerLeg; ++k) t.J.col(k) = k + 1 < kJointsPerLeg ? axes[k].cross(t.p - origins[k]) : Eigen::Vector3d::Zero();
   return t;
 }
 

@@ -53,22 +53,17 @@ void footKinematics(const LegChain& c, const T* q, const T* qd, Eigen::Matrix<T,
   for (int k = 0; k < kJointsPerLeg; ++k) v = v + axes[k].cross(p - origins[k]) * qd[k];
 }
 
-// Foot kinematics of one leg with derivatives, base frame:
-//   p,  J = ∂p/∂q (column k = a_k × (p − o_k), a_k the joint axis and o_k its
-//   origin), J q̇, and ∂(J q̇)/∂q. For a serial revolute chain, column i of the
-//   last is (Σ_{k≤i} q̇_k a_k) × J_i + a_i × Σ_{k>i} q̇_k J_k (the joints after i
-//   ride on joint i; those up to i do not move with it).
+// One leg's kinematics from one pass down the chain, base frame:
+//   the foot p, J = ∂p/∂q (column k = a_k × (p − o_k), a_k the joint axis and
+//   o_k its origin), J q̇, and ∂(J q̇)/∂q; the knee (the KFE joint's origin) and
+//   its ∂/∂q (KFE column zero). For a serial revolute chain, column i of
+//   ∂(J q̇)/∂q is (Σ_{k≤i} q̇_k a_k) × J_i + a_i × Σ_{k>i} q̇_k J_k (the joints
+//   after i ride on joint i; those up to i do not move with it); it is only
+//   computed with `velocity_derivative`.
 struct LegKinematics {
-  Eigen::Vector3d p, Jqd;
-  Eigen::Matrix3d J, dJqd;
+  Eigen::Vector3d p, Jqd, knee;
+  Eigen::Matrix3d J, dJqd, J_knee;
 };
-LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd);
-
-// The knee (the KFE joint's origin) in the base frame and ∂p/∂q (its KFE column is zero).
-struct KneeKinematics {
-  Eigen::Vector3d p;
-  Eigen::Matrix3d J;
-};
-KneeKinematics kneeKinematics(const LegChain& c, const double* q);
+LegKinematics legKinematics(const LegChain& c, const double* q, const double* qd, bool velocity_derivative = true);
 
 }  // namespace terrace

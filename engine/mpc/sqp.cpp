@@ -60,11 +60,50 @@ struct SqpSolver::StageModel {
   Eigen::Matrix<double, kMaxEq, kNu> D = Eigen::Matrix<double, kMaxEq, kNu>::Zero();
   Eigen::Matrix<double, kMaxEq, 1> e = Eigen::Matrix<double, kMaxEq, 1>::Zero();
   int m = 0;
+  // Leg l's equality rows are leg_rows[l] .. leg_rows[l + 1]; they involve only
+  // its own inputs (its force and joint velocities).
+  std::array<int, kNumLegs + 1> leg_rows{};
+
+  // Costs on the legs' points are modelled in the points' own coordinates
+  // y = [knee; foot] (world) and folded into Q, q once per leg (fold): a term
+  // touches 6 numbers, not the 24 x 24 Hessian.
+  using PointVector = Eigen::Matrix<double, 6, 1>;
+  struct PointModel {
+    PointVector g = PointVector::Zero();
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    bool used = false;
+  };
+  std::array<PointModel, kNumLegs> points;
 
   // A cost ℓ(h(x)) × scale with ∂h/∂x = g: gradient scale ℓ′ gᵀ, Gauss–Newton Hessian scale ℓ″ gᵀg.
   void addStateScalar(const Eigen::Matrix<double, 1, kNx>& g, double d1, double d2, double scale) {
     q += scale * d1 * g.transpose();
     Q += scale * d2 * g.transpose() * g;
+  }
+  // The same for h(y) of leg `leg`'s points with ∂h/∂y = g.
+  void addPointScalar(int leg, const PointVector& g, double d1, double d2, double scale) {
+    PointModel& pm = points[leg];
+    pm.g += scale * d1 * g;
+    pm.H += scale * d2 * g * g.transpose();
+    pm.used = true;
+  }
+  // Q += Jᵀ H J, q += Jᵀ g with J = ∂y/∂x (on p, θ and the leg's joints).
+  void fold(const NodePoints& kin) {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const PointModel& pm = points[leg];
+      if (!pm.used) continue;
+      Eigen::Matrix<double, 6, LegPoints::kCols> J;
+      J << kin[leg].J_knee, kin[leg].J_foot;
+      const Eigen::Matrix<double, LegPoints::kCols, 6> JtH = J.transpose() * pm.H;
+      const Eigen::Matrix<double, LegPoints::kCols, LegPoints::kCols> Hx = JtH * J;
+      const Eigen::Matrix<double, LegPoints::kCols, 1> gx = J.transpose() * pm.g;
+      const int cols[2] = {sx::p, sx::q + 3 * leg}, widths[2] = {6, 3}, offsets[2] = {0, 6};
+      for (int a = 0; a < 2; ++a) {
+        q.segment(cols[a], widths[a]) += gx.segment(offsets[a], widths[a]);
+        for (int b = 0; b < 2; ++b)
+          Q.block(cols[a], cols[b], widths[a], widths[b]) += Hx.block(offsets[a], offsets[b], widths[a], widths[b]);
+      }
+    }
   }
 };
 
@@ -304,7 +343,7 @@ void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cm
   }
 }
 
-double SqpSolver::trackingTerm(const NodePlan& p, const StateVector& x, const InputVector& u, StageModel* lq) const {
+double SqpSolver::trackingTerm(const NodePlan& p, const NodePoints&, const StateVector& x, const InputVector& u, StageModel* lq) const {
   const StateVector dx = x - p.xr;
   const InputVector du = u - p.ur;
   if (lq) {
@@ -316,7 +355,7 @@ double SqpSolver::trackingTerm(const NodePlan& p, const StateVector& x, const In
   return 0.5 * s_.dt * (wq_.cwiseProduct(dx.cwiseAbs2()).sum() + wr_.cwiseProduct(du.cwiseAbs2()).sum());
 }
 
-double SqpSolver::jointLimitTerm(const NodePlan&, const StateVector& x, const InputVector& u, StageModel* lq) const {
+double SqpSolver::jointLimitTerm(const NodePlan&, const NodePoints&, const StateVector& x, const InputVector& u, StageModel* lq) const {
   double value = 0;
   for (int i = 0; i < kNumJoints; ++i) {
     // Position: h = q − q_min ≥ 0 and q_max − q ≥ 0 (∂h/∂q = ±1).
@@ -337,7 +376,7 @@ double SqpSolver::jointLimitTerm(const NodePlan&, const StateVector& x, const In
   return s_.dt * value;
 }
 
-double SqpSolver::frictionConeTerm(const NodePlan& p, const StateVector&, const InputVector& u, StageModel* lq) const {
+double SqpSolver::frictionConeTerm(const NodePlan& p, const NodePoints&, const StateVector&, const InputVector& u, StageModel* lq) const {
   // h = μ f·n − sqrt(‖f_t‖² + ε²) ≥ 0 with f_t = f − (f·n) n;  ∂h/∂f = μ n − f_t / sqrt(…).
   double value = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -358,24 +397,24 @@ double SqpSolver::frictionConeTerm(const NodePlan& p, const StateVector&, const 
   return s_.dt * value;
 }
 
-double SqpSolver::footholdPullTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+double SqpSolver::footholdPullTerm(const NodePlan& p, const NodePoints& kin, const StateVector&, const InputVector&,
+                                   StageModel* lq) const {
   // At a swing's last node: ½ w ‖p_xy − target‖² (not × dt: a point cost).
   double value = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegNode& l = p.legs[leg];
     if (!l.last_swing_node || !l.swing) continue;
-    Eigen::Matrix<double, 3, kNx> Jp;
-    const Eigen::Vector2d res = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).head<2>() - l.swing->pull;
+    const Eigen::Vector2d res = kin[leg].foot.head<2>() - l.swing->pull;
     value += 0.5 * s_.w_foothold * res.squaredNorm();
     if (lq) {
-      lq->Q += s_.w_foothold * Jp.topRows<2>().transpose() * Jp.topRows<2>();
-      lq->q += s_.w_foothold * Jp.topRows<2>().transpose() * res;
+      for (int i = 0; i < 2; ++i) lq->addPointScalar(leg, StageModel::PointVector::Unit(3 + i), res(i), 1.0, s_.w_foothold);
     }
   }
   return value;
 }
 
-double SqpSolver::footholdRegionTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+double SqpSolver::footholdRegionTerm(const NodePlan& p, const NodePoints& kin, const StateVector&, const InputVector&,
+                                     StageModel* lq) const {
   // Every node of a planned stance: Σ_rows B(a_i·p_xy + b_i), a relaxed barrier per polygon edge.
   if (!(w_ > 0.0)) return 0.0;
   const PerceptiveSettings& ps = s_.perceptive;
@@ -384,22 +423,23 @@ double SqpSolver::footholdRegionTerm(const NodePlan& p, const StateVector& x, co
     const LegNode& l = p.legs[leg];
     if (!l.contact || !l.planned_stance || !l.swing->region) continue;
     const ConvexPolygon& poly = l.swing->region->polygon;
-    Eigen::Matrix<double, 3, kNx> Jp;
-    const Eigen::Vector2d xy = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).head<2>();
+    const Eigen::Vector2d xy = kin[leg].foot.head<2>();
     for (Eigen::Index i = 0; i < poly.A.rows(); ++i) {
       const Eigen::Vector2d a = poly.A.row(i).transpose();
       const Barrier bar = relaxedLog(a.dot(xy) + poly.b(i), ps.foothold_mu, ps.foothold_delta);
       value += bar.value;
       if (lq) {
-        const Eigen::Matrix<double, 1, kNx> g = a.transpose() * Jp.topRows<2>();
-        lq->addStateScalar(g, bar.d1, bar.d2, s_.dt * w_);
+        StageModel::PointVector g = StageModel::PointVector::Zero();
+        g.segment<2>(3) = a;
+        lq->addPointScalar(leg, g, bar.d1, bar.d2, s_.dt * w_);
       }
     }
   }
   return s_.dt * w_ * value;
 }
 
-double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, const InputVector&, StageModel* lq) const {
+double SqpSolver::swingClearanceTerm(const NodePlan& p, const NodePoints& kin, const StateVector&, const InputVector&,
+                                     StageModel* lq) const {
   // Swing feet: B(clearance(p_foot) − r_foot − margin(s)), margin a bump from the ends to mid-swing.
   if (!(w_ > 0.0) || !terrain_) return 0.0;
   const PerceptiveSettings& ps = s_.perceptive;
@@ -407,45 +447,43 @@ double SqpSolver::swingClearanceTerm(const NodePlan& p, const StateVector& x, co
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegNode& l = p.legs[leg];
     if (l.contact) continue;
-    Eigen::Matrix<double, 3, kNx> Jp;
-    const Eigen::Vector3d foot = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr);
     const double bump = 4.0 * l.progress * (1.0 - l.progress);
     const double margin = ps.swing_margin_end + (ps.swing_margin_mid - ps.swing_margin_end) * bump;
-    value += clearanceBarrier(foot, Jp, ps.foot_radius, margin, ps.swing_sdf_mu, lq);
+    value += clearanceBarrier(kin, leg, 1.0, ps.foot_radius, margin, ps.swing_sdf_mu, lq);
   }
   return s_.dt * w_ * value;
 }
 
-double SqpSolver::clearanceBarrier(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, kNx>& J, double radius, double margin, double mu,
+double SqpSolver::clearanceBarrier(const NodePoints& kin, int leg, double lambda, double radius, double margin, double mu,
                                    StageModel* lq) const {
-  // B(clearance(p) − radius − margin), and with `lq` its Gauss–Newton model through ∂p/∂x = J (× dt w).
+  // B(clearance(y) − radius − margin) at y = (1 − λ) knee + λ foot (points of
+  // one rigid link), and with `lq` its Gauss–Newton model (× dt w).
+  const Eigen::Vector3d y = (1.0 - lambda) * kin[leg].knee + lambda * kin[leg].foot;
   Eigen::Vector3d grad;
-  const Barrier bar = relaxedLog(terrain_->clearance(p, lq ? &grad : nullptr) - radius - margin, mu, s_.perceptive.sdf_delta);
-  if (lq) lq->addStateScalar(grad.transpose() * J, bar.d1, bar.d2, s_.dt * w_);
+  const Barrier bar = relaxedLog(terrain_->clearance(y, lq ? &grad : nullptr) - radius - margin, mu, s_.perceptive.sdf_delta);
+  if (lq) {
+    StageModel::PointVector g;
+    g << (1.0 - lambda) * grad, lambda * grad;
+    lq->addPointScalar(leg, g, bar.d1, bar.d2, s_.dt * w_);
+  }
   return bar.value;
 }
 
-double SqpSolver::legClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
-  // Every leg, every node: B(clearance(p) − r) at the knee and at shank points
-  // p = (1 − λ) knee + λ foot (points of one rigid link: J = (1 − λ) J_knee + λ J_foot).
+double SqpSolver::legClearanceTerm(const NodePlan&, const NodePoints& kin, const StateVector&, const InputVector&,
+                                   StageModel* lq) const {
+  // Every leg, every node: B(clearance(y) − r) at the knee and at shank points.
   if (!(w_ > 0.0) || !terrain_) return 0.0;
   const PerceptiveSettings& ps = s_.perceptive;
   double value = 0;
-  Eigen::Matrix<double, 3, kNx> Jk, Jf, J;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Eigen::Vector3d knee = kneePositionWorld(model_, x, leg, lq ? &Jk : nullptr);
-    const Eigen::Vector3d foot = footPositionWorld(model_, x, leg, lq ? &Jf : nullptr);
-    for (int i = 0; i <= static_cast<int>(ps.shank_points.size()); ++i) {
-      const double lambda = i == 0 ? 0.0 : ps.shank_points[static_cast<std::size_t>(i - 1)];
-      const double radius = i == 0 ? ps.knee_radius : ps.shank_radius;
-      if (lq) J = (1.0 - lambda) * Jk + lambda * Jf;
-      value += clearanceBarrier((1.0 - lambda) * knee + lambda * foot, J, radius, 0.0, ps.knee_sdf_mu, lq);
-    }
+    value += clearanceBarrier(kin, leg, 0.0, ps.knee_radius, 0.0, ps.knee_sdf_mu, lq);
+    for (const double lambda : ps.shank_points) value += clearanceBarrier(kin, leg, lambda, ps.shank_radius, 0.0, ps.knee_sdf_mu, lq);
   }
   return s_.dt * w_ * value;
 }
 
-double SqpSolver::bodyClearanceTerm(const NodePlan&, const StateVector& x, const InputVector&, StageModel* lq) const {
+double SqpSolver::bodyClearanceTerm(const NodePlan&, const NodePoints&, const StateVector& x, const InputVector&,
+                                    StageModel* lq) const {
   // Trunk underside points b (base frame, yaw only): w_b max(0, d − clearance(p))², p = c + R_z(ψ)(b − com).
   if (!(w_ > 0.0) || !terrain_) return 0.0;
   const PerceptiveSettings& ps = s_.perceptive;
@@ -472,27 +510,31 @@ double SqpSolver::terminalCost(const StateVector& dx) const {
   return 0.5 * s_.terminal_scale * wq_.cwiseProduct(dx.cwiseAbs2()).sum();
 }
 
-double SqpSolver::stageCost(int k, const StateVector& x, const InputVector& u, StageModel* lq) const {
+double SqpSolver::stage(int k, const StateVector& x, const InputVector& u, StageModel* lq, double& violation) const {
+  NodePoints kin;
+  legPoints(model_, x, u, lq != nullptr, kin);
   double cost = 0;
-  for (const StageTerm term : kStageTerms) cost += (this->*term)(plan_[k], x, u, lq);
+  for (const StageTerm term : kStageTerms) cost += (this->*term)(plan_[k], kin, x, u, lq);
+  if (lq) lq->fold(kin);
+  violation = stageEqualities(k, kin, u, lq);
   return cost;
 }
 
-double SqpSolver::stageEqualities(int k, const StateVector& x, const InputVector& u, StageModel* lq) const {
+double SqpSolver::stageEqualities(int k, const NodePoints& kin, const InputVector& u, StageModel* lq) const {
   // Stance: v_foot = 0. Swing: f = 0 and v_z = ż_blind + w (ż_terrain + k (z_terrain − z_foot) − ż_blind).
   const PerceptiveSettings& ps = s_.perceptive;
   double violation = 0;
   int m = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegNode& l = plan_[k].legs[leg];
-    Eigen::Matrix<double, 3, kNx> Cl;
-    Eigen::Matrix<double, 3, kNu> Dl;
-    const Eigen::Vector3d v = footVelocityWorld(model_, x, u, leg, lq ? &Cl : nullptr, lq ? &Dl : nullptr);
+    const LegPoints& pts = kin[leg];
+    const Eigen::Vector3d& v = pts.foot_velocity;
+    if (lq) lq->leg_rows[leg] = m;
     if (l.contact) {
       violation += v.lpNorm<1>();
       if (lq) {
-        lq->C.middleRows<3>(m) = Cl;
-        lq->D.middleRows<3>(m) = Dl;
+        lq->C.middleRows<3>(m) = pts.C_velocity;
+        lq->D.middleRows<3>(m) = pts.D_velocity;
         lq->e.segment<3>(m) = v;
       }
       m += 3;
@@ -500,12 +542,11 @@ double SqpSolver::stageEqualities(int k, const StateVector& x, const InputVector
     }
     const Eigen::Vector3d f = u.segment<3>(su::f + 3 * leg);
     double target = s_.swing.zdot(l.progress, l.duration);
-    Eigen::Matrix<double, 3, kNx> Jp;
     const bool terrain_swing = w_ > 0.0 && terrain_ && l.swing;
     if (terrain_swing) {
       const double z_ref = s_.swing.z(l.progress, l.duration, l.swing->heights);
       const double zdot_ref = s_.swing.zdot(l.progress, l.duration, l.swing->heights);
-      const double z = footPositionWorld(model_, x, leg, lq ? &Jp : nullptr).z();
+      const double z = pts.foot.z();
       target += w_ * (zdot_ref + ps.swing_gain * (z_ref - z) - target);
     }
     const double ez = v.z() - target;
@@ -513,14 +554,17 @@ double SqpSolver::stageEqualities(int k, const StateVector& x, const InputVector
     if (lq) {
       for (int i = 0; i < 3; ++i) lq->D(m + i, su::f + 3 * leg + i) = 1.0;
       lq->e.segment<3>(m) = f;
-      lq->C.row(m + 3) = Cl.row(2);
-      if (terrain_swing) lq->C.row(m + 3) += w_ * ps.swing_gain * Jp.row(2);
-      lq->D.row(m + 3) = Dl.row(2);
+      lq->C.row(m + 3) = pts.C_velocity.row(2);
+      if (terrain_swing) {
+        lq->C.block<1, 6>(m + 3, sx::p) += w_ * ps.swing_gain * pts.J_foot.block<1, 6>(2, 0);
+        lq->C.block<1, 3>(m + 3, sx::q + 3 * leg) += w_ * ps.swing_gain * pts.J_foot.block<1, 3>(2, 6);
+      }
+      lq->D.row(m + 3) = pts.D_velocity.row(2);
       lq->e(m + 3) = ez;
     }
     m += 4;
   }
-  if (lq) lq->m = m;
+  if (lq) lq->m = lq->leg_rows[kNumLegs] = m;
   return violation;
 }
 
@@ -559,10 +603,10 @@ double SqpSolver::evaluate(const Trajectory& tr, double& defect, double& eq, dou
   if (head) *head = 0;
   StateVector xn;
   for (int k = 0; k < n_; ++k) {
-    cost += stageCost(k, tr.x[k], tr.u[k], nullptr);
+    double e;
+    cost += stage(k, tr.x[k], tr.u[k], nullptr, e);
     rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
     const double d = (xn - tr.x[k + 1]).lpNorm<1>();
-    const double e = stageEqualities(k, tr.x[k], tr.u[k], nullptr);
     defect += d;
     eq += e;
     if (head && k < s_.head_nodes) *head += d + e;
@@ -598,34 +642,52 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
     const StateVector defect = xn - traj_.x[k + 1];
     defect0 += defect.lpNorm<1>();
     StageModel lq;
-    cost0 += stageCost(k, x, u, &lq);
-    eq0 += stageEqualities(k, x, u, &lq);
-    const int m = lq.m;
+    double eq;
+    cost0 += stage(k, x, u, &lq, eq);
+    eq0 += eq;
 
-    // Projection with a rank-revealing QR of Dᵀ = Q R Πᵀ: the first r pivoted
-    // rows of D are independent, D_Π = R₁ᵀ Q₁ᵀ on them, and
-    // δu = −Q₁ R₁⁻ᵀ (Πᵀ (C δx + e))₁..r + Q₂ ũ. Rows beyond the rank are dropped.
-    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq> Dt = lq.D.topRows(m).transpose();
-    Eigen::ColPivHouseholderQR<Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq>> qr(Dt);
-    qr.setThreshold(1e-9);
-    const int rank = static_cast<int>(qr.rank());
-    const Eigen::Matrix<double, kNu, kNu> Qf = qr.householderQ();
-    const Eigen::Matrix<double, Dynamic, Dynamic, 0, kMaxEq, kMaxEq> R1 =
-        qr.matrixR().topLeftCorner(rank, rank).template triangularView<Eigen::Upper>();
-    Eigen::Matrix<double, Dynamic, kNx, 0, kMaxEq, kNx> Cp(rank, kNx);
-    Eigen::Matrix<double, Dynamic, 1, 0, kMaxEq, 1> ep(rank);
-    for (int i = 0; i < rank; ++i) {
-      const int row = qr.colsPermutation().indices()(i);
-      Cp.row(i) = lq.C.row(row);
-      ep(i) = lq.e(row);
+    // Projection, leg by leg (D is block-diagonal: a leg's rows involve only
+    // its inputs u_l = [f_l, q̇_l]), with a rank-revealing QR of D_lᵀ = Q R Πᵀ:
+    // the first r pivoted rows are independent, D_l,Π = R₁ᵀ Q₁ᵀ on them, and
+    // δu_l = −Q₁ R₁⁻ᵀ (Πᵀ (C δx + e))₁..r + Q₂ ũ_l. Rows beyond the rank are dropped.
+    g.Px_full.setZero();
+    g.p0.setZero();
+    MatX Pu = MatX::Zero(kNu, kNu);
+    int free = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      constexpr int kLegInputs = 6;
+      const int row0 = lq.leg_rows[leg], rows = lq.leg_rows[leg + 1] - row0;
+      const int idx[kLegInputs] = {su::f + 3 * leg, su::f + 3 * leg + 1, su::f + 3 * leg + 2,
+                                   su::qd + 3 * leg, su::qd + 3 * leg + 1, su::qd + 3 * leg + 2};
+      using LegCols = Eigen::Matrix<double, kLegInputs, Dynamic, 0, kLegInputs, kLegInputs>;
+      LegCols Dt(kLegInputs, rows);
+      for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < kLegInputs; ++j) Dt(j, i) = lq.D(row0 + i, idx[j]);
+      Eigen::ColPivHouseholderQR<LegCols> qr(Dt);
+      qr.setThreshold(1e-9);
+      const int rank = static_cast<int>(qr.rank());
+      const Eigen::Matrix<double, kLegInputs, kLegInputs> Qf = qr.householderQ();
+      const Eigen::Matrix<double, Dynamic, Dynamic, 0, kLegInputs, kLegInputs> R1 =
+          qr.matrixR().topLeftCorner(rank, rank).template triangularView<Eigen::Upper>();
+      Eigen::Matrix<double, Dynamic, kNx, 0, kLegInputs, kNx> Cp(rank, kNx);
+      Eigen::Matrix<double, Dynamic, 1, 0, kLegInputs, 1> ep(rank);
+      for (int i = 0; i < rank; ++i) {
+        const int row = row0 + qr.colsPermutation().indices()(i);
+        Cp.row(i) = lq.C.row(row);
+        ep(i) = lq.e(row);
+      }
+      // Dpinv = Q₁ R₁⁻ᵀ = (R₁⁻¹ Q₁ᵀ)ᵀ  (6 x r), so that D_l,Π,1..r Dpinv = R₁ᵀ Q₁ᵀ Q₁ R₁⁻ᵀ = I.
+      const LegCols Dpinv = R1.template triangularView<Eigen::Upper>().solve(Qf.leftCols(rank).transpose()).transpose();
+      const Eigen::Matrix<double, kLegInputs, kNx> Px = -Dpinv * Cp;
+      const Eigen::Matrix<double, kLegInputs, 1> p0 = -Dpinv * ep;
+      for (int j = 0; j < kLegInputs; ++j) {
+        g.Px_full.row(idx[j]) = Px.row(j);
+        g.p0(idx[j]) = p0(j);
+        for (int c = rank; c < kLegInputs; ++c) Pu(idx[j], free + c - rank) = Qf(j, c);
+      }
+      free += kLegInputs - rank;
     }
-    // Dpinv = Q₁ R₁⁻ᵀ = (R₁⁻¹ Q₁ᵀ)ᵀ  (24 x r), so that D_Π,1..r Dpinv = R₁ᵀ Q₁ᵀ Q₁ R₁⁻ᵀ = I.
-    const Eigen::Matrix<double, Dynamic, kNu, 0, kMaxEq, kNu> RinvQ1t =
-        R1.template triangularView<Eigen::Upper>().solve(Qf.leftCols(rank).transpose());
-    const Eigen::Matrix<double, kNu, Dynamic, 0, kNu, kMaxEq> Dpinv = RinvQ1t.transpose();
-    g.Px_full = -Dpinv * Cp;
-    g.p0 = -Dpinv * ep;
-    g.Pu = Qf.rightCols(kNu - rank);
+    g.Pu = Pu.leftCols(free);
 
     g.A = A + B * g.Px_full;
     g.B = B * g.Pu;

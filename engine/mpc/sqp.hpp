@@ -167,7 +167,7 @@ class SqpSolver {
     FootholdRegion region;   // held: chosen before lift-off, kept through the swing and the stance after it
     FootholdRegion planned;  // chosen in stance for the next touch-down
   };
-  using StageTerm = double (SqpSolver::*)(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
+  using StageTerm = double (SqpSolver::*)(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   static const StageTerm kStageTerms[];
 
   // The references, contact modes, swings and footholds of every node (once per iteration).
@@ -178,21 +178,22 @@ class SqpSolver {
                                     int leg) const;
   void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, StateVector& xr,
                  InputVector& ur) const;
-  // Stage k's cost (and, with `lq`, its Gauss–Newton model added in), and its equalities.
-  double stageCost(int k, const StateVector& x, const InputVector& u, StageModel* lq) const;
-  double stageEqualities(int k, const StateVector& x, const InputVector& u, StageModel* lq) const;
+  // Stage k's cost and equality violation (and, with `lq`, its Gauss–Newton
+  // model and equalities), from one evaluation of the legs' points.
+  double stage(int k, const StateVector& x, const InputVector& u, StageModel* lq, double& violation) const;
+  double stageEqualities(int k, const NodePoints& kin, const InputVector& u, StageModel* lq) const;
   // The terms (kStageTerms).
-  double trackingTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double jointLimitTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double frictionConeTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double footholdPullTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double footholdRegionTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double swingClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  // One point's SDF barrier B(clearance(p) − radius − margin) (see swingClearanceTerm), its model added to lq.
-  double clearanceBarrier(const Eigen::Vector3d& p, const Eigen::Matrix<double, 3, kNx>& J, double radius, double margin, double mu,
+  double trackingTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double jointLimitTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double frictionConeTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double footholdPullTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double footholdRegionTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double swingClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double legClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double bodyClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  // One point's SDF barrier B(clearance(y) − radius − margin), y = (1 − λ) knee + λ foot of `leg`, its model added to lq.
+  double clearanceBarrier(const NodePoints& kin, int leg, double lambda, double radius, double margin, double mu,
                           StageModel* lq) const;
-  double legClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
-  double bodyClearanceTerm(const NodePlan&, const StateVector&, const InputVector&, StageModel*) const;
   double terminalCost(const StateVector& dx) const;
   // Cost, defects and equality violation (all nodes, and the head's) of a candidate trajectory.
   double evaluate(const Trajectory& tr, double& defect, double& eq, double* head = nullptr) const;

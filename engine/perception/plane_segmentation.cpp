@@ -73,10 +73,8 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
 
   std::vector<ConvexPolygon> out;
   const double room = c.foothold_inset + 0.25 * g.resolution;  // a seed needs this much distance to the edge
-  const auto covered = [&](const Eigen::Vector2d& p) {
-    return std::any_of(out.begin(), out.end(), [&](const ConvexPolygon& q) { return q.contains(p); });
-  };
-  std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);  // free and not yet covered
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(n) * n, 0);  // the cell's centre is in a polygon grown so far
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);       // free and not yet covered
   std::vector<int> queue;
   while (static_cast<int>(out.size()) < c.max_polygons) {
     // The member cell deepest inside the region among those no polygon covers
@@ -85,7 +83,7 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
     double best_d = room;
     for (int i = 0; i < n * n; ++i) {
       const double d = edge[static_cast<std::size_t>(i)];
-      open[static_cast<std::size_t>(i)] = d >= c.foothold_inset && !covered(g.cellCenter(top + i / n, left + i % n));
+      open[static_cast<std::size_t>(i)] = d >= c.foothold_inset && !covered[static_cast<std::size_t>(i)];
       if (open[static_cast<std::size_t>(i)] && d >= best_d && !(best >= 0 && d == best_d)) {
         best = i;
         best_d = d;
@@ -116,6 +114,8 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
     const Eigen::Vector2d seed = g.cellCenter(top + best / n, left + best % n);
     ConvexPolygon poly = growConvexRegion(seed, 0.5 * (best_d - c.foothold_inset), free, holes, c.growing, shape);
     if (poly.area() < c.min_polygon_area) break;
+    for (int i = 0; i < n * n; ++i)
+      if (!covered[static_cast<std::size_t>(i)] && poly.contains(g.cellCenter(top + i / n, left + i % n))) covered[static_cast<std::size_t>(i)] = 1;
     out.push_back(std::move(poly));
   }
   // Largest first (stable: equal areas keep the order they were grown in).

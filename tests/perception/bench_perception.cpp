@@ -1,11 +1,11 @@
 // Perception timings on this machine, single thread; not a test. Prints:
-//  1. the median time of ElevationMap::fuse for one default depth-camera frame (64 x 48) over a
-//     ramp-and-step terrain;
-//  2. for a robot walking over that terrain with a front and a rear camera (one 64 x 48 frame each per
+//  1. the median time of ElevationMap::fuse for one depth-camera frame (212 x 120, the courses'
+//     cameras: a RealSense D435 downsampled) over a ramp-and-step terrain;
+//  2. for a robot walking over that terrain with a front and a rear camera (one 212 x 120 frame each per
 //     update, 100 x 100 cells): the medians of the map update (predict + recenter + fuse of both clouds),
 //     of the analysis stages (steppability, segmentation, SDF + obstacle heights) on the same map, and
-//     of PerceptionPipeline::update as a whole (both parts plus building the snapshot) — issue 4's
-//     target is ≤ 5 ms for map update + steppability + segmentation + SDF.
+//     of PerceptionPipeline::update as a whole (both parts plus building the snapshot) — issue 10's
+//     target is ≤ 3 ms for map update + steppability + segmentation (with foothold regions) + SDF.
 // Usage: bench_perception [fuse_frames=500] [updates=100]
 #include <algorithm>
 #include <cmath>
@@ -26,13 +26,16 @@ using namespace terrace;
 
 namespace {
 
+// The courses' cameras (scenarios/courses/*.yaml): 212 x 120 with the D435's 87° x 58° field of view.
+CameraIntrinsics coursesCamera() { return CameraIntrinsics::fromFov(212, 120, 87.0, 58.0); }
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
 void benchFuse(const TerrainModel& model, int frames) {
-  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{0.002, 0.01}, 1);
+  DepthCamera cam(terrainMesh(model), coursesCamera(), DepthNoise{0.002, 0.01}, 1);
   ElevationMap map;
   std::vector<float> depth;
   std::vector<Eigen::Vector3f> pts;
@@ -50,12 +53,12 @@ void benchFuse(const TerrainModel& model, int frames) {
     ms.push_back(Profiler::nowMs() - t0);
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("bench_perception: %d frames 64x48, fuse median %.4f ms, p90 %.4f ms, min %.4f ms, %zu points / %d fused last frame\n",
+  std::printf("bench_perception: %d frames 212x120, fuse median %.4f ms, p90 %.4f ms, min %.4f ms, %zu points / %d fused last frame\n",
               frames, ms[ms.size() / 2], ms[ms.size() * 9 / 10], ms.front(), pts.size(), fused);
 }
 
 void benchPipeline(const TerrainModel& model, int updates) {
-  DepthCamera cam(terrainMesh(model), CameraIntrinsics{}, DepthNoise{0.002, 0.01}, 2);
+  DepthCamera cam(terrainMesh(model), coursesCamera(), DepthNoise{0.002, 0.01}, 2);
   const PerceptionConfig cfg;
   PerceptionPipeline pipe(cfg);
   ElevationMap map(cfg.map);  // fed the same input, for the map-update time alone
@@ -100,9 +103,9 @@ void benchPipeline(const TerrainModel& model, int updates) {
     update_ms.push_back(Profiler::nowMs() - t0);
     if (snapshot->planes.planes.size() != planes) std::printf("bench_perception: pipeline and stages disagree\n");
   }
-  std::printf("bench_perception: %d updates (2 cameras 64x48, %zu points, 100x100 cells, %zu planes last): "
+  std::printf("bench_perception: %d updates (2 cameras 212x120, %zu points, 100x100 cells, %zu planes last): "
               "map update median %.3f ms; analysis median %.3f ms (steppability %.3f, segmentation %.3f, "
-              "SDF + obstacle heights %.3f); map update + analysis %.3f ms (target <= 5 ms); "
+              "SDF + obstacle heights %.3f); map update + analysis %.3f ms (target <= 3 ms); "
               "PerceptionPipeline::update median %.3f ms\n",
               updates, points, planes, median(map_ms), median(analysis_ms), median(steppability_ms), median(planes_ms),
               median(sdf_ms), median(map_ms) + median(analysis_ms), median(update_ms));
