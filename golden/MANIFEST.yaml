@@ -122,10 +122,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "22c96e0057f7cff42acf83fc7449fa86"
+    hash: "d8083c9f61d4bf3fa228c16414a75c6a"
     messages: 17963
-    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
+    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
+    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -162,10 +162,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "9a6ac9ccb4bd5eac50fa34deb0ea3292"
+    hash: "66dd7d47905b6a49c4cd86f8ac203b10"
     messages: 17964
-    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
+    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
+    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -202,10 +202,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "9c860e730978c78ae432b075e1d5a4d1"
+    hash: "c20feb04652983563f6bbb1179b21fba"
     messages: 17964
-    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
+    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
+    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -241,10 +241,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "48241ab88cee3124fa3ed8db188303d8"
+    hash: "ded47403a152f2bf926f3ccdb6104792"
     messages: 17965
-    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
+    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
+    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -281,10 +281,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "58f036601d0fde210950b0e311c099a3"
+    hash: "41d1d5671be7877186c4a0eafce963bb"
     messages: 17965
-    reason: "issue 10: the SQP's stage terms in one table with the perceptive terms (perceptive weight 1 on the perceive_* scenarios), the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 78be4f45eb1954e9b86c494c7314ddb6c4ecf79d-dirty
+    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
+    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

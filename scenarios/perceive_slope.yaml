@@ -27,8 +27,8 @@ perception:
   map_every: 4  # the map grid at 5 Hz keeps the golden small; every update is in /perception/snapshot's layers hash
   cameras:
     # Tilted down like ANYmal's: body x forward, pitch 30° down; the rear one looks back.
-    - {name: front, position: [0.32, 0.0, 0.0], rpy_deg: [0, 30, 0], noise_stddev_per_m2: 0.002, dropout: 0.01}
-    - {name: rear, position: [-0.32, 0.0, 0.0], rpy_deg: [0, 30, 180], noise_stddev_per_m2: 0.002, dropout: 0.01}
+    - {name: front, position: [0.32, 0.0, 0.0], rpy_deg: [0, 30, 0], width: 212, height: 120, noise_stddev_per_m2: 0.002, dropout: 0.01}
+    - {name: rear, position: [-0.32, 0.0, 0.0], rpy_deg: [0, 30, 180], width: 212, height: 120, noise_stddev_per_m2: 0.002, dropout: 0.01}
 faults: []
 # Pass/fail (docs/CAMPAIGNS.md): standing still while the map builds.
 criteria:

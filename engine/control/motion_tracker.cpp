@@ -1,5 +1,7 @@
 #include "engine/control/motion_tracker.hpp"
 
+#include "engine/core/archive.hpp"
+
 namespace terrace {
 
 RobotState robotState(const EstimatedState& est, const JointState& joints) {
@@ -19,15 +21,16 @@ RobotState robotState(const EstimatedState& est, const JointState& joints) {
 }
 
 MotionTracker::MotionTracker(const RobotModel& model, const ControllerConfig& config, const ModelParams& params)
-    : config_(config), params_(params), gait_(gaitOf(config)), wbc_(model, [&] {
+    : config_(config), params_(params), schedule_(gaitOf(config), touchDownOf(config)), wbc_(model, [&] {
         WbcConfig w;
         w.friction = config.friction;
         return w;
       }()) {}
 
 JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints,
-                                  WbcDiagnostics& status) {
+                                  const FootContact* contact, WbcDiagnostics& status) {
   const double tg = toSeconds(t);
+  schedule_.update(tg, measuredContact(contact, schedule_, tg));
   StateVector x;
   InputVector u;
   rolloutPolicy(params_, policy, tg, x, u);
@@ -44,7 +47,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   ref.base_angular_velocity = R * w;
   ref.base_angular_acceleration = R * xdot.segment<3>(sx::w);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    ref.contact[leg] = gait_.inContact(leg, tg);
+    ref.contact[leg] = schedule_.inContact(leg, tg);
     ref.foot_position[leg] = footPositionWorld(params_, x, leg);
     ref.foot_velocity[leg] = footVelocityWorld(params_, x, u, leg);
     ref.foot_acceleration[leg].setZero();
@@ -61,6 +64,9 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   status.set_fallback(out.status == WbcStatus::Fallback);
   status.set_qp_status(toString(out.qp_status));
   status.set_iterations(static_cast<std::uint32_t>(out.qp_iterations));
+  std::uint32_t in_contact = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) in_contact |= ref.contact[leg] ? 1u << leg : 0u;
+  status.set_contact(in_contact);
 
   JointCommand cmd;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -71,6 +77,16 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
     cmd.add_kd(config_.kd);
   }
   return cmd;
+}
+
+void MotionTracker::save(ArchiveWriter& out) const {
+  out.tag("motion_tracker");
+  schedule_.save(out);
+}
+
+void MotionTracker::load(ArchiveReader& in) {
+  in.tag("motion_tracker");
+  schedule_.load(in);
 }
 
 }  // namespace terrace

@@ -16,12 +16,18 @@ RobotState robotState(const EstimatedState& est, const JointState& joints);
 class MotionTracker {
  public:
   MotionTracker(const RobotModel& model, const ControllerConfig& config, const ModelParams& params);
-  JointCommand track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints, WbcDiagnostics& status);
+  // `contact`: the newest foot contact reading; the WBC's stance legs follow
+  // the gait adapted to it (touch-down from measurement, ContactSchedule).
+  JointCommand track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints, const FootContact* contact,
+                     WbcDiagnostics& status);
+
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
 
  private:
   ControllerConfig config_;
   ModelParams params_;
-  Gait gait_;
+  ContactSchedule schedule_;
   WholeBodyController wbc_;
 };
 

@@ -146,7 +146,8 @@ void Stack::run(const std::string& name, TaskContext& ctx) {
     const TerrainMap* terrain = topics_.terrain ? bus.latest<TerrainMap>(topics_.terrain) : nullptr;
     MpcPolicy policy;
     MpcStatus status;
-    if (est && js && planner_->plan(ctx.now(), *est, *js, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
+    const FootContact* contact = bus.latest<FootContact>(topics_.foot_contact);
+    if (est && js && planner_->plan(ctx.now(), *est, *js, contact, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
       if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
       ctx.publish(topics_.mpc_status, status);
     }
@@ -163,7 +164,7 @@ void Stack::runController(TaskContext& ctx) {
     const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
     if (policy && est && js) {
       WbcDiagnostics diag;
-      JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, diag);
+      JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, bus.latest<FootContact>(topics_.foot_contact), diag);
       omitUnchangedGains(cmd, sent_gains_);
       ctx.publish(topics_.joint_command, cmd);
       ctx.publish(topics_.wbc_status, diag);
@@ -196,6 +197,7 @@ void Stack::save(ArchiveWriter& out) const {
   stand_.save(out);
   if (estimator_) estimator_->save(out);
   if (planner_) planner_->save(out);
+  if (tracker_) tracker_->save(out);
   if (perception_) perception_->save(out);
 }
 
@@ -205,6 +207,7 @@ void Stack::load(ArchiveReader& in) {
   stand_.load(in);
   if (estimator_) estimator_->load(in);
   if (planner_) planner_->load(in);
+  if (tracker_) tracker_->load(in);
   if (perception_) perception_->load(in);
 }
 

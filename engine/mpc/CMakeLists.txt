@@ -4,5 +4,6 @@ add_library(terrace_mpc STATIC leg_chain.cpp kinodynamic_model.cpp arkode_rollou
 target_include_directories(terrace_mpc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(terrace_mpc PUBLIC terrace_robot terrace_geometry terrace_dynamics terrace_msgs terrace_scenario PRIVATE ${SUNDIALS_ARKODE} ${SUNDIALS_NVECSERIAL})
 terrace_test(test_mpc_model SOURCES ${PROJECT_SOURCE_DIR}/tests/mpc/test_model.cpp LIBS terrace_mpc)
+terrace_test(test_mpc_gait SOURCES ${PROJECT_SOURCE_DIR}/tests/mpc/test_gait.cpp LIBS terrace_mpc)
 terrace_test(test_mpc_sqp SOURCES ${PROJECT_SOURCE_DIR}/tests/mpc/test_sqp.cpp LIBS terrace_mpc)
 terrace_test(test_mpc_perceptive SOURCES ${PROJECT_SOURCE_DIR}/tests/mpc/test_perceptive.cpp LIBS terrace_mpc)

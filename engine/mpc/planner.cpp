@@ -14,6 +14,19 @@ constexpr double kNominalHeight = 0.48;
 
 Gait gaitOf(const ControllerConfig& c) { return c.gait == "trot" ? Gait::trot(c.gait_cycle) : Gait::stance(); }
 
+TouchDownSettings touchDownOf(const ControllerConfig& c) {
+  TouchDownSettings s;
+  s.measured = c.touch_down == "measured";
+  return s;
+}
+
+std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const ContactSchedule& schedule, double t) {
+  std::array<bool, kNumLegs> measured;
+  const bool valid = contact && contact->contact_size() == kNumLegs;
+  for (int leg = 0; leg < kNumLegs; ++leg) measured[leg] = valid ? contact->contact(leg) : schedule.gait().inContact(leg, t);
+  return measured;
+}
+
 StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints) {
   StateVector x = StateVector::Zero();
   const Eigen::Quaterniond q(est.base_orientation(0), est.base_orientation(1), est.base_orientation(2), est.base_orientation(3));
@@ -71,17 +84,18 @@ void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVect
 MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, double perceptive_weight,
                        const MpcSettings& settings)
     : params_(modelParams(model, standingJoints(model, kNominalHeight))),
-      gait_(gaitOf(config)),
+      schedule_(gaitOf(config), touchDownOf(config)),
       dt_(settings.dt),
       sqp_(params_, [&] {
         MpcSettings s = settings;
         s.friction = config.friction;
+        if (touchDownOf(config).measured) s.swing.touch_down_depth = touchDownOf(config).touch_down_depth;
         return s;
       }(), standingJoints(model, kNominalHeight)),
       perceptive_weight_(perceptive_weight) {}
 
-bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd,
-                      const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status) {
+bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
+                      const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status) {
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
     return false;
@@ -98,7 +112,9 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
     }
   }
   const PerceivedTerrain* view = perceptive_weight_ > 0.0 ? terrain_.get() : nullptr;
-  const SqpStatus st = sqp_.iterate(toSeconds(t), mpcState(params_, est, joints), c, gait_, view, perceptive_weight_);
+  const double tg = toSeconds(t);
+  schedule_.update(tg, measuredContact(contact, schedule_, tg));
+  const SqpStatus st = sqp_.iterate(tg, mpcState(params_, est, joints), c, schedule_, view, perceptive_weight_);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);
@@ -114,6 +130,13 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_head_violation(st.head_violation);
   status.set_terrain_stamp_ns(view ? view->stamp : -1);
   status.set_perceptive_weight(view ? perceptive_weight_ : 0.0);
+  std::uint32_t early = 0, late = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    early |= schedule_.early(leg) ? 1u << leg : 0u;
+    late |= schedule_.late(leg) ? 1u << leg : 0u;
+  }
+  status.set_early_touch_down(early);
+  status.set_late_touch_down(late);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const PlannedFoothold& f = sqp_.footholds()[leg];
     if (f.time <= 0.0) continue;  // a leg that never swings
@@ -146,12 +169,14 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
 
 void MpcPlanner::save(ArchiveWriter& out) const {
   out.tag("mpc_planner");
+  schedule_.save(out);
   sqp_.save(out);
   out.u64(nonconverged_);
 }
 
 void MpcPlanner::load(ArchiveReader& in) {
   in.tag("mpc_planner");
+  schedule_.load(in);
   sqp_.load(in);
   nonconverged_ = in.u64();
 }

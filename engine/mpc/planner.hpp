@@ -15,6 +15,10 @@ namespace terrace {
 constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. + one period (4..14 ms); the rest covers missed cycles
 
 Gait gaitOf(const ControllerConfig& c);
+TouchDownSettings touchDownOf(const ControllerConfig& c);
+// The measured contact of each leg; without a (well-formed) reading, the
+// schedule's own contact at gait time t (so nothing is adapted).
+std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const ContactSchedule& schedule, double t);
 // MPC state of an estimate with measured joint angles (COM from the base pose).
 StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints);
 // Linear interpolation of a policy's input at gait time t (held at its ends).
@@ -34,8 +38,9 @@ class MpcPlanner {
   // the status is filled and the policy left empty (nodes = 0): not published,
   // so the MRT keeps the last good one. `terrain`: the newest complete
   // perception snapshot (null: none yet, or no perception).
-  bool plan(Time t, const EstimatedState& est, const JointState& joints, const BaseCommand& cmd, const TerrainMap* terrain,
-            MpcPolicy& policy, MpcStatus& status);
+  // `contact`: the newest foot contact reading (touch-down from measurement).
+  bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
+            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status);
   const ModelParams& params() const { return params_; }
 
   void save(ArchiveWriter& out) const;
@@ -43,7 +48,7 @@ class MpcPlanner {
 
  private:
   ModelParams params_;
-  Gait gait_;
+  ContactSchedule schedule_;
   double dt_;
   SqpSolver sqp_;
   double perceptive_weight_;

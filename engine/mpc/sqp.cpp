@@ -113,6 +113,7 @@ struct SqpSolver::Swing {
   Eigen::Vector3d start = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero();  // foot sphere centre
   Eigen::Vector2d pull = Eigen::Vector2d::Zero();  // the foothold the last node is pulled to (blended)
   SwingHeights heights;                            // absolute [m]
+  double path_weight = 0;                          // of the swing path term: how much of an edge the swing climbs
   const FootholdRegion* region = nullptr;          // of the stance that follows; null: none
   int region_index = -1;                           // into this iteration's terrain regions; -1 none or held
 };
@@ -136,8 +137,8 @@ struct SqpSolver::NodePlan {
 // member function and one entry here.
 const SqpSolver::StageTerm SqpSolver::kStageTerms[] = {
     &SqpSolver::trackingTerm,       &SqpSolver::jointLimitTerm,     &SqpSolver::frictionConeTerm,
-    &SqpSolver::footholdPullTerm,   &SqpSolver::footholdRegionTerm, &SqpSolver::swingClearanceTerm,
-    &SqpSolver::legClearanceTerm,   &SqpSolver::bodyClearanceTerm,
+    &SqpSolver::footholdPullTerm,   &SqpSolver::footholdRegionTerm, &SqpSolver::swingPathTerm,
+    &SqpSolver::swingClearanceTerm, &SqpSolver::legClearanceTerm,   &SqpSolver::bodyClearanceTerm,
 };
 
 SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, const JointVector& nominal)
@@ -163,7 +164,7 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
 
 SqpSolver::~SqpSolver() = default;
 
-void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait,
+void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                           StateVector& xr, InputVector& ur) const {
   const double yaw0 = x0(sx::theta);
   const double yaw = yaw0 + cmd.yaw_rate * tau;
@@ -186,30 +187,30 @@ void SqpSolver::reference(double t0, double tau, const StateVector& x0, const Mp
   xr(sx::theta) = yaw;
   xr.segment<12>(sx::q) = q_nominal_;
   int stance = 0;
-  for (int leg = 0; leg < kNumLegs; ++leg) stance += gait.inContact(leg, t0 + tau);
+  for (int leg = 0; leg < kNumLegs; ++leg) stance += schedule.inContact(leg, t0 + tau);
   for (int leg = 0; leg < kNumLegs; ++leg)
-    if (stance > 0 && gait.inContact(leg, t0 + tau)) ur(su::f + 3 * leg + 2) = model_.mass * model_.gravity / stance;
+    if (stance > 0 && schedule.inContact(leg, t0 + tau)) ur(su::f + 3 * leg + 2) = model_.mass * model_.gravity / stance;
 }
 
 Eigen::Vector2d SqpSolver::heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd,
-                                             const Gait& gait, int leg) const {
+                                             const ContactSchedule& schedule, int leg) const {
   StateVector xr;
   InputVector ur;
-  reference(t0, tau, x0, cmd, gait, xr, ur);
+  reference(t0, tau, x0, cmd, schedule, xr, ur);
   const Eigen::Vector2d v_ref = xr.segment<2>(sx::v), v = x0.segment<2>(sx::v);
   return xr.segment<2>(sx::p) + yawRotation(xr(sx::theta)) * nominal_foot_[leg].head<2>() +
-         0.5 * gait.stanceDuration(leg) * v_ref + s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
+         0.5 * schedule.stanceDuration(leg) * v_ref + s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
 }
 
-void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait) {
+void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule) {
   const PerceptiveSettings& ps = s_.perceptive;
   const bool perceptive = terrain_ && w_ > 0.0;
   const double horizon = n_ * s_.dt;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegMemory& mem = legs_[leg];
     const Eigen::Vector3d foot = footPositionWorld(model_, x0, leg);
-    // Lift-off and touch-down as they happen on the gait clock.
-    const bool swinging = !gait.inContact(leg, t0);
+    // Lift-off and touch-down as they happen on the gait clock, as measured.
+    const bool swinging = !schedule.inContact(leg, t0);
     if (swinging && !mem.swinging) {
       mem.lift_off = foot;
       mem.has_region = mem.has_planned;  // the region chosen before lift-off is held
@@ -221,7 +222,7 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
 
     std::vector<Swing>& out = swings_[leg];
     out.clear();
-    for (const Gait::Window& w : gait.swings(leg, t0, t0 + horizon)) {
+    for (const Gait::Window& w : schedule.swings(leg, t0, t0 + horizon)) {
       Swing sw;
       sw.lift_off = w.lift_off;
       sw.touch_down = w.touch_down;
@@ -229,7 +230,7 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
       sw.start = current ? mem.lift_off : out.empty() ? foot : out.back().target;
       // The heuristic foothold at the swing's last node (inside the horizon).
       const double tau_last = std::clamp(std::ceil((w.touch_down - t0) / s_.dt - 1e-9) - 1.0, 0.0, n_ - 1.0) * s_.dt;
-      const Eigen::Vector2d heuristic = heuristicFoothold(t0, tau_last, x0, cmd, gait, leg);
+      const Eigen::Vector2d heuristic = heuristicFoothold(t0, tau_last, x0, cmd, schedule, leg);
       sw.pull = heuristic;
       sw.target << heuristic, sw.start.z();
       sw.heights = {sw.start.z(), sw.start.z() + s_.swing.height, sw.start.z()};
@@ -267,6 +268,10 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
         const double obstacle = terrain_->maxHeightAlong(sw.start.head<2>(), xy) + ps.foot_radius + ps.swing_clearance;
         sw.heights = {sw.start.z(), std::min(std::max(high + s_.swing.height, obstacle), high + ps.max_swing_height),
                       sw.target.z()};
+        // The path matters where the swing climbs an edge: full weight from
+        // path_rise of terrain above the lift-off foothold, none on the level.
+        const double rise = obstacle - ps.swing_clearance - sw.start.z();
+        sw.path_weight = std::clamp(rise / ps.path_rise, 0.0, 1.0);
       }
       out.push_back(sw);
     }
@@ -282,13 +287,13 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
   }
 }
 
-void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait) {
-  planSwings(t0, x0, cmd, gait);
+void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule) {
+  planSwings(t0, x0, cmd, schedule);
   const bool perceptive = terrain_ && w_ > 0.0;
   for (int k = 0; k <= n_; ++k) {
     NodePlan& node = plan_[k];
     const double tau = k * s_.dt, t = t0 + tau;
-    reference(t0, tau, x0, cmd, gait, node.xr, node.ur);
+    reference(t0, tau, x0, cmd, schedule, node.xr, node.ur);
     if (perceptive) {
       // Body height and pitch from the terrain under the nominal feet of the
       // reference pose, each foot averaged over ±10 cm along the heading (so a
@@ -309,7 +314,7 @@ void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cm
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegNode& l = node.legs[leg];
       l = LegNode{};
-      l.contact = gait.inContact(leg, t);
+      l.contact = schedule.inContact(leg, t);
       // The swing this node is in (nearest by mid-time), or the last one before it.
       const Swing* in = nullptr;
       const Swing* before = nullptr;
@@ -319,9 +324,9 @@ void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cm
       }
       if (!l.contact) {
         l.swing = in;
-        l.progress = gait.swingProgress(leg, t);
-        l.duration = gait.swingDuration(leg);
-        l.last_swing_node = k < n_ && gait.inContact(leg, t + s_.dt);
+        l.progress = schedule.swingProgress(leg, t);
+        l.duration = schedule.swingDuration(leg);
+        l.last_swing_node = k < n_ && schedule.inContact(leg, t + s_.dt);
         continue;
       }
       l.swing = before;
@@ -438,6 +443,26 @@ double SqpSolver::footholdRegionTerm(const NodePlan& p, const NodePoints& kin, c
   return s_.dt * w_ * value;
 }
 
+double SqpSolver::swingPathTerm(const NodePlan& p, const NodePoints& kin, const StateVector&, const InputVector&,
+                                StageModel* lq) const {
+  // Swing feet: ½ w_path c ‖p_xy − (start + σ(s) (target − start))‖², σ = 3s² − 2s³ (× dt w),
+  // c ∈ [0, 1] the climb of the swing's edge (Swing::path_weight).
+  if (!(w_ > 0.0) || !terrain_) return 0.0;
+  double value = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegNode& l = p.legs[leg];
+    if (l.contact || !l.swing || !(l.swing->path_weight > 0.0)) continue;
+    const double s = std::clamp(l.progress, 0.0, 1.0), sigma = s * s * (3.0 - 2.0 * s);
+    const double weight = s_.perceptive.w_swing_path * l.swing->path_weight;
+    const Eigen::Vector2d start = l.swing->start.head<2>(), target = l.swing->target.head<2>();
+    const Eigen::Vector2d res = kin[leg].foot.head<2>() - (start + sigma * (target - start));
+    value += 0.5 * weight * res.squaredNorm();
+    if (lq)
+      for (int i = 0; i < 2; ++i) lq->addPointScalar(leg, StageModel::PointVector::Unit(3 + i), res(i), 1.0, s_.dt * w_ * weight);
+  }
+  return s_.dt * w_ * value;
+}
+
 double SqpSolver::swingClearanceTerm(const NodePlan& p, const NodePoints& kin, const StateVector&, const InputVector&,
                                      StageModel* lq) const {
   // Swing feet: B(clearance(p_foot) − r_foot − margin(s)), margin a bump from the ends to mid-swing.
@@ -541,13 +566,18 @@ double SqpSolver::stageEqualities(int k, const NodePoints& kin, const InputVecto
       continue;
     }
     const Eigen::Vector3d f = u.segment<3>(su::f + 3 * leg);
+    // Blind: v_z = ż(s) of the profile relative to the lift-off ground.
+    // Perceptive: blended by w to ż_ref + k (z_ref − z_foot) of the terrain's
+    // heights (OCS2's normal-direction constraint with position feedback).
+    // (Position feedback on the blind profile too was measured: height RMS
+    // 1.2 → 0.5 cm but the trot 4 % slower, 0.463 → 0.440 m/s; not taken.)
     double target = s_.swing.zdot(l.progress, l.duration);
+    const double gain = s_.swing.position_gain;
     const bool terrain_swing = w_ > 0.0 && terrain_ && l.swing;
     if (terrain_swing) {
       const double z_ref = s_.swing.z(l.progress, l.duration, l.swing->heights);
       const double zdot_ref = s_.swing.zdot(l.progress, l.duration, l.swing->heights);
-      const double z = pts.foot.z();
-      target += w_ * (zdot_ref + ps.swing_gain * (z_ref - z) - target);
+      target += w_ * (zdot_ref + gain * (z_ref - pts.foot.z()) - target);
     }
     const double ez = v.z() - target;
     violation += f.lpNorm<1>() + std::fabs(ez);
@@ -556,8 +586,8 @@ double SqpSolver::stageEqualities(int k, const NodePoints& kin, const InputVecto
       lq->e.segment<3>(m) = f;
       lq->C.row(m + 3) = pts.C_velocity.row(2);
       if (terrain_swing) {
-        lq->C.block<1, 6>(m + 3, sx::p) += w_ * ps.swing_gain * pts.J_foot.block<1, 6>(2, 0);
-        lq->C.block<1, 3>(m + 3, sx::q + 3 * leg) += w_ * ps.swing_gain * pts.J_foot.block<1, 3>(2, 6);
+        lq->C.block<1, 6>(m + 3, sx::p) += w_ * gain * pts.J_foot.block<1, 6>(2, 0);
+        lq->C.block<1, 3>(m + 3, sx::q + 3 * leg) += w_ * gain * pts.J_foot.block<1, 3>(2, 6);
       }
       lq->D.row(m + 3) = pts.D_velocity.row(2);
       lq->e(m + 3) = ez;
@@ -568,14 +598,14 @@ double SqpSolver::stageEqualities(int k, const NodePoints& kin, const InputVecto
   return violation;
 }
 
-void SqpSolver::initialise(double t0, const StateVector& x, const Gait& gait) {
+void SqpSolver::initialise(double t0, const StateVector& x, const ContactSchedule& schedule) {
   traj_.t0 = t0;
   traj_.x.assign(n_ + 1, x);
   traj_.u.assign(n_, InputVector::Zero());
   StateVector xr;
   InputVector ur;
   for (int k = 0; k < n_; ++k) {
-    reference(t0, k * s_.dt, x, MpcCommand{}, gait, xr, ur);
+    reference(t0, k * s_.dt, x, MpcCommand{}, schedule, xr, ur);
     traj_.u[k] = ur;
   }
   for (auto& xk : traj_.x) xk.segment<3>(sx::v).setZero(), xk.segment<3>(sx::w).setZero();
@@ -615,9 +645,9 @@ double SqpSolver::evaluate(const Trajectory& tr, double& defect, double& eq, dou
   return cost;
 }
 
-SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait,
+SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
                              const PerceivedTerrain* terrain, double perceptive_weight) {
-  if (!initialised_) initialise(t0, x_measured, gait);
+  if (!initialised_) initialise(t0, x_measured, schedule);
   else shift(t0);
   // The estimate's yaw lives in (−π, π]; the plan's is continuous. Unwrap the
   // measurement next to the plan so a turn past ±π is not a 2π step.
@@ -626,7 +656,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   traj_.x[0] = x0;  // the initial condition holds exactly; δx_0 = 0
   terrain_ = terrain;
   w_ = terrain ? std::clamp(perceptive_weight, 0.0, 1.0) : 0.0;
-  planNodes(t0, x0, cmd, gait);
+  planNodes(t0, x0, cmd, schedule);
 
   std::vector<Stage>& st = stages_;
   // The merit of the current iterate, from the same evaluations as the linearisation.

@@ -50,9 +50,15 @@ struct PerceptiveSettings {
   double foothold_mu = 0.1, foothold_delta = 0.01;
   // Swing (seed §67.6): apex max(higher end + swing.height, highest obstacle
   // on the step line + foot radius + swing_clearance), at most
-  // max_swing_height above the higher end; z tracked as v_z = ż + k (z − z_foot).
+  // max_swing_height above the higher end (tracked as SwingProfile says).
   double swing_clearance = 0.05, max_swing_height = 0.3;  // [m]
-  double swing_gain = 20.0;                               // [1/s] (OCS2's normal-direction gain)
+  // Swing path: where a swing climbs an edge (the highest terrain on its step
+  // line above the lift-off foothold: full weight from path_rise up), the
+  // foot's x-y follows start + σ(s) (target − start), σ = 3s² − 2s³, as a
+  // soft cost ½ w ‖p_xy − path(s)‖² per unit time: it crosses the edge while
+  // high, not while rising off the ground below it. On the level: no cost.
+  double w_swing_path = 1000.0;  // [1/(m² s)]
+  double path_rise = 0.1;        // [m]
   // SDF clearance (seed §67.4; OCS2: μ 2.5, δ 5 mm): swing feet need
   // clearance − foot radius ≥ a bump from swing_margin_end at lift-off and
   // touch-down to swing_margin_mid at mid-swing; knees ≥ knee_radius always.
@@ -140,7 +146,7 @@ class SqpSolver {
   int nodes() const { return n_; }
   // One real-time iteration at gait time t0 from the measured state, against
   // `terrain` (null: blind) with the perceptive terms at `perceptive_weight`.
-  SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const Gait& gait,
+  SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
                     const PerceivedTerrain* terrain = nullptr, double perceptive_weight = 0.0);
   const Trajectory& solution() const { return traj_; }
   // Each leg's next touch-down as planned by the last iteration.
@@ -151,7 +157,7 @@ class SqpSolver {
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
   // Initial guess: standing still at the measured state with weight shared by the stance feet.
-  void initialise(double t0, const StateVector& x_measured, const Gait& gait);
+  void initialise(double t0, const StateVector& x_measured, const ContactSchedule& schedule);
 
  private:
   struct Stage;
@@ -171,12 +177,12 @@ class SqpSolver {
   static const StageTerm kStageTerms[];
 
   // The references, contact modes, swings and footholds of every node (once per iteration).
-  void planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait);
-  void planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const Gait& gait);
+  void planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
+  void planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
   // The heuristic foothold (Raibert + capture point) for a touch-down at t0 + tau.
-  Eigen::Vector2d heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait,
+  Eigen::Vector2d heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                                     int leg) const;
-  void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const Gait& gait, StateVector& xr,
+  void reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule, StateVector& xr,
                  InputVector& ur) const;
   // Stage k's cost and equality violation (and, with `lq`, its Gauss–Newton
   // model and equalities), from one evaluation of the legs' points.
@@ -188,6 +194,7 @@ class SqpSolver {
   double frictionConeTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   double footholdPullTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   double footholdRegionTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
+  double swingPathTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   double swingClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   double legClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   double bodyClearanceTerm(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;

@@ -285,6 +285,9 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
       c.fail(c.node("gait"), "controller.gait", "unknown gait '" + s.controller.gait + "' (trot, stance)");
     s.controller.gait_cycle = c.number("gait_cycle", s.controller.gait_cycle, 0.2, 5.0);
     s.controller.friction = c.number("friction", s.controller.friction, 0.05, 2.0);
+    s.controller.touch_down = c.text("touch_down", s.controller.touch_down);
+    if (s.controller.touch_down != "scheduled" && s.controller.touch_down != "measured")
+      c.fail(c.node("touch_down"), "controller.touch_down", "expected scheduled or measured, found '" + s.controller.touch_down + "'");
     s.controller.state_source = c.text("state_source", s.controller.state_source);
     if (s.controller.state_source != "estimate" && s.controller.state_source != "ground_truth")
       c.fail(c.node("state_source"), "controller.state_source",

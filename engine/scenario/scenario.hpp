@@ -67,6 +67,11 @@ struct ControllerConfig {
   std::string gait = "trot";    // mpc: trot | stance
   double gait_cycle = 0.8;      // [s]
   double friction = 0.7;        // μ the MPC and WBC assume
+  // mpc: "scheduled": stance exactly as the gait says. "measured": touch-down
+  // from measurement (an early contact ends the swing, a late foot keeps
+  // reaching down; ContactSchedule) — measured on the courses as worse for
+  // now (docs/BENCHMARKS.md), so not the default.
+  std::string touch_down = "scheduled";
   // mpc: what /estimation/state carries. "estimate": the Kalman filter on the
   // sensors; "ground_truth": the simulator's state (debugging only; the
   // ground-truth rate then defaults to the estimator's).

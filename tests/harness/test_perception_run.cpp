@@ -201,7 +201,7 @@ TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
   ASSERT_NE(out, nullptr);
   EXPECT_EQ(out->images_used(), 0u);
   EXPECT_EQ(out->images_rejected(), 2u);
-  EXPECT_NE(out->problem().find("/sensors/depth/front: size 5x2 (expected 64x48)"), std::string::npos) << out->problem();
+  EXPECT_NE(out->problem().find("/sensors/depth/front: size 5x2 (expected 212x120)"), std::string::npos) << out->problem();
   EXPECT_TRUE(out->status() & PerceptionStatus::NO_POINTS);
   // The same images are not fused (or rejected) twice.
   TaskContext later(bus, 50 * kMillisecond, 75 * kMillisecond);

@@ -91,8 +91,8 @@ TEST(PerceptiveMpc, WeightZeroIsTheBlindProblemExactly) {
   MpcCommand cmd;
   cmd.vx = 0.5;
   for (int it = 0; it < 5; ++it) {
-    const SqpStatus a = blind.iterate(0.01 * it, x, cmd, Gait::trot());
-    const SqpStatus b = zero.iterate(0.01 * it, x, cmd, Gait::trot(), terrain.get(), 0.0);
+    const SqpStatus a = blind.iterate(0.01 * it, x, cmd, ContactSchedule(Gait::trot()));
+    const SqpStatus b = zero.iterate(0.01 * it, x, cmd, ContactSchedule(Gait::trot()), terrain.get(), 0.0);
     EXPECT_EQ(a.merit, b.merit) << "iteration " << it;
   }
   for (int k = 0; k <= blind.nodes(); ++k) ASSERT_EQ(blind.solution().x[k], zero.solution().x[k]) << "node " << k;
@@ -112,7 +112,7 @@ TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
   cmd.vx = 0.5;
   SqpStatus st;
   for (int it = 0; it < 30; ++it) {
-    st = sqp.iterate(0.0, x, cmd, Gait::trot(), terrain.get(), 1.0);
+    st = sqp.iterate(0.0, x, cmd, ContactSchedule(Gait::trot()), terrain.get(), 1.0);
     ASSERT_TRUE(st.qp_ok) << "iteration " << it;
   }
   const Trajectory& tr = sqp.solution();
@@ -159,7 +159,7 @@ TEST(PerceptiveMpc, StraightLegsGiveNoNaN) {
   JointVector straight = JointVector::Zero();
   StateVector x = standingState(p, straight, 0.59);
   for (int it = 0; it < 3; ++it) {
-    const SqpStatus st = sqp.iterate(0.0, x, MpcCommand{}, Gait::trot());
+    const SqpStatus st = sqp.iterate(0.0, x, MpcCommand{}, ContactSchedule(Gait::trot()));
     for (const StateVector& xk : sqp.solution().x) ASSERT_TRUE(xk.allFinite()) << "iteration " << it;
     for (const InputVector& uk : sqp.solution().u) ASSERT_TRUE(uk.allFinite()) << "iteration " << it;
     EXPECT_TRUE(std::isfinite(st.merit));

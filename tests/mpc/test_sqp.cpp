@@ -24,7 +24,7 @@ TEST(Sqp, StanceConvergesToTheCommandedHeight) {
   SqpStatus st;
   double first_merit = 0;
   for (int it = 0; it < 15; ++it) {
-    st = sqp.iterate(0.0, x, cmd, gait);
+    st = sqp.iterate(0.0, x, cmd, ContactSchedule(gait));
     if (it == 0) first_merit = st.merit;
     ASSERT_TRUE(st.qp_ok) << "iteration " << it;
   }
@@ -53,7 +53,7 @@ TEST(Sqp, TrotPlanTracksVelocityAndRespectsTheModes) {
   std::vector<double> ms;
   for (int it = 0; it < 30; ++it) {
     const auto t0 = std::chrono::steady_clock::now();
-    st = sqp.iterate(0.0, x, cmd, gait);
+    st = sqp.iterate(0.0, x, cmd, ContactSchedule(gait));
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     ASSERT_TRUE(st.qp_ok);
   }

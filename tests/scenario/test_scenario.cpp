@@ -125,6 +125,8 @@ TEST(Scenario, GroundTruthStateSourceRaisesTheGroundTruthRate) {
             "estimator's rate (400 Hz)");
   EXPECT_EQ(errorOf(kGood + "controller: {type: mpc, state_source: oracle}\n"),
             "dir/s.yaml:14: controller.state_source: expected estimate or ground_truth, found 'oracle'");
+  EXPECT_EQ(errorOf(kGood + "controller: {type: mpc, touch_down: sometimes}\n"),
+            "dir/s.yaml:14: controller.touch_down: expected scheduled or measured, found 'sometimes'");
 }
 
 // --- criteria, variations, overrides (campaigns) -----------------------------
