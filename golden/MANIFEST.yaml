@@ -320,10 +320,11 @@ goldens:
   - scenario: scenarios/perceive_step.yaml
     log: perceive_step.mcap
     seed: 21
-    hash: "4ac031ba8247fd812d1b96f32aa5534a"
-    messages: 7373
-    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
+    duration: 1
+    hash: "3019d4c7f7eedcd406a000105a91cb0b"
+    messages: 3668
+    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
+    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -359,10 +360,11 @@ goldens:
   - scenario: scenarios/perceive_slope.yaml
     log: perceive_slope.mcap
     seed: 22
-    hash: "dc01ee9f73ec14ffd37e16c9a4a0df22"
-    messages: 7373
-    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
+    duration: 1
+    hash: "931e55b51722332ddad6e8222a767281"
+    messages: 3668
+    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
+    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -398,10 +400,11 @@ goldens:
   - scenario: scenarios/perceive_gap.yaml
     log: perceive_gap.mcap
     seed: 23
-    hash: "1481d097d8b1a181ac70442e10bb5d6b"
-    messages: 7373
-    reason: "issue 10: the perceptive MPC runs on the perceive_* scenarios (perceptive weight 1: stage terms in one table, terrain body height and pitch, foothold regions, SDF clearance of swing feet, knees and shanks); the equality projection's particular solution corrected (Q1 R^-T) and made rank-revealing, a line search that rejects, convergence judged on the policy's head; the WBC's friction pyramid inner (mu/sqrt2) about the MPC's contact normals; foothold regions grown as convex 16-gons; the map's footprint filled at the first update; /perception/terrain declared (unrecorded) after the recorded topics"
-    commit: 75c30f647b75ffb2309d88ab7c2500777f57a217-dirty
+    duration: 1
+    hash: "82752cde276d50d513a1bf35a1bd9ccb"
+    messages: 3668
+    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
+    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

@@ -4,11 +4,12 @@
 # them once per update into an immutable snapshot.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Ceres REQUIRED)  # robust plane fits (PlaneConfig::robust_scale)
 add_library(terrace_perception STATIC elevation_map.cpp terrain_analysis.cpp plane_segmentation.cpp
             perception_pipeline.cpp)
 target_include_directories(terrace_perception PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(terrace_perception PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(terrace_perception PUBLIC terrace_core terrace_geometry Eigen3::Eigen ${OpenCV_LIBS})
+target_link_libraries(terrace_perception PUBLIC terrace_core terrace_geometry Eigen3::Eigen ${OpenCV_LIBS} PRIVATE Ceres::ceres)
 
 # Tests live in tests/perception but are declared here (the top-level CMakeLists
 # is shared; only the add_subdirectory line for this folder was added there).

@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <ceres/ceres.h>
+#include <deque>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -157,6 +159,55 @@ void fitPlane(const ElevationMapState& map, const GridGeometry& g, PlaneSegment&
   s.rms = std::sqrt(std::max(0.0, ev(0)));
 }
 
+// One cell's signed distance to the plane n·p = d (p relative to the segment's
+// centroid), with its analytic Jacobian; n is kept unit by a SphereManifold.
+class PointToPlane final : public ceres::SizedCostFunction<1, 3, 1> {
+ public:
+  explicit PointToPlane(const Eigen::Vector3d& p) : p_(p) {}
+  bool Evaluate(double const* const* x, double* residual, double** jacobians) const override {
+    residual[0] = p_.dot(Eigen::Map<const Eigen::Vector3d>(x[0])) - x[1][0];
+    if (jacobians && jacobians[0])
+      for (int k = 0; k < 3; ++k) jacobians[0][k] = p_(k);
+    if (jacobians && jacobians[1]) jacobians[1][0] = -1.0;
+    return true;
+  }
+
+ private:
+  Eigen::Vector3d p_;
+};
+
+// The robust refinement of a PCA plane (PlaneConfig::robust_scale): updates normal and offset.
+void refinePlane(const ElevationMapState& map, const GridGeometry& g, const PlaneConfig& c, PlaneSegment& s) {
+  if (!(c.robust_scale > 0.0) || s.degenerate || s.cells.size() < 4) return;
+  const std::size_t stride = std::max<std::size_t>(1, (s.cells.size() + c.robust_max_cells - 1) / std::max(1, c.robust_max_cells));
+  std::deque<PointToPlane> residuals;  // Ceres cost functions do not move
+  for (std::size_t i = 0; i < s.cells.size(); i += stride) residuals.emplace_back(cellPoint(map, g, s.cells[i]) - s.centroid);
+  double normal[3] = {s.normal.x(), s.normal.y(), s.normal.z()};
+  double offset = 0.0;  // relative to the centroid
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  ceres::CauchyLoss loss(c.robust_scale);
+  ceres::SphereManifold<3> sphere;
+  for (PointToPlane& r : residuals) problem.AddResidualBlock(&r, &loss, normal, &offset);
+  problem.SetManifold(normal, &sphere);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 10;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  Eigen::Vector3d n(normal[0], normal[1], normal[2]);
+  if (!summary.IsSolutionUsable() || !n.allFinite() || !(n.norm() > 0.5)) return;
+  n.normalize();
+  if (n.z() < 0.0) n = -n, offset = -offset;
+  s.normal = n;
+  s.offset = n.dot(s.centroid) + offset;
+}
+
 // Unit normal of the local plane of cell i (analyseTerrain's fit).
 Eigen::Vector3d localNormal(const TerrainLayers& L, int i) {
   return Eigen::Vector3d(-L.gradient_x[static_cast<std::size_t>(i)], -L.gradient_y[static_cast<std::size_t>(i)], 1.0)
@@ -244,7 +295,7 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
     throw std::invalid_argument("segmentPlanes: layers and map sizes disagree");
   if (c.min_cells < 1 || c.max_polygons < 0 || !(c.foothold_inset >= 0.0) || !(c.min_polygon_area > 0.0) ||
       c.growing.vertices < 3 || !(c.growing.growth > 1.0) || !(c.growing.sample_step > 0.0) || !(c.max_plane_rms >= 0.0) ||
-      !(c.max_normal_deviation_deg >= 0.0))
+      !(c.max_normal_deviation_deg >= 0.0) || c.robust_max_cells < 1)
     throw std::invalid_argument("segmentPlanes: bad PlaneConfig");
   PlaneSegmentation out;
   out.grid = GridGeometry{n, layers.resolution, map.origin};
@@ -272,6 +323,7 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
     if (s.cell_count < c.min_cells) return Verdict::TooSmall;
     fitPlane(map, out.grid, s);
     if (s.rms > c.max_plane_rms) return Verdict::TooRough;
+    refinePlane(map, out.grid, c, s);
     const RegionMask k = regionMask(s.cells, n);
     s.boundary = boundaryPolygon(k, out.grid);
     s.polygons = footholdRegions(k, out.grid, c);

@@ -39,6 +39,14 @@ struct PlaneConfig {
   int min_cells = 4;            // smaller components are rejected
   double max_plane_rms = 0.02;  // [m] √λ_min above this: split by normals, then rejected (a curved or stepped region)
   double max_normal_deviation_deg = 5.0;  // [deg] local normal vs the region seed's, when splitting
+  // Robust refinement of each kept plane (Ceres): n·p = d minimising
+  // Σ ρ(n·p_i − d), ρ Cauchy's loss of scale robust_scale, over at most
+  // robust_max_cells of its cells (evenly strided), n on the unit sphere,
+  // from the PCA fit. Cells straddling an edge or a stone the map did not
+  // flag pull a least-squares plane off; Cauchy's loss all but ignores
+  // residuals a few scales out. robust_scale ≤ 0: the PCA plane as it is.
+  double robust_scale = 0.005;  // [m] about the fused map's height noise
+  int robust_max_cells = 256;
   // Foothold regions: inset from the region's edge by the foot radius (0.03 m)
   // plus a margin, at most max_polygons per plane, none smaller than min_polygon_area.
   double foothold_inset = 0.04;       // [m]
@@ -52,8 +60,8 @@ struct PlaneSegment {
   int cell_count = 0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // world mean of the cell points (x, y, height)
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, normal.z() ≥ 0
-  double offset = 0.0;       // d = normal·centroid: the plane is normal·p = d
-  double rms = 0.0;          // [m] RMS distance of the cells to the plane (√ smallest eigenvalue)
+  double offset = 0.0;       // the plane is normal·p = d (PCA: d = normal·centroid; then refined robustly)
+  double rms = 0.0;          // [m] RMS distance of the cells to the PCA plane (√ smallest eigenvalue): the roughness test
   bool degenerate = false;   // cells collinear: normal is the most upward plane through the line
   std::vector<int> cells;    // row-major indices, ascending
   // The region's outer boundary: cv::findContours (RETR_EXTERNAL,

@@ -123,7 +123,7 @@ TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
   EXPECT_FALSE(left.degenerate);
   EXPECT_GT(left.normal.dot(truth), 1.0 - 1e-9);
   EXPECT_LT(left.rms, 1e-6);
-  EXPECT_NEAR(left.offset, left.normal.dot(left.centroid), 1e-15);
+  EXPECT_NEAR(left.offset, left.normal.dot(left.centroid), 1e-9);  // an exact plane: the robust refinement only rounds
   EXPECT_NEAR(left.heightAt(0.1, 0.2), 0.1 + 0.2 * 0.1 - 0.1 * 0.2, 1e-6);
   const PlaneSegment& strip = seg.planes[1];
   EXPECT_EQ(strip.cell_count, 4);
@@ -435,4 +435,31 @@ TEST(PlaneSegmentation, RampMapNormalWithin2Degrees) {
   EXPECT_FALSE(best->polygons.empty());
   // The plane height under a ramp point: within 1 cm of the terrain.
   EXPECT_NEAR(best->heightAt(0.8, 0.1), model.heightAt(0.8, 0.1), 0.01);
+}
+
+TEST(PlaneSegmentation, RobustFitIgnoresOutlierCells) {
+  // A 20 x 20 level patch at 0.2 m with a 3 x 3 block of cells 1.8 cm high in
+  // one corner (a small stone the map did not flag): the least-squares (PCA)
+  // plane tilts toward it, the Cauchy fit stays on the ground.
+  const int n = 20;
+  Synthetic s = synthetic(n, {0.0, 0.0}, 0.2, 0.0, 0.0, [](int, int) { return false; });
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) s.map.height[static_cast<std::size_t>(r) * n + c] += 0.018f;
+  PlaneConfig pca;
+  pca.robust_scale = 0.0;
+  const PlaneSegmentation ls = segmentPlanes(s.layers, s.map, pca);
+  const PlaneSegmentation robust = segmentPlanes(s.layers, s.map);
+  ASSERT_EQ(ls.planes.size(), 1u);
+  ASSERT_EQ(robust.planes.size(), 1u);
+  const auto tilt = [](const PlaneSegment& p) { return std::acos(std::min(1.0, p.normal.z())) * 180.0 / M_PI; };
+  // Height of the plane at the patch centre.
+  const auto heightAt = [](const PlaneSegment& p, const Eigen::Vector2d& xy) {
+    return (p.offset - p.normal.x() * xy.x() - p.normal.y() * xy.y()) / p.normal.z();
+  };
+  const Eigen::Vector2d centre = s.grid.cellCenter(n / 2, n / 2);
+  EXPECT_GT(tilt(ls.planes[0]), 0.2);  // the stone pulls least squares off
+  EXPECT_LT(tilt(robust.planes[0]), 0.5 * tilt(ls.planes[0]));
+  EXPECT_LT(std::fabs(heightAt(robust.planes[0], centre) - 0.2), std::fabs(heightAt(ls.planes[0], centre) - 0.2));
+  EXPECT_NEAR(heightAt(robust.planes[0], centre), 0.2, 1e-3);
+  EXPECT_DOUBLE_EQ(robust.planes[0].rms, ls.planes[0].rms);  // the roughness test is PCA's either way
 }
