@@ -7,13 +7,16 @@
 //   s.t. x_{k+1} = F_RK2(x_k, u_k, dt),  x_0 = x̂
 //        stance foot i: v_foot,i(x_k, u_k) = 0
 //        swing foot i:  f_i = 0,  v_foot,i,z = ż_swing(t_k)   (+ w k (z_swing − z_foot,i) perceptive)
+// with the contact modes from a ContactSchedule (the gait, adapted to measured
+// contact when the scenario asks for touch-down from measurement).
 //
 // The stage terms (kStageTerms in sqp.cpp; docs/CONTROL.md has each formula):
 //   blind      tracking ½‖x − x_ref‖²_Q + ½‖u − u_ref‖²_R, joint position and
 //              velocity limit barriers, friction cone barrier about the contact
 //              normal, foothold pull at a swing's last node
 //   perceptive foothold region barrier (every node of a planned stance), swing
-//              foot SDF clearance, knee and shank SDF clearance, body clearance
+//              path over a climbed edge, swing foot SDF clearance, knee and
+//              shank SDF clearance, body clearance
 // Each perceptive term (and the terrain parts of the references: body height
 // and pitch, swing heights, foothold targets, contact normals) is scaled or
 // blended by the perceptive weight w ∈ [0, 1]: w = 0 is the blind problem
