@@ -547,7 +547,6 @@ double SqpSolver::stage(int k, const StateVector& x, const InputVector& u, Stage
 
 double SqpSolver::stageEqualities(int k, const NodePoints& kin, const InputVector& u, StageModel* lq) const {
   // Stance: v_foot = 0. Swing: f = 0 and v_z = ż_blind + w (ż_terrain + k (z_terrain − z_foot) − ż_blind).
-  const PerceptiveSettings& ps = s_.perceptive;
   double violation = 0;
   int m = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
