@@ -46,10 +46,12 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   ref.base_orientation = Eigen::Quaterniond(R);
   ref.base_angular_velocity = R * w;
   ref.base_angular_acceleration = R * xdot.segment<3>(sx::w);
+  NodePoints points;
+  legPoints(params_, x, u, false, points);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     ref.contact[leg] = schedule_.inContact(leg, tg);
-    ref.foot_position[leg] = footPositionWorld(params_, x, leg);
-    ref.foot_velocity[leg] = footVelocityWorld(params_, x, u, leg);
+    ref.foot_position[leg] = points[leg].foot;
+    ref.foot_velocity[leg] = points[leg].foot_velocity;
     ref.foot_acceleration[leg].setZero();
     ref.contact_force[leg] = u.segment<3>(su::f + 3 * leg);
     if (policy.contact_normal_size() == 3 * kNumLegs)
@@ -64,9 +66,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   status.set_fallback(out.status == WbcStatus::Fallback);
   status.set_qp_status(toString(out.qp_status));
   status.set_iterations(static_cast<std::uint32_t>(out.qp_iterations));
-  std::uint32_t in_contact = 0;
-  for (int leg = 0; leg < kNumLegs; ++leg) in_contact |= ref.contact[leg] ? 1u << leg : 0u;
-  status.set_contact(in_contact);
+  status.set_contact(legMask([&](int leg) { return ref.contact[leg]; }));
 
   JointCommand cmd;
   for (int i = 0; i < kNumJoints; ++i) {

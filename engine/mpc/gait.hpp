@@ -2,6 +2,7 @@
 // Mode schedule and swing-height profile. A gait is a cycle in which each leg
 // swings during one window [lift_off, touch_down) of the phase (in [0, 1)).
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,14 @@ class ContactSchedule {
   TouchDownSettings s_;
   std::array<Adjusted, kNumLegs> legs_;
 };
+
+// Bit l set for each leg l where `of(l)` holds (the logged contact masks).
+template <class Pred>
+std::uint32_t legMask(Pred of) {
+  std::uint32_t mask = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) mask |= of(leg) ? 1u << leg : 0u;
+  return mask;
+}
 
 // Heights of one swing: where it starts, its apex (at mid-swing) and where it ends [m].
 struct SwingHeights {

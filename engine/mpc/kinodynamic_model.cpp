@@ -217,12 +217,6 @@ Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, in
   return points[leg].foot;
 }
 
-Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx) {
-  const NodePoints points = pointsAt(m, x, InputVector::Zero(), Jx != nullptr);
-  if (Jx) *Jx = scatter(points[leg].J_knee, leg);
-  return points[leg].knee;
-}
-
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,
                                   Eigen::Matrix<double, 3, kNx>* C, Eigen::Matrix<double, 3, kNu>* D) {
   const NodePoints points = pointsAt(m, x, u, C && D);

@@ -91,7 +91,6 @@ Eigen::Matrix<double, 3, kNx> scatter(const Eigen::Matrix<double, 3, LegPoints::
 
 // One point's position (and full Jacobian when Jx is given), for callers outside the solver's hot path.
 Eigen::Vector3d footPositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
-Eigen::Vector3d kneePositionWorld(const ModelParams& m, const StateVector& x, int leg, Eigen::Matrix<double, 3, kNx>* Jx = nullptr);
 // World-frame velocity of foot `leg`, and its Jacobians when C, D are given.
 Eigen::Vector3d footVelocityWorld(const ModelParams& m, const StateVector& x, const InputVector& u, int leg,
                                   Eigen::Matrix<double, 3, kNx>* C = nullptr, Eigen::Matrix<double, 3, kNu>* D = nullptr);

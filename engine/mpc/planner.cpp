@@ -89,7 +89,7 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
       sqp_(params_, [&] {
         MpcSettings s = settings;
         s.friction = config.friction;
-        if (touchDownOf(config).measured) s.swing.touch_down_depth = touchDownOf(config).touch_down_depth;
+        if (const TouchDownSettings td = touchDownOf(config); td.measured) s.swing.touch_down_depth = td.touch_down_depth;
         return s;
       }(), standingJoints(model, kNominalHeight)),
       perceptive_weight_(perceptive_weight) {}
@@ -130,13 +130,8 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_head_violation(st.head_violation);
   status.set_terrain_stamp_ns(view ? view->stamp : -1);
   status.set_perceptive_weight(view ? perceptive_weight_ : 0.0);
-  std::uint32_t early = 0, late = 0;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    early |= schedule_.early(leg) ? 1u << leg : 0u;
-    late |= schedule_.late(leg) ? 1u << leg : 0u;
-  }
-  status.set_early_touch_down(early);
-  status.set_late_touch_down(late);
+  status.set_early_touch_down(legMask([&](int leg) { return schedule_.early(leg); }));
+  status.set_late_touch_down(legMask([&](int leg) { return schedule_.late(leg); }));
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const PlannedFoothold& f = sqp_.footholds()[leg];
     if (f.time <= 0.0) continue;  // a leg that never swings

@@ -206,9 +206,11 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
   const PerceptiveSettings& ps = s_.perceptive;
   const bool perceptive = terrain_ && w_ > 0.0;
   const double horizon = n_ * s_.dt;
+  NodePoints now;
+  legPoints(model_, x0, InputVector::Zero(), false, now);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegMemory& mem = legs_[leg];
-    const Eigen::Vector3d foot = footPositionWorld(model_, x0, leg);
+    const Eigen::Vector3d& foot = now[leg].foot;
     // Lift-off and touch-down as they happen on the gait clock, as measured.
     const bool swinging = !schedule.inContact(leg, t0);
     if (swinging && !mem.swinging) {

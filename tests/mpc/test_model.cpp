@@ -151,6 +151,18 @@ TEST(MpcModel, FootVelocityJacobiansMatchCentralDifferences) {
       const Eigen::Vector3d d = (footPositionWorld(p, xp, leg) - footPositionWorld(p, xm, leg)) / (2 * h);
       EXPECT_LT((d - Jp.col(k)).norm(), 1e-6) << "foot position, leg " << leg << " state " << k;
     }
+    // The knee (KFE origin), from the same pass down the chain (legPoints).
+    NodePoints at;
+    legPoints(p, x, u, true, at);
+    const Eigen::Matrix<double, 3, kNx> Jk = scatter(at[leg].J_knee, leg);
+    for (int k = 0; k < kNx; ++k) {
+      StateVector xp = x, xm = x;
+      xp(k) += h, xm(k) -= h;
+      NodePoints plus, minus;
+      legPoints(p, xp, u, false, plus);
+      legPoints(p, xm, u, false, minus);
+      EXPECT_LT(((plus[leg].knee - minus[leg].knee) / (2 * h) - Jk.col(k)).norm(), 1e-6) << "knee, leg " << leg << " state " << k;
+    }
     // The foot velocity is the time derivative of the foot position along the flow.
     StateVector xdot;
     flowMap(p, x, u, xdot);
