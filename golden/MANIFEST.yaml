@@ -162,10 +162,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "66dd7d47905b6a49c4cd86f8ac203b10"
+    hash: "6e97af746ce188a45a09c63f2666f67f"
     messages: 17964
-    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
-    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
+    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
+    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -202,10 +202,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "c20feb04652983563f6bbb1179b21fba"
+    hash: "8fd84a91b6d3a065afbefa4d7fa4676c"
     messages: 17964
-    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
-    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
+    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
+    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -241,10 +241,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "ded47403a152f2bf926f3ccdb6104792"
+    hash: "0ad0c3324d3429dd429c57f43a68e8ea"
     messages: 17965
-    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
-    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
+    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
+    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

@@ -84,6 +84,23 @@ void Bus::deliver(TopicId id, const std::string& bytes, Time start, Time visible
   if (!topic(id).type) return;  // pass-through topic (replay of a type this build does not know)
   if (!s.latest) s.latest.reset(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topic(id).type)->New());
   if (!s.latest->ParseFromString(bytes)) throw std::runtime_error("bus: undecodable message on " + topic(id).name);
+  if (s.history_depth == 0) return;
+  std::unique_ptr<google::protobuf::Message> kept;
+  if (s.history.size() == s.history_depth) {
+    kept = std::move(s.history.front());  // reuse the oldest one's storage
+    s.history.pop_front();
+  } else {
+    kept.reset(s.latest->New());
+  }
+  kept->CopyFrom(*s.latest);
+  s.history.push_back(std::move(kept));
+}
+
+void Bus::keepHistory(TopicId id, std::size_t depth) {
+  Slot& s = slots_.at(id - 1);
+  if (!topic(id).type) throw std::logic_error("bus: no history of a pass-through topic: " + topic(id).name);
+  s.history_depth = depth;
+  while (s.history.size() > depth) s.history.pop_front();
 }
 
 void Bus::save(ArchiveWriter& out) const {
@@ -96,6 +113,8 @@ void Bus::save(ArchiveWriter& out) const {
     if (s.latest) out.str(serializeDeterministic(*s.latest));
     out.i64(s.latest_time);
     out.u64(s.count);
+    out.u64(s.history.size());
+    for (const auto& m : s.history) out.str(serializeDeterministic(*m));
   }
   out.u64(pending_.size());
   for (const Pending& p : pending_) {
@@ -123,6 +142,13 @@ void Bus::load(ArchiveReader& in) {
     }
     s.latest_time = in.i64();
     s.count = in.u64();
+    const std::uint64_t kept = in.u64();
+    if (kept > s.history_depth) throw ArchiveError("snapshot: more history on " + name + " than this build keeps");
+    s.history.clear();
+    for (std::uint64_t k = 0; k < kept; ++k) {
+      s.history.emplace_back(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topics_[i].type)->New());
+      if (!s.history.back()->ParseFromString(in.str())) throw ArchiveError("snapshot: undecodable history on " + name);
+    }
   }
   pending_.clear();
   const std::uint64_t n = in.u64();

@@ -67,6 +67,17 @@ class Bus {
   }
   std::uint64_t deliveredCount(TopicId id) const { return slot(id).count; }
 
+  // Keep the newest `depth` delivered messages of `id` as well (snapshot
+  // state), for a reader that needs the value at an earlier time — the
+  // perception task's pose at an image's capture time.
+  void keepHistory(TopicId id, std::size_t depth);
+  // The kept messages, oldest first (the last is latest()); i < historySize(id).
+  std::size_t historySize(TopicId id) const { return slot(id).history.size(); }
+  template <class T>
+  const T* history(TopicId id, std::size_t i) const {
+    return static_cast<const T*>(slot(id).history.at(i).get());
+  }
+
   // Earliest visible time of a message in flight, or INT64_MAX.
   Time nextPending() const;
   void deliverUpTo(Time t);
@@ -79,6 +90,8 @@ class Bus {
     std::unique_ptr<google::protobuf::Message> latest;
     Time latest_time = -1;
     std::uint64_t count = 0;
+    std::size_t history_depth = 0;
+    std::deque<std::unique_ptr<google::protobuf::Message>> history;  // oldest first
   };
   struct Pending {
     Time visible;

@@ -92,12 +92,20 @@ class NoTrunkContact : public Criterion {
 
 // A tracking error, sampled inside [from, until] once `settle` has passed since
 // the command in force began, averaged over `average` seconds of samples of
-// that command: the largest magnitude (max) or the root mean square (rms).
+// that command: the largest magnitude (max) or the root mean square (rms). The
+// magnitude of the averaged components is Euclidean, or their largest absolute
+// value (`worst_component`: each component is judged on its own).
 class TrackingError : public Criterion {
  public:
-  TrackingError(const CriterionSpec& spec, int components, bool rms, double sample_rate_hz,
+  TrackingError(const CriterionSpec& spec, int components, bool rms, bool worst_component, double sample_rate_hz,
                 std::function<void(const CriteriaSample&, double*)> error, const char* unit)
-      : Criterion(spec), components_(components), rms_(rms), error_(std::move(error)), unit_(unit), rate_(sample_rate_hz) {
+      : Criterion(spec),
+        components_(components),
+        rms_(rms),
+        worst_component_(worst_component),
+        error_(std::move(error)),
+        unit_(unit),
+        rate_(sample_rate_hz) {
     window_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(spec.average * sample_rate_hz)));
     state_.ring.assign(window_ * components_, 0.0);
   }
@@ -121,7 +129,7 @@ class TrackingError : public Criterion {
       double mean = 0.0;
       for (std::uint64_t k = 0; k < window_; ++k) mean += state_.ring[k * components_ + c];
       mean /= static_cast<double>(window_);
-      sq += mean * mean;
+      sq = worst_component_ ? std::max(sq, mean * mean) : sq + mean * mean;
     }
     const double e = std::sqrt(sq);
     state_.sum += sq;
@@ -148,7 +156,7 @@ class TrackingError : public Criterion {
   }
  private:
   int components_;
-  bool rms_;
+  bool rms_, worst_component_;
   std::function<void(const CriteriaSample&, double*)> error_;
   const char* unit_;
   double rate_;
@@ -158,8 +166,10 @@ class TrackingError : public Criterion {
 using Factory = std::function<std::unique_ptr<Criterion>(const CriterionSpec&, const Scenario&)>;
 
 std::unique_ptr<Criterion> tracking(const CriterionSpec& c, const Scenario& s, int components, bool rms,
-                                    std::function<void(const CriteriaSample&, double*)> error, const char* unit) {
-  return std::make_unique<TrackingError>(c, components, rms, s.ground_truth_rate_hz, std::move(error), unit);
+                                    std::function<void(const CriteriaSample&, double*)> error, const char* unit,
+                                    bool worst_component = false) {
+  return std::make_unique<TrackingError>(c, components, rms, worst_component, s.ground_truth_rate_hz, std::move(error),
+                                         unit);
 }
 
 void heightError(const CriteriaSample& s, double* e) { e[0] = s.height_above_terrain - s.command->base_height; }
@@ -168,6 +178,16 @@ void velocityError(const CriteriaSample& s, double* e) {
   e[1] = s.lateral_velocity - s.command->vy;
 }
 void yawRateError(const CriteriaSample& s, double* e) { e[0] = s.yaw_rate - s.command->yaw_rate; }
+// Forward, lateral and yaw-rate errors as fractions of their commands; a
+// component commanded at zero is not judged (its absolute error is the other
+// criteria's business). Averaging a fraction is averaging the error, since a
+// window never mixes two commands.
+void relativeTrackingError(const CriteriaSample& s, double* e) {
+  const double measured[3] = {s.forward_velocity, s.lateral_velocity, s.yaw_rate};
+  const double commanded[3] = {s.command->vx, s.command->vy, s.command->yaw_rate};
+  for (int i = 0; i < 3; ++i)
+    e[i] = std::fabs(commanded[i]) > 1e-9 ? (measured[i] - commanded[i]) / std::fabs(commanded[i]) : 0.0;
+}
 
 // One row per criterion type of kCriterionTypes (engine/scenario).
 const std::map<std::string, Factory>& factories() {
@@ -183,6 +203,10 @@ const std::map<std::string, Factory>& factories() {
        [](const CriterionSpec& c, const Scenario& s) { return tracking(c, s, 2, false, velocityError, "m/s"); }},
       {"max_yaw_rate_error",
        [](const CriterionSpec& c, const Scenario& s) { return tracking(c, s, 1, false, yawRateError, "rad/s"); }},
+      {"max_relative_tracking_error",
+       [](const CriterionSpec& c, const Scenario& s) {
+         return tracking(c, s, 3, false, relativeTrackingError, "fraction of the command", true);
+       }},
   };
   return table;
 }

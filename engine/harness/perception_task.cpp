@@ -222,6 +222,46 @@ bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen
   return true;
 }
 
+Eigen::Isometry3d estimatedPoseAt(const Bus& bus, TopicId estimate, Time stamp, const Eigen::Isometry3d& fallback) {
+  const std::size_t n = bus.historySize(estimate);
+  const auto valid = [](const EstimatedState* e) { return e->base_position_size() == 3 && e->base_orientation_size() == 4; };
+  // The newest kept estimate at or before the stamp, and the one after it.
+  const EstimatedState* before = nullptr;
+  const EstimatedState* after = nullptr;
+  for (std::size_t i = n; i-- > 0;) {
+    const EstimatedState* e = bus.history<EstimatedState>(estimate, i);
+    if (!valid(e)) continue;
+    if (e->stamp_ns() <= stamp) {
+      before = e;
+      break;
+    }
+    after = e;
+  }
+  const EstimatedState* only = before && (!after || before->stamp_ns() == stamp) ? before : !before ? after : nullptr;
+  const auto toPose = [](const EstimatedState& e, Eigen::Vector3d& p, Eigen::Quaterniond& q) {
+    p = Eigen::Vector3d(e.base_position(0), e.base_position(1), e.base_position(2));
+    q = Eigen::Quaterniond(e.base_orientation(0), e.base_orientation(1), e.base_orientation(2), e.base_orientation(3)).normalized();
+  };
+  if (!before && !after) return fallback;
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  if (only) {
+    toPose(*only, p, q);
+  } else {
+    Eigen::Vector3d p1;
+    Eigen::Quaterniond q0, q1;
+    toPose(*before, p, q0);
+    toPose(*after, p1, q1);
+    const double a = static_cast<double>(stamp - before->stamp_ns()) / static_cast<double>(after->stamp_ns() - before->stamp_ns());
+    p += a * (p1 - p);
+    q = q0.slerp(a, q1);
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = p;
+  T.linear() = q.toRotationMatrix();
+  return T;
+}
+
 void PerceptionTask::run(TaskContext& ctx) {
   const Bus& bus = ctx.bus();
   Eigen::Isometry3d world_T_base;
@@ -247,7 +287,9 @@ void PerceptionTask::run(TaskContext& ctx) {
       continue;
     }
     depthPointCloud(mounts_[i].intrinsics, depth_[i], points_[i]);
-    clouds.push_back({world_T_base * mounts_[i].base_T_camera, &points_[i]});
+    // At the image's capture time (ground truth has no stamps: the newest).
+    const Eigen::Isometry3d at = topics_.pose_is_estimate ? estimatedPoseAt(bus, topics_.pose, stamp, world_T_base) : world_T_base;
+    clouds.push_back({at * mounts_[i].base_T_camera, &points_[i]});
     ++images.used;
   }
   // The footprint at the estimated feet's mean height less the foot radius.

@@ -50,6 +50,17 @@ TerrainMap terrainMessage(const PerceptionSnapshot& s);
 // Names of the set PerceptionStatus bits.
 std::vector<std::string> perceptionFlagNames(std::uint32_t status);
 
+// Estimates the bus keeps for the perception task to fuse each image with the
+// pose at its capture time (400 Hz: 0.5 s, past the seed's 50 ms budget and a
+// delayed camera's lag).
+constexpr std::size_t kPoseHistoryDepth = 200;
+
+// The estimated pose (world <- base) at an image's capture time: interpolated
+// (position linearly, orientation by slerp) between the two estimates the bus
+// keeps on `estimate` around `stamp`, the nearest one outside them; `fallback`
+// when none is kept.
+Eigen::Isometry3d estimatedPoseAt(const Bus& bus, TopicId estimate, Time stamp, const Eigen::Isometry3d& fallback);
+
 struct PerceptionTopics {
   std::vector<TopicId> depth;  // one per camera, in mount order
   TopicId pose = 0;            // /estimation/state or /sim/ground_truth

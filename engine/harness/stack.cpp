@@ -87,7 +87,10 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
 }
 
 StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t) {
-  if (scenario.perception.enabled && isMpc(scenario.controller)) t.terrain = bus.declare<TerrainMap>("/perception/terrain", false);
+  if (scenario.perception.enabled && isMpc(scenario.controller)) {
+    t.terrain = bus.declare<TerrainMap>("/perception/terrain", false);
+    bus.keepHistory(t.estimate, kPoseHistoryDepth);
+  }
   return t;
 }
 

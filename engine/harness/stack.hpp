@@ -39,7 +39,9 @@ StackTopics declareStackTopics(Bus& bus, const Scenario& scenario);
 StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
 // Declares the stack's unrecorded topics (after every recorded one, so a log's
 // channel ids do not depend on them) — /perception/terrain, the MPC's terrain
-// snapshot, when perception feeds an MPC — and returns `t` with their ids.
+// snapshot, when perception feeds an MPC — and returns `t` with their ids;
+// then has the bus keep the estimates' history the perception task fuses
+// images with (kPoseHistoryDepth).
 StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t);
 
 class Stack {

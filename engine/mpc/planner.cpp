@@ -81,6 +81,49 @@ void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVect
   x = rolloutArkode(m, xi, input, span, RolloutOptions{0.0025});
 }
 
+void TrackingIntegral::apply(double now, double v_forward, double v_lateral, double yaw_rate, bool hold, MpcCommand& cmd) {
+  const bool moving = k_i > 0.0 && (cmd.vx != 0.0 || cmd.vy != 0.0 || cmd.yaw_rate != 0.0);
+  const double dt = t < 0.0 || !moving || hold ? 0.0 : now - t;
+  t = now;
+  const auto integrate = [&](double& lead, double& command, double measured) {
+    const double bound = moving ? (authority * std::fabs(command) + authority_floor) / k_i : 0.0;
+    lead = moving ? std::clamp(lead + dt * (command - measured), -bound, bound) : 0.0;
+    command += k_i * lead;
+  };
+  integrate(forward, cmd.vx, v_forward);
+  integrate(lateral, cmd.vy, v_lateral);
+  integrate(yaw, cmd.yaw_rate, yaw_rate);
+}
+
+void TrackingIntegral::save(ArchiveWriter& out) const {
+  out.tag("tracking_integral");
+  for (const double v : {t, forward, lateral, yaw}) out.f64(v);
+}
+
+void TrackingIntegral::load(ArchiveReader& in) {
+  in.tag("tracking_integral");
+  for (double* v : {&t, &forward, &lateral, &yaw}) *v = in.f64();
+}
+
+namespace {
+
+// The perceived ground spans less than `tolerance` under the trunk's footprint
+// and 0.3 m ahead of it (heading frame samples, COM-centred).
+bool levelAround(const PerceivedTerrain& terrain, const StateVector& x, double tolerance) {
+  const Eigen::Vector2d p = x.segment<2>(sx::p);
+  const double c = std::cos(x(sx::theta)), s = std::sin(x(sx::theta));
+  double lo = 1e300, hi = -1e300;
+  for (const double ahead : {-0.4, 0.0, 0.4, 0.7})
+    for (const double side : {-0.2, 0.2}) {
+      const double h = terrain.groundHeight(p + Eigen::Vector2d(c * ahead - s * side, s * ahead + c * side));
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+    }
+  return hi - lo < tolerance;
+}
+
+}  // namespace
+
 MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, double perceptive_weight,
                        const MpcSettings& settings)
     : params_(modelParams(model, standingJoints(model, kNominalHeight))),
@@ -92,7 +135,9 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
         if (const TouchDownSettings td = touchDownOf(config); td.measured) s.swing.touch_down_depth = td.touch_down_depth;
         return s;
       }(), standingJoints(model, kNominalHeight)),
-      perceptive_weight_(perceptive_weight) {}
+      perceptive_weight_(perceptive_weight) {
+  integral_.k_i = config.tracking_integral;
+}
 
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                       const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status) {
@@ -114,7 +159,13 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   const PerceivedTerrain* view = perceptive_weight_ > 0.0 ? terrain_.get() : nullptr;
   const double tg = toSeconds(t);
   schedule_.update(tg, measuredContact(contact, schedule_, tg));
-  const SqpStatus st = sqp_.iterate(tg, mpcState(params_, est, joints), c, schedule_, view, perceptive_weight_);
+  const StateVector x = mpcState(params_, est, joints);
+  // The trunk's own velocity (the command's point), in the heading frame.
+  const double c_yaw = std::cos(x(sx::theta)), s_yaw = std::sin(x(sx::theta));
+  const double vx_w = est.base_linear_velocity(0), vy_w = est.base_linear_velocity(1);
+  integral_.apply(tg, c_yaw * vx_w + s_yaw * vy_w, -s_yaw * vx_w + c_yaw * vy_w, x(sx::w + 2),
+                  view && !levelAround(*view, x, integral_.level_tolerance), c);
+  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, perceptive_weight_);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);
@@ -132,6 +183,8 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_perceptive_weight(view ? perceptive_weight_ : 0.0);
   status.set_early_touch_down(legMask([&](int leg) { return schedule_.early(leg); }));
   status.set_late_touch_down(legMask([&](int leg) { return schedule_.late(leg); }));
+  if (integral_.forward != 0.0 || integral_.lateral != 0.0 || integral_.yaw != 0.0)
+    for (const double v : {integral_.forward, integral_.lateral, integral_.yaw}) status.add_tracking_lead(v);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const PlannedFoothold& f = sqp_.footholds()[leg];
     if (f.time <= 0.0) continue;  // a leg that never swings
@@ -165,6 +218,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
 void MpcPlanner::save(ArchiveWriter& out) const {
   out.tag("mpc_planner");
   schedule_.save(out);
+  integral_.save(out);
   sqp_.save(out);
   out.u64(nonconverged_);
 }
@@ -172,6 +226,7 @@ void MpcPlanner::save(ArchiveWriter& out) const {
 void MpcPlanner::load(ArchiveReader& in) {
   in.tag("mpc_planner");
   schedule_.load(in);
+  integral_.load(in);
   sqp_.load(in);
   nonconverged_ = in.u64();
 }

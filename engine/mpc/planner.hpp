@@ -28,6 +28,34 @@ void interpolatePolicyInput(const MpcPolicy& p, double t, InputVector& u);
 // (OCS2's MRT rolls its policy out the same way); u is the input at t.
 void rolloutPolicy(const ModelParams& m, const MpcPolicy& p, double t, StateVector& x, InputVector& u);
 
+// Integral action on the commanded twist (a trot's mean velocity otherwise
+// settles a few percent off its command): the forward, lateral (heading frame)
+// and yaw-rate errors of the estimate integrated over time — the lead — and
+// the MPC given the command plus k_i × lead. Its authority is bounded: each
+// component's correction stays within `authority` of its command plus
+// `authority_floor` (the lead is clamped there: no wind-up), so a push, a slip
+// or a staircase that slows the trot is not made up for at any speed; the
+// lead is reset while no motion is commanded. Where the perceived terrain is
+// not level the lead is held (the bias is learnt on level ground; a staircase
+// that slows the trot must not make it rush the next one). The MPC's
+// reference still starts at the estimate, so the trot's sway within a cycle
+// is not fought.
+struct TrackingIntegral {
+  double k_i = 2.0;                // [1/s]; 0: off (scenario controller.tracking_integral)
+  double authority = 0.2;          // fraction of the command
+  double authority_floor = 0.02;   // [m/s], [rad/s]
+  double t = -1.0;                 // gait time of the last update [s]; < 0: none yet
+  double forward = 0.0, lateral = 0.0, yaw = 0.0;  // the lead [m], [m], [rad]
+
+  double level_tolerance = 0.03;   // [m] terrain span under and ahead of the trunk that is still level
+
+  // Integrate from the last update to `now` with the estimate's heading-frame
+  // velocity and yaw rate (unless `hold`), then add the correction to cmd.
+  void apply(double now, double v_forward, double v_lateral, double yaw_rate, bool hold, MpcCommand& cmd);
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+};
+
 class MpcPlanner {
  public:
   // perceptive_weight: the weight of the perceptive terms when a terrain map is
@@ -49,6 +77,7 @@ class MpcPlanner {
  private:
   ModelParams params_;
   ContactSchedule schedule_;
+  TrackingIntegral integral_;
   double dt_;
   SqpSolver sqp_;
   double perceptive_weight_;

@@ -164,26 +164,31 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
 
 SqpSolver::~SqpSolver() = default;
 
+Eigen::Vector2d twistDisplacement(double vx, double vy, double yaw_rate, double yaw0, double tau) {
+  const double yaw = yaw0 + yaw_rate * tau;
+  if (std::fabs(yaw_rate) > 1e-9) {
+    const double a = (std::sin(yaw) - std::sin(yaw0)) / yaw_rate, b = (std::cos(yaw0) - std::cos(yaw)) / yaw_rate;
+    return {a * vx - b * vy, b * vx + a * vy};
+  }
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {tau * (c * vx - s * vy), tau * (s * vx + c * vy)};
+}
+
 void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                           StateVector& xr, InputVector& ur) const {
   const double yaw0 = x0(sx::theta);
   const double yaw = yaw0 + cmd.yaw_rate * tau;
   xr.setZero();
   ur.setZero();
+  // The command is the trunk's twist; the COM (model_.com in the base frame)
+  // moves at v + ω × r_com.
+  const double vx = cmd.vx - cmd.yaw_rate * model_.com.y(), vy = cmd.vy + cmd.yaw_rate * model_.com.x();
   const double c = std::cos(yaw), s = std::sin(yaw);
-  xr.segment<3>(sx::v) << c * cmd.vx - s * cmd.vy, s * cmd.vx + c * cmd.vy, 0.0;
+  xr.segment<3>(sx::v) << c * vx - s * vy, s * vx + c * vy, 0.0;
   xr(sx::w + 2) = cmd.yaw_rate;
   // Position: the commanded twist integrated from the measured position.
-  double px = x0(sx::p), py = x0(sx::p + 1);
-  if (std::fabs(cmd.yaw_rate) > 1e-9) {
-    const double a = (std::sin(yaw) - std::sin(yaw0)) / cmd.yaw_rate, b = (std::cos(yaw0) - std::cos(yaw)) / cmd.yaw_rate;
-    px += a * cmd.vx - b * cmd.vy;
-    py += b * cmd.vx + a * cmd.vy;
-  } else {
-    px += tau * (c * cmd.vx - s * cmd.vy);
-    py += tau * (s * cmd.vx + c * cmd.vy);
-  }
-  xr.segment<3>(sx::p) << px, py, cmd.height + model_.com.z();
+  const Eigen::Vector2d p = x0.segment<2>(sx::p) + twistDisplacement(vx, vy, cmd.yaw_rate, yaw0, tau);
+  xr.segment<3>(sx::p) << p.x(), p.y(), cmd.height + model_.com.z();
   xr(sx::theta) = yaw;
   xr.segment<12>(sx::q) = q_nominal_;
   int stance = 0;

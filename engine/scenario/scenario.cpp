@@ -288,6 +288,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     s.controller.touch_down = c.text("touch_down", s.controller.touch_down);
     if (s.controller.touch_down != "scheduled" && s.controller.touch_down != "measured")
       c.fail(c.node("touch_down"), "controller.touch_down", "expected scheduled or measured, found '" + s.controller.touch_down + "'");
+    s.controller.tracking_integral = c.number("tracking_integral", s.controller.tracking_integral, 0.0, 20.0);
     s.controller.state_source = c.text("state_source", s.controller.state_source);
     if (s.controller.state_source != "estimate" && s.controller.state_source != "ground_truth")
       c.fail(c.node("state_source"), "controller.state_source",
@@ -503,6 +504,7 @@ const std::vector<CriterionType> kCriterionTypes = {
     {"max_velocity_rms_error", {"limit", "from", "until", "settle"}, true},
     {"max_velocity_error", {"limit", "from", "until", "settle", "average"}, true},
     {"max_yaw_rate_error", {"limit", "from", "until", "settle", "average"}, true},
+    {"max_relative_tracking_error", {"limit", "from", "until", "settle", "average"}, true},
 };
 
 namespace {

@@ -72,6 +72,9 @@ struct ControllerConfig {
   // reaching down; ContactSchedule) — measured on the courses as worse for
   // now (docs/BENCHMARKS.md), so not the default.
   std::string touch_down = "scheduled";
+  // mpc: gain of the integral action on the commanded twist [1/s] (the
+  // planner's TrackingIntegral); 0: none.
+  double tracking_integral = 2.0;
   // mpc: what /estimation/state carries. "estimate": the Kalman filter on the
   // sensors; "ground_truth": the simulator's state (debugging only; the
   // ground-truth rate then defaults to the estimator's).

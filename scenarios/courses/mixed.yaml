@@ -1,5 +1,6 @@
 # Course (issue 10): a mixed course at 0.8 m/s — 10 cm up, a 15 cm gap, 10 cm down,
-# a 10° ramp up — platforms over a 1 m deep pit.
+# a 10° ramp up — platforms over a 1 m deep pit; the last one runs to x = 12 m, past
+# where the trot can be at the run's end.
 name: mixed
 description: Trot at 0.8 m/s over a step up, a 15 cm gap, a step down and a 10° ramp, perceptive.
 robot: ../robots/quadruped.urdf
@@ -14,7 +15,7 @@ terrain:
     - {type: box, center: [3.6750, 0.0, -0.4500], size: [1.0500, 3.0, 1.1000]}
     - {type: box, center: [4.6000, 0.0, -0.5000], size: [0.8000, 3.0, 1.0000]}
     - {type: ramp, origin: [5.5, 0.0, 0.0882], slope_deg: 10, direction_deg: 0, length: 1.0154, width: 3.0}
-    - {type: box, center: [7.7500, 0.0, -0.4118], size: [3.5000, 3.0, 1.1763]}
+    - {type: box, center: [9.0000, 0.0, -0.4118], size: [6.0000, 3.0, 1.1763]}
 initial:
   base_position: [0.0, 0.0, 0.48]
   posture: stand

@@ -113,6 +113,41 @@ TEST(Bus, OutputBecomesVisibleAtStartPlusLatency) {
   EXPECT_EQ(seen[24].second, 0.02);
 }
 
+TEST(Bus, KeepsTheNewestMessagesOfATopicWithHistoryThroughASnapshot) {
+  Bus bus;
+  const TopicId kept = bus.declare<BaseCommand>("/command/base");
+  const TopicId plain = bus.declare<BaseCommand>("/command/other");
+  bus.keepHistory(kept, 3);
+  for (int i = 0; i < 5; ++i) {
+    bus.publish(kept, cmd(0.1 * i), i * kMillisecond, i * kMillisecond);
+    bus.publish(plain, cmd(0.1 * i), i * kMillisecond, i * kMillisecond);
+  }
+  bus.deliverUpTo(10 * kMillisecond);
+  ASSERT_EQ(bus.historySize(kept), 3u);  // oldest first, the last is the latest
+  EXPECT_EQ(bus.history<BaseCommand>(kept, 0)->base_height(), 0.2);
+  EXPECT_EQ(bus.history<BaseCommand>(kept, 2)->base_height(), 0.4);
+  EXPECT_EQ(bus.latest<BaseCommand>(kept)->base_height(), 0.4);
+  EXPECT_EQ(bus.historySize(plain), 0u);
+  ArchiveWriter w;
+  bus.save(w);
+  Bus copy;
+  copy.declare<BaseCommand>("/command/base");
+  copy.declare<BaseCommand>("/command/other");
+  copy.keepHistory(kept, 3);
+  ArchiveReader r(w.bytes());
+  copy.load(r);
+  ASSERT_EQ(copy.historySize(kept), 3u);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_EQ(copy.history<BaseCommand>(kept, i)->base_height(), bus.history<BaseCommand>(kept, i)->base_height());
+  // A build that keeps less cannot take the snapshot.
+  Bus shallow;
+  shallow.declare<BaseCommand>("/command/base");
+  shallow.declare<BaseCommand>("/command/other");
+  shallow.keepHistory(kept, 2);
+  ArchiveReader r2(w.bytes());
+  EXPECT_THROW(shallow.load(r2), ArchiveError);
+}
+
 TEST(Bus, ZeroLatencyIsVisibleToLaterTasksOfTheSameInstantOnly) {
   Bus bus;
   Engine engine(bus);

@@ -1,7 +1,8 @@
 // The perceptive stack closed loop on terrain courses (scenarios/courses/):
 // perception buys the stairs — the perceptive MPC climbs four 10 cm steps up
 // and down where the blind one falls — and on flat ground it tracks as well as
-// the blind one (issue 10's target: velocity RMS < 0.1 m/s, height RMS < 3 cm).
+// the blind one (issue 10's target: velocity RMS < 0.1 m/s, height RMS < 3 cm)
+// and holds combined commands on their mean.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -53,4 +54,17 @@ TEST(Courses, PerceptiveFlatTracksLikeBlind) {
   std::printf("[ courses ] flat perceptive: velocity rms %.3f m/s, height rms %.4f m\n", rms, height_rms);
   EXPECT_LT(rms, 0.1);
   EXPECT_LT(height_rms, 0.03);
+}
+
+// Issue 10: combined forward, lateral and yaw-rate commands tracked within 5 %
+// of each (the mean over every 4 s of a settled segment: the scenario's
+// `tracking` criterion), with the perceptive terms on and off.
+TEST(Courses, CombinedCommandsTrackedWithinFivePercentPerceptiveOrBlind) {
+  Scenario s = course("flat_combined.yaml");
+  for (const bool perceptive : {true, false}) {
+    s.perception.use_in_mpc = perceptive;
+    const RunMonitor m = run(s, true);
+    EXPECT_FALSE(m.fell) << (perceptive ? "perceptive: " : "blind: ") << m.fell_reason
+                         << " (reproduce with seed=" << s.seed << ")";
+  }
 }

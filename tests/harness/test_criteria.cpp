@@ -17,14 +17,13 @@ robot: robots/quadruped.urdf
 duration: 10.0
 terrain:
   features: [{type: plane}]
-commands:
-  - {t: 0.0, base_height: 0.48}
-  - {t: 4.0, base_height: 0.48, vx: 0.5}
 controller: {type: mpc, gait_cycle: 0.8}
 )";
 
-Scenario withCriteria(const std::string& criteria) {
-  return parseScenario(std::string(TERRACE_SOURCE_DIR) + "/scenarios/c.yaml", kBase + "criteria:\n" + criteria);
+Scenario withCriteria(const std::string& criteria,
+                      const std::string& commands = "[{t: 0.0, base_height: 0.48}, {t: 4.0, base_height: 0.48, vx: 0.5}]") {
+  return parseScenario(std::string(TERRACE_SOURCE_DIR) + "/scenarios/c.yaml",
+                       kBase + "commands: " + commands + "\ncriteria:\n" + criteria);
 }
 
 // 100 Hz samples from t0 to t1 with the signal f(t) filling a sample.
@@ -125,6 +124,34 @@ TEST(Criteria, TrackingErrorsSettleAverageAndWindow) {
   EXPECT_NEAR(*named(rs, "yaw").value, 0.05, 1e-9);
   EXPECT_TRUE(named(rs, "height").passed);
   EXPECT_NEAR(*named(rs, "height").value, 0.005, 1e-9);
+}
+
+TEST(Criteria, RelativeTrackingJudgesEachCommandedComponentOnItsOwn) {
+  const Scenario s =
+      withCriteria("  - {type: max_relative_tracking_error, name: tracking, settle: 2.0, average: 4.0, limit: 0.05}\n",
+                   "[{t: 0.0, base_height: 0.48}, {t: 1.0, base_height: 0.48, vx: 0.4, vy: 0.1, yaw_rate: 0.3}]");
+  // Forward 2 % under, lateral 4 % over, yaw rate 6 % over its command — each
+  // with a swing at the gait frequency that averages out — and the settling
+  // second after the command with a huge error that must not count. The
+  // Euclidean norm of the fractions (7.5 %) is not what is judged: the worst
+  // component (6 %) is, so lowering the yaw error to 3 % passes.
+  const auto run = [&](double yaw_fraction) {
+    CriteriaMonitor m(s, {});
+    feed(m, s, 0, 10, [&](CriteriaSample& x) {
+      const double t = toSeconds(x.t), swing = std::sin(2 * M_PI * t / 0.8);
+      const bool settling = t < 3.0;
+      x.forward_velocity = settling ? 2.0 : 0.4 * 0.98 + 0.1 * swing;
+      x.lateral_velocity = settling ? 2.0 : 0.1 * 1.04 + 0.05 * swing;
+      x.yaw_rate = settling ? 2.0 : 0.3 * (1.0 + yaw_fraction) - 0.1 * swing;
+    });
+    return named(m.evaluate({}, s.duration), "tracking");
+  };
+  const CriterionResult over = run(0.06);
+  EXPECT_FALSE(over.passed);
+  EXPECT_NEAR(*over.value, 0.06, 1e-9);
+  const CriterionResult fine = run(0.03);
+  EXPECT_TRUE(fine.passed);
+  EXPECT_NEAR(*fine.value, 0.04, 1e-9);  // now the lateral component is the worst
 }
 
 TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {

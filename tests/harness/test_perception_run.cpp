@@ -167,6 +167,40 @@ TEST(PerceptionRun, CameraLookingAtTheSkyIsALoggedStatusNotACrash) {
   }
 }
 
+TEST(PerceptionRun, ImagesAreFusedWithThePoseAtTheirCaptureTime) {
+  // Estimates every 2.5 ms of a trunk moving at 1 m/s along x and turning at
+  // 1 rad/s; the pose at a stamp between two of them is interpolated, at a
+  // kept stamp exact, outside the kept ones the nearest end.
+  const Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));
+  Bus bus;
+  const StackTopics t = declareStackInternalTopics(bus, s, declareStackTopics(bus, s));
+  ASSERT_EQ(bus.historySize(t.estimate), 0u);
+  for (int i = 0; i < 400; ++i) {
+    const Time stamp = i * 2500 * kMicrosecond;
+    EstimatedState e;
+    e.set_stamp_ns(stamp);
+    const double x = toSeconds(stamp), yaw = toSeconds(stamp);
+    for (double v : {x, 0.0, 0.48}) e.add_base_position(v);
+    for (double v : {std::cos(yaw / 2), 0.0, 0.0, std::sin(yaw / 2)}) e.add_base_orientation(v);
+    bus.publish(t.estimate, e, stamp, stamp);
+  }
+  bus.deliverUpTo(kSecond);
+  ASSERT_EQ(bus.historySize(t.estimate), kPoseHistoryDepth);  // the newest 0.5 s
+  const Eigen::Isometry3d fallback = Eigen::Isometry3d::Identity();
+  const auto yawOf = [](const Eigen::Isometry3d& T) { return std::atan2(T(1, 0), T(0, 0)); };
+  const Eigen::Isometry3d between = estimatedPoseAt(bus, t.estimate, 901250 * kMicrosecond, fallback);
+  EXPECT_NEAR(between.translation().x(), 0.90125, 1e-12);
+  EXPECT_NEAR(yawOf(between), 0.90125, 1e-9);
+  const Eigen::Isometry3d exact = estimatedPoseAt(bus, t.estimate, 800 * kMillisecond, fallback);
+  EXPECT_EQ(exact.translation().x(), 0.8);
+  const Eigen::Isometry3d before = estimatedPoseAt(bus, t.estimate, 100 * kMillisecond, fallback);
+  EXPECT_EQ(before.translation().x(), 0.5);  // the oldest kept
+  const Eigen::Isometry3d after = estimatedPoseAt(bus, t.estimate, 2 * kSecond, fallback);
+  EXPECT_NEAR(after.translation().x(), 0.9975, 1e-12);  // the newest
+  // The fusion-time pose would be 0.1 m and 0.1 rad off an image 100 ms old.
+  EXPECT_GT(after.translation().x() - estimatedPoseAt(bus, t.estimate, 897500 * kMicrosecond, fallback).translation().x(), 0.099);
+}
+
 TEST(PerceptionRun, MalformedDepthImageIsRejectedAndNamed) {
   // The task on its own bus: a pose, then an image of the wrong size.
   const Scenario s = loadScenario(scenarioPath("perceive_step.yaml"));

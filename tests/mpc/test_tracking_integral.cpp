@@ -1,0 +1,110 @@
+// The integral action on the commanded twist (TrackingIntegral): a plant that
+// runs a fixed fraction off its command is brought onto it, the correction is
+// bounded, held where the terrain is not level, reset at a stop, and its state
+// survives a snapshot.
+#include <gtest/gtest.h>
+
+#include "engine/core/archive.hpp"
+#include "engine/mpc/planner.hpp"
+
+using namespace terrace;
+
+namespace {
+
+MpcCommand command(double vx, double vy, double yaw_rate) {
+  MpcCommand c;
+  c.vx = vx;
+  c.vy = vy;
+  c.yaw_rate = yaw_rate;
+  return c;
+}
+
+// 100 Hz updates for `seconds` of a plant that follows the MPC's command with
+// a first-order lag (0.2 s) and a gain: forward × 0.93, lateral × 0.9, yaw
+// rate × 1.12 (the trot's measured biases, exaggerated). Returns the plant's
+// mean twist over the last `mean_over` seconds.
+std::array<double, 3> run(TrackingIntegral& ti, const MpcCommand& nominal, double seconds, double mean_over,
+                          bool hold = false, double t0 = 0.0) {
+  std::array<double, 3> v{0, 0, 0}, mean{0, 0, 0};
+  const std::array<double, 3> gain{0.93, 0.9, 1.12};
+  const int n = static_cast<int>(std::lround(seconds * 100)), tail = static_cast<int>(std::lround(mean_over * 100));
+  for (int i = 0; i < n; ++i) {
+    MpcCommand c = nominal;
+    ti.apply(t0 + i * 0.01, v[0], v[1], v[2], hold, c);
+    const std::array<double, 3> target{gain[0] * c.vx, gain[1] * c.vy, gain[2] * c.yaw_rate};
+    for (int k = 0; k < 3; ++k) {
+      v[k] += 0.01 / 0.2 * (target[k] - v[k]);
+      if (i >= n - tail) mean[k] += v[k] / tail;
+    }
+  }
+  return mean;
+}
+
+}  // namespace
+
+TEST(TrackingIntegral, BiasedPlantSettlesOnItsCommand) {
+  TrackingIntegral ti;
+  const MpcCommand nominal = command(0.4, 0.1, 0.3);
+  const std::array<double, 3> mean = run(ti, nominal, 20.0, 4.0);
+  EXPECT_NEAR(mean[0], 0.4, 0.4 * 0.005);
+  EXPECT_NEAR(mean[1], 0.1, 0.1 * 0.005);
+  EXPECT_NEAR(mean[2], 0.3, 0.3 * 0.005);
+  // Without it, the biases remain.
+  TrackingIntegral off;
+  off.k_i = 0.0;
+  const std::array<double, 3> open = run(off, nominal, 20.0, 4.0);
+  EXPECT_NEAR(open[0], 0.4 * 0.93, 1e-3);
+  EXPECT_NEAR(open[2], 0.3 * 1.12, 1e-3);
+}
+
+TEST(TrackingIntegral, CorrectionIsBoundedAndResetAtAStop) {
+  TrackingIntegral ti;
+  // A plant that cannot move at all (a robot held in place): the lead stops at
+  // its bound, the correction at authority × command + floor.
+  MpcCommand c = command(0.5, 0.0, 0.0);
+  for (int i = 0; i < 1000; ++i) {
+    c = command(0.5, 0.0, 0.0);
+    ti.apply(i * 0.01, 0.0, 0.0, 0.0, false, c);
+  }
+  EXPECT_NEAR(c.vx, 0.5 + ti.authority * 0.5 + ti.authority_floor, 1e-12);
+  EXPECT_NEAR(c.vy, 0.0, 1e-12);  // a component commanded at zero and tracked: nothing
+  // Stop: the lead is gone and the command passes through.
+  MpcCommand stop = command(0.0, 0.0, 0.0);
+  ti.apply(10.0, 0.0, 0.0, 0.0, false, stop);
+  EXPECT_EQ(ti.forward, 0.0);
+  EXPECT_EQ(stop.vx, 0.0);
+}
+
+TEST(TrackingIntegral, HeldWhereTheTerrainIsNotLevel) {
+  TrackingIntegral ti;
+  const MpcCommand nominal = command(0.4, 0.0, 0.0);
+  run(ti, nominal, 10.0, 1.0);
+  const double learnt = ti.forward;
+  EXPECT_GT(learnt, 0.0);
+  // On stairs the trot slows to half its command: held, the lead neither grows
+  // nor is lost, and the correction keeps compensating the bias.
+  for (int i = 0; i < 300; ++i) {
+    MpcCommand c = nominal;
+    ti.apply(10.0 + i * 0.01, 0.2, 0.0, 0.0, true, c);
+    EXPECT_DOUBLE_EQ(c.vx, 0.4 + ti.k_i * learnt);
+  }
+  EXPECT_EQ(ti.forward, learnt);
+}
+
+TEST(TrackingIntegral, StateRoundTripsThroughSnapshots) {
+  TrackingIntegral a;
+  run(a, command(0.4, 0.1, 0.3), 3.0, 1.0);
+  ArchiveWriter w;
+  a.save(w);
+  TrackingIntegral b;
+  ArchiveReader r(w.bytes());
+  b.load(r);
+  EXPECT_TRUE(r.atEnd());
+  // The same next correction, bit for bit.
+  MpcCommand ca = command(0.4, 0.1, 0.3), cb = ca;
+  a.apply(3.01, 0.35, 0.08, 0.33, false, ca);
+  b.apply(3.01, 0.35, 0.08, 0.33, false, cb);
+  EXPECT_EQ(ca.vx, cb.vx);
+  EXPECT_EQ(ca.vy, cb.vy);
+  EXPECT_EQ(ca.yaw_rate, cb.yaw_rate);
+}
