@@ -33,6 +33,7 @@ std::shared_ptr<const PerceivedTerrain> PerceivedTerrain::fromMessage(const Terr
     f.normal = Eigen::Vector3d(r.normal(0), r.normal(1), r.normal(2));
     f.offset = r.offset();
     f.plane = r.plane();
+    f.index = static_cast<int>(t->regions.size());
     t->regions.push_back(std::move(f));
   }
   t->nominal_height = m.nominal_height();

@@ -21,6 +21,7 @@ struct FootholdRegion {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // of the plane, unit, z ≥ 0
   double offset = 0.0;                                // plane: normal·p = offset
   int plane = -1;
+  int index = -1;  // in the regions of the snapshot it came from (a held region outlives its snapshot)
   double heightAt(const Eigen::Vector2d& xy) const { return (offset - normal.head<2>().dot(xy)) / normal.z(); }
 };
 

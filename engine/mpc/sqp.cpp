@@ -115,7 +115,6 @@ struct SqpSolver::Swing {
   SwingHeights heights;                            // absolute [m]
   double path_weight = 0;                          // of the swing path term: how much of an edge the swing climbs
   const FootholdRegion* region = nullptr;          // of the stance that follows; null: none
-  int region_index = -1;                           // into this iteration's terrain regions; -1 none or held
 };
 
 struct SqpSolver::LegNode {
@@ -254,7 +253,6 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
           const FootholdChoice choice = terrain_->chooseFoothold(heuristic, hip, ps.selection);
           if (choice.region >= 0) {
             region = &terrain_->regions[static_cast<std::size_t>(choice.region)];
-            sw.region_index = choice.region;
             if (current) {
               mem.region = *region;
               mem.has_region = true;
@@ -289,7 +287,7 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
       f.time = next.touch_down;
       f.target = next.target;
       f.held = next.lift_off <= t0 && next.region;
-      f.region = next.region_index;
+      f.region = next.region ? next.region->index : -1;
     }
   }
 }
@@ -825,6 +823,7 @@ void SqpSolver::save(ArchiveWriter& out) const {
     out.f64s(r.normal.data(), 3);
     out.f64(r.offset);
     out.i64(r.plane);
+    out.i64(r.index);
   };
   for (const LegMemory& m : legs_) {
     out.boolean(m.swinging);
@@ -857,6 +856,7 @@ void SqpSolver::load(ArchiveReader& in) {
     in.f64s(r.normal.data(), 3);
     r.offset = in.f64();
     r.plane = static_cast<int>(in.i64());
+    r.index = static_cast<int>(in.i64());
   };
   for (LegMemory& m : legs_) {
     m.swinging = in.boolean();

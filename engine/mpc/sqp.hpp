@@ -139,7 +139,7 @@ struct SqpStatus {
 struct PlannedFoothold {
   double time = 0;                  // gait time [s]
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  // world, foot sphere centre
-  int region = -1;                  // index into the terrain's regions, -1 none
+  int region = -1;                  // index into the regions of the terrain it was chosen from, -1 none
   bool held = false;                // the region was chosen before lift-off and is held
 };
 

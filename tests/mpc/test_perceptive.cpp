@@ -122,12 +122,12 @@ TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const PlannedFoothold& f = sqp.footholds()[leg];
     EXPECT_EQ(f.held, leg == 0 || leg == 3) << "leg " << leg;  // LF and RH swing first
-    if (!f.held) EXPECT_GE(f.region, 0) << "leg " << leg;
-    int in = -1;
-    for (std::size_t r = 0; r < terrain->regions.size(); ++r)
-      if (terrain->regions[r].polygon.contains(f.target.head<2>())) in = static_cast<int>(r);
-    ASSERT_GE(in, 0) << "leg " << leg;
-    EXPECT_NEAR(f.target.z(), terrain->regions[static_cast<std::size_t>(in)].heightAt(f.target.head<2>()) + 0.03, 1e-9);
+    // Held or chosen now, the foothold names its region (the terrain is the same snapshot throughout).
+    ASSERT_GE(f.region, 0) << "leg " << leg;
+    ASSERT_LT(f.region, static_cast<int>(terrain->regions.size())) << "leg " << leg;
+    const FootholdRegion& in = terrain->regions[static_cast<std::size_t>(f.region)];
+    EXPECT_TRUE(in.polygon.contains(f.target.head<2>())) << "leg " << leg;
+    EXPECT_NEAR(f.target.z(), in.heightAt(f.target.head<2>()) + 0.03, 1e-9);
     EXPECT_GT(std::fabs(f.target.x() - edge), 0.07) << "leg " << leg;
   }
   // LF (swinging first, from x ≈ 0.28) steps up onto the top: its plan clears the edge by the foot
