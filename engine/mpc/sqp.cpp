@@ -273,9 +273,11 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
         const double obstacle = terrain_->maxHeightAlong(sw.start.head<2>(), xy) + ps.foot_radius + ps.swing_clearance;
         sw.heights = {sw.start.z(), std::min(std::max(high + s_.swing.height, obstacle), high + ps.max_swing_height),
                       sw.target.z()};
-        // The path matters where the swing climbs an edge: full weight from
-        // path_rise of terrain above the lift-off foothold, none on the level.
-        const double rise = obstacle - ps.swing_clearance - sw.start.z();
+        // The path matters where the swing crosses an edge: full weight from
+        // path_rise of terrain above the lower of the two footholds (climbing
+        // or descending: stepping down, the foot must clear the edge it leaves
+        // while high, not drop onto the tread it stands on), none on the level.
+        const double rise = obstacle - ps.swing_clearance - std::min(sw.start.z(), sw.target.z());
         sw.path_weight = std::clamp(rise / ps.path_rise, 0.0, 1.0);
       }
       out.push_back(sw);

@@ -59,8 +59,8 @@ struct PerceptiveSettings {
   // on the step line + foot radius + swing_clearance), at most
   // max_swing_height above the higher end (tracked as SwingProfile says).
   double swing_clearance = 0.05, max_swing_height = 0.3;  // [m]
-  // Swing path: where a swing climbs an edge (the highest terrain on its step
-  // line above the lift-off foothold: full weight from path_rise up), the
+  // Swing path: where a swing crosses an edge (the highest terrain on its step
+  // line above the lower foothold: full weight from path_rise up), the
   // foot's x-y follows start + σ(s) (target − start), σ = 3s² − 2s³, as a
   // soft cost ½ w ‖p_xy − path(s)‖² per unit time: it crosses the edge while
   // high, not while rising off the ground below it. On the level: no cost.
