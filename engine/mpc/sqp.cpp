@@ -25,6 +25,18 @@ Barrier relaxedLog(double h, double mu, double delta) {
   return {mu * (-std::log(delta) + 0.5 * z * z - 0.5), mu * z / delta, mu / (delta * delta)};
 }
 
+// World x-y displacement over tau of a constant base-frame twist (vx, vy,
+// yaw rate) starting at yaw0: the arc, exactly.
+Eigen::Vector2d twistDisplacement(double vx, double vy, double yaw_rate, double yaw0, double tau) {
+  const double yaw = yaw0 + yaw_rate * tau;
+  if (std::fabs(yaw_rate) > 1e-9) {
+    const double a = (std::sin(yaw) - std::sin(yaw0)) / yaw_rate, b = (std::cos(yaw0) - std::cos(yaw)) / yaw_rate;
+    return {a * vx - b * vy, b * vx + a * vy};
+  }
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {tau * (c * vx - s * vy), tau * (s * vx + c * vy)};
+}
+
 Eigen::Matrix2d yawRotation(double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
   return (Eigen::Matrix2d() << c, -s, s, c).finished();
@@ -162,16 +174,6 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
 }
 
 SqpSolver::~SqpSolver() = default;
-
-Eigen::Vector2d twistDisplacement(double vx, double vy, double yaw_rate, double yaw0, double tau) {
-  const double yaw = yaw0 + yaw_rate * tau;
-  if (std::fabs(yaw_rate) > 1e-9) {
-    const double a = (std::sin(yaw) - std::sin(yaw0)) / yaw_rate, b = (std::cos(yaw0) - std::cos(yaw)) / yaw_rate;
-    return {a * vx - b * vy, b * vx + a * vy};
-  }
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {tau * (c * vx - s * vy), tau * (s * vx + c * vy)};
-}
 
 void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                           StateVector& xr, InputVector& ur) const {

@@ -44,10 +44,6 @@ struct MpcCommand {
   double height = 0.48;                       // trunk height [m]
 };
 
-// World x-y displacement over tau of a constant base-frame twist (vx, vy,
-// yaw rate) starting at yaw0: the arc, exactly.
-Eigen::Vector2d twistDisplacement(double vx, double vy, double yaw_rate, double yaw0, double tau);
-
 // The perceptive terms' parameters (at weight 1).
 struct PerceptiveSettings {
   double foot_radius = 0.03;  // [m] the model's foot point is the foot sphere's centre
