@@ -197,6 +197,23 @@ PerceptionTask::PerceptionTask(const RobotModel& model, const PerceptionSpec& sp
       depth_(mounts_.size()),
       points_(mounts_.size()) {}
 
+namespace {
+
+Eigen::Vector3d basePosition(const EstimatedState& e) {
+  return {e.base_position(0), e.base_position(1), e.base_position(2)};
+}
+Eigen::Quaterniond baseOrientation(const EstimatedState& e) {
+  return Eigen::Quaterniond(e.base_orientation(0), e.base_orientation(1), e.base_orientation(2), e.base_orientation(3)).normalized();
+}
+Eigen::Isometry3d transform(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = p;
+  T.linear() = q.toRotationMatrix();
+  return T;
+}
+
+}  // namespace
+
 bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen::Vector2d, 4>& feet,
                           std::array<double, 4>& feet_z) const {
   EstimatedState from_truth;
@@ -210,11 +227,7 @@ bool PerceptionTask::pose(const Bus& bus, Eigen::Isometry3d& T, std::array<Eigen
     e = &from_truth;
   }
   if (!e || e->base_position_size() != 3 || e->base_orientation_size() != 4 || e->foot_position_size() != 12) return false;
-  T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(e->base_position(0), e->base_position(1), e->base_position(2));
-  T.linear() = Eigen::Quaterniond(e->base_orientation(0), e->base_orientation(1), e->base_orientation(2), e->base_orientation(3))
-                   .normalized()
-                   .toRotationMatrix();
+  T = transform(basePosition(*e), baseOrientation(*e));
   for (int leg = 0; leg < 4; ++leg) {
     feet[leg] = Eigen::Vector2d(e->foot_position(3 * leg), e->foot_position(3 * leg + 1));
     feet_z[leg] = e->foot_position(3 * leg + 2);
@@ -237,29 +250,12 @@ Eigen::Isometry3d estimatedPoseAt(const Bus& bus, TopicId estimate, Time stamp, 
     }
     after = e;
   }
-  const EstimatedState* only = before && (!after || before->stamp_ns() == stamp) ? before : !before ? after : nullptr;
-  const auto toPose = [](const EstimatedState& e, Eigen::Vector3d& p, Eigen::Quaterniond& q) {
-    p = Eigen::Vector3d(e.base_position(0), e.base_position(1), e.base_position(2));
-    q = Eigen::Quaterniond(e.base_orientation(0), e.base_orientation(1), e.base_orientation(2), e.base_orientation(3)).normalized();
-  };
   if (!before && !after) return fallback;
-  Eigen::Vector3d p;
-  Eigen::Quaterniond q;
-  if (only) {
-    toPose(*only, p, q);
-  } else {
-    Eigen::Vector3d p1;
-    Eigen::Quaterniond q0, q1;
-    toPose(*before, p, q0);
-    toPose(*after, p1, q1);
-    const double a = static_cast<double>(stamp - before->stamp_ns()) / static_cast<double>(after->stamp_ns() - before->stamp_ns());
-    p += a * (p1 - p);
-    q = q0.slerp(a, q1);
-  }
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = p;
-  T.linear() = q.toRotationMatrix();
-  return T;
+  if (!before) return transform(basePosition(*after), baseOrientation(*after));
+  if (!after || before->stamp_ns() == stamp) return transform(basePosition(*before), baseOrientation(*before));
+  const double a = static_cast<double>(stamp - before->stamp_ns()) / static_cast<double>(after->stamp_ns() - before->stamp_ns());
+  const Eigen::Vector3d p0 = basePosition(*before);
+  return transform(p0 + a * (basePosition(*after) - p0), baseOrientation(*before).slerp(a, baseOrientation(*after)));
 }
 
 void PerceptionTask::run(TaskContext& ctx) {
