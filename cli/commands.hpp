@@ -25,6 +25,7 @@ struct RunOptions {
   std::string resume;
   std::string compression = "zstd";
   int zstd_level = 3;
+  std::vector<std::string> digest_only;
   bool quiet = false;
 };
 
@@ -49,6 +50,7 @@ struct GoldenUpdateOptions {
   std::vector<std::string> scenarios;  // default: every one in the manifest
   std::string reason, dir = "golden";
   std::optional<double> duration_s;    // the golden's length; default: the manifest's, else the scenario's
+  std::optional<std::vector<std::string>> digest_only;  // thinned golden's digest-only topics; default: the manifest's
 };
 int goldenUpdateCommand(const GoldenUpdateOptions& o);
 struct CampaignCommandOptions {

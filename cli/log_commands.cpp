@@ -142,8 +142,12 @@ int infoCommand(const std::string& path, bool json) {
     j.field("hash", log->hash());
     j.key("channels");
     j.begin();
-    for (const LogChannel& c : log->channels()) j.field(c.topic, c.count);
+    for (const LogChannel& c : log->channels()) j.field(c.topic, log->digestOnly(c.topic) ? log->digestedCount(c.topic) : c.count);
     j.end();
+    j.key("digest_only");
+    j.beginArray();
+    for (const auto& t : log->digestOnlyTopics()) j.value(t);
+    j.endArray();
     j.key("fingerprint");
     j.begin();
     if (const KeyValues* fp = log->metadata("terrace.fingerprint"))
@@ -161,8 +165,12 @@ int infoCommand(const std::string& path, bool json) {
     std::printf("messages:   %zu (%zu hash checkpoints)\n", log->messages().size(), log->checkpoints().size());
     std::printf("hash:       %s%s\n", log->hash().c_str(), log->complete() ? "" : " (last complete checkpoint)");
     std::printf("channels:\n");
-    for (const LogChannel& c : log->channels())
-      std::printf("  %5u  %-28s %-24s %10llu\n", c.id, c.topic.c_str(), c.schema_name.c_str(), static_cast<unsigned long long>(c.count));
+    for (const LogChannel& c : log->channels()) {
+      const bool digest = log->digestOnly(c.topic);
+      std::printf("  %5u  %-28s %-24s %10llu%s\n", c.id, c.topic.c_str(), c.schema_name.c_str(),
+                  static_cast<unsigned long long>(digest ? log->digestedCount(c.topic) : c.count),
+                  digest ? "  (digest only: hashed, bytes not kept)" : "");
+    }
     std::printf("fingerprint:\n");
     if (const KeyValues* fp = log->metadata("terrace.fingerprint"))
       for (const auto& [k, v] : *fp) std::printf("  %-20s %s\n", k.c_str(), v.c_str());
@@ -188,6 +196,11 @@ int exportCommand(const std::string& path, const ExportOptions& o) {
     std::cerr << "terrace export: " << path << " has no channel '" << channel << "'; it has:";
     for (const auto& c : log->channels()) std::cerr << " " << c.topic;
     std::cerr << "\n";
+    return kExitBadInput;
+  }
+  if (log->digestOnly(channel)) {
+    std::cerr << "terrace export: " << path << " keeps '" << channel
+              << "' as window digests only (a thinned log): its messages were hashed, their bytes not written\n";
     return kExitBadInput;
   }
   if (!o.layer.empty()) {
@@ -313,6 +326,8 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     rq.scenario_path = scenarios[i];
     rq.record = tmp;
     rq.recorder.zstd_level = 19;
+    const std::vector<std::string> digest_only = o.digest_only ? *o.digest_only : old ? old->digest_only : std::vector<std::string>{};
+    rq.recorder.digest_only = digest_only;
     if (duration > 0) rq.duration_s = duration;
     RunResult r;
     int exit_code = kExitOk;
@@ -331,7 +346,7 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     // The same behaviour keeps its file, its reason and its history: a golden
     // is rewritten only when its log hash changed (or its file is missing).
     const bool same = old && old->hash == r.hash && old->seed == r.scenario.seed && old->duration_s == duration &&
-                      old->scenario == scenarios[i] && fs::exists(final_path);
+                      old->scenario == scenarios[i] && old->digest_only == digest_only && fs::exists(final_path);
     if (same) {
       std::remove(tmp.c_str());
       std::cout << "golden update: " << final_path << " unchanged (hash " << r.hash << ")\n";
@@ -357,6 +372,7 @@ int goldenUpdateCommand(const GoldenUpdateOptions& o) {
     e->commit = commit;
     e->platform = r.platform;
     e->reason = o.reason;
+    e->digest_only = digest_only;
     manifest_changed = true;
     std::cout << "golden update: " << final_path << " rewritten (hash " << r.hash << ", " << r.messages << " messages, "
               << fs::file_size(final_path) << " bytes)\n";

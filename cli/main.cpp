@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--resume", run.resume, "continue from a snapshot file");
   run_cmd->add_option("--compression", run.compression, "chunk compression")->check(CLI::IsMember({"zstd", "none"}));
   run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
+  run_cmd->add_option("--digest-only", run.digest_only,
+                      "TOPIC pattern ('*' wildcard): hash the channel's messages but write only per-window digests (a thinned log)")
+      ->take_all();
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
 
   std::string log, golden, manifest, other, record;
@@ -84,6 +87,9 @@ int main(int argc, char** argv) {
   update_cmd->add_option("--dir", gu.dir, "golden folder");
   update_cmd->add_option("--duration", gu.duration_s,
                          "record only the first S seconds (kept in the manifest; default: the manifest's, else the scenario's)");
+  update_cmd->add_option("--digest-only", gu.digest_only,
+                         "TOPIC patterns the golden keeps as window digests, not bytes (kept in the manifest; default: the manifest's)")
+      ->take_all();
 
   CampaignCommandOptions camp;
   auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");

@@ -29,6 +29,7 @@ int runCommand(const RunOptions& o) {
   rq.record = o.record;
   rq.recorder.compression = o.compression == "none" ? mcap::Compression::None : mcap::Compression::Zstd;
   rq.recorder.zstd_level = o.zstd_level;
+  rq.recorder.digest_only = o.digest_only;
   rq.snapshot_at_s = o.snapshot_at_s;
   rq.snapshot = o.snapshot;
   rq.resume = o.resume;

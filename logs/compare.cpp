@@ -3,7 +3,9 @@
 #include <google/protobuf/reflection.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
@@ -59,8 +61,31 @@ bool sameElement(const Message& a, const FieldDescriptor* fa, const Message& b, 
       path += "." + sub;
       return false;
     }
+    case FieldDescriptor::CPPTYPE_STRING: {
+      // Strings and bytes: exact; long ones (images, grids) summarized at their first differing byte.
+      std::string scratch_a, scratch_b;
+      const std::string& x = rep ? ra->GetRepeatedStringReference(a, f, i, &scratch_a) : ra->GetStringReference(a, f, &scratch_a);
+      const std::string& y = rep ? rb->GetRepeatedStringReference(b, fb, i, &scratch_b) : rb->GetStringReference(b, fb, &scratch_b);
+      if (x == y) return true;
+      if (x.size() <= 64 && y.size() <= 64 && f->type() == FieldDescriptor::TYPE_STRING) {
+        va = "\"" + x + "\"", vb = "\"" + y + "\"";
+        return false;
+      }
+      std::size_t at = 0;
+      while (at < x.size() && at < y.size() && x[at] == y[at]) ++at;
+      const auto show = [at](const std::string& v) {
+        char buf[96];
+        if (at < v.size())
+          std::snprintf(buf, sizeof buf, "%zu bytes, byte %zu = 0x%02x", v.size(), at, static_cast<unsigned char>(v[at]));
+        else
+          std::snprintf(buf, sizeof buf, "%zu bytes (ends at byte %zu)", v.size(), at);
+        return std::string(buf);
+      };
+      va = show(x), vb = show(y);
+      return false;
+    }
     default: {
-      // Integers, bools, strings, enums: exact, compared through their text form.
+      // Integers, bools, enums: exact, compared through their text form.
       std::string x, y;
       google::protobuf::TextFormat::Printer p;
       p.SetSingleLineMode(true);
@@ -78,8 +103,6 @@ std::string topicOf(const LogFile& log, const LogMessage& m) {
   const LogChannel* c = channelOf(log, m);
   return c ? c->topic : "channel " + std::to_string(m.channel);
 }
-
-bool isHash(const LogMessage& m) { return m.channel == kHashChannelId; }
 
 }  // namespace
 
@@ -165,13 +188,58 @@ Divergence compareMessages(const LogFile& log_a, const LogMessage& a, const LogF
   return d;
 }
 
+namespace {
+
+// The first checkpoint window (from `k`) in which a digest-only channel of
+// either log differs between the two: count and digest.
+Divergence firstDigestDifference(const LogFile& a, const LogFile& b, std::size_t k, const std::vector<std::string>& topics) {
+  Divergence d;
+  const auto& ca = a.checkpoints();
+  const auto& cb = b.checkpoints();
+  for (; k < ca.size() && k < cb.size(); ++k) {
+    const auto da = a.windowDigests(k, topics), db = b.windowDigests(k, topics);
+    if (da == db) continue;
+    for (const auto& t : topics) {
+      const auto ia = da.find(t), ib = db.find(t);
+      const WindowDigest wa = ia == da.end() ? WindowDigest{} : ia->second, wb = ib == db.end() ? WindowDigest{} : ib->second;
+      if (wa == wb) continue;
+      const auto text = [](const WindowDigest& w) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%u messages, digest %016llx", w.count, static_cast<unsigned long long>(w.digest));
+        return std::string(buf);
+      };
+      d.found = true;
+      d.log_time = k == 0 ? a.startTime() : ca[k - 1].end;
+      d.channel = t;
+      d.field = "(window digest)";
+      d.a = text(wa), d.b = text(wb);
+      d.what = "its messages differ in the window up to t=" + num(toSeconds(ca[k].end)) +
+               " s (a digest-only channel: the thinned log keeps its digests, not its bytes)";
+      return d;
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
 Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tolerances& tol) {
-  std::size_t ia = 0, ib = 0;
+  // A thinned log holds some channels as window digests: their content is
+  // compared by digest (bit for bit) or not at all (within tolerances).
+  std::vector<std::string> digest_only = a.digestOnlyTopics();
+  for (const auto& t : b.digestOnlyTopics())
+    if (!a.digestOnly(t)) digest_only.push_back(t);
+  const auto skipped = [&](const LogFile& log, const LogMessage& m) {
+    if (m.channel == kHashChannelId || m.channel == kDigestChannelId) return true;
+    if (digest_only.empty()) return false;
+    const LogChannel* c = channelOf(log, m);
+    return c && std::find(digest_only.begin(), digest_only.end(), c->topic) != digest_only.end();
+  };
+  std::size_t ia = 0, ib = 0, k = 0;
   if (exact) {
     // Skip every window whose checkpoint agrees.
     const auto& ca = a.checkpoints();
     const auto& cb = b.checkpoints();
-    std::size_t k = 0;
     while (k < ca.size() && k < cb.size() && ca[k].end == cb[k].end && ca[k].chain == cb[k].chain &&
            ca[k].message_count == cb[k].message_count)
       ++k;
@@ -180,15 +248,25 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
       ib = cb[k - 1].message_index;
     }
   }
+  Divergence by_digest;
+  if (exact && !digest_only.empty()) by_digest = firstDigestDifference(a, b, k, digest_only);
+  // A digest difference names its window only: a kept channel's difference in
+  // that window (or before) is the more precise answer.
+  const auto earliest = [&](const Divergence& content) {
+    if (!by_digest.found) return content;
+    const Time window_end = by_digest.log_time + kCheckpointPeriod;
+    return content.found && content.log_time < window_end ? content : by_digest;
+  };
   const auto& ma = a.messages();
   const auto& mb = b.messages();
   while (true) {
-    while (ia < ma.size() && isHash(ma[ia])) ++ia;
-    while (ib < mb.size() && isHash(mb[ib])) ++ib;
+    while (ia < ma.size() && skipped(a, ma[ia])) ++ia;
+    while (ib < mb.size() && skipped(b, mb[ib])) ++ib;
     if (ia == ma.size() || ib == mb.size()) break;
     const double t = exact ? 0.0 : tol.forTopic(topicOf(a, ma[ia]));
     Divergence d = compareMessages(a, ma[ia], b, mb[ib], t);
-    if (d.found) return d;
+    if (d.found) return earliest(d);
+    if (by_digest.found && ma[ia].log_time >= by_digest.log_time + kCheckpointPeriod) return by_digest;
     ++ia, ++ib;
   }
   Divergence d;
@@ -202,7 +280,10 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
     d.a = a_longer ? "present" : "log ends";
     d.b = a_longer ? "log ends" : "present";
     d.what = std::string(a_longer ? "the first" : "the second") + " log has more messages";
-  } else if (exact && a.hash() != b.hash()) {
+    return earliest(d);
+  }
+  if (by_digest.found) return by_digest;
+  if (exact && a.hash() != b.hash()) {
     d.found = true;
     d.log_time = std::max(a.endTime(), b.endTime());
     d.channel = kHashTopic;

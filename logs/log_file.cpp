@@ -3,6 +3,8 @@
 #include <google/protobuf/descriptor.pb.h>
 
 #include <algorithm>
+#include <set>
+#include <sstream>
 
 #include "engine/msgs/terrace_msgs.pb.h"
 
@@ -75,6 +77,13 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
       HashCheckpoint cp;
       if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size())))
         log->checkpoints_.push_back({cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), log->messages_.size()});
+    } else if (m.channel_id == kDigestChannelId) {
+      ChannelDigests d;
+      if (d.ParseFromArray(m.data.data(), static_cast<int>(m.data.size()))) {
+        DigestWindow w{d.end_ns(), {}};
+        for (const auto& e : d.channels()) w.channels[e.topic()] = {e.digest(), e.count()};
+        log->digests_.push_back(std::move(w));
+      }
     }
     log->messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time),
                               std::string(m.data)});
@@ -111,7 +120,48 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
   if (version_ok && err.ok() && !log->metadata("terrace.format"))
     log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.format", "not a terrace log (no terrace.format record)"};
   std::sort(log->channels_.begin(), log->channels_.end(), [](const LogChannel& a, const LogChannel& b) { return a.id < b.id; });
+  // The digest-only channels: as the result lists them, or (cut short) as the digests name them.
+  std::set<std::string> digest_only;
+  std::stringstream topics(log->metadataValue("terrace.digest_only", "topics"));
+  for (std::string t; std::getline(topics, t, ',');)
+    if (!t.empty()) digest_only.insert(t);
+  for (const auto& w : log->digests_)
+    for (const auto& [t, d] : w.channels) digest_only.insert(t);
+  log->digest_only_.assign(digest_only.begin(), digest_only.end());
   return log;
+}
+
+bool LogFile::digestOnly(const std::string& topic) const {
+  return std::binary_search(digest_only_.begin(), digest_only_.end(), topic);
+}
+
+std::uint64_t LogFile::digestedCount(const std::string& topic) const {
+  std::uint64_t n = 0;
+  for (const auto& w : digests_)
+    if (const auto it = w.channels.find(topic); it != w.channels.end()) n += it->second.count;
+  return n;
+}
+
+std::map<std::string, WindowDigest> LogFile::windowDigests(std::size_t k, const std::vector<std::string>& topics) const {
+  std::map<std::string, WindowDigest> out;
+  if (k >= checkpoints_.size()) return out;
+  const Time end = checkpoints_[k].end;
+  const auto w = std::lower_bound(digests_.begin(), digests_.end(), end, [](const DigestWindow& d, Time t) { return d.end < t; });
+  std::vector<std::uint16_t> folded;
+  for (const auto& t : topics) {
+    if (digestOnly(t)) {
+      if (w != digests_.end() && w->end == end && w->channels.count(t)) out[t] = w->channels.at(t);
+    } else if (const LogChannel* c = channelByTopic(t)) {
+      folded.push_back(c->id);
+    }
+  }
+  const std::size_t from = k == 0 ? 0 : checkpoints_[k - 1].message_index;
+  for (std::size_t i = from; i < checkpoints_[k].message_index; ++i) {
+    const LogMessage& m = messages_[i];
+    if (std::find(folded.begin(), folded.end(), m.channel) != folded.end())
+      out[channel(m.channel)->topic].add(m.log_time, m.publish_time, m.data);
+  }
+  return out;
 }
 
 const LogChannel* LogFile::channel(std::uint16_t id) const {

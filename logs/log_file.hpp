@@ -39,6 +39,13 @@ struct Checkpoint {
   std::size_t message_index = 0;  // index into messages() of the first message after it
 };
 
+// A thinned log's /terrace/digest record: the digest-only channels' messages in
+// the checkpoint window ending at `end`.
+struct DigestWindow {
+  Time end = 0;
+  std::map<std::string, WindowDigest> channels;  // by topic
+};
+
 enum class LogStatus { Complete, Truncated, Corrupt, UnsupportedVersion };
 const char* toString(LogStatus s);
 
@@ -64,6 +71,15 @@ class LogFile {
   const std::vector<LogMessage>& messages() const { return messages_; }
   const std::vector<Checkpoint>& checkpoints() const { return checkpoints_; }
 
+  // Channels recorded as window digests only (a thinned golden); empty for a full log.
+  const std::vector<std::string>& digestOnlyTopics() const { return digest_only_; }
+  bool digestOnly(const std::string& topic) const;
+  std::uint64_t digestedCount(const std::string& topic) const;  // messages of a digest-only channel
+  // The digests of `topics` in checkpoint window k (the messages before
+  // checkpoint k and after checkpoint k-1): from /terrace/digest for a
+  // digest-only topic, else folded from the messages themselves.
+  std::map<std::string, WindowDigest> windowDigests(std::size_t k, const std::vector<std::string>& topics) const;
+
   // Metadata records by name ("terrace.run", "terrace.fingerprint", ...).
   const KeyValues* metadata(const std::string& name) const;
   std::string metadataValue(const std::string& name, const std::string& key) const;  // "" when absent
@@ -86,6 +102,8 @@ class LogFile {
   std::vector<LogChannel> channels_;
   std::vector<LogMessage> messages_;
   std::vector<Checkpoint> checkpoints_;
+  std::vector<DigestWindow> digests_;  // by end time
+  std::vector<std::string> digest_only_;
   std::vector<std::pair<std::string, KeyValues>> metadata_;
   std::vector<std::pair<std::string, std::string>> attachments_;
   std::uint64_t chunk_count_ = 0;

@@ -78,6 +78,10 @@ Manifest loadManifest(const std::string& path) {
       e.messages = g["messages"] ? g["messages"].as<std::uint64_t>() : 0;
       e.reason = g["reason"] ? g["reason"].as<std::string>() : "";
       e.commit = g["commit"] ? g["commit"].as<std::string>() : "";
+      if (const YAML::Node d = g["digest_only"]) {
+        if (!d.IsSequence()) fail(d, key + ".digest_only", "expected a list of topic patterns");
+        for (const auto& t : d) e.digest_only.push_back(t.as<std::string>());
+      }
       if (const YAML::Node p = g["platform"])
         for (auto it = p.begin(); it != p.end(); ++it) e.platform.emplace_back(it->first.as<std::string>(), it->second.as<std::string>());
       const auto read = [&](const char* name, Tolerances& out) {
@@ -111,7 +115,7 @@ void saveManifest(const Manifest& m) {
                        "fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` "
                        "replays the golden through the other build within replay_tolerances; tolerances are for "
                        "`verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first "
-                       "duration seconds.");
+                       "duration seconds. digest_only: channels the golden keeps as per-window digests, not bytes (a thinned golden: compared bit for bit, not replayable).");
   out << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1 << YAML::Key << "goldens" << YAML::Value << YAML::BeginSeq;
   for (const GoldenEntry& e : m.entries) {
     out << YAML::BeginMap;
@@ -123,6 +127,7 @@ void saveManifest(const Manifest& m) {
     out << YAML::Key << "messages" << YAML::Value << e.messages;
     out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << e.reason;
     out << YAML::Key << "commit" << YAML::Value << e.commit;
+    if (!e.digest_only.empty()) out << YAML::Key << "digest_only" << YAML::Value << YAML::Flow << e.digest_only;
     out << YAML::Key << "platform" << YAML::Value << YAML::BeginMap;
     for (const auto& [k, v] : e.platform) out << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;
     out << YAML::EndMap;

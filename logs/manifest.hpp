@@ -19,6 +19,7 @@ struct GoldenEntry {
   std::uint64_t messages = 0;
   std::string reason;
   std::string commit;
+  std::vector<std::string> digest_only;  // topic patterns the golden keeps as window digests (a thinned golden)
   KeyValues platform;
   Tolerances tolerances;         // closed-loop logs compared across builds (verify --mode tolerance)
   Tolerances replay_tolerances;  // the stack's outputs when the golden is replayed through another build

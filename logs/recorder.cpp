@@ -13,6 +13,39 @@
 namespace terrace {
 
 const char* const kHashTopic = "/terrace/hash";
+const char* const kDigestTopic = "/terrace/digest";
+
+void WindowDigest::add(Time log_time, Time publish_time, const std::string& bytes) {
+  const std::uint64_t head[3] = {static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes.size()};
+  digest = XXH3_64bits_withSeed(bytes.data(), bytes.size(), XXH3_64bits_withSeed(head, sizeof head, digest));
+  ++count;
+}
+
+bool topicMatches(const std::string& pattern, const std::string& topic) {
+  // Iterative glob with one backtrack point: '*' is the only special character.
+  std::size_t p = 0, t = 0, star = std::string::npos, resume = 0;
+  while (t < topic.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      resume = t;
+    } else if (p < pattern.size() && pattern[p] == topic[t]) {
+      ++p, ++t;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      t = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic) {
+  for (const auto& p : patterns)
+    if (topicMatches(p, topic)) return true;
+  return false;
+}
 
 std::string HashChain::hex() const {
   char buf[33];
@@ -62,6 +95,12 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
   writer_.addSchema({kHashChannelId, HashCheckpoint::descriptor()->full_name(), "protobuf",
                      fileDescriptorSet(HashCheckpoint::descriptor())});
   writer_.addChannel({kHashChannelId, kHashChannelId, kHashTopic, "protobuf", {}});
+  digest_patterns_ = options.digest_only;
+  if (!digest_patterns_.empty()) {
+    writer_.addSchema({kDigestChannelId, ChannelDigests::descriptor()->full_name(), "protobuf",
+                       fileDescriptorSet(ChannelDigests::descriptor())});
+    writer_.addChannel({kDigestChannelId, kDigestChannelId, kDigestTopic, "protobuf", {}});
+  }
 }
 
 Recorder::~Recorder() {
@@ -70,8 +109,13 @@ Recorder::~Recorder() {
 }
 
 void Recorder::declare(TopicId id, const Topic& topic) {
-  if (sequence_.size() <= id) sequence_.resize(id + 1, 0);
+  if (sequence_.size() <= id) {
+    sequence_.resize(id + 1, 0);
+    digest_topics_.resize(id + 1);
+    window_.resize(id + 1);
+  }
   if (!writing_) return;
+  if (topicMatchesAny(digest_patterns_, topic.name)) digest_topics_[id] = topic.name;
   if (!topic.type) {
     writer_.addChannel({id, 0, topic.name, "protobuf", {}});
     return;
@@ -105,7 +149,11 @@ void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::s
   XXH3_128bits_update(tick_state_.get(), bytes.data(), bytes.size());
   const std::uint32_t seq = sequence_[id]++;
   ++count_;
-  if (writing_) writer_.write({id, seq, static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes});
+  if (!writing_) return;
+  if (!digest_topics_[id].empty())
+    window_[id].add(log_time, publish_time, bytes);
+  else
+    writer_.write({id, seq, static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes});
 }
 
 void Recorder::closeTick() {
@@ -126,6 +174,23 @@ void Recorder::writeCheckpoint(Time end) {
   cp.set_message_count(count_);
   const std::string bytes = serializeDeterministic(cp);
   writer_.write({kHashChannelId, hash_sequence_++, static_cast<std::uint64_t>(end), static_cast<std::uint64_t>(end), bytes});
+  writeDigests(end);
+}
+
+void Recorder::writeDigests(Time end) {
+  ChannelDigests msg;
+  msg.set_end_ns(end);
+  for (std::size_t id = 0; id < window_.size(); ++id) {
+    if (window_[id].count == 0) continue;
+    auto* e = msg.add_channels();
+    e->set_topic(digest_topics_[id]);
+    e->set_count(window_[id].count);
+    e->set_digest(window_[id].digest);
+    window_[id] = {};
+  }
+  if (msg.channels().empty()) return;
+  const std::string bytes = serializeDeterministic(msg);
+  writer_.write({kDigestChannelId, digest_sequence_++, static_cast<std::uint64_t>(end), static_cast<std::uint64_t>(end), bytes});
 }
 
 void Recorder::beginInstant(Time t) {
@@ -146,6 +211,12 @@ void Recorder::finish(Time end, const KeyValues& verdict) {
   finished_ = true;
   if (!writing_) return;
   if (next_checkpoint_ - kCheckpointPeriod != end) writeCheckpoint(end);
+  if (!digest_patterns_.empty()) {
+    std::string topics;
+    for (const auto& t : digest_topics_)
+      if (!t.empty()) topics += (topics.empty() ? "" : ",") + t;
+    writer_.writeMetadata({"terrace.digest_only", {{"topics", topics}}});
+  }
   KeyValues result = {{"hash", chain_.hex()}, {"message_count", std::to_string(count_)}, {"end_ns", std::to_string(end)}};
   result.insert(result.end(), verdict.begin(), verdict.end());
   writer_.writeMetadata({"terrace.result", result});
@@ -161,6 +232,11 @@ void Recorder::save(ArchiveWriter& out) {
   out.u64(sequence_.size());
   for (auto s : sequence_) out.u32(s);
   out.u32(hash_sequence_);
+  out.u32(digest_sequence_);
+  for (const auto& w : window_) {
+    out.u64(w.digest);
+    out.u32(w.count);
+  }
   out.i64(next_checkpoint_);
   out.i64(next_flush_);
 }
@@ -175,6 +251,13 @@ void Recorder::load(ArchiveReader& in) {
   sequence_.assign(n, 0);
   for (auto& s : sequence_) s = in.u32();
   hash_sequence_ = in.u32();
+  digest_sequence_ = in.u32();
+  digest_topics_.resize(n);
+  window_.assign(n, {});
+  for (auto& w : window_) {
+    w.digest = in.u64();
+    w.count = in.u32();
+  }
   next_checkpoint_ = in.i64();
   next_flush_ = in.i64();
 }

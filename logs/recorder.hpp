@@ -10,6 +10,11 @@
 // /terrace/hash, so two logs compare by hash first and by content only inside
 // the first window whose checkpoints differ. Chunks are flushed to disk at least
 // every logical second, so a killed run keeps all but its last second.
+//
+// Digest-only channels (RecorderOptions::digest_only; thinned goldens) enter the
+// chain like every other but are not written: per checkpoint window, their
+// message count and WindowDigest go on /terrace/digest instead, so a comparison
+// still names the first window and channel where they differ.
 #include <xxhash.h>
 
 #include <map>
@@ -25,10 +30,26 @@
 namespace terrace {
 
 constexpr std::uint16_t kHashChannelId = 0xFFFF;
+constexpr std::uint16_t kDigestChannelId = 0xFFFE;
 constexpr Time kCheckpointPeriod = 10 * kMillisecond;
 constexpr Time kFlushPeriod = kSecond;
 constexpr int kLogFormatVersion = 1;
-extern const char* const kHashTopic;  // "/terrace/hash"
+extern const char* const kHashTopic;    // "/terrace/hash"
+extern const char* const kDigestTopic;  // "/terrace/digest"
+
+// One channel's messages in one checkpoint window, folded message by message
+// (d <- XXH3-64(bytes, seed XXH3-64(log time, publish time, length, seed d))),
+// so the state is two numbers (snapshots) and a reader recomputes it from a full log.
+struct WindowDigest {
+  std::uint64_t digest = 0;
+  std::uint32_t count = 0;
+  void add(Time log_time, Time publish_time, const std::string& bytes);
+  bool operator==(const WindowDigest&) const = default;
+};
+
+// Topic patterns: '*' matches any run of characters ("/sensors/depth/*").
+bool topicMatches(const std::string& pattern, const std::string& topic);
+bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic);
 
 struct HashChain {
   std::uint64_t high = 0, low = 0;
@@ -40,6 +61,7 @@ struct RecorderOptions {
   mcap::Compression compression = mcap::Compression::Zstd;
   int zstd_level = 3;
   std::size_t chunk_size = 512 * 1024;
+  std::vector<std::string> digest_only;  // topic patterns whose messages are kept as window digests, not bytes
 };
 
 // What a log says about its run (metadata "terrace.run" and two attachments).
@@ -77,11 +99,16 @@ class Recorder : public RecordSink, public ClockObserver {
  private:
   void closeTick();
   void writeCheckpoint(Time end);
+  void writeDigests(Time end);
 
   bool writing_ = false;
   mcap::Writer writer_;
   std::map<const google::protobuf::Descriptor*, std::uint16_t> schema_ids_;  // keyed by pointer, never iterated
   std::vector<std::uint32_t> sequence_;  // by channel id
+  std::vector<std::string> digest_patterns_;
+  std::vector<std::string> digest_topics_;   // by channel id; empty: the channel is written
+  std::vector<WindowDigest> window_;         // by channel id: the open window of a digest-only channel
+  std::uint32_t digest_sequence_ = 0;
   std::uint32_t hash_sequence_ = 0;
   struct FreeXxh3 {
     void operator()(XXH3_state_t* s) const { XXH3_freeState(s); }

@@ -56,6 +56,11 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
                       " ns (resumed from a snapshot); the stack's inputs before that are not in it, so replay needs a log "
                       "recorded from the start");
 
+  if (!log.digestOnlyTopics().empty())
+    throw ReplayError(log.path() + ": a thinned log (" + std::to_string(log.digestOnlyTopics().size()) +
+                      " channels kept as window digests, not bytes, e.g. " + log.digestOnlyTopics().front() +
+                      "): the stack's inputs are not all in it, so it cannot be replayed; verify a run against it instead");
+
   // Same topics, same ids as the original run. A channel that never carried a
   // message is absent from the data section; its id is held by a placeholder.
   Bus bus;

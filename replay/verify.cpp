@@ -39,7 +39,8 @@ int compareAndReport(const std::string& cmd, const LogFile& a, const LogFile& b,
 // nothing amplifies the last bit), then the log's own closed-loop verdict.
 namespace {
 
-int verifyByReplay(const LogFile& log, const LogFile& golden, const Tolerances& tol, std::ostream& out) {
+int verifyByReplay(const LogFile& log, const LogFile& golden, const Tolerances& tol, const Tolerances& closed_loop_tol,
+                   std::ostream& out) {
   for (const char* key : {"scenario_name", "seed", "duration_ns"})
     if (log.metadataValue("terrace.run", key) != golden.metadataValue("terrace.run", key)) {
       out << "verify: FAILED — not the same case: " << key << " '" << log.metadataValue("terrace.run", key)
@@ -51,6 +52,12 @@ int verifyByReplay(const LogFile& log, const LogFile& golden, const Tolerances& 
   if (!sa || !sb || behaviourOfScenario(*sa) != behaviourOfScenario(*sb)) {
     out << "verify: FAILED — not the same case: the scenario stored in the log differs from the golden's\n";
     return kExitDiffers;
+  }
+  if (!golden.digestOnlyTopics().empty()) {
+    out << "verify: the golden is thinned (" << golden.digestOnlyTopics().size()
+        << " channels kept as digests, so its inputs cannot be replayed): comparing the closed-loop logs within per-channel "
+           "tolerances on the channels it keeps\n";
+    return compareAndReport("verify", log, golden, "log", "golden", closed_loop_tol, false, out);
   }
   ReplayResult r;
   try {
@@ -101,7 +108,7 @@ int verifyLogs(const LogFile& log, const LogFile& golden, const Tolerances& tol,
   if (mode == "tolerance") return compareAndReport("verify", log, golden, "log", "golden", tol, false, out);
   if (mode == "replay") {
     out << "verify: replay mode (asked for)\n";
-    return verifyByReplay(log, golden, replay_tol, out);
+    return verifyByReplay(log, golden, replay_tol, tol, out);
   }
   const std::vector<std::string> diffs = platformDifferences(log.platformKey(), golden.platformKey());
   if (diffs.empty()) return compareAndReport("verify", log, golden, "log", "golden", tol, true, out);
@@ -114,7 +121,7 @@ int verifyLogs(const LogFile& log, const LogFile& golden, const Tolerances& tol,
   }
   out << "verify: replay mode — the hashes differ and a closed loop amplifies the last bit, so the golden's recorded inputs "
                "are replayed open-loop through this build's stack and its outputs compared within per-channel tolerances\n";
-  return verifyByReplay(log, golden, replay_tol, out);
+  return verifyByReplay(log, golden, replay_tol, tol, out);
 }
 
 }  // namespace terrace

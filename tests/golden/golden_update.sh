@@ -29,6 +29,18 @@ check "changed hash: the new reason is in the manifest" 'grep -q "reason: \"hash
 check "changed hash: the manifest holds the log's real hash" \
   'grep -q "hash: \"$(log_hash "$tmp/g/drop_settle.mcap")\"" "$tmp/g/MANIFEST.yaml"'
 
+# Thinning: the same hash, a smaller file whose joint states are window digests;
+# the manifest keeps the list, so the next update without the flag keeps the file.
+size=$(stat -c %s "$tmp/g/drop_settle.mcap"); hash=$(log_hash "$tmp/g/drop_settle.mcap")
+out=$("$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason thinned --digest-only /sensors/joint_state 2>&1)
+check "thinned: rewritten ($out)" 'grep -q rewritten <<< "$out"'
+check "thinned: same log hash" '[ "$(log_hash "$tmp/g/drop_settle.mcap")" = "$hash" ]'
+check "thinned: smaller file" '[ "$(stat -c %s "$tmp/g/drop_settle.mcap")" -lt "$size" ]'
+check "thinned: the manifest lists its digest-only channels" 'grep -q "digest_only: \[/sensors/joint_state\]" "$tmp/g/MANIFEST.yaml"'
+check "thinned: info says digest only" '"$terrace" info "$tmp/g/drop_settle.mcap" | grep -q "/sensors/joint_state .*digest only"'
+out=$("$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason again 2>&1)
+check "thinned: an update without the flag keeps it ($out)" 'grep -q unchanged <<< "$out"'
+
 before=$(sha256sum "$tmp/g/drop_settle.mcap" "$tmp/g/MANIFEST.yaml")
 "$terrace" golden update scenarios/drop_settle.yaml --dir "$tmp/g" --reason x --duration -1 >/dev/null 2>&1; rc=$?
 check "bad --duration: exit 2" '[ $rc -eq 2 ]'

@@ -23,10 +23,11 @@ RunMonitor run(const Scenario& s, bool expect_criteria) {
   const RobotModel model = loadRobotModel(s.robot);
   Simulation sim(s, model);
   for (Time t = kSecond; t - kSecond < s.duration && !sim.monitor().fell; t += kSecond) sim.runUntil(std::min<Time>(s.duration, t));
-  if (expect_criteria)
+  if (expect_criteria) {
     for (const CriterionResult& c : sim.criteria())
       EXPECT_TRUE(c.passed && c.judged) << s.name << ": criterion " << c.name << " " << c.detail
                                         << " (reproduce with seed=" << s.seed << ")";
+  }
   return sim.monitor();
 }
 

@@ -255,3 +255,64 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
   EXPECT_NE(v.out.find("first divergence at t=500000 ns"), std::string::npos) << v.out;
   EXPECT_NE(v.out.find("channel /control/joint_command, field kp[0]"), std::string::npos) << v.out;
 }
+
+// A thinned log (thinned goldens): the heavy channels hashed but kept as window
+// digests. It verifies a full run bit for bit, names a digest-only channel and
+// its window when only that channel differs, refuses replay and export of what
+// it does not hold, and a snapshot carries a half-open window's digests.
+TEST_F(Cli, ThinnedLogComparesBitForBitByWindowDigests) {
+  const std::string full = tmp("full.mcap"), thin = tmp("thin.mcap"), noisier = tmp("noisier.mcap");
+  const std::string scenario = kSource + "/scenarios/perceive_step.yaml --duration 1 --quiet";
+  const std::string digest_only = " --digest-only '/sensors/depth/*' '/perception/*'";
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + full).code, 0);
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + thin + digest_only).code, 0);
+  const auto a = LogFile::load(full);
+  const auto b = LogFile::load(thin);
+  ASSERT_TRUE(a->complete() && b->complete());
+  EXPECT_EQ(a->hash(), b->hash());
+  EXPECT_LT(fs::file_size(thin) * 3, fs::file_size(full));
+  ASSERT_EQ(b->digestOnlyTopics().size(), 5u);  // two cameras, map, planes, snapshot
+  EXPECT_EQ(b->digestedCount("/sensors/depth/front"), a->channelByTopic("/sensors/depth/front")->count);
+  EXPECT_EQ(b->channelByTopic("/sensors/depth/front")->count, 0u);
+
+  Result v = sh(kTerrace + " verify " + full + " --golden " + thin + " --mode exact");
+  EXPECT_EQ(v.code, 0) << v.out;
+  EXPECT_NE(v.out.find("bit for bit"), std::string::npos) << v.out;
+
+  // A 5e-5 relative change of one camera's noise: only its images differ.
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + noisier + " --set 'perception.cameras[0].noise_stddev_per_m2=0.0020001'").code, 0);
+  v = sh(kTerrace + " verify " + noisier + " --golden " + thin + " --mode exact");
+  EXPECT_EQ(v.code, 1) << v.out;
+  EXPECT_NE(v.out.find("first divergence at t=0 ns (0 s), channel /sensors/depth/front, field (window digest)"), std::string::npos) << v.out;
+  // Against the full log the same image is found by its bytes, summarized (not 50 kB of escapes).
+  v = sh(kTerrace + " verify " + noisier + " --golden " + full + " --mode exact");
+  EXPECT_EQ(v.code, 1) << v.out;
+  EXPECT_TRUE(std::regex_search(v.out, std::regex("channel /sensors/depth/front, field data: log=50880 bytes, byte [0-9]+ = 0x"))) << v.out;
+  EXPECT_LT(v.out.size(), 1000u);
+
+  const Result rp = sh(kTerrace + " replay " + thin);
+  EXPECT_EQ(rp.code, 2) << rp.out;
+  EXPECT_NE(rp.out.find("thinned"), std::string::npos) << rp.out;
+  const Result ex = sh(kTerrace + " export " + thin + " --channel /sensors/depth/rear --format jsonl");
+  EXPECT_EQ(ex.code, 2) << ex.out;
+  EXPECT_NE(ex.out.find("window digests only"), std::string::npos) << ex.out;
+
+  // Snapshot 0.3 ms after the 0.5 s images: the resumed thinned log's first
+  // window (ending 0.51 s) still digests them, as the full log's does.
+  const std::string snap = tmp("state.snap"), first = tmp("first.mcap"), resumed = tmp("resumed.mcap");
+  ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + first + digest_only + " --snapshot-at 0.5003 --snapshot " + snap).code, 0);
+  const Result r = sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed + digest_only);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto c = LogFile::load(resumed);
+  ASSERT_TRUE(c->complete());
+  EXPECT_EQ(c->hash(), a->hash());
+  ASSERT_FALSE(c->checkpoints().empty());
+  ASSERT_EQ(c->checkpoints()[0].end, 510 * kMillisecond);
+  std::size_t k = 0;
+  while (k < a->checkpoints().size() && a->checkpoints()[k].end != 510 * kMillisecond) ++k;
+  ASSERT_LT(k, a->checkpoints().size());
+  const auto want = a->windowDigests(k, c->digestOnlyTopics()), got = c->windowDigests(0, c->digestOnlyTopics());
+  ASSERT_TRUE(want.count("/sensors/depth/front"));
+  EXPECT_EQ(want.at("/sensors/depth/front").count, 1u);
+  EXPECT_TRUE(want == got);
+}
