@@ -1,4 +1,4 @@
-# Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` replays the golden through the other build within replay_tolerances; tolerances are for `verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first duration seconds.
+# Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` replays the golden through the other build within replay_tolerances; tolerances are for `verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first duration seconds. digest_only: channels the golden keeps as per-window digests, not bytes (a thinned golden: compared bit for bit, not replayable).
 format: 1
 goldens:
   - scenario: scenarios/stand.yaml
@@ -405,6 +405,126 @@ goldens:
     messages: 3668
     reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
     commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/courses/stairs_10.yaml
+    log: stairs_10.mcap
+    seed: 101
+    hash: "851f795bb863acfd0543648f2864d416"
+    messages: 59180
+    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
+    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/courses/gap_25.yaml
+    log: gap_25.mcap
+    seed: 104
+    hash: "20bc5235e1c8d757e29680ff21cee773"
+    messages: 44376
+    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
+    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/courses/stepping_stones.yaml
+    log: stepping_stones.mcap
+    seed: 105
+    hash: "f26d5afaf08122f86f26765b00cb425e"
+    messages: 51778
+    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
+    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
