@@ -245,6 +245,10 @@ class Supervisor {
       std::vector<char*> argv;
       for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
+      // This very binary (a fork's /proc/self/exe is its parent's), not what
+      // the path holds now: a rebuild during a campaign must not split its
+      // cases between two builds, nor catch the linker writing the file.
+      execv("/proc/self/exe", argv.data());
       execv(args[0].c_str(), argv.data());
       std::fprintf(stderr, "cannot execute %s\n", args[0].c_str());
       _exit(127);

@@ -21,7 +21,9 @@
 #   8. a scenario's variations: drawn from the seed (others for another seed),
 #      in the summary and the log header, redrawn by replay, reproduced by seed;
 #   9. --goldens: a golden case whose scenario changed (one gain) fails with
-#      verify's verdict (the first divergence on the same build) and in JUnit.
+#      verify's verdict (the first divergence on the same build) and in JUnit;
+#  10. a campaign whose binary is deleted once it runs (a rebuild) still runs
+#      every case with the binary it started with.
 # Set KEEP_WORK=1 to keep the scratch folder.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
@@ -233,5 +235,18 @@ else
   fail "golden case with a changed gain: exit $rc, $line"
 fi
 grep -q 'message="failed: golden"' gout/junit.xml && pass "its JUnit failure names the golden" || fail "junit: $(grep -A2 testcase gout/junit.xml | head -5)"
+
+section "the binary deleted while the campaign runs: every case still runs with it"
+cp "$T" ./terrace_copy
+cp "$(dirname "$T")"/terrace_png.so . 2>/dev/null
+./terrace_copy campaign small.yaml -o moved -j 1 >moved.out 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -s moved/results.jsonl ] && break; sleep 0.1; done
+rm -f ./terrace_copy
+wait $pid
+rc=$?
+results moved/results.jsonl >moved.txt 2>/dev/null
+[ $rc -eq 0 ] && [ "$(grep -c ' passed ' moved.txt)" -eq $CASES ] && pass "all $CASES cases passed after the binary was removed" ||
+  fail "exit $rc, $(grep -vc ' passed ' moved.txt) of $(wc -l <moved.txt) cases not passed: $(grep -v ' passed ' moved.txt | head -2)"
 
 finish
