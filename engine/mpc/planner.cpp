@@ -95,6 +95,30 @@ void TrackingIntegral::apply(double now, double v_forward, double v_lateral, dou
   integrate(yaw, cmd.yaw_rate, yaw_rate);
 }
 
+void HeadingHold::apply(double now, double yaw, MpcCommand& cmd) {
+  if (!(reach > 0.0) || (cmd.vx == 0.0 && cmd.vy == 0.0 && cmd.yaw_rate == 0.0)) {
+    t = -1.0;
+    return;
+  }
+  heading = t < 0.0 ? yaw : heading + (now - t) * cmd.yaw_rate;
+  t = now;
+  const double lead = std::clamp(std::remainder(heading - yaw, 2.0 * M_PI), -reach, reach);
+  heading = yaw + lead;
+  cmd.heading_offset = lead;
+}
+
+void HeadingHold::save(ArchiveWriter& out) const {
+  out.tag("heading_hold");
+  out.f64(t);
+  out.f64(heading);
+}
+
+void HeadingHold::load(ArchiveReader& in) {
+  in.tag("heading_hold");
+  t = in.f64();
+  heading = in.f64();
+}
+
 void TrackingIntegral::save(ArchiveWriter& out) const {
   out.tag("tracking_integral");
   for (const double v : {t, forward, lateral, yaw}) out.f64(v);
@@ -137,6 +161,7 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
       }(), standingJoints(model, kNominalHeight)),
       perceptive_weight_(perceptive_weight) {
   integral_.k_i = config.tracking_integral;
+  heading_.reach = config.heading_hold;
 }
 
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
@@ -163,6 +188,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   // The trunk's own velocity (the command's point), in the heading frame.
   const double c_yaw = std::cos(x(sx::theta)), s_yaw = std::sin(x(sx::theta));
   const double vx_w = est.base_linear_velocity(0), vy_w = est.base_linear_velocity(1);
+  heading_.apply(tg, x(sx::theta), c);
   integral_.apply(tg, c_yaw * vx_w + s_yaw * vy_w, -s_yaw * vx_w + c_yaw * vy_w, x(sx::w + 2),
                   view && !levelAround(*view, x, integral_.level_tolerance), c);
   const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, perceptive_weight_);
@@ -219,6 +245,7 @@ void MpcPlanner::save(ArchiveWriter& out) const {
   out.tag("mpc_planner");
   schedule_.save(out);
   integral_.save(out);
+  heading_.save(out);
   sqp_.save(out);
   out.u64(nonconverged_);
 }
@@ -227,6 +254,7 @@ void MpcPlanner::load(ArchiveReader& in) {
   in.tag("mpc_planner");
   schedule_.load(in);
   integral_.load(in);
+  heading_.load(in);
   sqp_.load(in);
   nonconverged_ = in.u64();
 }

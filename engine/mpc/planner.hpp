@@ -56,6 +56,22 @@ struct TrackingIntegral {
   void load(ArchiveReader& in);
 };
 
+// The commanded heading: what the command's yaw rate integrates to since
+// motion began, kept within `reach` of the measured yaw (a trunk turned further
+// drags it along). The MPC's reference, and with it the heuristic footholds,
+// start from it: from the measured yaw, the footholds turned with the trunk
+// and nothing brought the heading back (stairs_15 turned 60° over its climb).
+struct HeadingHold {
+  double reach = 0.0;     // [rad]; 0: off (scenario controller.heading_hold)
+  double t = -1.0;        // gait time of the last update [s]; < 0: not moving
+  double heading = 0.0;   // [rad]
+
+  // Integrate the command's yaw rate to `now`, then set cmd.heading_offset.
+  void apply(double now, double yaw, MpcCommand& cmd);
+  void save(ArchiveWriter& out) const;
+  void load(ArchiveReader& in);
+};
+
 class MpcPlanner {
  public:
   // perceptive_weight: the weight of the perceptive terms when a terrain map is
@@ -78,6 +94,7 @@ class MpcPlanner {
   ModelParams params_;
   ContactSchedule schedule_;
   TrackingIntegral integral_;
+  HeadingHold heading_;
   double dt_;
   SqpSolver sqp_;
   double perceptive_weight_;

@@ -177,7 +177,8 @@ SqpSolver::~SqpSolver() = default;
 
 void SqpSolver::reference(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                           StateVector& xr, InputVector& ur) const {
-  const double yaw0 = x0(sx::theta);
+  // The command's frame: the held heading (the measured yaw without one).
+  const double yaw0 = x0(sx::theta) + cmd.heading_offset;
   const double yaw = yaw0 + cmd.yaw_rate * tau;
   xr.setZero();
   ur.setZero();

@@ -42,6 +42,7 @@ class ArchiveReader;
 struct MpcCommand {
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
   double height = 0.48;                       // trunk height [m]
+  double heading_offset = 0.0;                // [rad] the reference heading's lead over the measured yaw (HeadingHold)
 };
 
 // The perceptive terms' parameters (at weight 1).

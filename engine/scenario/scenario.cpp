@@ -289,6 +289,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     if (s.controller.touch_down != "scheduled" && s.controller.touch_down != "measured")
       c.fail(c.node("touch_down"), "controller.touch_down", "expected scheduled or measured, found '" + s.controller.touch_down + "'");
     s.controller.tracking_integral = c.number("tracking_integral", s.controller.tracking_integral, 0.0, 20.0);
+    s.controller.heading_hold = c.number("heading_hold", s.controller.heading_hold, 0.0, 0.5);
     s.controller.state_source = c.text("state_source", s.controller.state_source);
     if (s.controller.state_source != "estimate" && s.controller.state_source != "ground_truth")
       c.fail(c.node("state_source"), "controller.state_source",

@@ -75,6 +75,11 @@ struct ControllerConfig {
   // mpc: gain of the integral action on the commanded twist [1/s] (the
   // planner's TrackingIntegral); 0: none.
   double tracking_integral = 2.0;
+  // mpc: how far the reference heading (the command's yaw rate integrated
+  // since motion began; HeadingHold) may lead the measured yaw [rad]; 0: the
+  // reference starts at the measured yaw. Off by default: measured as worse on
+  // the stairs (docs/BENCHMARKS.md).
+  double heading_hold = 0.0;
   // mpc: what /estimation/state carries. "estimate": the Kalman filter on the
   // sensors; "ground_truth": the simulator's state (debugging only; the
   // ground-truth rate then defaults to the estimator's).

@@ -108,3 +108,68 @@ TEST(TrackingIntegral, StateRoundTripsThroughSnapshots) {
   EXPECT_EQ(ca.vy, cb.vy);
   EXPECT_EQ(ca.yaw_rate, cb.yaw_rate);
 }
+
+// HeadingHold (scenario controller.heading_hold, off by default): the command's
+// yaw rate integrated from the yaw at which motion began, the MPC's reference
+// heading leading the measured yaw by at most `reach`.
+TEST(HeadingHold, LeadsTheMeasuredYawBackToTheCommandedHeading) {
+  HeadingHold h;
+  h.reach = 0.1;
+  MpcCommand c = command(0.4, 0.0, 0.0);
+  h.apply(0.0, 0.3, c);  // motion begins at yaw 0.3: that is the heading
+  EXPECT_EQ(c.heading_offset, 0.0);
+  // The trunk turned by 0.05: the reference points back by 0.05.
+  c = command(0.4, 0.0, 0.0);
+  h.apply(0.01, 0.35, c);
+  EXPECT_NEAR(c.heading_offset, -0.05, 1e-12);
+  // Turned by 0.3: the reference leads by its reach, and the held heading follows (0.25).
+  c = command(0.4, 0.0, 0.0);
+  h.apply(0.02, 0.6, c);
+  EXPECT_NEAR(c.heading_offset, -0.1, 1e-12);
+  EXPECT_NEAR(h.heading, 0.5, 1e-12);
+  // A commanded turn moves the heading with it: 1 s at 0.2 rad/s.
+  for (int i = 1; i <= 100; ++i) {
+    c = command(0.4, 0.0, 0.2);
+    h.apply(0.02 + 0.01 * i, 0.5 + 0.002 * i, c);  // the trunk turning exactly as commanded
+  }
+  EXPECT_NEAR(c.heading_offset, 0.0, 1e-9);
+  EXPECT_NEAR(h.heading, 0.7, 1e-9);
+  // Across ±π the lead is the short way round.
+  HeadingHold w;
+  w.reach = 0.1;
+  c = command(0.4, 0.0, 0.0);
+  w.apply(0.0, M_PI - 0.01, c);
+  c = command(0.4, 0.0, 0.0);
+  w.apply(0.01, -M_PI + 0.01, c);
+  EXPECT_NEAR(c.heading_offset, -0.02, 1e-9);
+  // A stop forgets it; reach 0 never leads.
+  c = command(0.0, 0.0, 0.0);
+  h.apply(2.0, 0.0, c);
+  EXPECT_LT(h.t, 0.0);
+  HeadingHold off;
+  c = command(0.4, 0.0, 0.0);
+  off.apply(0.0, 0.3, c);
+  c = command(0.4, 0.0, 0.0);
+  off.apply(0.01, 0.5, c);
+  EXPECT_EQ(c.heading_offset, 0.0);
+}
+
+TEST(HeadingHold, StateRoundTripsThroughSnapshots) {
+  HeadingHold a;
+  a.reach = 0.1;
+  MpcCommand c = command(0.4, 0.0, 0.1);
+  a.apply(0.0, 0.2, c);
+  c = command(0.4, 0.0, 0.1);
+  a.apply(0.5, 0.22, c);
+  ArchiveWriter w;
+  a.save(w);
+  HeadingHold b;
+  b.reach = 0.1;
+  ArchiveReader r(w.bytes());
+  b.load(r);
+  EXPECT_TRUE(r.atEnd());
+  MpcCommand ca = command(0.4, 0.0, 0.1), cb = ca;
+  a.apply(0.51, 0.26, ca);
+  b.apply(0.51, 0.26, cb);
+  EXPECT_EQ(ca.heading_offset, cb.heading_offset);
+}
