@@ -10,9 +10,9 @@
 namespace terrace {
 namespace {
 
-std::string fmt(const char* f, double a, double b = 0.0) {
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b);
+  std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
 }
 
@@ -73,10 +73,11 @@ class Goal : public Criterion {
 class NoTrunkContact : public Criterion {
  public:
   using Criterion::Criterion;
-  void contactBegan(Time t, const std::string& link) override {
+  void contactBegan(Time t, const std::string& link, const Eigen::Vector3d* where) override {
     if (state_.count++ == 0) {
       state_.at = t;
       state_.what = link;
+      if (where) state_.ring.assign(where->data(), where->data() + 3);  // the ring is otherwise unused here
     }
   }
   CriterionResult result(const FallStatus&, Time) const override {
@@ -85,7 +86,10 @@ class NoTrunkContact : public Criterion {
     r.passed = static_cast<double>(state_.count) <= spec_.limit;
     r.detail = state_.count == 0 ? "no contact"
                                  : std::to_string(state_.count) + " contact(s), the first of " + state_.what +
-                                       fmt(" at %.3f s", toSeconds(state_.at));
+                                       fmt(" at %.3f s", toSeconds(state_.at)) +
+                                       (state_.ring.size() == 3
+                                            ? fmt(", at (%.3f, %.3f, %.3f) m", state_.ring[0], state_.ring[1], state_.ring[2])
+                                            : std::string());
     return r;
   }
 };
@@ -241,10 +245,10 @@ void CriteriaMonitor::sample(const CriteriaSample& s) {
   for (auto& c : criteria_) c->sample(s);
 }
 
-void CriteriaMonitor::contacts(Time t, const std::vector<bool>& touching) {
+void CriteriaMonitor::contacts(Time t, const std::vector<bool>& touching, const std::vector<Eigen::Vector3d>& where) {
   for (std::size_t i = 0; i < links_.size() && i < touching.size(); ++i) {
     if (touching[i] && !touching_[i])
-      for (auto& c : criteria_) c->contactBegan(t, links_[i]);
+      for (auto& c : criteria_) c->contactBegan(t, links_[i], i < where.size() ? &where[i] : nullptr);
     touching_[i] = touching[i];
   }
 }

@@ -5,6 +5,8 @@
 // snapshot writes once.
 #include <memory>
 #include <optional>
+#include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -60,7 +62,8 @@ class Criterion {
   explicit Criterion(const CriterionSpec& spec) : spec_(spec) {}
   virtual ~Criterion() = default;
   virtual void sample(const CriteriaSample&) {}
-  virtual void contactBegan(Time, const std::string& /*link*/) {}
+  // `where`: the first contact point (world), when known.
+  virtual void contactBegan(Time, const std::string& /*link*/, const Eigen::Vector3d* /*where*/) {}
   // `end`: the logical time the run ended.
   virtual CriterionResult result(const FallStatus& fall, Time end) const = 0;
 
@@ -82,7 +85,8 @@ class CriteriaMonitor {
 
   void sample(const CriteriaSample& s);
   // After each physics step: which watched links touch the terrain now.
-  void contacts(Time t, const std::vector<bool>& touching);
+  // `where` (optional): each link's first contact point, world frame.
+  void contacts(Time t, const std::vector<bool>& touching, const std::vector<Eigen::Vector3d>& where = {});
   std::vector<CriterionResult> evaluate(const FallStatus& fall, Time end) const;
 
   void save(ArchiveWriter& out) const;

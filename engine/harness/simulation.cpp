@@ -39,6 +39,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       stack_(model, scenario, stack_topics_ = declareStackInternalTopics(bus_, scenario, stack_topics_)),
       watched_links_(bodyLinks(model)),
       watched_touching_(watched_links_.size(), false),
+      watched_points_(watched_links_.size(), Eigen::Vector3d::Zero()),
       criteria_(scenario, linkNames(model, watched_links_)) {
   if (scenario.perception.enabled)
     cameras_ = std::make_unique<CameraRig>(world_->terrain(), cameraMounts(scenario.perception), scenario.seed);
@@ -112,8 +113,11 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       monitor_.fell_at = ctx.now();
       monitor_.fell_reason = "trunk touched the ground";
     }
-    for (std::size_t i = 0; i < watched_links_.size(); ++i) watched_touching_[i] = world_->linkContact()[watched_links_[i]];
-    criteria_.contacts(ctx.now(), watched_touching_);
+    for (std::size_t i = 0; i < watched_links_.size(); ++i) {
+      watched_touching_[i] = world_->linkContact()[watched_links_[i]];
+      watched_points_[i] = world_->linkContactPoint()[watched_links_[i]];
+    }
+    criteria_.contacts(ctx.now(), watched_touching_, watched_points_);
   });
 }
 

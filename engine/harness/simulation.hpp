@@ -71,6 +71,7 @@ class Simulation {
   RunMonitor monitor_;
   std::vector<int> watched_links_;  // links that must not touch the terrain (criteria)
   std::vector<bool> watched_touching_;
+  std::vector<Eigen::Vector3d> watched_points_;
   CriteriaMonitor criteria_;
 };
 

@@ -49,7 +49,8 @@ World::World(const RobotModel& model, const Scenario& scenario)
       friction_(scenario.terrain.friction),
       soft_erp_(scenario.terrain.contact_erp),
       soft_cfm_(scenario.terrain.contact_cfm),
-      link_contact_(model.links.size(), false) {
+      link_contact_(model.links.size(), false),
+      link_contact_point_(model.links.size(), Eigen::Vector3d::Zero()) {
   initOde();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, 0, -kGravity);
@@ -270,6 +271,7 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
         dJointAttach(j, dGeomGetBody(c.geom), nullptr);
         made.push_back({j, c.leg});
         if (c.trunk) trunk_contact_ = true;
+        if (!link_contact_[c.link]) link_contact_point_[c.link] = Eigen::Vector3d(cg[k].pos[0], cg[k].pos[1], cg[k].pos[2]);
         link_contact_[c.link] = true;
       }
     }

@@ -57,6 +57,8 @@ class World {
   bool trunkContact() const { return trunk_contact_; }
   // By link index: the link has a collision shape touching the terrain.
   const std::vector<bool>& linkContact() const { return link_contact_; }
+  // Where each touching link first touched the terrain in the last step (world).
+  const std::vector<Eigen::Vector3d>& linkContactPoint() const { return link_contact_point_; }
   // Base acceleration over the last step (world frame), for the IMU.
   const Eigen::Vector3d& baseAcceleration() const { return base_accel_; }
   const TerrainModel& terrain() const { return terrain_; }
@@ -102,6 +104,7 @@ class World {
   std::array<double, kNumLegs> foot_force_{};
   bool trunk_contact_ = false;
   std::vector<bool> link_contact_;
+  std::vector<Eigen::Vector3d> link_contact_point_;
   Eigen::Vector3d base_accel_ = Eigen::Vector3d::Zero();
 };
 

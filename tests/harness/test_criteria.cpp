@@ -167,7 +167,7 @@ TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {
   ArchiveReader r(w.bytes());
   copy.load(r);
   for (CriteriaMonitor* x : {&m, &copy}) {
-    x->contacts(4, {true, false});
+    x->contacts(4, {true, false}, {Eigen::Vector3d(2.1, -0.115, 0.45), Eigen::Vector3d::Zero()});
     feed(*x, s, 7, 10, [](CriteriaSample& v) { v.forward_velocity = 0.5 + toSeconds(v.t) * 0.01; });
   }
   const auto a = m.evaluate({}, s.duration), b = copy.evaluate({}, s.duration);
@@ -180,6 +180,11 @@ TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {
   EXPECT_EQ(*c.value, 2.0);
   EXPECT_FALSE(c.passed);
   EXPECT_NE(c.detail.find("the first of LF_THIGH at 0.000 s"), std::string::npos) << c.detail;
+  // Where it touched, when the simulator said so.
+  CriteriaMonitor located(s, {"base", "LF_THIGH"});
+  located.contacts(5, {false, true}, {Eigen::Vector3d::Zero(), Eigen::Vector3d(2.1, -0.115, 0.45)});
+  const std::string d = named(located.evaluate({}, s.duration), "no_trunk_contact").detail;
+  EXPECT_NE(d.find("the first of LF_THIGH at 0.000 s, at (2.100, -0.115, 0.450) m"), std::string::npos) << d;
 }
 
 // A limp robot (no joint stiffness) folds: thighs and knees reach the ground.
