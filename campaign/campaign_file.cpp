@@ -3,6 +3,7 @@
 #include <glob.h>
 #include <xxhash.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,12 @@
 
 namespace terrace {
 namespace {
+
+// A case's timeout guards against a hang, not against a slow machine: ten
+// times its simulated length, and at least a minute (a 1 s golden under the
+// sanitizers on a loaded machine took over 10 s).
+double defaultTimeout(double length_s) { return std::max(60.0, 10.0 * length_s); }
+
 
 namespace fs = std::filesystem;
 
@@ -246,7 +253,7 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
           cc.fault_plan = p.name;
           cc.overrides = lo.overrides;
           cc.duration_s = duration;
-          cc.timeout_s = timeout ? *timeout : 10.0 * length;
+          cc.timeout_s = timeout ? *timeout : defaultTimeout(length);
           cc.length_s = length;
           cc.id = prefix + std::to_string(seed);
           c.cases.push_back(cc);
@@ -280,7 +287,7 @@ Campaign goldenCampaign(const std::string& manifest_path) {
     cc.fault_plan = "none";
     if (e.duration_s > 0) cc.duration_s = e.duration_s;
     cc.length_s = e.duration_s > 0 ? e.duration_s : toSeconds(s.duration);
-    cc.timeout_s = 10.0 * cc.length_s;
+    cc.timeout_s = defaultTimeout(cc.length_s);
     cc.golden = displayPath(dir / e.log);
     cc.id = "golden." + fs::path(e.log).stem().string();
     c.cases.push_back(cc);
