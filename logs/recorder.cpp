@@ -1,5 +1,6 @@
 #include "logs/recorder.hpp"
 
+#include <fnmatch.h>
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/descriptor.pb.h>
 
@@ -21,29 +22,9 @@ void WindowDigest::add(Time log_time, Time publish_time, const std::string& byte
   ++count;
 }
 
-bool topicMatches(const std::string& pattern, const std::string& topic) {
-  // Iterative glob with one backtrack point: '*' is the only special character.
-  std::size_t p = 0, t = 0, star = std::string::npos, resume = 0;
-  while (t < topic.size()) {
-    if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      resume = t;
-    } else if (p < pattern.size() && pattern[p] == topic[t]) {
-      ++p, ++t;
-    } else if (star != std::string::npos) {
-      p = star + 1;
-      t = ++resume;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
-
 bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic) {
   for (const auto& p : patterns)
-    if (topicMatches(p, topic)) return true;
+    if (fnmatch(p.c_str(), topic.c_str(), 0) == 0) return true;
   return false;
 }
 

@@ -47,8 +47,7 @@ struct WindowDigest {
   bool operator==(const WindowDigest&) const = default;
 };
 
-// Topic patterns: '*' matches any run of characters ("/sensors/depth/*").
-bool topicMatches(const std::string& pattern, const std::string& topic);
+// Topic patterns are shell globs (fnmatch, '*' also across '/': "/sensors/depth/*").
 bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic);
 
 struct HashChain {
