@@ -24,7 +24,6 @@ namespace {
 // sanitizers on a loaded machine took over 10 s).
 double defaultTimeout(double length_s) { return std::max(60.0, 10.0 * length_s); }
 
-
 namespace fs = std::filesystem;
 
 std::string readText(const std::string& path, const std::string& what) {

@@ -77,7 +77,8 @@ class NoTrunkContact : public Criterion {
     if (state_.count++ == 0) {
       state_.at = t;
       state_.what = link;
-      if (where) state_.ring.assign(where->data(), where->data() + 3);  // the ring is otherwise unused here
+      state_.located = where != nullptr;
+      if (where) state_.where = {where->x(), where->y(), where->z()};
     }
   }
   CriterionResult result(const FallStatus&, Time) const override {
@@ -87,9 +88,8 @@ class NoTrunkContact : public Criterion {
     r.detail = state_.count == 0 ? "no contact"
                                  : std::to_string(state_.count) + " contact(s), the first of " + state_.what +
                                        fmt(" at %.3f s", toSeconds(state_.at)) +
-                                       (state_.ring.size() == 3
-                                            ? fmt(", at (%.3f, %.3f, %.3f) m", state_.ring[0], state_.ring[1], state_.ring[2])
-                                            : std::string());
+                                       (state_.located ? fmt(", at (%.3f, %.3f, %.3f) m", state_.where[0], state_.where[1], state_.where[2])
+                                                       : std::string());
     return r;
   }
 };
@@ -276,6 +276,8 @@ void CriteriaMonitor::save(ArchiveWriter& out) const {
     out.u64(s.count);
     out.i64(s.at);
     out.str(s.what);
+    out.boolean(s.located);
+    out.f64s(s.where.data(), s.where.size());
     out.i64(s.segment);
     out.f64s(s.ring.data(), s.ring.size());
     out.u64(s.ring_next);
@@ -296,6 +298,8 @@ void CriteriaMonitor::load(ArchiveReader& in) {
     s.count = in.u64();
     s.at = in.i64();
     s.what = in.str();
+    s.located = in.boolean();
+    in.f64s(s.where.data(), s.where.size());
     s.segment = in.i64();
     in.f64s(s.ring.data(), s.ring.size());
     s.ring_next = in.u64();

@@ -3,10 +3,11 @@
 // from the simulator's ground truth and contacts. Each criterion type is one
 // class in criteria.cpp's table; its figures live in one state struct that a
 // snapshot writes once.
-#include <memory>
-#include <optional>
 #include <Eigen/Core>
 
+#include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,8 @@ struct CriterionState {
   std::uint64_t count = 0;
   Time at = -1;
   std::string what;
+  bool located = false;                 // `where` holds the event's world position
+  std::array<double, 3> where{0, 0, 0};
   Time segment = -1;          // the command (by start time) the average belongs to
   std::vector<double> ring;   // moving-average window, `components` values per sample
   std::uint64_t ring_next = 0, ring_fill = 0;

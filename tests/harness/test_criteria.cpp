@@ -157,7 +157,7 @@ TEST(Criteria, RelativeTrackingJudgesEachCommandedComponentOnItsOwn) {
 TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {
   const Scenario s = withCriteria("  - {type: no_trunk_contact, max_count: 1}\n  - {type: max_velocity_error, limit: 0.05}\n");
   CriteriaMonitor m(s, {"base", "LF_THIGH"});
-  m.contacts(1, {false, true});
+  m.contacts(1, {false, true}, {Eigen::Vector3d::Zero(), Eigen::Vector3d(2.1, -0.115, 0.45)});  // located: in the snapshot
   m.contacts(2, {false, true});  // still touching: one contact
   m.contacts(3, {false, false});
   feed(m, s, 0, 7, [](CriteriaSample& x) { x.forward_velocity = toSeconds(x.t) * 0.01; });
@@ -179,12 +179,12 @@ TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {
   const CriterionResult& c = named(a, "no_trunk_contact");
   EXPECT_EQ(*c.value, 2.0);
   EXPECT_FALSE(c.passed);
-  EXPECT_NE(c.detail.find("the first of LF_THIGH at 0.000 s"), std::string::npos) << c.detail;
-  // Where it touched, when the simulator said so.
-  CriteriaMonitor located(s, {"base", "LF_THIGH"});
-  located.contacts(5, {false, true}, {Eigen::Vector3d::Zero(), Eigen::Vector3d(2.1, -0.115, 0.45)});
-  const std::string d = named(located.evaluate({}, s.duration), "no_trunk_contact").detail;
-  EXPECT_NE(d.find("the first of LF_THIGH at 0.000 s, at (2.100, -0.115, 0.450) m"), std::string::npos) << d;
+  // Where it touched, as the simulator said, through the snapshot too.
+  EXPECT_NE(c.detail.find("the first of LF_THIGH at 0.000 s, at (2.100, -0.115, 0.450) m"), std::string::npos) << c.detail;
+  CriteriaMonitor unlocated(s, {"base", "LF_THIGH"});
+  unlocated.contacts(5, {false, true});
+  const std::string d = named(unlocated.evaluate({}, s.duration), "no_trunk_contact").detail;
+  EXPECT_EQ(d.find(", at ("), std::string::npos) << d;
 }
 
 // A limp robot (no joint stiffness) folds: thighs and knees reach the ground.
