@@ -228,7 +228,10 @@ printf 'format: 1\ngoldens:\n  - {scenario: scenarios/drop_settle.yaml, log: dro
 "$T" campaign --goldens --manifest g/golden/MANIFEST.yaml -o gout >gout.out 2>&1
 rc=$?
 line=$(python3 -c "import json; r=json.loads(open('gout/results.jsonl').readline()); print(r['id'], r['status'], r['verify'])" 2>&1)
-same_build=$([ "$("$T" info --json g/golden/drop_settle.mcap | grep -o '"compiler":"[^"]*"')" = "$("$T" info --json gout/logs/golden.drop_settle.mcap | grep -o '"compiler":"[^"]*"')" ] && echo yes)
+# The same build: the platform part of the fingerprints agrees (verify then
+# compares bit for bit and names the field; across builds, it replays).
+platform() { "$T" info --json "$1" | python3 -c "import json, sys; f = json.load(sys.stdin)['fingerprint']; print(sorted((k, v) for k, v in f.items() if k not in ('terrace_version', 'git_commit', 'cpu_model')))"; }
+same_build=$([ "$(platform g/golden/drop_settle.mcap)" = "$(platform gout/logs/golden.drop_settle.mcap)" ] && echo yes)
 if [ $rc -eq 1 ] && [[ "$line" == "golden.drop_settle failed verify: FAILED"* ]] && { [ -z "$same_build" ] || [[ "$line" == *"first divergence at t="*", channel "*", field "* ]]; }; then
   pass "exit 1; $line"
 else
