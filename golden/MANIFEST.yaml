@@ -440,10 +440,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "851f795bb863acfd0543648f2864d416"
+    hash: "fb2d6b4afff75e1d4aaed3330c8c6a2e"
     messages: 59180
-    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
-    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
+    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -460,8 +460,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -480,10 +480,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "20bc5235e1c8d757e29680ff21cee773"
+    hash: "687f60a64b764cad288fac0d056a84fe"
     messages: 44376
-    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
-    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
+    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -500,8 +500,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -520,10 +520,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "f26d5afaf08122f86f26765b00cb425e"
+    hash: "472e46bcfd645ac93eec5f09bb1da33b"
     messages: 51778
-    reason: "issue 10: the first course goldens (perceptive, the whole course): thinned — depth images, perception outputs, control, estimation, policy, joint states, IMU and task events enter the hash chain but are kept as per-window digests; ground truth, MPC status (footholds and their regions), foot contacts, commands and faults in full"
-    commit: ce5e0fb1e72e9a5de0b12946a4b45269c4576ea8
+    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
+    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -540,8 +540,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01

@@ -209,6 +209,31 @@ Eigen::Vector2d SqpSolver::heuristicFoothold(double t0, double tau, const StateV
          0.5 * schedule.stanceDuration(leg) * v_ref + s_.k_capture * std::sqrt(cmd.height / model_.gravity) * (v - v_ref);
 }
 
+Eigen::Vector2d SqpSolver::clearOfEdgeBehind(const Eigen::Vector3d& start, const Eigen::Vector2d& xy, const FootholdRegion& region) const {
+  // Stepping down, the shank trails from the foot back up over the edge just
+  // left (the knees point backward): at a shank slope near 45° it clears an
+  // edge `drop` above the landing from `drop + margin` past it. Shift the
+  // foothold forward along the step to that distance, inside the region.
+  const PerceptiveSettings& ps = s_.perceptive;
+  const Eigen::Vector2d step = xy - start.head<2>();
+  const double length = step.norm();
+  if (!(length > 0.05)) return xy;
+  const Eigen::Vector2d dir = step / length;
+  const double ground = region.heightAt(xy);
+  const double drop = terrain_->maxHeightAlong(start.head<2>(), xy) - ground;
+  if (!(drop > ps.descent_min_drop)) return xy;
+  // The edge: where the ground behind the foothold first rises above it.
+  const double ds = 0.5 * terrain_->grid.resolution;
+  double behind = length;
+  for (double d = 0.0; d < length; d += ds)
+    if (terrain_->groundHeight(xy - d * dir) > ground + 0.5 * ps.descent_min_drop) {
+      behind = d;
+      break;
+    }
+  const double need = drop + ps.descent_edge_margin;
+  return behind < need ? region.polygon.project(xy + (need - behind) * dir) : xy;
+}
+
 void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule) {
   const PerceptiveSettings& ps = s_.perceptive;
   const bool perceptive = terrain_ && w_ > 0.0;
@@ -266,7 +291,8 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
             }
           }
         }
-        const Eigen::Vector2d xy = region ? region->polygon.project(heuristic) : heuristic;
+        Eigen::Vector2d xy = region ? region->polygon.project(heuristic) : heuristic;
+        if (region) xy = clearOfEdgeBehind(sw.start, xy, *region);
         const double ground = region ? region->heightAt(xy) : terrain_->groundHeight(xy);
         const double nz = region ? region->normal.z() : 1.0;
         sw.region = region;

@@ -61,7 +61,7 @@ struct PerceptiveSettings {
   // foot's x-y follows start + σ(s) (target − start), σ = 3s² − 2s³, as a
   // soft cost ½ w ‖p_xy − path(s)‖² per unit time: it crosses the edge while
   // high, not while rising off the ground below it. On the level: no cost.
-  double w_swing_path = 1000.0;  // [1/(m² s)]
+  double w_swing_path = 5000.0;  // [1/(m² s)]
   double path_rise = 0.1;        // [m]
   // SDF clearance (seed §67.4; OCS2: μ 2.5, δ 5 mm): swing feet need
   // clearance − foot radius ≥ a bump from swing_margin_end at lift-off and
@@ -74,12 +74,15 @@ struct PerceptiveSettings {
   // and points of the shank cylinder (r 0.025) at these fractions of the way
   // from the knee to the foot (the URDF's shank collision spans 0.13–0.8).
   double knee_radius = 0.04, shank_radius = 0.025;  // [m]
+  // Stepping down more than descent_min_drop, the foothold lands at least
+  // drop + descent_edge_margin past the edge behind it (SqpSolver::clearOfEdgeBehind).
+  double descent_min_drop = 0.04, descent_edge_margin = 0.05;  // [m]
   std::array<double, 2> shank_points{0.4, 0.75};
   // Body (seed §67.5): trunk height over the terrain under the nominal feet,
   // pitch from the fore-aft slope; a soft cost w max(0, d − clearance)² on the
   // trunk's front, middle and rear underside points (base frame, yaw only).
   double w_body_clearance = 50.0, body_clearance = 0.08;  // [1/m² s], [m]
-  double pitch_from_slope = 0.5;  // the trunk pitches by this fraction of the fore-aft terrain slope
+  double pitch_from_slope = 1.0;  // the trunk pitches by this fraction of the fore-aft terrain slope
   std::array<double, 3> body_points_x{-0.25, 0.0, 0.25};   // [m]
   double body_points_z = -0.1;                             // [m]
 };
@@ -183,6 +186,8 @@ class SqpSolver {
   // The references, contact modes, swings and footholds of every node (once per iteration).
   void planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
   void planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
+  // A foothold in `region` moved forward along the step from `start` until the shank clears the edge it steps down from.
+  Eigen::Vector2d clearOfEdgeBehind(const Eigen::Vector3d& start, const Eigen::Vector2d& xy, const FootholdRegion& region) const;
   // The heuristic foothold (Raibert + capture point) for a touch-down at t0 + tau.
   Eigen::Vector2d heuristicFoothold(double t0, double tau, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule,
                                     int leg) const;

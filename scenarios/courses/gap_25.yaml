@@ -23,6 +23,7 @@ controller:
   kp: 20
   kd: 1.5
   friction: 0.6
+  heading_hold: 0.3  # rad: the footholds follow the commanded heading, not a drifting yaw (stairs turned 60°)
 perception:
   map_every: 20  # the map grid once a second; every update's layers are hashed in /perception/snapshot
   cameras:
