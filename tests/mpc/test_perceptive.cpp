@@ -17,8 +17,9 @@ using namespace terrace::fixtures;
 namespace {
 
 
-// A 4 m map (4 cm cells) centred at the origin: ground z = 0 for x < edge, z = rise beyond; the two
-// cells around the edge are obstacles (raised by 2 cm); one region per level, inset 4 cm from them.
+// A 4 m map (4 cm cells) centred at the origin: ground z = 0 for x < edge, z = rise beyond (a step
+// down for rise < 0); the two cells around the edge are obstacles 2 cm above the higher level; one
+// region per level, inset 4 cm from them.
 TerrainMap stepMap(double edge, double rise) {
   TerrainMap m;
   const int n = 100;
@@ -36,7 +37,7 @@ TerrainMap stepMap(double edge, double rise) {
       const double d = std::fabs(x - edge);  // distance to the edge line
       const bool obstacle = d < res;
       m.add_height(static_cast<float>(top ? rise : 0.0));
-      m.add_obstacle_height(static_cast<float>(obstacle ? rise + 0.02 : top ? rise : 0.0));
+      m.add_obstacle_height(static_cast<float>(obstacle ? std::max(rise, 0.0) + 0.02 : top ? rise : 0.0));
       m.add_sdf(static_cast<float>(obstacle ? -res : d - res));
     }
   const auto region = [&](double x0, double x1, double z, int plane) {
@@ -148,6 +149,40 @@ TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
   EXPECT_GT(min_clear, -0.005);
   // The body reference climbs with the terrain: the plan's end is higher than its start.
   EXPECT_GT(tr.x.back()(sx::p + 2), tr.x.front()(sx::p + 2) + 0.02);
+}
+
+TEST(PerceptiveMpc, StepsDownFarEnoughPastTheEdgeForTheShankToClearIt) {
+  // The robot trots toward a 15 cm step down 0.12 m ahead of its front feet. The knees point
+  // backward, so the shank trails over the edge just left: the front feet's next footholds land at
+  // least drop + 5 cm past it; without the rule (min drop 1 m) LF's, the first, landed 9 cm past it.
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  const double edge = 0.40, drop = 0.15 + 0.02;  // the edge cells stand 2 cm above the upper level
+  const auto terrain = PerceivedTerrain::fromMessage(stepMap(edge, -0.15));
+  const StateVector x = standingState(p, q0, 0.48);
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  const auto plan = [&](double min_drop) {
+    MpcSettings settings;
+    settings.perceptive.descent_min_drop = min_drop;
+    SqpSolver sqp(p, settings, q0);
+    for (int it = 0; it < 10; ++it) EXPECT_TRUE(sqp.iterate(0.0, x, cmd, ContactSchedule(Gait::trot()), terrain.get(), 1.0).qp_ok);
+    return sqp.footholds();
+  };
+  const auto with = plan(MpcSettings{}.perceptive.descent_min_drop), without = plan(1.0);
+  const double need = drop + MpcSettings{}.perceptive.descent_edge_margin;
+  for (const int leg : {0, 1}) {  // LF, RF
+    std::printf("[perceptive] leg %d steps down: %.3f m past the edge (%.3f without the rule; needs %.3f)\n", leg,
+                with[leg].target.x() - edge, without[leg].target.x() - edge, need);
+    ASSERT_EQ(with[leg].region, 1) << "leg " << leg;  // the lower level
+    if (leg == 0) {  // LF swings first: the rule had work to do
+      EXPECT_LT(without[leg].target.x() - edge, need - 0.02);
+    }
+    // The edge is found to half a cell: where the ground behind first rises above the landing.
+    EXPECT_GE(with[leg].target.x() - edge, need - 0.5 * 0.04 - 1e-9) << "leg " << leg;
+    EXPECT_TRUE(terrain->regions[1].polygon.contains(with[leg].target.head<2>())) << "leg " << leg;
+    EXPECT_NEAR(with[leg].target.z(), -0.15 + 0.03, 1e-9);
+  }
 }
 
 TEST(PerceptiveMpc, StraightLegsGiveNoNaN) {
