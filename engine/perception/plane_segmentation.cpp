@@ -75,17 +75,22 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
 
   std::vector<ConvexPolygon> out;
   const double room = c.foothold_inset + 0.25 * g.resolution;  // a seed needs this much distance to the edge
-  std::vector<std::uint8_t> covered(static_cast<std::size_t>(n) * n, 0);  // the cell's centre is in a polygon grown so far
-  std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);       // free and not yet covered
+  // Free cells whose centre no polygon grown so far covers; only these can seed
+  // or shape a polygon (a covered cell that is not free never matters).
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);
+  std::vector<int> candidates;  // cells with room for a seed, in scan order
+  for (int i = 0; i < n * n; ++i) {
+    open[static_cast<std::size_t>(i)] = edge[static_cast<std::size_t>(i)] >= c.foothold_inset;
+    if (edge[static_cast<std::size_t>(i)] >= room) candidates.push_back(i);
+  }
   std::vector<int> queue;
   while (static_cast<int>(out.size()) < c.max_polygons) {
     // The member cell deepest inside the region among those no polygon covers
     // (first in scan order on ties).
     int best = -1;
     double best_d = room;
-    for (int i = 0; i < n * n; ++i) {
+    for (const int i : candidates) {
       const double d = edge[static_cast<std::size_t>(i)];
-      open[static_cast<std::size_t>(i)] = d >= c.foothold_inset && !covered[static_cast<std::size_t>(i)];
       if (open[static_cast<std::size_t>(i)] && d >= best_d && !(best >= 0 && d == best_d)) {
         best = i;
         best_d = d;
@@ -116,8 +121,25 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
     const Eigen::Vector2d seed = g.cellCenter(top + best / n, left + best % n);
     ConvexPolygon poly = growConvexRegion(seed, 0.5 * (best_d - c.foothold_inset), free, holes, c.growing, shape);
     if (poly.area() < c.min_polygon_area) break;
-    for (int i = 0; i < n * n; ++i)
-      if (!covered[static_cast<std::size_t>(i)] && poly.contains(g.cellCenter(top + i / n, left + i % n))) covered[static_cast<std::size_t>(i)] = 1;
+    for (const int i : queue) open[static_cast<std::size_t>(i)] = 1;  // the search above only visited them
+    // Cells the polygon covers: only those in its bounding box, widened by a
+    // cell so that rounding in contains() cannot reach past it.
+    Eigen::Vector2d lo = poly.vertices.front(), hi = lo;
+    for (const Eigen::Vector2d& v : poly.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    const Eigen::Vector2d corner = g.cellCenter(top, left);  // of crop cell (0, 0)
+    const auto below = [&](double w, double w0) {  // the last crop row/col at or before w, clamped to [−1, n]
+      return static_cast<int>(std::clamp(std::floor((w - w0) / g.resolution), -1.0, static_cast<double>(n)));
+    };
+    const int c0 = std::max(0, below(lo.x(), corner.x()) - 1), c1 = std::min(n - 1, below(hi.x(), corner.x()) + 1);
+    const int r0 = std::max(0, below(lo.y(), corner.y()) - 1), r1 = std::min(n - 1, below(hi.y(), corner.y()) + 1);
+    for (int r = r0; r <= r1; ++r)
+      for (int col = c0; col <= c1; ++col) {
+        const std::size_t i = static_cast<std::size_t>(r) * n + col;
+        if (open[i] && poly.contains(g.cellCenter(top + r, left + col))) open[i] = 0;
+      }
     out.push_back(std::move(poly));
   }
   // Largest first (stable: equal areas keep the order they were grown in).
