@@ -64,10 +64,11 @@ namespace {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// Whether the samples a + (b − a)·k/n, k = first..n, n = ⌈|b − a|/step⌉, are all free.
 bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::function<bool(const Eigen::Vector2d&)>& free,
-              double step) {
+              double step, int first = 0) {
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-  for (int k = 0; k <= n; ++k)
+  for (int k = first; k <= n; ++k)
     if (!free(a + (b - a) * (static_cast<double>(k) / n))) return false;
   return true;
 }
@@ -98,8 +99,10 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
       if (blocked[static_cast<std::size_t>(i)]) continue;
       const Eigen::Vector2d old = at(i);
       at(i) = centroid + c.growth * (old - centroid);
-      bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) && edgeFree(at(i - 1), at(i), free, c.sample_step) &&
-                edgeFree(at(i), at(i + 1), free, c.sample_step);
+      // Sample 0 of either edge is its first vertex, known to be free (every
+      // vertex passed free() when placed, at(i) just before): start at sample 1.
+      bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) &&
+                edgeFree(at(i - 1), at(i), free, c.sample_step, 1) && edgeFree(at(i), at(i + 1), free, c.sample_step, 1);
       if (ok && !obstacles.empty()) {
         // The polygon held no obstacle before the move and the new one is the
         // old one's other vertices' hull plus the triangle the move spans:
