@@ -13,11 +13,22 @@ namespace terrace {
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kGateSigma = 3.0;
+constexpr double kWellInsideGate2 = 0.99 * kGateSigma * kGateSigma;
 
 // The per-cell float layers, in a fixed order (recentring and snapshots treat them alike).
 template <class State>  // ElevationMapState, const or not
 auto floatLayers(State& s) {
   return std::array{&s.height, &s.variance, &s.offset_x, &s.offset_y};
+}
+
+// Global lattice index (floor(x / res), floor(y / res)) of the cell containing
+// (x, y); false for non-finite input or beyond ±4e18 (where int64 would not hold it).
+bool latticeIndex(double x, double y, double res, std::int64_t& ix, std::int64_t& iy) {
+  const double u = std::floor(x / res), v = std::floor(y / res);
+  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return false;
+  ix = static_cast<std::int64_t>(u);
+  iy = static_cast<std::int64_t>(v);
+  return true;
 }
 }  // namespace
 
@@ -31,10 +42,13 @@ ElevationMap::ElevationMap(const ElevationMapConfig& c) : c_(c) {
 }
 
 bool ElevationMap::cellOf(double x, double y, int& row, int& col) const {
-  const double u = std::floor(x / c_.resolution), v = std::floor(y / c_.resolution);
-  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return false;
-  const std::int64_t lc = static_cast<std::int64_t>(u) - s_.center_ix + c_.size / 2;
-  const std::int64_t lr = static_cast<std::int64_t>(v) - s_.center_iy + c_.size / 2;
+  std::int64_t ix, iy;
+  return latticeIndex(x, y, c_.resolution, ix, iy) && localCell(ix, iy, row, col);
+}
+
+bool ElevationMap::localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const {
+  const std::int64_t lc = ix - s_.center_ix + c_.size / 2;
+  const std::int64_t lr = iy - s_.center_iy + c_.size / 2;
   if (lc < 0 || lr < 0 || lc >= c_.size || lr >= c_.size) return false;
   row = static_cast<int>(lr);
   col = static_cast<int>(lc);
@@ -47,9 +61,8 @@ Eigen::Vector2d ElevationMap::cellCenter(int row, int col) const {
 }
 
 void ElevationMap::recenter(double x, double y) {
-  const double u = std::floor(x / c_.resolution), v = std::floor(y / c_.resolution);
-  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return;
-  const std::int64_t nix = static_cast<std::int64_t>(u), niy = static_cast<std::int64_t>(v);
+  std::int64_t nix, niy;
+  if (!latticeIndex(x, y, c_.resolution, nix, niy)) return;
   const std::int64_t dx = nix - s_.center_ix, dy = niy - s_.center_iy;
   if (dx == 0 && dy == 0) return;
   const int n = c_.size;
@@ -93,20 +106,27 @@ int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
       ++k.invalid;
       continue;
     }
+    std::int64_t ix, iy;
     int row, col;
-    if (!cellOf(pw.x(), pw.y(), row, col)) {
+    if (!latticeIndex(pw.x(), pw.y(), c_.resolution, ix, iy) || !localCell(ix, iy, row, col)) {
       ++k.outside;
       continue;
     }
     const std::size_t i = static_cast<std::size_t>(row) * c_.size + col;
-    const Eigen::Vector2d off = pw.head<2>() - cellCenter(row, col);
+    // cellCenter(row, col) from the lattice index it comes from (center_ix + col − size/2 = ix).
+    const Eigen::Vector2d off = pw.head<2>() - Eigen::Vector2d((static_cast<double>(ix) + 0.5) * c_.resolution,
+                                                               (static_cast<double>(iy) + 0.5) * c_.resolution);
     const double z = pw.z();
     const double vp = std::clamp(c_.point_variance_per_m2 * pc.squaredNorm(), c_.min_variance, c_.max_variance);
     const float hf = s_.height[i];
     bool replace = std::isnan(hf);
     if (!replace) {
       const double h = hf, v = s_.variance[i];
-      const double d = z - h, gate = kGateSigma * std::sqrt(v + vp);
+      // Most points fall well inside the gate; d² < 0.99 gate² (with room for
+      // rounding) decides that without the square root.
+      const double d = z - h;
+      const double gate = d * d < kWellInsideGate2 * (v + vp) ? std::numeric_limits<double>::infinity()
+                                                              : kGateSigma * std::sqrt(v + vp);
       if (d < -gate || (d > gate && v < vp)) {  // outlier below, or above a confident cell
         ++k.rejected;
         continue;

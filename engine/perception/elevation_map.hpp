@@ -131,6 +131,9 @@ class ElevationMap {
   void load(ArchiveReader& in);
 
  private:
+  // Local (row, col) of the cell with global lattice index (ix, iy); false outside the map.
+  bool localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const;
+
   ElevationMapConfig c_;
   ElevationMapState s_;
 };
