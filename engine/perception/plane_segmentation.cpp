@@ -64,7 +64,30 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   cv::distanceTransform(member, dt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   std::vector<float> edge(crop.cells());
   for (int i = 0; i < n * n; ++i) edge[static_cast<std::size_t>(i)] = static_cast<float>((dt.ptr<float>(0)[i] - 0.5) * g.resolution);
-  const auto free = [&](const Eigen::Vector2d& p) { return crop.interpolate(edge, p.x(), p.y()) >= c.foothold_inset; };
+  // The bilinear interpolant over a patch between four cell centres is at least
+  // its smallest corner up to a few ulps (the 1e-9 margin covers them), so a
+  // patch whose corners all clear the inset is free throughout: a point found
+  // in one without a division (exact to far less than the 1e-6 cell kept from
+  // the patch's sides) needs no interpolation.
+  const Eigen::Vector2d corner = g.cellCenter(top, left);  // of crop cell (0, 0)
+  const double per_cell = 1.0 / g.resolution;
+  std::vector<std::uint8_t> clear(static_cast<std::size_t>(n) * n, 0);  // by the patch's low corner
+  for (int r = 0; r + 1 < n; ++r)
+    for (int col = 0; col + 1 < n; ++col) {
+      const std::size_t i = static_cast<std::size_t>(r) * n + col;
+      clear[i] = std::min({edge[i], edge[i + 1], edge[i + n], edge[i + n + 1]}) >= c.foothold_inset * (1.0 + 1e-9);
+    }
+  const auto inside = [](double u, int& cell) {  // u in a patch [cell, cell + 1), not within 1e-6 of its sides
+    cell = static_cast<int>(u);
+    return u >= 0.0 && u - cell > 1e-6 && u - cell < 1.0 - 1e-6;
+  };
+  const auto free = [&](const Eigen::Vector2d& p) {
+    int pc, pr;
+    if (inside((p.x() - corner.x()) * per_cell, pc) && inside((p.y() - corner.y()) * per_cell, pr) && pc + 1 < n && pr + 1 < n &&
+        clear[static_cast<std::size_t>(pr) * n + static_cast<std::size_t>(pc)])
+      return true;
+    return crop.interpolate(edge, p.x(), p.y()) >= c.foothold_inset;
+  };
   // Holes: non-member cells the crop's border cannot reach through non-members.
   cv::Mat outside = member.clone();
   cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(2), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
@@ -129,7 +152,6 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
-    const Eigen::Vector2d corner = g.cellCenter(top, left);  // of crop cell (0, 0)
     const auto below = [&](double w, double w0) {  // the last crop row/col at or before w, clamped to [−1, n]
       return static_cast<int>(std::clamp(std::floor((w - w0) / g.resolution), -1.0, static_cast<double>(n)));
     };
