@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace terrace {
 
@@ -87,10 +88,18 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
   }
   // A mirroring shape would turn the polygon clockwise.
   if (S.determinant() < 0.0) std::reverse(v.begin(), v.end());
-  const auto at = [&](int i) -> Eigen::Vector2d& { return v[static_cast<std::size_t>((i % n + n) % n)]; };
+  // Vertex i cyclically, i in [−n, 2n) (the callers need [−1, n]; no division).
+  const auto at = [&](int i) -> Eigen::Vector2d& { return v[static_cast<std::size_t>(i < 0 ? i + n : i >= n ? i - n : i)]; };
   for (int i = 0; i < n; ++i)
     if (!edgeFree(at(i), at(i + 1), free, c.sample_step)) return ConvexPolygon::fromVertices(v);
   const auto convexAt = [&](int i) { return cross(at(i) - at(i - 1), at(i + 1) - at(i)) > 0.0; };
+  // The obstacles by x, so that a move looks only at those in its triangle's x
+  // range (the test is a yes/no over all of them: their order does not matter).
+  // A NaN coordinate fails every comparison below, so such an obstacle never counted.
+  std::vector<Eigen::Vector2d> by_x;
+  std::copy_if(obstacles.begin(), obstacles.end(), std::back_inserter(by_x),
+               [](const Eigen::Vector2d& o) { return !std::isnan(o.x()) && !std::isnan(o.y()); });
+  std::sort(by_x.begin(), by_x.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
   std::vector<bool> blocked(static_cast<std::size_t>(n), false);
   Eigen::Vector2d centroid = seed;
   for (int sweep = 0; sweep < c.max_sweeps; ++sweep) {
@@ -103,15 +112,17 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
       // vertex passed free() when placed, at(i) just before): start at sample 1.
       bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) &&
                 edgeFree(at(i - 1), at(i), free, c.sample_step, 1) && edgeFree(at(i), at(i + 1), free, c.sample_step, 1);
-      if (ok && !obstacles.empty()) {
+      if (ok && !by_x.empty()) {
         // The polygon held no obstacle before the move and the new one is the
         // old one's other vertices' hull plus the triangle the move spans:
         // only that triangle can have taken one in.
-        const ConvexPolygon gained = ConvexPolygon::fromVertices({at(i - 1), at(i), at(i + 1)});
         const Eigen::Vector2d lo = at(i - 1).cwiseMin(at(i)).cwiseMin(at(i + 1)), hi = at(i - 1).cwiseMax(at(i)).cwiseMax(at(i + 1));
-        ok = std::none_of(obstacles.begin(), obstacles.end(), [&](const Eigen::Vector2d& o) {
-          return (o.array() >= lo.array()).all() && (o.array() <= hi.array()).all() && gained.contains(o);
-        });
+        const auto first = std::lower_bound(by_x.begin(), by_x.end(), lo.x(), [](const Eigen::Vector2d& o, double x) { return o.x() < x; });
+        const auto last = std::upper_bound(first, by_x.end(), hi.x(), [](double x, const Eigen::Vector2d& o) { return x < o.x(); });
+        if (first != last) {
+          const ConvexPolygon gained = ConvexPolygon::fromVertices({at(i - 1), at(i), at(i + 1)});
+          ok = std::none_of(first, last, [&](const Eigen::Vector2d& o) { return o.y() >= lo.y() && o.y() <= hi.y() && gained.contains(o); });
+        }
       }
       if (!ok) {
         at(i) = old;
