@@ -61,24 +61,9 @@ double signedArea(const std::vector<Eigen::Vector2d>& v) {
   return 0.5 * a;
 }
 
-namespace {
+namespace detail {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-// Whether the samples a + (b − a)·k/n, k = first..n, n = ⌈|b − a|/step⌉, are all free.
-bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::function<bool(const Eigen::Vector2d&)>& free,
-              double step, int first = 0) {
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-  for (int k = first; k <= n; ++k)
-    if (!free(a + (b - a) * (static_cast<double>(k) / n))) return false;
-  return true;
-}
-
-}  // namespace
-
-ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const std::function<bool(const Eigen::Vector2d&)>& free,
-                               const std::vector<Eigen::Vector2d>& obstacles, const RegionGrowing& c, const Eigen::Matrix2d& shape) {
-  const int n = std::max(3, c.vertices);
+std::vector<Eigen::Vector2d> startPolygon(const Eigen::Vector2d& seed, double radius, int n, const Eigen::Matrix2d& shape) {
   const double norm = shape.jacobiSvd().singularValues()(0);
   const Eigen::Matrix2d S = norm > 0.0 && std::isfinite(norm) ? Eigen::Matrix2d(shape / norm) : Eigen::Matrix2d::Identity();
   std::vector<Eigen::Vector2d> v(static_cast<std::size_t>(n));
@@ -88,53 +73,27 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
   }
   // A mirroring shape would turn the polygon clockwise.
   if (S.determinant() < 0.0) std::reverse(v.begin(), v.end());
-  // Vertex i cyclically, i in [−n, 2n) (the callers need [−1, n]; no division).
-  const auto at = [&](int i) -> Eigen::Vector2d& { return v[static_cast<std::size_t>(i < 0 ? i + n : i >= n ? i - n : i)]; };
-  for (int i = 0; i < n; ++i)
-    if (!edgeFree(at(i), at(i + 1), free, c.sample_step)) return ConvexPolygon::fromVertices(v);
-  const auto convexAt = [&](int i) { return cross(at(i) - at(i - 1), at(i + 1) - at(i)) > 0.0; };
-  // The obstacles by x, so that a move looks only at those in its triangle's x
-  // range (the test is a yes/no over all of them: their order does not matter).
-  // A NaN coordinate fails every comparison below, so such an obstacle never counted.
+  return v;
+}
+
+std::vector<Eigen::Vector2d> obstaclesByX(const std::vector<Eigen::Vector2d>& obstacles) {
+  // A NaN coordinate fails every comparison of obstacleIn, so such an obstacle never counts.
   std::vector<Eigen::Vector2d> by_x;
   std::copy_if(obstacles.begin(), obstacles.end(), std::back_inserter(by_x),
                [](const Eigen::Vector2d& o) { return !std::isnan(o.x()) && !std::isnan(o.y()); });
   std::sort(by_x.begin(), by_x.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
-  std::vector<bool> blocked(static_cast<std::size_t>(n), false);
-  Eigen::Vector2d centroid = seed;
-  for (int sweep = 0; sweep < c.max_sweeps; ++sweep) {
-    bool moved = false;
-    for (int i = 0; i < n; ++i) {
-      if (blocked[static_cast<std::size_t>(i)]) continue;
-      const Eigen::Vector2d old = at(i);
-      at(i) = centroid + c.growth * (old - centroid);
-      // Sample 0 of either edge is its first vertex, known to be free (every
-      // vertex passed free() when placed, at(i) just before): start at sample 1.
-      bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) &&
-                edgeFree(at(i - 1), at(i), free, c.sample_step, 1) && edgeFree(at(i), at(i + 1), free, c.sample_step, 1);
-      if (ok && !by_x.empty()) {
-        // The polygon held no obstacle before the move and the new one is the
-        // old one's other vertices' hull plus the triangle the move spans:
-        // only that triangle can have taken one in.
-        const Eigen::Vector2d lo = at(i - 1).cwiseMin(at(i)).cwiseMin(at(i + 1)), hi = at(i - 1).cwiseMax(at(i)).cwiseMax(at(i + 1));
-        const auto first = std::lower_bound(by_x.begin(), by_x.end(), lo.x(), [](const Eigen::Vector2d& o, double x) { return o.x() < x; });
-        const auto last = std::upper_bound(first, by_x.end(), hi.x(), [](double x, const Eigen::Vector2d& o) { return x < o.x(); });
-        if (first != last) {
-          const ConvexPolygon gained = ConvexPolygon::fromVertices({at(i - 1), at(i), at(i + 1)});
-          ok = std::none_of(first, last, [&](const Eigen::Vector2d& o) { return o.y() >= lo.y() && o.y() <= hi.y() && gained.contains(o); });
-        }
-      }
-      if (!ok) {
-        at(i) = old;
-        blocked[static_cast<std::size_t>(i)] = true;
-        continue;
-      }
-      centroid += (at(i) - old) / n;  // the vertex mean, updated incrementally
-      moved = true;
-    }
-    if (!moved) break;
-  }
-  return ConvexPolygon::fromVertices(v);
+  return by_x;
 }
+
+bool obstacleIn(const std::vector<Eigen::Vector2d>& by_x, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const Eigen::Vector2d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+  const auto first = std::lower_bound(by_x.begin(), by_x.end(), lo.x(), [](const Eigen::Vector2d& o, double x) { return o.x() < x; });
+  const auto last = std::upper_bound(first, by_x.end(), hi.x(), [](double x, const Eigen::Vector2d& o) { return x < o.x(); });
+  if (first == last) return false;
+  const ConvexPolygon triangle = ConvexPolygon::fromVertices({a, b, c});
+  return std::any_of(first, last, [&](const Eigen::Vector2d& o) { return o.y() >= lo.y() && o.y() <= hi.y() && triangle.contains(o); });
+}
+
+}  // namespace detail
 
 }  // namespace terrace

@@ -4,7 +4,8 @@
 // them inside a free-space test (Grandia et al. 2023; OCS2's convex region
 // growing, re-derived here).
 #include <Eigen/Core>
-#include <functional>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace terrace {
@@ -46,8 +47,74 @@ struct RegionGrowing {
 // when every vertex is blocked or after max_sweeps. Deterministic: vertices in
 // index order, no randomness. `free(seed)` and the initial n-gon are the
 // caller's to ensure (it is returned unchanged if any of its edges is not free).
-ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const std::function<bool(const Eigen::Vector2d&)>& free,
-                               const std::vector<Eigen::Vector2d>& obstacles, const RegionGrowing& c = {},
-                               const Eigen::Matrix2d& shape = Eigen::Matrix2d::Identity());
+// `free` is any callable bool(const Eigen::Vector2d&): a template, so that the
+// edge samples (most of the work) call it inline.
+template <class Free>
+ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const Free& free, const std::vector<Eigen::Vector2d>& obstacles,
+                               const RegionGrowing& c = {}, const Eigen::Matrix2d& shape = Eigen::Matrix2d::Identity());
+
+namespace detail {
+// The initial n-gon of growConvexRegion, counter-clockwise.
+std::vector<Eigen::Vector2d> startPolygon(const Eigen::Vector2d& seed, double radius, int n, const Eigen::Matrix2d& shape);
+// The obstacles sorted by x, without those with a NaN coordinate (they are never inside anything).
+std::vector<Eigen::Vector2d> obstaclesByX(const std::vector<Eigen::Vector2d>& obstacles);
+// Whether one of them lies in the triangle (a, b, c) (counter-clockwise): only
+// those in its bounding box are tested, the triangle is built only for them.
+bool obstacleIn(const std::vector<Eigen::Vector2d>& by_x, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
+
+// Whether the samples a + (b − a)·k/n, k = first..n, n = ⌈|b − a|/step⌉, are all free.
+template <class Free>
+bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Free& free, double step, int first = 0) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+  for (int k = first; k <= n; ++k)
+    if (!free(Eigen::Vector2d(a + (b - a) * (static_cast<double>(k) / n)))) return false;
+  return true;
+}
+}  // namespace detail
+
+template <class Free>
+ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const Free& free, const std::vector<Eigen::Vector2d>& obstacles,
+                               const RegionGrowing& c, const Eigen::Matrix2d& shape) {
+  const int n = std::max(3, c.vertices);
+  std::vector<Eigen::Vector2d> v = detail::startPolygon(seed, radius, n, shape);
+  // Vertex i cyclically, i in [−n, 2n) (the callers need [−1, n]; no division).
+  const auto at = [&](int i) -> Eigen::Vector2d& { return v[static_cast<std::size_t>(i < 0 ? i + n : i >= n ? i - n : i)]; };
+  for (int i = 0; i < n; ++i)
+    if (!detail::edgeFree(at(i), at(i + 1), free, c.sample_step)) return ConvexPolygon::fromVertices(v);
+  const auto convexAt = [&](int i) {
+    const Eigen::Vector2d a = at(i) - at(i - 1), b = at(i + 1) - at(i);
+    return a.x() * b.y() - a.y() * b.x() > 0.0;
+  };
+  // By x, so that a move looks only at the obstacles in its triangle's x range
+  // (the test is a yes/no over all of them: their order does not matter).
+  const std::vector<Eigen::Vector2d> by_x = detail::obstaclesByX(obstacles);
+  std::vector<bool> blocked(static_cast<std::size_t>(n), false);
+  Eigen::Vector2d centroid = seed;
+  for (int sweep = 0; sweep < c.max_sweeps; ++sweep) {
+    bool moved = false;
+    for (int i = 0; i < n; ++i) {
+      if (blocked[static_cast<std::size_t>(i)]) continue;
+      const Eigen::Vector2d old = at(i);
+      at(i) = centroid + c.growth * (old - centroid);
+      // Sample 0 of either edge is its first vertex, known to be free (every
+      // vertex passed free() when placed, at(i) just before): start at sample 1.
+      // The polygon held no obstacle before the move and the new one is the
+      // old one's other vertices' hull plus the triangle the move spans: only
+      // that triangle can have taken one in.
+      const bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) &&
+                      detail::edgeFree(at(i - 1), at(i), free, c.sample_step, 1) && detail::edgeFree(at(i), at(i + 1), free, c.sample_step, 1) &&
+                      !detail::obstacleIn(by_x, at(i - 1), at(i), at(i + 1));
+      if (!ok) {
+        at(i) = old;
+        blocked[static_cast<std::size_t>(i)] = true;
+        continue;
+      }
+      centroid += (at(i) - old) / n;  // the vertex mean, updated incrementally
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  return ConvexPolygon::fromVertices(v);
+}
 
 }  // namespace terrace
