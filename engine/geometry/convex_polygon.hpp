@@ -48,10 +48,16 @@ struct RegionGrowing {
 // index order, no randomness. `free(seed)` and the initial n-gon are the
 // caller's to ensure (it is returned unchanged if any of its edges is not free).
 // `free` is any callable bool(const Eigen::Vector2d&): a template, so that the
-// edge samples (most of the work) call it inline.
-template <class Free>
+// edge samples (most of the work) call it inline. `segment_free(a, b)`, if
+// given, only saves work: true promises that every point of the segment a–b
+// (to far better than rounding) is free, and the edge's samples are skipped.
+struct NoSegmentTest {
+  bool operator()(const Eigen::Vector2d&, const Eigen::Vector2d&) const { return false; }
+};
+template <class Free, class SegmentFree = NoSegmentTest>
 ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const Free& free, const std::vector<Eigen::Vector2d>& obstacles,
-                               const RegionGrowing& c = {}, const Eigen::Matrix2d& shape = Eigen::Matrix2d::Identity());
+                               const RegionGrowing& c = {}, const Eigen::Matrix2d& shape = Eigen::Matrix2d::Identity(),
+                               const SegmentFree& segment_free = {});
 
 namespace detail {
 // The initial n-gon of growConvexRegion, counter-clockwise.
@@ -63,8 +69,10 @@ std::vector<Eigen::Vector2d> obstaclesByX(const std::vector<Eigen::Vector2d>& ob
 bool obstacleIn(const std::vector<Eigen::Vector2d>& by_x, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
 
 // Whether the samples a + (b − a)·k/n, k = first..n, n = ⌈|b − a|/step⌉, are all free.
-template <class Free>
-bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Free& free, double step, int first = 0) {
+template <class Free, class SegmentFree>
+bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Free& free, const SegmentFree& segment_free, double step,
+              int first = 0) {
+  if (segment_free(a, b)) return true;
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
   for (int k = first; k <= n; ++k)
     if (!free(Eigen::Vector2d(a + (b - a) * (static_cast<double>(k) / n)))) return false;
@@ -72,15 +80,15 @@ bool edgeFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Free& fr
 }
 }  // namespace detail
 
-template <class Free>
+template <class Free, class SegmentFree>
 ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const Free& free, const std::vector<Eigen::Vector2d>& obstacles,
-                               const RegionGrowing& c, const Eigen::Matrix2d& shape) {
+                               const RegionGrowing& c, const Eigen::Matrix2d& shape, const SegmentFree& segment_free) {
   const int n = std::max(3, c.vertices);
   std::vector<Eigen::Vector2d> v = detail::startPolygon(seed, radius, n, shape);
   // Vertex i cyclically, i in [−n, 2n) (the callers need [−1, n]; no division).
   const auto at = [&](int i) -> Eigen::Vector2d& { return v[static_cast<std::size_t>(i < 0 ? i + n : i >= n ? i - n : i)]; };
   for (int i = 0; i < n; ++i)
-    if (!detail::edgeFree(at(i), at(i + 1), free, c.sample_step)) return ConvexPolygon::fromVertices(v);
+    if (!detail::edgeFree(at(i), at(i + 1), free, segment_free, c.sample_step)) return ConvexPolygon::fromVertices(v);
   const auto convexAt = [&](int i) {
     const Eigen::Vector2d a = at(i) - at(i - 1), b = at(i + 1) - at(i);
     return a.x() * b.y() - a.y() * b.x() > 0.0;
@@ -102,7 +110,8 @@ ConvexPolygon growConvexRegion(const Eigen::Vector2d& seed, double radius, const
       // old one's other vertices' hull plus the triangle the move spans: only
       // that triangle can have taken one in.
       const bool ok = convexAt(i - 1) && convexAt(i) && convexAt(i + 1) && free(at(i)) &&
-                      detail::edgeFree(at(i - 1), at(i), free, c.sample_step, 1) && detail::edgeFree(at(i), at(i + 1), free, c.sample_step, 1) &&
+                      detail::edgeFree(at(i - 1), at(i), free, segment_free, c.sample_step, 1) &&
+                      detail::edgeFree(at(i), at(i + 1), free, segment_free, c.sample_step, 1) &&
                       !detail::obstacleIn(by_x, at(i - 1), at(i), at(i + 1));
       if (!ok) {
         at(i) = old;

@@ -88,6 +88,24 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
       return true;
     return crop.interpolate(edge, p.x(), p.y()) >= c.foothold_inset;
   };
+  // A segment is free if the patches under its bounding box (widened by 1e-6
+  // cell) are all clear: `unclear` counts the patches that are not over
+  // [0, r) x [0, col), row-major (n + 1)², so that any box takes four reads.
+  std::vector<int> unclear(static_cast<std::size_t>(n + 1) * (n + 1), 0);
+  for (int r = 0; r < n; ++r)
+    for (int col = 0; col < n; ++col) {
+      const std::size_t i = static_cast<std::size_t>(r + 1) * (n + 1) + col + 1;
+      unclear[i] = unclear[i - 1] + unclear[i - n - 1] - unclear[i - n - 2] + !clear[static_cast<std::size_t>(r) * n + col];
+    }
+  const auto segmentFree = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double u0 = (std::min(a.x(), b.x()) - corner.x()) * per_cell - 1e-6, u1 = (std::max(a.x(), b.x()) - corner.x()) * per_cell + 1e-6;
+    const double v0 = (std::min(a.y(), b.y()) - corner.y()) * per_cell - 1e-6, v1 = (std::max(a.y(), b.y()) - corner.y()) * per_cell + 1e-6;
+    if (!(u0 >= 0.0 && v0 >= 0.0 && u1 < n - 1 && v1 < n - 1)) return false;
+    const std::size_t c0 = static_cast<std::size_t>(u0), c1 = static_cast<std::size_t>(u1) + 1;
+    const std::size_t r0 = static_cast<std::size_t>(v0), r1 = static_cast<std::size_t>(v1) + 1;
+    const std::size_t w = static_cast<std::size_t>(n) + 1;
+    return unclear[r1 * w + c1] - unclear[r0 * w + c1] - unclear[r1 * w + c0] + unclear[r0 * w + c0] == 0;
+  };
   // Holes: non-member cells the crop's border cannot reach through non-members.
   cv::Mat outside = member.clone();
   cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(2), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
@@ -142,7 +160,7 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
     const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(1e-12);
     const Eigen::Matrix2d shape = es.eigenvectors() * Eigen::Vector2d(std::sqrt(ev(0) / ev(1)), 1.0).asDiagonal();
     const Eigen::Vector2d seed = g.cellCenter(top + best / n, left + best % n);
-    ConvexPolygon poly = growConvexRegion(seed, 0.5 * (best_d - c.foothold_inset), free, holes, c.growing, shape);
+    ConvexPolygon poly = growConvexRegion(seed, 0.5 * (best_d - c.foothold_inset), free, holes, c.growing, shape, segmentFree);
     if (poly.area() < c.min_polygon_area) break;
     for (const int i : queue) open[static_cast<std::size_t>(i)] = 1;  // the search above only visited them
     // Cells the polygon covers: only those in its bounding box, widened by a
