@@ -99,7 +99,9 @@ int verifyCommand(const std::string& log_path, const std::string& golden_path, c
   const auto log = openLog("verify", log_path);
   const auto golden = openLog("verify", golden_path);
   if (!log || !golden) return kExitBadLog;
-  if (reportProblem("verify", *log) | reportProblem("verify", *golden)) return kExitBadLog;
+  // Both reported, then refused.
+  const bool bad_log = reportProblem("verify", *log), bad_golden = reportProblem("verify", *golden);
+  if (bad_log || bad_golden) return kExitBadLog;
   Tolerances tol = defaultTolerances(), replay_tol = defaultReplayTolerances();
   const std::string mpath = manifest_path.empty() ? (fs::path(golden_path).parent_path() / "MANIFEST.yaml").string() : manifest_path;
   try {
@@ -119,7 +121,8 @@ int diffCommand(const std::string& a_path, const std::string& b_path) {
   const auto a = openLog("diff", a_path);
   const auto b = openLog("diff", b_path);
   if (!a || !b) return kExitBadLog;
-  if (reportProblem("diff", *a) | reportProblem("diff", *b)) return kExitBadLog;
+  const bool bad_a = reportProblem("diff", *a), bad_b = reportProblem("diff", *b);
+  if (bad_a || bad_b) return kExitBadLog;
   const bool same_build = platformDifferences(a->platformKey(), b->platformKey()).empty();
   return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build, std::cout);
 }
