@@ -33,23 +33,37 @@ struct PlaneFit {
   double a = 0.0, b = 0.0, slope_deg = 0.0, rms = 0.0;
 };
 
-// Least-squares plane z = a·x + b·y + c through the window points (see the header).
-PlaneFit fitPlane(const std::vector<WindowPoint>& pts, double resolution) {
+// λ_min = half_trace − hypot(u, v) ≥ threshold, with std::hypot only near the threshold: the naive
+// √(u² + v²) is within a few ulps of hypot (≤ 1 ulp off the exact value), so when it decides the
+// test with a margin of 1e-9 relative, hypot decides it the same way (fl(half_trace − h) is monotone in h).
+bool spreadAtLeast(double half_trace, double u, double v, double threshold) {
+  const double q = std::sqrt(u * u + v * v);
+  if (q > 1e-100 && q < 1e100) {  // u², v² neither overflow nor lose relative precision
+    if (half_trace - q * (1.0 + 1e-9) >= threshold) return true;
+    if (!(half_trace - q * (1.0 - 1e-9) >= threshold)) return false;
+  }
+  return half_trace - std::hypot(u, v) >= threshold;
+}
+
+// Least-squares plane z = a·x + b·y + c through the window points (see the header);
+// min_spread2 = (res/4)².
+PlaneFit fitPlane(const WindowPoint* pts, std::size_t count, double min_spread2) {
   PlaneFit f;
-  const double m = static_cast<double>(pts.size());
-  if (pts.size() < 3) return f;
+  const double m = static_cast<double>(count);
+  if (count < 3) return f;
+  const WindowPoint* const end = pts + count;
   double mx = 0.0, my = 0.0, mz = 0.0;
-  for (const WindowPoint& p : pts) {
-    mx += p.x;
-    my += p.y;
-    mz += p.z;
+  for (const WindowPoint* p = pts; p != end; ++p) {
+    mx += p->x;
+    my += p->y;
+    mz += p->z;
   }
   mx /= m;
   my /= m;
   mz /= m;
   double sxx = 0.0, sxy = 0.0, syy = 0.0, sxz = 0.0, syz = 0.0;
-  for (const WindowPoint& p : pts) {
-    const double dx = p.x - mx, dy = p.y - my, dz = p.z - mz;
+  for (const WindowPoint* p = pts; p != end; ++p) {
+    const double dx = p->x - mx, dy = p->y - my, dz = p->z - mz;
     sxx += dx * dx;
     sxy += dx * dy;
     syy += dy * dy;
@@ -58,14 +72,12 @@ PlaneFit fitPlane(const std::vector<WindowPoint>& pts, double resolution) {
   }
   // Smallest eigenvalue of the x-y covariance: the spread across the thinnest direction.
   const double half_trace = 0.5 * (sxx + syy) / m, half_diff = 0.5 * (sxx - syy) / m;
-  const double lambda_min = half_trace - std::hypot(half_diff, sxy / m);
-  const double min_spread = 0.25 * resolution;
-  if (!(lambda_min >= min_spread * min_spread)) return f;
+  if (!spreadAtLeast(half_trace, half_diff, sxy / m, min_spread2)) return f;
   const double det = sxx * syy - sxy * sxy;
   const double a = (syy * sxz - sxy * syz) / det, b = (sxx * syz - sxy * sxz) / det;
   double ss = 0.0;
-  for (const WindowPoint& p : pts) {
-    const double r = (p.z - mz) - a * (p.x - mx) - b * (p.y - my);
+  for (const WindowPoint* p = pts; p != end; ++p) {
+    const double r = (p->z - mz) - a * (p->x - mx) - b * (p->y - my);
     ss += r * r;
   }
   f.determined = true;
@@ -150,28 +162,34 @@ TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, co
   L.gradient_y.assign(cells, kNaN);
   L.steppable.assign(cells, 0);
 
-  std::vector<WindowPoint> pts;
-  pts.reserve(static_cast<std::size_t>(c.window) * c.window);
+  const double min_spread = 0.25 * resolution;
+  const double min_spread2 = min_spread * min_spread;
+  const float* const height = map.height.data();
+  const float* const ox = map.offset_x.empty() ? nullptr : map.offset_x.data();
+  const float* const oy = map.offset_x.empty() ? nullptr : map.offset_y.data();
+  std::vector<WindowPoint> pts(static_cast<std::size_t>(c.window) * c.window);
   for (int r = 0; r < n; ++r)
     for (int col = 0; col < n; ++col) {
       const std::size_t idx = static_cast<std::size_t>(r) * n + col;
-      if (std::isnan(map.height[idx])) continue;
+      if (std::isnan(height[idx])) continue;
       // The observed cells of the window, in (row, col) order.
-      pts.clear();
+      std::size_t count = 0;
       double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
-      for (int rr = std::max(0, r - half); rr <= std::min(n - 1, r + half); ++rr)
-        for (int cc = std::max(0, col - half); cc <= std::min(n - 1, col + half); ++cc) {
+      const int c0 = std::max(0, col - half), c1 = std::min(n - 1, col + half);
+      for (int rr = std::max(0, r - half); rr <= std::min(n - 1, r + half); ++rr) {
+        const double dy = (rr - r) * resolution;
+        for (int cc = c0; cc <= c1; ++cc) {
           const std::size_t j = static_cast<std::size_t>(rr) * n + cc;
-          const double h = map.height[j];
+          const double h = height[j];
           if (std::isnan(h)) continue;
-          const Eigen::Vector2d o = map.centroidOffset(j);
-          pts.push_back({(cc - col) * resolution + o.x(), (rr - r) * resolution + o.y(), h});
+          pts[count++] = {(cc - col) * resolution + (ox ? ox[j] : 0.0), dy + (oy ? oy[j] : 0.0), h};
           hmin = std::min(hmin, h);
           hmax = std::max(hmax, h);
         }
+      }
       const double step = hmax - hmin;
       L.step_height[idx] = static_cast<float>(step);
-      const PlaneFit fit = fitPlane(pts, resolution);
+      const PlaneFit fit = fitPlane(pts.data(), count, min_spread2);
       if (!fit.determined) continue;
       L.slope_deg[idx] = static_cast<float>(fit.slope_deg);
       L.roughness[idx] = static_cast<float>(fit.rms);
