@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <bit>
 #include <ceres/ceres.h>
 #include <deque>
 #include <cmath>
@@ -276,40 +277,77 @@ Eigen::Vector3d localNormal(const TerrainLayers& L, int i) {
       .normalized();
 }
 
-// Splits a component's cells into regions of consistent local normal (see the header), each with
-// its cells ascending, the regions in ascending order of their first cell.
+// Splits a component's cells (ascending, as segmentPlanes collects them) into regions of consistent
+// local normal (see the header), each with its cells ascending, the regions in ascending order of their
+// first cell.
 std::vector<std::vector<int>> splitByNormals(const std::vector<int>& cells, const TerrainLayers& L,
                                              double max_deviation_deg) {
   const int n = L.size;
-  std::vector<int> seeds = cells;
-  std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) {
-    return L.roughness[static_cast<std::size_t>(a)] < L.roughness[static_cast<std::size_t>(b)];
-  });
-  // 0 = not in the component, 1 = unassigned member, 2 = assigned.
-  std::vector<std::uint8_t> state(L.steppable.size(), 0);
-  for (int i : cells) state[static_cast<std::size_t>(i)] = 1;
+  const int count = static_cast<int>(cells.size());
+  // Seeds: positions in `cells` by ascending roughness, ties in order (a stable sort). A roughness
+  // that is finite and ≥ 0 (analyseTerrain's, for every steppable cell) orders like its bits, so one
+  // sort of (bits, position) keys gives that order without a stable sort's merging.
+  std::vector<int> seeds(static_cast<std::size_t>(count));
+  std::vector<std::uint64_t> keys(static_cast<std::size_t>(count));
+  bool packable = true;
+  for (int k = 0; k < count; ++k) {
+    const float rough = L.roughness[static_cast<std::size_t>(cells[static_cast<std::size_t>(k)])];
+    packable = packable && rough >= 0.0f && rough <= std::numeric_limits<float>::max();
+    const std::uint32_t bits = rough == 0.0f ? 0u : std::bit_cast<std::uint32_t>(rough);  // −0 as +0
+    keys[static_cast<std::size_t>(k)] = static_cast<std::uint64_t>(bits) << 32 | static_cast<std::uint32_t>(k);
+  }
+  if (packable) {
+    std::sort(keys.begin(), keys.end());
+    for (int k = 0; k < count; ++k) seeds[static_cast<std::size_t>(k)] = static_cast<int>(keys[static_cast<std::size_t>(k)] & 0xffffffffu);
+  } else {
+    for (int k = 0; k < count; ++k) seeds[static_cast<std::size_t>(k)] = k;
+    std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) {
+      return L.roughness[static_cast<std::size_t>(cells[static_cast<std::size_t>(a)])] <
+             L.roughness[static_cast<std::size_t>(cells[static_cast<std::size_t>(b)])];
+    });
+  }
+  // Per grid cell its position in `cells` (−1 outside the component); per position the local normal
+  // (computed once, not at every neighbour test) and the region it joined (−1 = unassigned).
+  std::vector<int> position(L.steppable.size(), -1);
+  std::vector<Eigen::Vector3d> normals(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    position[static_cast<std::size_t>(cells[static_cast<std::size_t>(k)])] = k;
+    normals[static_cast<std::size_t>(k)] = localNormal(L, cells[static_cast<std::size_t>(k)]);
+  }
+  std::vector<int> region_of(static_cast<std::size_t>(count), -1);
   const double min_cos = std::cos(max_deviation_deg * M_PI / 180.0);
-  std::vector<std::vector<int>> regions;
-  for (int seed : seeds) {
-    if (state[static_cast<std::size_t>(seed)] != 1) continue;
-    const Eigen::Vector3d n_seed = localNormal(L, seed);
-    std::vector<int> region{seed};
-    state[static_cast<std::size_t>(seed)] = 2;
-    for (std::size_t head = 0; head < region.size(); ++head) {  // breadth-first, fixed neighbour order
-      const int r = region[head] / n, c = region[head] % n;
+  int regions_grown = 0;
+  std::vector<int> queue;  // grid indices
+  for (const int seed : seeds) {
+    if (region_of[static_cast<std::size_t>(seed)] >= 0) continue;
+    const int id = regions_grown++;
+    const Eigen::Vector3d& n_seed = normals[static_cast<std::size_t>(seed)];
+    region_of[static_cast<std::size_t>(seed)] = id;
+    queue.assign(1, cells[static_cast<std::size_t>(seed)]);
+    for (std::size_t head = 0; head < queue.size(); ++head) {  // breadth-first, fixed neighbour order
+      const int r = queue[head] / n, c = queue[head] % n;
       const int nb[4][2] = {{r - 1, c}, {r, c - 1}, {r, c + 1}, {r + 1, c}};
       for (const auto& q : nb) {
         if (q[0] < 0 || q[0] >= n || q[1] < 0 || q[1] >= n) continue;
-        const int j = q[0] * n + q[1];
-        if (state[static_cast<std::size_t>(j)] != 1 || localNormal(L, j).dot(n_seed) < min_cos) continue;
-        state[static_cast<std::size_t>(j)] = 2;
-        region.push_back(j);
+        const int j = q[0] * n + q[1], k = position[static_cast<std::size_t>(j)];
+        if (k < 0 || region_of[static_cast<std::size_t>(k)] >= 0 || normals[static_cast<std::size_t>(k)].dot(n_seed) < min_cos) continue;
+        region_of[static_cast<std::size_t>(k)] = id;
+        queue.push_back(j);
       }
     }
-    std::sort(region.begin(), region.end());
-    regions.push_back(std::move(region));
   }
-  std::sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  // Regions by one ascending pass over the cells: each is met first at its first cell, so they come
+  // out in that order, each ascending, without sorting.
+  std::vector<int> slot(static_cast<std::size_t>(regions_grown), -1);
+  std::vector<std::vector<int>> regions;
+  for (int k = 0; k < count; ++k) {
+    int& s = slot[static_cast<std::size_t>(region_of[static_cast<std::size_t>(k)])];
+    if (s < 0) {
+      s = static_cast<int>(regions.size());
+      regions.emplace_back();
+    }
+    regions[static_cast<std::size_t>(s)].push_back(cells[static_cast<std::size_t>(k)]);
+  }
   return regions;
 }
 
