@@ -21,13 +21,21 @@ auto floatLayers(State& s) {
   return std::array{&s.height, &s.variance, &s.offset_x, &s.offset_y};
 }
 
+// floor(q) for |q| ≤ 4e18: the truncation, one less below a negative non-integer (baseline
+// x86-64 has no rounding instruction, so std::floor is a dozen, and fuse() takes two per point).
+std::int64_t floorToInt(double q) {
+  const std::int64_t t = static_cast<std::int64_t>(q);
+  return t - (q < static_cast<double>(t));
+}
+
 // Global lattice index (floor(x / res), floor(y / res)) of the cell containing
 // (x, y); false for non-finite input or beyond ±4e18 (where int64 would not hold it).
+// The bound on x / res is the bound on its floor: doubles that large are integers.
 bool latticeIndex(double x, double y, double res, std::int64_t& ix, std::int64_t& iy) {
-  const double u = std::floor(x / res), v = std::floor(y / res);
-  if (!std::isfinite(u) || !std::isfinite(v) || std::fabs(u) > 4e18 || std::fabs(v) > 4e18) return false;
-  ix = static_cast<std::int64_t>(u);
-  iy = static_cast<std::int64_t>(v);
+  const double u = x / res, v = y / res;
+  if (!(std::fabs(u) <= 4e18) || !(std::fabs(v) <= 4e18)) return false;  // also NaN and ±inf
+  ix = floorToInt(u);
+  iy = floorToInt(v);
   return true;
 }
 }  // namespace
@@ -46,7 +54,7 @@ bool ElevationMap::cellOf(double x, double y, int& row, int& col) const {
   return latticeIndex(x, y, c_.resolution, ix, iy) && localCell(ix, iy, row, col);
 }
 
-bool ElevationMap::localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const {
+inline bool ElevationMap::localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const {
   const std::int64_t lc = ix - s_.center_ix + c_.size / 2;
   const std::int64_t lr = iy - s_.center_iy + c_.size / 2;
   if (lc < 0 || lr < 0 || lc >= c_.size || lr >= c_.size) return false;
