@@ -197,14 +197,25 @@ Eigen::Vector3d cellPoint(const ElevationMapState& map, const GridGeometry& g, i
 // Plane through the cells by PCA (see the header); fills centroid, normal, offset, rms, degenerate.
 void fitPlane(const ElevationMapState& map, const GridGeometry& g, PlaneSegment& s) {
   const double count = static_cast<double>(s.cells.size());
+  std::vector<Eigen::Vector3d> points;  // each is needed twice
+  points.reserve(s.cells.size());
+  for (int idx : s.cells) points.push_back(cellPoint(map, g, idx));
   s.centroid.setZero();
-  for (int idx : s.cells) s.centroid += cellPoint(map, g, idx);
+  for (const Eigen::Vector3d& p : points) s.centroid += p;
   s.centroid /= count;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int idx : s.cells) {
-    const Eigen::Vector3d d = cellPoint(map, g, idx) - s.centroid;
-    cov += d * d.transpose();
+  // The covariance's six distinct sums (d_i·d_j = d_j·d_i: the mirrored ones are the same bits).
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = p - s.centroid;
+    xx += d.x() * d.x();
+    xy += d.x() * d.y();
+    xz += d.x() * d.z();
+    yy += d.y() * d.y();
+    yz += d.y() * d.z();
+    zz += d.z() * d.z();
   }
+  Eigen::Matrix3d cov;
+  cov << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   cov /= count;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);  // eigenvalues ascending
   const Eigen::Vector3d ev = es.eigenvalues();
