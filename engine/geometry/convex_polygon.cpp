@@ -79,9 +79,12 @@ std::vector<Eigen::Vector2d> startPolygon(const Eigen::Vector2d& seed, double ra
 std::vector<Eigen::Vector2d> obstaclesByX(const std::vector<Eigen::Vector2d>& obstacles) {
   // A NaN coordinate fails every comparison of obstacleIn, so such an obstacle never counts.
   std::vector<Eigen::Vector2d> by_x;
+  by_x.reserve(obstacles.size());
   std::copy_if(obstacles.begin(), obstacles.end(), std::back_inserter(by_x),
                [](const Eigen::Vector2d& o) { return !std::isnan(o.x()) && !std::isnan(o.y()); });
-  std::sort(by_x.begin(), by_x.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
+  // Only the x order counts (obstacleIn asks whether any lies in a box), so input sorted by x is kept as it is.
+  const auto by_x_less = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); };
+  if (!std::is_sorted(by_x.begin(), by_x.end(), by_x_less)) std::sort(by_x.begin(), by_x.end(), by_x_less);
   return by_x;
 }
 

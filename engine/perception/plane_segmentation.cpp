@@ -38,8 +38,7 @@ RegionMask regionMask(const std::vector<int>& cells, int n) {
 std::vector<Eigen::Vector2d> boundaryPolygon(const RegionMask& k, const GridGeometry& g) {
   // One pixel of zero padding so the tracing never touches the image border.
   cv::Mat padded = cv::Mat::zeros(k.h + 2, k.w + 2, CV_8UC1);
-  for (int r = 0; r < k.h; ++r)
-    for (int c = 0; c < k.w; ++c) padded.at<std::uint8_t>(r + 1, c + 1) = k.m[static_cast<std::size_t>(r) * k.w + c];
+  for (int r = 0; r < k.h; ++r) std::copy_n(&k.m[static_cast<std::size_t>(r) * k.w], k.w, padded.ptr<std::uint8_t>(r + 1) + 1);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(padded, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, cv::Point(k.left - 1, k.top - 1));
   // A 4-connected region is one 8-connected blob: exactly one outer contour.
@@ -55,8 +54,7 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   // The mask on a square crop with two cells of margin, as a grid of its own.
   const int pad = 2, n = std::max(k.h, k.w) + 2 * pad;
   cv::Mat member = cv::Mat::zeros(n, n, CV_8UC1);
-  for (int r = 0; r < k.h; ++r)
-    for (int col = 0; col < k.w; ++col) member.at<std::uint8_t>(r + pad, col + pad) = k.m[static_cast<std::size_t>(r) * k.w + col];
+  for (int r = 0; r < k.h; ++r) std::copy_n(&k.m[static_cast<std::size_t>(r) * k.w], k.w, member.ptr<std::uint8_t>(r + pad) + pad);
   const int top = k.top - pad, left = k.left - pad;
   GridGeometry crop{n, g.resolution, g.cellCenter(top + n / 2, left + n / 2)};
   // Distance of each member centre to the nearest non-member centre [cells];
@@ -73,10 +71,12 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   const Eigen::Vector2d corner = g.cellCenter(top, left);  // of crop cell (0, 0)
   const double per_cell = 1.0 / g.resolution;
   std::vector<std::uint8_t> clear(static_cast<std::size_t>(n) * n, 0);  // by the patch's low corner
+  const double clear_inset = c.foothold_inset * (1.0 + 1e-9);
   for (int r = 0; r + 1 < n; ++r)
     for (int col = 0; col + 1 < n; ++col) {
       const std::size_t i = static_cast<std::size_t>(r) * n + col;
-      clear[i] = std::min({edge[i], edge[i + 1], edge[i + n], edge[i + n + 1]}) >= c.foothold_inset * (1.0 + 1e-9);
+      // All four corners clear: their minimum does (edge is finite), without branches.
+      clear[i] = (edge[i] >= clear_inset) & (edge[i + 1] >= clear_inset) & (edge[i + n] >= clear_inset) & (edge[i + n + 1] >= clear_inset);
     }
   const auto inside = [](double u, int& cell) {  // u in a patch [cell, cell + 1), not within 1e-6 of its sides
     cell = static_cast<int>(u);
@@ -110,10 +110,12 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   // Holes: non-member cells the crop's border cannot reach through non-members.
   cv::Mat outside = member.clone();
   cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(2), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
+  // Column by column: sorted by x already, which spares growConvexRegion its sort (detail::obstaclesByX).
   std::vector<Eigen::Vector2d> holes;
-  for (int r = 0; r < n; ++r)
-    for (int col = 0; col < n; ++col)
-      if (outside.at<std::uint8_t>(r, col) == 0) holes.push_back(g.cellCenter(top + r, left + col));
+  const std::uint8_t* const reached = outside.ptr<std::uint8_t>(0);
+  for (int col = 0; col < n; ++col)
+    for (int r = 0; r < n; ++r)
+      if (reached[static_cast<std::size_t>(r) * n + col] == 0) holes.push_back(g.cellCenter(top + r, left + col));
 
   std::vector<ConvexPolygon> out;
   const double room = c.foothold_inset + 0.25 * g.resolution;  // a seed needs this much distance to the edge
