@@ -54,7 +54,7 @@ bool ElevationMap::cellOf(double x, double y, int& row, int& col) const {
   return latticeIndex(x, y, c_.resolution, ix, iy) && localCell(ix, iy, row, col);
 }
 
-inline bool ElevationMap::localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const {
+bool ElevationMap::localCell(std::int64_t ix, std::int64_t iy, int& row, int& col) const {
   const std::int64_t lc = ix - s_.center_ix + c_.size / 2;
   const std::int64_t lr = iy - s_.center_iy + c_.size / 2;
   if (lc < 0 || lr < 0 || lc >= c_.size || lr >= c_.size) return false;
@@ -102,6 +102,10 @@ int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
                        const std::vector<Eigen::Vector3f>& points_camera, FuseCounts* counts) {
   const Eigen::Matrix3d R = world_T_camera.linear();
   const Eigen::Vector3d p0 = world_T_camera.translation();
+  // localCell with its invariants hoisted (the int64 stores into update_time could alias center_ix,
+  // so they would be reloaded per point): local col = ix − ix0, row = iy − iy0, both in [0, size).
+  const std::int64_t ix0 = s_.center_ix - c_.size / 2, iy0 = s_.center_iy - c_.size / 2;
+  const std::uint64_t size = static_cast<std::uint64_t>(c_.size);
   FuseCounts k;
   for (const Eigen::Vector3f& pf : points_camera) {
     if (!std::isfinite(pf.x()) || !std::isfinite(pf.y()) || !std::isfinite(pf.z())) {
@@ -115,12 +119,16 @@ int ElevationMap::fuse(Time t, const Eigen::Isometry3d& world_T_camera,
       continue;
     }
     std::int64_t ix, iy;
-    int row, col;
-    if (!latticeIndex(pw.x(), pw.y(), c_.resolution, ix, iy) || !localCell(ix, iy, row, col)) {
+    if (!latticeIndex(pw.x(), pw.y(), c_.resolution, ix, iy)) {
       ++k.outside;
       continue;
     }
-    const std::size_t i = static_cast<std::size_t>(row) * c_.size + col;
+    const std::uint64_t col = static_cast<std::uint64_t>(ix - ix0), row = static_cast<std::uint64_t>(iy - iy0);
+    if (col >= size || row >= size) {  // negative differences wrap to beyond size
+      ++k.outside;
+      continue;
+    }
+    const std::size_t i = row * size + col;
     // cellCenter(row, col) from the lattice index it comes from (center_ix + col − size/2 = ix).
     const Eigen::Vector2d off = pw.head<2>() - Eigen::Vector2d((static_cast<double>(ix) + 0.5) * c_.resolution,
                                                                (static_cast<double>(iy) + 0.5) * c_.resolution);
