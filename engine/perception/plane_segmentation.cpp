@@ -71,12 +71,14 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   const Eigen::Vector2d corner = g.cellCenter(top, left);  // of crop cell (0, 0)
   const double per_cell = 1.0 / g.resolution;
   std::vector<std::uint8_t> clear(static_cast<std::size_t>(n) * n, 0);  // by the patch's low corner
+  // All four corners clear: their minimum does (edge is finite); each cell tested once.
   const double clear_inset = c.foothold_inset * (1.0 + 1e-9);
+  std::vector<std::uint8_t> corner_clear(static_cast<std::size_t>(n) * n);
+  for (std::size_t i = 0; i < corner_clear.size(); ++i) corner_clear[i] = edge[i] >= clear_inset;
   for (int r = 0; r + 1 < n; ++r)
     for (int col = 0; col + 1 < n; ++col) {
       const std::size_t i = static_cast<std::size_t>(r) * n + col;
-      // All four corners clear: their minimum does (edge is finite), without branches.
-      clear[i] = (edge[i] >= clear_inset) & (edge[i + 1] >= clear_inset) & (edge[i + n] >= clear_inset) & (edge[i + n + 1] >= clear_inset);
+      clear[i] = corner_clear[i] & corner_clear[i + 1] & corner_clear[i + n] & corner_clear[i + n + 1];
     }
   const auto inside = [](double u, int& cell) {  // u in a patch [cell, cell + 1), not within 1e-6 of its sides
     cell = static_cast<int>(u);
@@ -113,7 +115,8 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   // Column by column: sorted by x already, which spares growConvexRegion its sort (detail::obstaclesByX).
   std::vector<Eigen::Vector2d> holes;
   const std::uint8_t* const reached = outside.ptr<std::uint8_t>(0);
-  for (int col = 0; col < n; ++col)
+  const bool any_hole = std::find(reached, reached + static_cast<std::size_t>(n) * n, 0) != reached + static_cast<std::size_t>(n) * n;
+  for (int col = 0; any_hole && col < n; ++col)
     for (int r = 0; r < n; ++r)
       if (reached[static_cast<std::size_t>(r) * n + col] == 0) holes.push_back(g.cellCenter(top + r, left + col));
 
@@ -152,8 +155,10 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
       const Eigen::Vector2d p = g.cellCenter(top + r, left + col);
       mean += p;
       second += p * p.transpose();
-      for (const int j : {i - n, i - 1, i + 1, i + n}) {
-        if (j < 0 || j >= n * n || (std::abs(j - i) == 1 && j / n != r) || !open[static_cast<std::size_t>(j)]) continue;
+      // Up, left, right, down, where they exist.
+      const int nb[4] = {r > 0 ? i - n : -1, col > 0 ? i - 1 : -1, col + 1 < n ? i + 1 : -1, r + 1 < n ? i + n : -1};
+      for (const int j : nb) {
+        if (j < 0 || !open[static_cast<std::size_t>(j)]) continue;
         open[static_cast<std::size_t>(j)] = 0;
         queue.push_back(j);
       }
