@@ -183,11 +183,17 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
     };
     const int c0 = std::max(0, below(lo.x(), corner.x()) - 1), c1 = std::min(n - 1, below(hi.x(), corner.x()) + 1);
     const int r0 = std::max(0, below(lo.y(), corner.y()) - 1), r1 = std::min(n - 1, below(hi.y(), corner.y()) + 1);
-    for (int r = r0; r <= r1; ++r)
-      for (int col = c0; col <= c1; ++col) {
-        const std::size_t i = static_cast<std::size_t>(r) * n + col;
-        if (open[i] && poly.contains(g.cellCenter(top + r, left + col))) open[i] = 0;
-      }
+    // Along a row, contains() holds on an interval of columns: each edge's test A_i·p + b_i ≥ 0, as
+    // rounded, is monotone in p.x, and the cell centres' x grows with the column. So the open cells
+    // it covers are those from the first open covered one to the last, found from either end.
+    for (int r = r0; r <= r1; ++r) {
+      std::uint8_t* const row = &open[static_cast<std::size_t>(r) * n];
+      const auto covered = [&](int col) { return row[col] && poly.contains(g.cellCenter(top + r, left + col)); };
+      int first = c0, last = c1;
+      while (first <= c1 && !covered(first)) ++first;
+      while (last > first && !covered(last)) --last;
+      for (int col = first; col <= last; ++col) row[col] = 0;
+    }
     out.push_back(std::move(poly));
   }
   // Largest first (stable: equal areas keep the order they were grown in).
