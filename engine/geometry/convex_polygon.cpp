@@ -8,16 +8,24 @@
 
 namespace terrace {
 
+namespace {
+// The line of the edge from u to v: its inward (left) unit normal and offset, p inside ⇔ normal·p + offset ≥ 0.
+void edgeLine(const Eigen::Vector2d& u, const Eigen::Vector2d& v, Eigen::Vector2d& normal, double& offset) {
+  const Eigen::Vector2d d = v - u;
+  normal = Eigen::Vector2d(-d.y(), d.x()).normalized();
+  offset = -normal.dot(u);
+}
+}  // namespace
+
 ConvexPolygon ConvexPolygon::fromVertices(std::vector<Eigen::Vector2d> ccw) {
   ConvexPolygon p;
   const int m = static_cast<int>(ccw.size());
   p.A.resize(m, 2);
   p.b.resize(m);
   for (int i = 0; i < m; ++i) {
-    const Eigen::Vector2d d = ccw[static_cast<std::size_t>((i + 1) % m)] - ccw[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d inward = Eigen::Vector2d(-d.y(), d.x()).normalized();  // left of the edge
+    Eigen::Vector2d inward;
+    edgeLine(ccw[static_cast<std::size_t>(i)], ccw[static_cast<std::size_t>((i + 1) % m)], inward, p.b(i));
     p.A.row(i) = inward.transpose();
-    p.b(i) = -inward.dot(ccw[static_cast<std::size_t>(i)]);
   }
   p.vertices = std::move(ccw);
   return p;
@@ -93,8 +101,18 @@ bool obstacleIn(const std::vector<Eigen::Vector2d>& by_x, const Eigen::Vector2d&
   const auto first = std::lower_bound(by_x.begin(), by_x.end(), lo.x(), [](const Eigen::Vector2d& o, double x) { return o.x() < x; });
   const auto last = std::upper_bound(first, by_x.end(), hi.x(), [](double x, const Eigen::Vector2d& o) { return x < o.x(); });
   if (first == last) return false;
-  const ConvexPolygon triangle = ConvexPolygon::fromVertices({a, b, c});
-  return std::any_of(first, last, [&](const Eigen::Vector2d& o) { return o.y() >= lo.y() && o.y() <= hi.y() && triangle.contains(o); });
+  // ConvexPolygon::fromVertices({a, b, c}).contains(o), without the polygon's heap storage.
+  Eigen::Vector2d normal[3];
+  double offset[3];
+  edgeLine(a, b, normal[0], offset[0]);
+  edgeLine(b, c, normal[1], offset[1]);
+  edgeLine(c, a, normal[2], offset[2]);
+  const auto inside = [&](const Eigen::Vector2d& o) {
+    for (int i = 0; i < 3; ++i)
+      if (!(normal[i].x() * o.x() + normal[i].y() * o.y() + offset[i] >= 0.0)) return false;
+    return true;
+  };
+  return std::any_of(first, last, [&](const Eigen::Vector2d& o) { return o.y() >= lo.y() && o.y() <= hi.y() && inside(o); });
 }
 
 }  // namespace detail
