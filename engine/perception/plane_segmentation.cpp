@@ -126,24 +126,36 @@ std::vector<ConvexPolygon> footholdRegions(const RegionMask& k, const GridGeomet
   // or shape a polygon (a covered cell that is not free never matters).
   std::vector<std::uint8_t> open(static_cast<std::size_t>(n) * n);
   std::vector<int> candidates;  // cells with room for a seed, in scan order
+  std::vector<double> depth, near;  // per candidate: its room, capped at `ample`; its band of distance to the map centre
+  const double ample = c.foothold_inset + c.seed_room;
   for (int i = 0; i < n * n; ++i) {
     open[static_cast<std::size_t>(i)] = edge[static_cast<std::size_t>(i)] >= c.foothold_inset;
-    if (edge[static_cast<std::size_t>(i)] >= room) candidates.push_back(i);
+    if (edge[static_cast<std::size_t>(i)] >= room) {
+      candidates.push_back(i);
+      depth.push_back(std::min(static_cast<double>(edge[static_cast<std::size_t>(i)]), ample));
+      near.push_back(std::floor((g.cellCenter(top + i / n, left + i % n) - g.origin).norm() / c.seed_band));
+    }
   }
   std::vector<int> queue;
   while (static_cast<int>(out.size()) < c.max_polygons) {
-    // The member cell deepest inside the region among those no polygon covers
-    // (first in scan order on ties).
+    // The uncovered member cell deepest inside the region, depths capped at
+    // `ample`; on ties the one in the band nearest the map centre (the
+    // robot), the deepest in it, then first in scan order: a long tread has
+    // equally deep cells along all of it, and its few polygons belong where
+    // the robot will step, not at its scan-order end; in a band, the deepest
+    // seed starts the polygon largest (fewest sweeps).
     int best = -1;
-    double best_d = room;
-    for (const int i : candidates) {
-      const double d = edge[static_cast<std::size_t>(i)];
-      if (open[static_cast<std::size_t>(i)] && d >= best_d && !(best >= 0 && d == best_d)) {
-        best = i;
-        best_d = d;
-      }
+    const auto edgeOf = [&](std::size_t j) { return edge[static_cast<std::size_t>(candidates[j])]; };
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      if (!open[static_cast<std::size_t>(candidates[j])]) continue;
+      const std::size_t b = static_cast<std::size_t>(best);
+      if (best < 0 || depth[j] > depth[b] ||
+          (depth[j] == depth[b] && (near[j] < near[b] || (near[j] == near[b] && edgeOf(j) > edgeOf(b)))))
+        best = static_cast<int>(j);
     }
     if (best < 0) break;
+    const double best_d = edge[static_cast<std::size_t>(candidates[static_cast<std::size_t>(best)])];
+    best = candidates[static_cast<std::size_t>(best)];
     // Start elongated like the free, uncovered cells 4-connected to the seed
     // (principal axes, √ of the spread ratio).
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -417,7 +429,7 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
       layers.gradient_y.size() != cells || layers.roughness.size() != cells || map.height.size() != cells ||
       (!map.offset_x.empty() && (map.offset_x.size() != cells || map.offset_y.size() != cells)))
     throw std::invalid_argument("segmentPlanes: layers and map sizes disagree");
-  if (c.min_cells < 1 || c.max_polygons < 0 || !(c.foothold_inset >= 0.0) || !(c.min_polygon_area > 0.0) ||
+  if (c.min_cells < 1 || c.max_polygons < 0 || !(c.foothold_inset >= 0.0) || !(c.seed_room >= 0.0) || !(c.seed_band > 0.0) || !(c.min_polygon_area > 0.0) ||
       c.growing.vertices < 3 || !(c.growing.growth > 1.0) || !(c.growing.sample_step > 0.0) || !(c.max_plane_rms >= 0.0) ||
       !(c.max_normal_deviation_deg >= 0.0) || c.robust_max_cells < 1)
     throw std::invalid_argument("segmentPlanes: bad PlaneConfig");

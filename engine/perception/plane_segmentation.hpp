@@ -50,6 +50,11 @@ struct PlaneConfig {
   // Foothold regions: inset from the region's edge by the foot radius (0.03 m)
   // plus a margin, at most max_polygons per plane, none smaller than min_polygon_area.
   double foothold_inset = 0.04;       // [m]
+  // Seeds (see PlaneSegment::polygons): room beyond the inset past which
+  // cells count as equally deep, so that one near the robot seeds — the
+  // deepest in the nearest band of seed_band of distance from it.
+  double seed_room = 0.02;            // [m]
+  double seed_band = 0.5;             // [m]
   int max_polygons = 3;
   double min_polygon_area = 0.0025;   // [m²] (5 cm x 5 cm)
   RegionGrowing growing;
@@ -76,8 +81,10 @@ struct PlaneSegment {
   // interpolant of each member cell's distance to the nearest non-member cell
   // (cv::distanceTransform, exact Euclidean, between centres) minus half a
   // cell, ≥ the inset — with the region's holes as obstacle points. Repeatedly:
-  // the member cell deepest inside the region (largest distance, first in scan
-  // order) whose centre no earlier polygon covers seeds growConvexRegion with
+  // the member cell deepest inside the region (distance capped at the inset +
+  // seed_room; on ties the nearest band of seed_band from the map centre —
+  // the robot —, the deepest in it, then first in scan order) whose centre
+  // no earlier polygon covers seeds growConvexRegion with
   // half its free distance as the start radius, the start elongated along the
   // principal axes of the free, uncovered cells 4-connected to the seed
   // (aspect √(λ_min/λ_max));

@@ -166,7 +166,8 @@ TEST(PlaneSegmentation, TiltedPlaneAndSmallIslands) {
               100 * right.polygons[0].area() / inset_right);
   EXPECT_GT(left.polygons[0].area(), 0.8 * inset_left);
   EXPECT_GT(right.polygons[0].area(), 0.8 * inset_right);
-  EXPECT_GT(checkPieces(seg, 0), 0.9 * inset_left);
+  // (89 % here: the first seed is the roomy cell nearest the map centre, not the rectangle's centre.)
+  EXPECT_GT(checkPieces(seg, 0), 0.85 * inset_left);
   EXPECT_GT(checkPieces(seg, 2), 0.85 * inset_right);
   std::printf("[ planes ] synthetic: %zu planes, normal error left %.2e rad right %.2e rad\n", seg.planes.size(),
               std::acos(std::min(1.0, left.normal.dot(truth))), std::acos(std::min(1.0, right.normal.dot(truth))));
@@ -217,6 +218,30 @@ TEST(PlaneSegmentation, ConvexRegionsOfNonConvexRegions) {
   PlaneConfig one;
   one.max_polygons = 1;
   EXPECT_EQ(segmentPlanes(s.layers, s.map, one).planes[1].polygons.size(), 1u);
+}
+
+// A stair tread: a long strip (0.32 m deep, 4 m wide) that notches every 0.48 m cut into pieces no convex
+// polygon can cross, a cell deeper at one end (as a stale or noisy map makes a tread look). Past a few
+// centimetres of room every piece serves a foot as well, so the few polygons the plane gets must go where
+// the robot (the map centre) is: deepest first (seed_room unbounded) puts them all at the deeper end.
+TEST(PlaneSegmentation, ATreadsPolygonsGoWhereTheRobotIs) {
+  const int n = 100;
+  const auto tread = [](int r, int c) { return c >= 58 && c <= (r < 36 ? 66 : 65) && (r % 12 != 0 || c == 58); };
+  const Synthetic s = synthetic(n, {0.0, 0.0}, 0.15, 0.0, 0.0, [&](int r, int c) { return !tread(r, c); });
+  const Eigen::Vector2d beside = s.grid.cellCenter(50, 62);  // on the tread, nearest the robot
+  const auto covers = [&](const PlaneConfig& c) {
+    const PlaneSegmentation seg = segmentPlanes(s.layers, s.map, c);
+    EXPECT_EQ(seg.planes.size(), 1u);
+    bool in = false;
+    for (const ConvexPolygon& q : seg.planes.at(0).polygons) in = in || q.contains(beside);
+    checkPieces(seg, 0, c);
+    return in;
+  };
+  const PlaneConfig c;
+  EXPECT_TRUE(covers(c)) << "no polygon on the tread beside the robot";
+  PlaneConfig deepest = c;
+  deepest.seed_room = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(covers(deepest)) << "the test's tread no longer tells the seed orders apart";
 }
 
 // Projection onto a piece and the foothold rule: the plane under the point, else the nearest piece.
