@@ -321,10 +321,10 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "3019d4c7f7eedcd406a000105a91cb0b"
+    hash: "fba1a35ff85dc09c707fa6424a97ba9d"
     messages: 3668
-    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
-    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -340,8 +340,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -361,10 +361,10 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "931e55b51722332ddad6e8222a767281"
+    hash: "3225820479c00d8b6b950274b1f3d649"
     messages: 3668
-    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
-    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -380,8 +380,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -401,10 +401,10 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "82752cde276d50d513a1bf35a1bd9ccb"
+    hash: "3151c0a9ea8af0f1b2e3f91abef631e5"
     messages: 3668
-    reason: "issue 10: the perceive scenarios' cameras at 212 x 120 (ANYmal's D435 depth, downsampled; the golden covers the first second to stay in budget); foothold regions grown with 2 cm edge samples; plane normals and offsets from a robust (Cauchy, Ceres) refinement of the PCA fit"
-    commit: a389fff85702d05faeded7203e66102425e6c2c2-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -420,8 +420,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -440,10 +440,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "fb2d6b4afff75e1d4aaed3330c8c6a2e"
+    hash: "a479cde9bbd6485a98ba29e0978b7d6e"
     messages: 59180
-    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
-    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -480,10 +480,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "687f60a64b764cad288fac0d056a84fe"
+    hash: "36d034d17ad77afe1c94165adb84d2bd"
     messages: 44376
-    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
-    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -520,10 +520,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "472e46bcfd645ac93eec5f09bb1da33b"
+    hash: "64fd7ac7d6f821ea8a0ff1216ea1e49a"
     messages: 51778
-    reason: "perceptive body pitch from the full fore-aft slope (was half), descent footholds clear of the edge behind them, swing path weight 5000 (was 1000), course heading hold 0.3 rad"
-    commit: ad221d1cac4038ff7ecdb48b3b90319980da7afb-dirty
+    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
+    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
