@@ -66,8 +66,26 @@ double PerceivedTerrain::maxHeightAlong(const Eigen::Vector2d& a, const Eigen::V
   return top;
 }
 
+double PerceivedTerrain::shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const {
+  // In the plane of the heading: u forward, w up from the hip; the thigh
+  // turns by the knee angle a from the hip-foot line, away from the foot's side.
+  const double u = (foot - hip).head<2>().dot(c.heading), w = foot.z() - hip.z();
+  const double d = std::min(std::hypot(u, w), (c.thigh + c.shank) * (1.0 - 1e-3));
+  const double beta = std::atan2(-w, u);
+  const double a = std::acos((c.thigh * c.thigh + d * d - c.shank * c.shank) / (2.0 * c.thigh * d));
+  const Eigen::Vector3d knee =
+      hip + c.thigh * Eigen::Vector3d(std::cos(beta + a) * c.heading.x(), std::cos(beta + a) * c.heading.y(), -std::sin(beta + a));
+  double cost = 0;
+  for (const double lambda : c.points) {
+    const Eigen::Vector3d y = (1 - lambda) * knee + lambda * foot;
+    const double missing = c.clearance - (y.z() - groundHeight(y.head<2>()));
+    if (missing > 0) cost += c.w_shank * missing * missing;
+  }
+  return cost;
+}
+
 FootholdChoice PerceivedTerrain::chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip,
-                                                const FootholdSelection& s) const {
+                                                const FootholdSelection& s, const ShankCheck* shank) const {
   FootholdChoice best;
   best.cost = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < regions.size(); ++i) {
@@ -77,7 +95,11 @@ FootholdChoice PerceivedTerrain::chooseFoothold(const Eigen::Vector2d& target, c
     if (!(d2 < best.cost)) continue;  // the other terms are ≥ 0
     const Eigen::Vector3d p(q.x(), q.y(), r.heightAt(q));
     const double over = std::max(0.0, (p - hip).norm() - s.max_reach);
-    const double cost = d2 + s.w_reach * over * over + s.w_tilt * (1.0 - r.normal.z());
+    double cost = d2 + s.w_reach * over * over + s.w_tilt * (1.0 - r.normal.z());
+    if (shank) {
+      const Eigen::Vector3d foot(p.x(), p.y(), p.z() + shank->foot_radius);
+      if (foot.z() > shank->start_z + shank->min_rise) cost += shankCost(shank->hip, foot, *shank);
+    }
     if (cost < best.cost) best = {static_cast<int>(i), p, cost};
   }
   if (best.region < 0) best.cost = 0.0;

@@ -5,6 +5,7 @@
 // swing, foothold regions and the choice among them. The MPC's own view: it
 // never includes perception (the harness converts the snapshot).
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,29 @@ struct FootholdSelection {
   double max_reach = 0.55;  // [m] hip to foot beyond which the leg is over-extended
   double w_reach = 5.0;
   double w_tilt = 0.05;     // [m²] per unit of (1 − n_z): a 15° plane costs 0.0017 m², as (4 cm)² of distance
+};
+
+// The shank at touch-down, for the choice: the knees point backward, so a
+// foot put far ahead of a low hip has the knee level with it or below, and
+// the shank lies across the edge behind the foot (the 18.5 cm stairs). With
+// the hip where the previous plan has it at the touch-down, the knee is the
+// two-link solution in the vertical plane of the heading (knee behind the
+// hip-foot line); the shank's points at `points` of the way from the knee to
+// the foot must stand `clearance` above the ground, w_shank·(missing)² each
+// added to the region's cost. Only for a foothold above the swing's start
+// by more than min_rise: stepping down, the shank trails over the edge left
+// behind, and the descent rule (SqpSolver::clearOfEdgeBehind) moves the
+// foothold on past it after the choice.
+struct ShankCheck {
+  Eigen::Vector3d hip = Eigen::Vector3d::Zero();       // the HFE joint at the touch-down, world
+  Eigen::Vector2d heading = Eigen::Vector2d::UnitX();  // unit, world x-y
+  double thigh = 0.3, shank = 0.3;                     // [m] HFE → knee → foot point
+  double foot_radius = 0.03;                           // [m] the foot point is the sphere's centre
+  double clearance = 0.035;                            // [m] the shank's radius + 1 cm
+  double w_shank = 500.0;                              // [1/m²]: 2 cm missing at a point cost as 45 cm of distance
+  std::array<double, 3> points{0.5, 0.75, 0.9};
+  double start_z = 0.0;    // [m] the swing's start (foot sphere centre)
+  double min_rise = 0.04;  // [m]
 };
 
 struct FootholdChoice {
@@ -64,7 +88,10 @@ class PerceivedTerrain {
   double clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
   // Highest obstacle_height on the segment a → b (samples half a cell apart, both ends included).
   double maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
-  FootholdChoice chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip, const FootholdSelection& s) const;
+  // The ShankCheck cost of a foot sphere centre `foot` with the HFE joint at `hip`.
+  double shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const;
+  FootholdChoice chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip, const FootholdSelection& s,
+                                const ShankCheck* shank = nullptr) const;
 };
 
 }  // namespace terrace

@@ -234,6 +234,26 @@ Eigen::Vector2d SqpSolver::clearOfEdgeBehind(const Eigen::Vector3d& start, const
   return behind < need ? region.polygon.project(xy + (need - behind) * dir) : xy;
 }
 
+FootholdChoice SqpSolver::chooseFoothold(const Eigen::Vector2d& heuristic, double touch_down, double start_z, const StateVector& x0,
+                                         int leg) const {
+  const PerceptiveSettings& ps = s_.perceptive;
+  const Eigen::Vector3d over(heuristic.x(), heuristic.y(), x0(sx::p + 2));  // for the reach: hip height ≈ the COM's
+  if (traj_.x.empty()) return terrain_->chooseFoothold(heuristic, over, ps.selection);
+  // The HFE joint where the previous plan has the trunk at the touch-down.
+  const int k = std::clamp(static_cast<int>(std::lround((touch_down - traj_.t0) / s_.dt)), 0, static_cast<int>(traj_.x.size()) - 1);
+  const StateVector& x = traj_.x[static_cast<std::size_t>(k)];
+  const Eigen::Matrix3d R = rotationZyx(x.segment<3>(sx::theta));
+  const LegChain& chain = model_.legs[leg];
+  ShankCheck check = ps.shank_check;
+  check.hip = x.segment<3>(sx::p) + R * (chain.origin_translation[0] + chain.origin_translation[1] - model_.com);
+  check.heading = Eigen::Vector2d(std::cos(x(sx::theta)), std::sin(x(sx::theta)));
+  check.thigh = chain.origin_translation[2].norm();
+  check.shank = chain.foot.norm();
+  check.foot_radius = ps.foot_radius;
+  check.start_z = start_z;
+  return terrain_->chooseFoothold(heuristic, over, ps.selection, &check);
+}
+
 void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule) {
   const PerceptiveSettings& ps = s_.perceptive;
   const bool perceptive = terrain_ && w_ > 0.0;
@@ -277,8 +297,7 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
         if (current && mem.has_region) {
           region = &mem.region;
         } else {
-          const Eigen::Vector3d hip(heuristic.x(), heuristic.y(), x0(sx::p + 2));  // hip height ≈ the COM's
-          const FootholdChoice choice = terrain_->chooseFoothold(heuristic, hip, ps.selection);
+          const FootholdChoice choice = chooseFoothold(heuristic, w.touch_down, sw.start.z(), x0, leg);
           if (choice.region >= 0) {
             region = &terrain_->regions[static_cast<std::size_t>(choice.region)];
             if (current) {

@@ -51,6 +51,7 @@ struct PerceptiveSettings {
   // Footholds (seed §67.3): the chosen region's polygon as a relaxed barrier on
   // the foot's x-y at every node of the stance (OCS2: μ 0.1, δ 0.01 m).
   FootholdSelection selection;
+  ShankCheck shank_check;  // heading, link lengths and foot radius filled in per choice
   double foothold_mu = 0.1, foothold_delta = 0.01;
   // Swing (seed §67.6): apex max(higher end + swing.height, highest obstacle
   // on the step line + foot radius + swing_clearance), at most
@@ -186,6 +187,9 @@ class SqpSolver {
   // The references, contact modes, swings and footholds of every node (once per iteration).
   void planNodes(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
   void planSwings(double t0, const StateVector& x0, const MpcCommand& cmd, const ContactSchedule& schedule);
+  // The region for a touch-down at `touch_down` (gait time) of a swing from
+  // start_z: chooseFoothold with the hip and shank of the previous plan.
+  FootholdChoice chooseFoothold(const Eigen::Vector2d& heuristic, double touch_down, double start_z, const StateVector& x0, int leg) const;
   // A foothold in `region` moved forward along the step from `start` until the shank clears the edge it steps down from.
   Eigen::Vector2d clearOfEdgeBehind(const Eigen::Vector3d& start, const Eigen::Vector2d& xy, const FootholdRegion& region) const;
   // The heuristic foothold (Raibert + capture point) for a touch-down at t0 + tau.

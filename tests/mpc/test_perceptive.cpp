@@ -83,6 +83,32 @@ TEST(PerceivedTerrain, QueriesOnAStep) {
   EXPECT_THROW(PerceivedTerrain::fromMessage(bad), std::invalid_argument);
 }
 
+// The shank check of the foothold choice: a foot put 27 cm ahead of a hip only 30 cm above the upper
+// tread (knees pointing backward) has its knee below the foot and the shank 2 cm over the edge behind
+// it: the lower tread wins though the target is on the upper one; with the hip 42 cm above the tread the
+// knee stands higher, the shank clears the edge and the upper tread wins again.
+TEST(PerceivedTerrain, FootholdChoiceKeepsTheShankOffTheEdgeBehind) {
+  const double rise = 0.185;
+  const auto t = PerceivedTerrain::fromMessage(stepMap(0.5, rise));
+  const FootholdSelection sel;
+  ShankCheck check;  // heading +x, 0.3 m links, 3 cm foot, 3.5 cm clearance
+  const Eigen::Vector2d target(0.62, 0.0);
+  const Eigen::Vector3d low_hip(0.35, 0.0, rise + 0.30), high_hip(0.35, 0.0, rise + 0.42);
+  check.start_z = check.foot_radius;  // the swing starts on the lower tread
+  EXPECT_EQ(t->chooseFoothold(target, low_hip, sel).region, 1);
+  const Eigen::Vector3d on_upper(0.62, 0.0, rise + check.foot_radius);
+  EXPECT_GT(t->shankCost(low_hip, on_upper, check), 0.05);
+  check.hip = low_hip;
+  EXPECT_EQ(t->chooseFoothold(target, low_hip, sel, &check).region, 0);
+  EXPECT_EQ(t->shankCost(high_hip, on_upper, check), 0.0);
+  check.hip = high_hip;
+  EXPECT_EQ(t->chooseFoothold(target, high_hip, sel, &check).region, 1);
+  // Stepping down (a swing starting on the upper tread) is the descent rule's, not the check's.
+  check.hip = low_hip;
+  check.start_z = rise + 0.2;
+  EXPECT_EQ(t->chooseFoothold(target, low_hip, sel, &check).region, 1);
+}
+
 TEST(PerceptiveMpc, WeightZeroIsTheBlindProblemExactly) {
   const JointVector q0 = standingJoints(model(), 0.48);
   const ModelParams p = modelParams(model(), q0);
