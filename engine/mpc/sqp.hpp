@@ -51,7 +51,7 @@ struct PerceptiveSettings {
   // Footholds (seed §67.3): the chosen region's polygon as a relaxed barrier on
   // the foot's x-y at every node of the stance (OCS2: μ 0.1, δ 0.01 m).
   FootholdSelection selection;
-  ShankCheck shank_check;  // heading, link lengths and foot radius filled in per choice
+  ShankCheck shank_check;  // its weights; hip, heading, link lengths, foot radius and start filled in per choice
   double foothold_mu = 0.1, foothold_delta = 0.01;
   // Swing (seed §67.6): apex max(higher end + swing.height, highest obstacle
   // on the step line + foot radius + swing_clearance), at most
