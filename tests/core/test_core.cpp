@@ -92,6 +92,64 @@ TEST(Archive, TruncatedAndMismatchedSectionsAreReported) {
   EXPECT_THROW(r2.f64(), ArchiveError);
 }
 
+namespace {
+enum class Mode { kA, kB };
+struct Inner {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  std::vector<bool> flags;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.p, s.flags);
+  }
+};
+struct Outer {
+  bool on = false;
+  int count = 0;
+  std::uint64_t big = 0;
+  Mode mode = Mode::kA;
+  double x = 0;
+  std::string name;
+  std::array<Inner, 2> legs;
+  std::vector<Eigen::Matrix<double, 2, 1>> history;
+  Eigen::MatrixXd m;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("outer");
+    a(s.on, s.count, s.big, s.mode, s.x, s.name, s.legs, s.history, s.m, s.q);
+  }
+};
+}  // namespace
+
+TEST(Archive, OneFieldListSavesAndLoadsNestedState) {
+  Outer o;
+  o.on = true, o.count = -7, o.big = 1ull << 63, o.mode = Mode::kB, o.x = -0.0, o.name = "lf";
+  o.legs[1].p << 1, 2, 3;
+  o.legs[1].flags = {true, false, true};
+  o.history = {Eigen::Vector2d(4, 5), Eigen::Vector2d(6, std::nan(""))};
+  o.m = Eigen::MatrixXd::Constant(2, 3, 0.25);
+  o.q = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+  ArchiveWriter w;
+  w(o);
+  Outer l;
+  ArchiveReader r(w.bytes());
+  r(l);
+  EXPECT_TRUE(r.atEnd());
+  ArchiveWriter again;
+  again(l);
+  EXPECT_EQ(again.bytes(), w.bytes());  // bit for bit, NaN and -0 included
+  EXPECT_EQ(l.count, -7);
+  EXPECT_EQ(l.mode, Mode::kB);
+  EXPECT_EQ(l.legs[1].flags, o.legs[1].flags);
+  EXPECT_EQ(l.m.rows(), 2);
+  EXPECT_EQ(l.q.x(), 0.5);
+  // A corrupt length fails cleanly instead of allocating.
+  std::string bad = w.bytes();
+  ArchiveReader cut(std::string_view(bad).substr(0, bad.size() - 5));
+  Outer c;
+  EXPECT_THROW(cut(c), ArchiveError);
+}
+
 TEST(Bus, OutputBecomesVisibleAtStartPlusLatency) {
   Bus bus;
   Engine engine(bus);
