@@ -81,8 +81,6 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   const TopicId task_events = bus.find("/engine/task_events");
   if (!task_events) throw ReplayError(log.path() + ": the log has no /engine/task_events channel");
   Stack stack(model, scenario, topics);
-  std::set<std::string> stack_tasks;
-  for (const TaskSpec& t : stack.taskSpecs()) stack_tasks.insert(t.name);
   const std::vector<TopicId> outs = stack.outputs();
   const std::set<TopicId> outputs(outs.begin(), outs.end());
 
@@ -150,10 +148,8 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
     if (id == task_events) {
       TaskEvent ev;
       if (!ev.ParseFromString(m.data)) throw ReplayError(log.path() + ": undecodable task event at " + std::to_string(m.log_time));
-      if (!stack_tasks.count(ev.task())) continue;
       TaskContext ctx(bus, ev.start_ns(), ev.start_ns() + ev.latency_ns());
-      stack.run(ev.task(), ctx);
-      ++result.tasks_run;
+      if (stack.run(ev.task(), ctx)) ++result.tasks_run;
     }
   }
   const Time end = log.endTime();

@@ -91,8 +91,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
   }
   engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
                   [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
-  for (const TaskSpec& spec : stack_.taskSpecs())
-    engine_.addTask(spec, [this, name = spec.name](TaskContext& ctx) { stack_.run(name, ctx); });
+  for (const StackTask& task : stack_.tasks()) engine_.addTask(task.spec, task.step);
   engine_.addTask({"physics", physics_dt_}, [this](TaskContext& ctx) {
     // A malformed command (wrong array sizes) is not applied: the drives go limp.
     DriveCommand d;

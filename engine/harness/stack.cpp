@@ -1,6 +1,8 @@
 #include "engine/harness/stack.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/core/archive.hpp"
 
@@ -31,59 +33,45 @@ TaskSpec task(const char* name, const TaskTiming& t) {
   return s;
 }
 
-}  // namespace
-
-StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
-  const ControllerConfig& config = scenario.controller;
+// The one table of the stack's recorded topics, in channel order;
+// `topic(std::type_identity<T>{}, name)` declares or finds one.
+template <class TopicFn>
+StackTopics stackTopics(const Scenario& scenario, TopicFn topic) {
   StackTopics t;
-  t.command = bus.declare<BaseCommand>("/command/base");
-  t.imu = bus.declare<ImuReading>("/sensors/imu");
-  t.joint_state = bus.declare<JointState>("/sensors/joint_state");
-  t.foot_contact = bus.declare<FootContact>("/sensors/foot_contact");
-  t.joint_command = bus.declare<JointCommand>("/control/joint_command");
-  if (isMpc(config)) {
-    t.estimate = bus.declare<EstimatedState>("/estimation/state");
-    t.policy = bus.declare<MpcPolicy>("/mpc/policy");
-    t.mpc_status = bus.declare<MpcStatus>("/mpc/status");
-    t.wbc_status = bus.declare<WbcDiagnostics>("/control/wbc_status");
+  t.command = topic(std::type_identity<BaseCommand>{}, "/command/base");
+  t.imu = topic(std::type_identity<ImuReading>{}, "/sensors/imu");
+  t.joint_state = topic(std::type_identity<JointState>{}, "/sensors/joint_state");
+  t.foot_contact = topic(std::type_identity<FootContact>{}, "/sensors/foot_contact");
+  t.joint_command = topic(std::type_identity<JointCommand>{}, "/control/joint_command");
+  if (isMpc(scenario.controller)) {
+    t.estimate = topic(std::type_identity<EstimatedState>{}, "/estimation/state");
+    t.policy = topic(std::type_identity<MpcPolicy>{}, "/mpc/policy");
+    t.mpc_status = topic(std::type_identity<MpcStatus>{}, "/mpc/status");
+    t.wbc_status = topic(std::type_identity<WbcDiagnostics>{}, "/control/wbc_status");
   }
   if (scenario.perception.enabled) {
-    for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(bus.declare<foxglove::RawImage>(m.topic));
-    t.perception_map = bus.declare<foxglove::Grid>("/perception/map");
-    t.perception_planes = bus.declare<foxglove::SceneUpdate>("/perception/planes");
-    t.perception_output = bus.declare<PerceptionOutput>("/perception/snapshot");
+    for (const CameraMount& m : cameraMounts(scenario.perception))
+      t.depth.push_back(topic(std::type_identity<foxglove::RawImage>{}, m.topic));
+    t.perception_map = topic(std::type_identity<foxglove::Grid>{}, "/perception/map");
+    t.perception_planes = topic(std::type_identity<foxglove::SceneUpdate>{}, "/perception/planes");
+    t.perception_output = topic(std::type_identity<PerceptionOutput>{}, "/perception/snapshot");
   }
-  if (readsGroundTruth(scenario)) t.ground_truth = bus.declare<GroundTruth>("/sim/ground_truth");
+  if (readsGroundTruth(scenario)) t.ground_truth = topic(std::type_identity<GroundTruth>{}, "/sim/ground_truth");
   return t;
 }
 
+}  // namespace
+
+StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
+  return stackTopics(scenario, [&](auto type, const std::string& name) { return bus.declare<typename decltype(type)::type>(name); });
+}
+
 StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
-  const ControllerConfig& config = scenario.controller;
-  const auto need = [&](const char* name) {
+  return stackTopics(scenario, [&](auto, const std::string& name) {
     const TopicId id = bus.find(name);
-    if (!id || !bus.topic(id).type) throw std::runtime_error(std::string("no replayable channel ") + name);
+    if (!id || !bus.topic(id).type) throw std::runtime_error("no replayable channel " + name);
     return id;
-  };
-  StackTopics t;
-  t.command = need("/command/base");
-  t.imu = need("/sensors/imu");
-  t.joint_state = need("/sensors/joint_state");
-  t.foot_contact = need("/sensors/foot_contact");
-  t.joint_command = need("/control/joint_command");
-  if (isMpc(config)) {
-    t.estimate = need("/estimation/state");
-    t.policy = need("/mpc/policy");
-    t.mpc_status = need("/mpc/status");
-    t.wbc_status = need("/control/wbc_status");
-  }
-  if (scenario.perception.enabled) {
-    for (const CameraMount& m : cameraMounts(scenario.perception)) t.depth.push_back(need(m.topic.c_str()));
-    t.perception_map = need("/perception/map");
-    t.perception_planes = need("/perception/planes");
-    t.perception_output = need("/perception/snapshot");
-  }
-  if (readsGroundTruth(scenario)) t.ground_truth = need("/sim/ground_truth");
-  return t;
+  });
 }
 
 StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t) {
@@ -95,7 +83,7 @@ StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, Stack
 }
 
 Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopics& topics)
-    : model_(model), topics_(topics), config_(scenario.controller), timing_(scenario.timing), stand_(model, holdConfig(scenario.controller)) {
+    : model_(model), topics_(topics), config_(scenario.controller), stand_(model, holdConfig(scenario.controller)) {
   if (isMpc(config_)) {
     EstimatorConfig ec;
     ec.initial_x = scenario.initial.base_position[0];
@@ -116,47 +104,86 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     pt.terrain = topics_.terrain;
     perception_ = std::make_unique<PerceptionTask>(model, scenario.perception, pt);
   }
+
+  // The tasks, in execution order at a shared instant.
+  const Timing& tm = scenario.timing;
+  const StackTopics& t = topics_;
+  if (estimator_) {
+    std::vector<TopicId> reads = {t.imu, t.joint_state, t.foot_contact};
+    if (estimatesFromGroundTruth(config_)) reads = {t.ground_truth};
+    tasks_.push_back({task("estimator", tm.estimator), reads, {t.estimate}, {}, [this](TaskContext& c) { runEstimator(c); },
+                      [this](ArchiveWriter& a) { estimator_->save(a); }, [this](ArchiveReader& a) { estimator_->load(a); }});
+  }
+  if (perception_) {
+    std::vector<TopicId> reads = t.depth;
+    reads.push_back(isMpc(config_) ? t.estimate : t.ground_truth);
+    std::vector<TopicId> internal;
+    if (t.terrain) internal.push_back(t.terrain);
+    tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
+                      [this](TaskContext& c) { perception_->run(c); }, [this](ArchiveWriter& a) { perception_->save(a); },
+                      [this](ArchiveReader& a) { perception_->load(a); }});
+  }
+  if (planner_) {
+    std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact};
+    if (t.terrain) reads.push_back(t.terrain);
+    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { runMpc(c); },
+                      [this](ArchiveWriter& a) { planner_->save(a); }, [this](ArchiveReader& a) { planner_->load(a); }});
+  }
+  std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command};
+  if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate}), writes.push_back(t.wbc_status);
+  tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
+                    [this](ArchiveWriter& a) {
+                      sent_gains_.save(a);
+                      stand_.save(a);
+                      if (tracker_) tracker_->save(a);
+                    },
+                    [this](ArchiveReader& a) {
+                      sent_gains_.load(a);
+                      stand_.load(a);
+                      if (tracker_) tracker_->load(a);
+                    }});
 }
 
 Stack::~Stack() = default;
 
 std::vector<TaskSpec> Stack::taskSpecs() const {
   std::vector<TaskSpec> out;
-  if (estimator_) out.push_back(task("estimator", timing_.estimator));
-  if (perception_) out.push_back(task("perception", timing_.perception));
-  if (planner_) out.push_back(task("mpc", timing_.mpc));
-  out.push_back(task("controller", timing_.controller));
+  for (const StackTask& t : tasks_) out.push_back(t.spec);
   return out;
 }
 
-void Stack::run(const std::string& name, TaskContext& ctx) {
+bool Stack::run(const std::string& name, TaskContext& ctx) {
+  for (StackTask& t : tasks_)
+    if (t.spec.name == name) {
+      t.step(ctx);
+      return true;
+    }
+  return false;
+}
+
+void Stack::runEstimator(TaskContext& ctx) {
   Bus& bus = ctx.bus();
-  if (name == "controller") return runController(ctx);
-  if (name == "perception" && perception_) return perception_->run(ctx);
-  if (name == "estimator" && estimator_) {
-    if (estimatesFromGroundTruth(config_)) {
-      if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.ground_truth)) ctx.publish(topics_.estimate, estimateFromGroundTruth(model_, ctx.now(), *g));
-      return;
-    }
-    ctx.publish(topics_.estimate, estimator_->step(ctx.now(), bus.latest<ImuReading>(topics_.imu), bus.latest<JointState>(topics_.joint_state),
-                                                   bus.latest<FootContact>(topics_.foot_contact)));
+  if (estimatesFromGroundTruth(config_)) {
+    if (const GroundTruth* g = bus.latest<GroundTruth>(topics_.ground_truth)) ctx.publish(topics_.estimate, estimateFromGroundTruth(model_, ctx.now(), *g));
     return;
   }
-  if (name == "mpc" && planner_) {
-    const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
-    const JointState* js = bus.latest<JointState>(topics_.joint_state);
-    const BaseCommand* cmd = bus.latest<BaseCommand>(topics_.command);
-    const TerrainMap* terrain = topics_.terrain ? bus.latest<TerrainMap>(topics_.terrain) : nullptr;
-    MpcPolicy policy;
-    MpcStatus status;
-    const FootContact* contact = bus.latest<FootContact>(topics_.foot_contact);
-    if (est && js && planner_->plan(ctx.now(), *est, *js, contact, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
-      if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
-      ctx.publish(topics_.mpc_status, status);
-    }
-    return;
+  ctx.publish(topics_.estimate, estimator_->step(ctx.now(), bus.latest<ImuReading>(topics_.imu), bus.latest<JointState>(topics_.joint_state),
+                                                 bus.latest<FootContact>(topics_.foot_contact)));
+}
+
+void Stack::runMpc(TaskContext& ctx) {
+  Bus& bus = ctx.bus();
+  const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
+  const JointState* js = bus.latest<JointState>(topics_.joint_state);
+  const BaseCommand* cmd = bus.latest<BaseCommand>(topics_.command);
+  const TerrainMap* terrain = topics_.terrain ? bus.latest<TerrainMap>(topics_.terrain) : nullptr;
+  MpcPolicy policy;
+  MpcStatus status;
+  const FootContact* contact = bus.latest<FootContact>(topics_.foot_contact);
+  if (est && js && planner_->plan(ctx.now(), *est, *js, contact, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
+    if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
+    ctx.publish(topics_.mpc_status, status);
   }
-  throw std::logic_error("stack: no task named " + name);
 }
 
 void Stack::runController(TaskContext& ctx) {
@@ -181,37 +208,38 @@ void Stack::runController(TaskContext& ctx) {
 }
 
 std::vector<TopicId> Stack::inputs() const {
-  std::vector<TopicId> in = {topics_.command, topics_.imu, topics_.joint_state, topics_.foot_contact};
-  in.insert(in.end(), topics_.depth.begin(), topics_.depth.end());
-  if (topics_.ground_truth) in.push_back(topics_.ground_truth);
+  std::vector<TopicId> written, in;
+  for (const StackTask& t : tasks_) {
+    written.insert(written.end(), t.writes.begin(), t.writes.end());
+    written.insert(written.end(), t.internal_writes.begin(), t.internal_writes.end());
+  }
+  for (const StackTask& t : tasks_)
+    for (TopicId id : t.reads)
+      if (std::find(written.begin(), written.end(), id) == written.end() && std::find(in.begin(), in.end(), id) == in.end())
+        in.push_back(id);
   return in;
 }
 
 std::vector<TopicId> Stack::outputs() const {
-  std::vector<TopicId> out = {topics_.joint_command};
-  if (isMpc(config_)) out.insert(out.end(), {topics_.estimate, topics_.policy, topics_.mpc_status, topics_.wbc_status});
-  if (perception_) out.insert(out.end(), {topics_.perception_map, topics_.perception_planes, topics_.perception_output});
+  std::vector<TopicId> out;
+  for (const StackTask& t : tasks_) out.insert(out.end(), t.writes.begin(), t.writes.end());
   return out;
 }
 
 void Stack::save(ArchiveWriter& out) const {
   out.tag("stack");
-  sent_gains_.save(out);
-  stand_.save(out);
-  if (estimator_) estimator_->save(out);
-  if (planner_) planner_->save(out);
-  if (tracker_) tracker_->save(out);
-  if (perception_) perception_->save(out);
+  for (const StackTask& t : tasks_) {
+    out.tag(t.spec.name);
+    t.save(out);
+  }
 }
 
 void Stack::load(ArchiveReader& in) {
   in.tag("stack");
-  sent_gains_.load(in);
-  stand_.load(in);
-  if (estimator_) estimator_->load(in);
-  if (planner_) planner_->load(in);
-  if (tracker_) tracker_->load(in);
-  if (perception_) perception_->load(in);
+  for (const StackTask& t : tasks_) {
+    in.tag(t.spec.name);
+    t.load(in);
+  }
 }
 
 }  // namespace terrace

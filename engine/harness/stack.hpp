@@ -9,6 +9,7 @@
 // (400 Hz), seed §67.2's planning and execution layers.
 // With a scenario `perception` section: the perception task (20 Hz) on the
 // depth cameras' images (engine/harness/perception_task.hpp).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,10 +33,11 @@ struct StackTopics {
   TopicId terrain = 0;  // perception -> MPC, not recorded (declareStackInternalTopics)
 };
 
-// Declares the stack's topics on a bus, in the canonical order (perception's
-// last, so scenarios without it keep their channel ids).
+// The stack's recorded topics, declared (a run) or found (a replay, on a bus
+// rebuilt from the log) from one table in the canonical order: perception's
+// last, so scenarios without it keep their channel ids. find throws
+// std::runtime_error naming the missing channel.
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario);
-// Finds them on a bus rebuilt from a log; throws std::runtime_error naming the missing one.
 StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
 // Declares the stack's unrecorded topics (after every recorded one, so a log's
 // channel ids do not depend on them) — /perception/terrain, the MPC's terrain
@@ -44,34 +46,50 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
 // images with (kPoseHistoryDepth).
 StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t);
 
+// One task of the stack: its timing, the topics it reads and writes (recorded
+// ones and internal ones), its step, and the state it owns in a snapshot.
+// Wiring, replay's inputs and outputs and snapshots are derived from the list.
+struct StackTask {
+  TaskSpec spec;
+  std::vector<TopicId> reads, writes, internal_writes;
+  std::function<void(TaskContext&)> step;
+  std::function<void(ArchiveWriter&)> save;
+  std::function<void(ArchiveReader&)> load;
+};
+
 class Stack {
  public:
   Stack(const RobotModel& model, const Scenario& scenario, const StackTopics& topics);
   ~Stack();
 
-  // The stack's tasks, in execution order at a shared instant.
+  // In execution order at a shared instant.
+  const std::vector<StackTask>& tasks() const { return tasks_; }
   std::vector<TaskSpec> taskSpecs() const;
-  // Runs the named task (one of taskSpecs()).
-  void run(const std::string& task, TaskContext& ctx);
+  // Runs the named task (one of tasks()); false when the stack has none of that name.
+  bool run(const std::string& task, TaskContext& ctx);
 
+  // What the tasks read that no task of the stack writes (the world's messages).
   std::vector<TopicId> inputs() const;
+  // Every recorded topic a task writes.
   std::vector<TopicId> outputs() const;
 
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 
  private:
+  void runEstimator(TaskContext& ctx);
+  void runMpc(TaskContext& ctx);
   void runController(TaskContext& ctx);
   const RobotModel& model_;
   StackTopics topics_;
   ControllerConfig config_;
-  Timing timing_;
   DriveGains sent_gains_;  // the gains on the last joint command that carried them
   StandController stand_;  // the standing controller, and the mpc stack's start-up hold
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<MpcPlanner> planner_;
   std::unique_ptr<MotionTracker> tracker_;
   std::unique_ptr<PerceptionTask> perception_;
+  std::vector<StackTask> tasks_;
 };
 
 }  // namespace terrace
