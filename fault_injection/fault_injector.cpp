@@ -1,42 +1,432 @@
 #include "fault_injection/fault_injector.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
 #include "engine/core/archive.hpp"
+#include "engine/core/rng.hpp"
+#include "engine/msgs/foxglove/RawImage.pb.h"
+#include "fault_injection/fault_types.hpp"
 
 namespace terrace {
 
-FaultInjector::FaultInjector(std::vector<FaultSpec> plan) : plan_(std::move(plan)), active_(plan_.size(), false) {}
+DriveFaults::DriveFaults() {
+  torque_scale.fill(1.0);
+  torque_limit.fill(std::numeric_limits<double>::infinity());
+}
+
+// One fault of the plan. The injector keeps the window and the events; a type
+// overrides the hooks it acts through and, if it keeps state, saveState/loadState.
+class Fault {
+ public:
+  Fault(const FaultSpec& spec, std::size_t index, std::uint64_t seed)
+      : spec_(spec), index_(index), rng_(deriveSeed(seed, "fault/" + std::to_string(index) + "/" + spec.type)) {}
+  virtual ~Fault() = default;
+
+  const FaultSpec& spec() const { return spec_; }
+  FaultActivity activity() const { return {altered_count_, first_altered_}; }
+  bool activeAt(Time t) const { return t >= spec_.start && t < spec_.start + spec_.duration; }
+
+  // Hooks, called while active (observe() on every message, active or not).
+  virtual void world(FaultEffects&) {}
+  virtual void observe(const std::string&, const google::protobuf::Message&) {}
+  // False: not this fault's message. Else sets `keep` (false drops it).
+  virtual bool message(const std::string&, google::protobuf::Message&, Time /*now*/, Time& /*visible*/, bool& /*keep*/) { return false; }
+  virtual bool release(const std::string&, TaskRelease&) { return false; }
+  virtual bool drive(DriveFaults&) { return false; }
+
+  // An event for a start or end at t.
+  void track(Time t, std::vector<FaultEvent>& events) {
+    const bool on = activeAt(t);
+    if (on != active_) {
+      active_ = on;
+      events.push_back(event(on ? "start" : "end", t));
+    }
+  }
+  // A sample the fault changed: the first one is the fault's onset as the
+  // stack can see it (t_f of a detection requirement).
+  void altered(Time t) {
+    if (altered_count_++ == 0) first_altered_ = t;
+  }
+
+  void save(ArchiveWriter& out) const {
+    out.tag(spec_.type);
+    out(active_, altered_count_, first_altered_);
+    rng_.save(out);
+    saveState(out);
+  }
+  void load(ArchiveReader& in) {
+    in.tag(spec_.type);
+    in(active_, altered_count_, first_altered_);
+    rng_.load(in);
+    loadState(in);
+  }
+
+ protected:
+  virtual void saveState(ArchiveWriter&) const {}
+  virtual void loadState(ArchiveReader&) {}
+  Rng& rng() { return rng_; }
+
+ private:
+  FaultEvent event(const char* phase, Time t) const {
+    FaultEvent ev;
+    ev.set_index(static_cast<std::uint32_t>(index_));
+    ev.set_type(spec_.type);
+    ev.set_target(spec_.target);
+    ev.set_phase(phase);
+    ev.set_time_ns(t);
+    return ev;
+  }
+  FaultSpec spec_;
+  std::size_t index_;
+  Rng rng_;
+  bool active_ = false;
+  std::uint64_t altered_count_ = 0;
+  Time first_altered_ = -1;
+};
+
+namespace {
+
+// The joints a target names, in the robot model's order (legs LF, RF, LH, RH × HAA, HFE, KFE).
+std::vector<int> jointsOf(const std::string& target) {
+  static const char* legs[] = {"LF", "RF", "LH", "RH"};
+  static const char* joints[] = {"HAA", "HFE", "KFE"};
+  std::vector<int> out;
+  for (int l = 0; l < 4; ++l)
+    for (int j = 0; j < 3; ++j)
+      if (target == "all" || target == std::string(legs[l]) + "_" + joints[j]) out.push_back(3 * l + j);
+  return out;
+}
+
+std::vector<int> legsOf(const std::string& target) {
+  static const char* legs[] = {"LF", "RF", "LH", "RH"};
+  std::vector<int> out;
+  for (int l = 0; l < 4; ++l)
+    if (target == "all" || target == legs[l]) out.push_back(l);
+  return out;
+}
+
+constexpr const char* kImu = "/sensors/imu";
+constexpr const char* kJoints = "/sensors/joint_state";
+constexpr const char* kContacts = "/sensors/foot_contact";
+
+// A depth image of a camera the target names ("all" or its frame id).
+foxglove::RawImage* targetImage(const std::string& target, google::protobuf::Message& m) {
+  auto* img = dynamic_cast<foxglove::RawImage*>(&m);
+  return img && (target == "all" || target == "cameras" || img->frame_id() == target) ? img : nullptr;
+}
+
+// 16UC1 millimetres, 0 = invalid.
+void forEachPixel(foxglove::RawImage& img, const std::function<std::uint16_t(std::size_t, std::uint16_t)>& f) {
+  std::string& data = *img.mutable_data();
+  for (std::size_t i = 0; i + 1 < data.size(); i += 2) {
+    std::uint16_t v;
+    std::memcpy(&v, data.data() + i, 2);
+    const std::uint16_t w = f(i / 2, v);
+    std::memcpy(data.data() + i, &w, 2);
+  }
+}
+
+struct Push : Fault {
+  using Fault::Fault;
+  void world(FaultEffects& fx) override {
+    for (int k = 0; k < 3; ++k) fx.base_force[k] += spec().param("force", k);
+  }
+};
+
+struct CameraDropout : Fault {
+  using Fault::Fault;
+  bool message(const std::string&, google::protobuf::Message& m, Time, Time&, bool& keep) override {
+    if (!targetImage(spec().target, m)) return false;
+    keep = false;
+    return true;
+  }
+};
+
+struct DepthNoise : Fault {
+  using Fault::Fault;
+  bool message(const std::string&, google::protobuf::Message& m, Time, Time&, bool&) override {
+    foxglove::RawImage* img = targetImage(spec().target, m);
+    if (!img) return false;
+    const double k = spec().param("stddev_per_m2");
+    forEachPixel(*img, [&](std::size_t, std::uint16_t v) -> std::uint16_t {
+      if (v == 0) return 0;
+      const double z = v * 1e-3;
+      const double noise = rng().normal(0.0, k * z * z);
+      return static_cast<std::uint16_t>(std::clamp(std::lround((z + noise) * 1000.0), 1L, 65535L));
+    });
+    return true;
+  }
+};
+
+struct SunlightHoles : Fault {
+  using Fault::Fault;
+  bool message(const std::string&, google::protobuf::Message& m, Time, Time&, bool&) override {
+    foxglove::RawImage* img = targetImage(spec().target, m);
+    if (!img) return false;
+    const int W = static_cast<int>(img->width()), H = static_cast<int>(img->height());
+    const int n = static_cast<int>(spec().param("patches"));
+    const double r = spec().param("radius_px");
+    std::vector<std::array<double, 2>> centres;
+    for (int i = 0; i < n; ++i) {
+      const double cx = rng().uniform(0.0, W);
+      const double cy = rng().uniform(0.0, H);
+      centres.push_back({cx, cy});
+    }
+    forEachPixel(*img, [&](std::size_t i, std::uint16_t v) -> std::uint16_t {
+      const double x = static_cast<double>(i % static_cast<std::size_t>(W)) + 0.5, y = static_cast<double>(i / static_cast<std::size_t>(W)) + 0.5;
+      for (const auto& c : centres)
+        if ((x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) <= r * r) return 0;
+      return v;
+    });
+    return true;
+  }
+};
+
+// The newest frame of each camera before the onset, sent again with its stamp.
+struct StaleImage : Fault {
+  using Fault::Fault;
+  void observe(const std::string& topic, const google::protobuf::Message& m) override {
+    if (const auto* img = dynamic_cast<const foxglove::RawImage*>(&m)) held_[topic] = img->SerializeAsString();
+  }
+  bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
+    foxglove::RawImage* img = targetImage(spec().target, m);
+    if (!img) return false;
+    const auto it = held_.find(topic);
+    if (it == held_.end()) return false;  // no frame before the onset: nothing to repeat
+    img->ParseFromString(it->second);
+    return true;
+  }
+  void saveState(ArchiveWriter& out) const override {
+    out(std::vector<std::pair<std::string, std::string>>(held_.begin(), held_.end()));
+  }
+  void loadState(ArchiveReader& in) override {
+    std::vector<std::pair<std::string, std::string>> held;
+    in(held);
+    held_ = std::map<std::string, std::string>(held.begin(), held.end());
+  }
+  std::map<std::string, std::string> held_;
+};
+
+struct SensorDelay : Fault {
+  using Fault::Fault;
+  bool message(const std::string& topic, google::protobuf::Message& m, Time, Time& visible, bool&) override {
+    const std::string& t = spec().target;
+    const bool hit = (t == "imu" && topic == kImu) || (t == "encoders" && topic == kJoints) ||
+                     (t == "contacts" && topic == kContacts) || targetImage(t, m) != nullptr;
+    if (!hit) return false;
+    visible += fromSeconds(spec().param("delay_ms") * 1e-3);
+    return true;
+  }
+};
+
+// Bias, drift or noise on one IMU channel (base frame).
+struct ImuError : Fault {
+  enum Model { kBias, kDrift, kNoise };
+  ImuError(const FaultSpec& s, std::size_t i, std::uint64_t seed, Model model) : Fault(s, i, seed), model_(model) {}
+  bool message(const std::string& topic, google::protobuf::Message& m, Time now, Time&, bool&) override {
+    auto* imu = dynamic_cast<ImuReading*>(&m);
+    if (topic != kImu || !imu) return false;
+    auto* v = spec().target == "gyro" ? imu->mutable_angular_velocity() : imu->mutable_linear_acceleration();
+    for (int k = 0; k < v->size() && k < 3; ++k) {
+      double e = 0;
+      if (model_ == kBias) e = spec().param("bias", static_cast<std::size_t>(k));
+      if (model_ == kDrift) e = spec().param("rate", static_cast<std::size_t>(k)) * toSeconds(now - spec().start);
+      if (model_ == kNoise) e = rng().normal(0.0, spec().param("stddev"));
+      v->Set(k, static_cast<float>(v->Get(k) + e));
+    }
+    return true;
+  }
+  Model model_;
+};
+
+struct EncoderNoise : Fault {
+  using Fault::Fault;
+  bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
+    auto* js = dynamic_cast<JointState*>(&m);
+    if (topic != kJoints || !js) return false;
+    for (int j : jointsOf(spec().target))
+      if (j < js->position_size()) {
+        const double n = rng().normal(0.0, spec().param("stddev"));
+        js->set_position(j, static_cast<float>(js->position(j) + n));
+      }
+    return true;
+  }
+};
+
+struct EncoderStuck : Fault {
+  using Fault::Fault;
+  bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
+    auto* js = dynamic_cast<JointState*>(&m);
+    if (topic != kJoints || !js) return false;
+    const std::vector<int> joints = jointsOf(spec().target);
+    if (!held_) {
+      position_.clear();
+      for (int j : joints) position_.push_back(j < js->position_size() ? js->position(j) : 0.0f);
+      held_ = true;
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i)
+      if (joints[i] < js->position_size() && joints[i] < js->velocity_size()) {
+        js->set_position(joints[i], position_[i]);
+        js->set_velocity(joints[i], 0.0f);
+      }
+    return true;
+  }
+  void saveState(ArchiveWriter& out) const override { out(held_, position_); }
+  void loadState(ArchiveReader& in) override { in(held_, position_); }
+  bool held_ = false;
+  std::vector<float> position_;
+};
+
+struct ContactReading : Fault {
+  ContactReading(const FaultSpec& s, std::size_t i, std::uint64_t seed, bool reads) : Fault(s, i, seed), reads_(reads) {}
+  bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
+    auto* fc = dynamic_cast<FootContact*>(&m);
+    if (topic != kContacts || !fc) return false;
+    for (int l : legsOf(spec().target)) {
+      if (l < fc->contact_size()) fc->set_contact(l, reads_);
+      if (!reads_ && l < fc->normal_force_size()) fc->set_normal_force(l, 0.0f);
+    }
+    return true;
+  }
+  bool reads_;
+};
+
+// Timing of the target task(s): latency set, period and latency stretched, or the release skipped.
+struct TaskTimingFault : Fault {
+  enum Model { kLatency, kSkip, kLoad };
+  TaskTimingFault(const FaultSpec& s, std::size_t i, std::uint64_t seed, Model model) : Fault(s, i, seed), model_(model) {}
+  bool release(const std::string& task, TaskRelease& r) override {
+    if (spec().target != "all" && spec().target != task) return false;
+    if (model_ == kLatency) r.latency = fromSeconds(spec().param("latency_ms") * 1e-3);
+    if (model_ == kSkip) r.skip = true;
+    if (model_ == kLoad) {
+      const double k = spec().param("factor");
+      r.period = static_cast<Time>(std::llround(static_cast<double>(r.period) * k));
+      r.latency = static_cast<Time>(std::llround(static_cast<double>(r.latency) * k));
+    }
+    return true;
+  }
+  Model model_;
+};
+
+struct DriveFault : Fault {
+  enum Model { kLimit, kScale, kDead };
+  DriveFault(const FaultSpec& s, std::size_t i, std::uint64_t seed, Model model) : Fault(s, i, seed), model_(model) {}
+  bool drive(DriveFaults& d) override {
+    for (int j : jointsOf(spec().target)) {
+      if (model_ == kLimit) d.torque_limit[j] = std::min(d.torque_limit[j], spec().param("limit"));
+      if (model_ == kScale) d.torque_scale[j] *= spec().param("gain");
+      if (model_ == kDead) d.torque_scale[j] = 0.0;
+    }
+    return true;
+  }
+  Model model_;
+};
+
+using Maker = std::function<std::unique_ptr<Fault>(const FaultSpec&, std::size_t, std::uint64_t)>;
+
+template <class T, class... Args>
+Maker make(Args... args) {
+  return [=](const FaultSpec& s, std::size_t i, std::uint64_t seed) { return std::make_unique<T>(s, i, seed, args...); };
+}
+
+// Every type of fault_types.hpp's table, by name (a test checks both lists agree).
+const std::map<std::string, Maker>& makers() {
+  static const std::map<std::string, Maker> m = {
+      {"push", make<Push>()},
+      {"camera_dropout", make<CameraDropout>()},
+      {"depth_noise", make<DepthNoise>()},
+      {"sunlight_holes", make<SunlightHoles>()},
+      {"stale_image", make<StaleImage>()},
+      {"sensor_delay", make<SensorDelay>()},
+      {"imu_bias", make<ImuError>(ImuError::kBias)},
+      {"imu_drift", make<ImuError>(ImuError::kDrift)},
+      {"imu_noise", make<ImuError>(ImuError::kNoise)},
+      {"encoder_noise", make<EncoderNoise>()},
+      {"encoder_stuck", make<EncoderStuck>()},
+      {"contact_false", make<ContactReading>(true)},
+      {"contact_missing", make<ContactReading>(false)},
+      {"mpc_overrun", make<TaskTimingFault>(TaskTimingFault::kLatency)},
+      {"mpc_skip", make<TaskTimingFault>(TaskTimingFault::kSkip)},
+      {"perception_overrun", make<TaskTimingFault>(TaskTimingFault::kLatency)},
+      {"cpu_load", make<TaskTimingFault>(TaskTimingFault::kLoad)},
+      {"torque_limit", make<DriveFault>(DriveFault::kLimit)},
+      {"weak_joint", make<DriveFault>(DriveFault::kScale)},
+      {"dead_joint", make<DriveFault>(DriveFault::kDead)},
+  };
+  return m;
+}
+
+}  // namespace
+
+bool faultTypeImplemented(const std::string& type) { return makers().count(type) > 0; }
+
+FaultInjector::FaultInjector(const std::vector<FaultSpec>& plan, std::uint64_t seed) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const auto it = makers().find(plan[i].type);
+    if (it == makers().end()) throw std::invalid_argument("fault type " + plan[i].type + " has no implementation");
+    faults_.push_back(it->second(plan[i], i, seed));
+  }
+}
+
+FaultInjector::~FaultInjector() = default;
 
 FaultEffects FaultInjector::update(Time t, std::vector<FaultEvent>& events) {
   FaultEffects fx;
-  for (std::size_t i = 0; i < plan_.size(); ++i) {
-    const FaultSpec& f = plan_[i];
-    const bool on = t >= f.start && t < f.start + f.duration;
-    if (on != active_[i]) {
-      FaultEvent ev;
-      ev.set_index(static_cast<std::uint32_t>(i));
-      ev.set_type(f.type);
-      ev.set_target(f.target);
-      ev.set_phase(on ? "start" : "end");
-      ev.set_time_ns(t);
-      events.push_back(ev);
-      active_[i] = on;
+  for (auto& f : faults_) {
+    f->track(t, events);
+    if (f->activeAt(t)) {
+      const FaultEffects before = fx;
+      f->world(fx);
+      if (fx.base_force != before.base_force) f->altered(t);
     }
-    if (on && f.type == "push")
-      for (int k = 0; k < 3; ++k) fx.base_force[k] += f.force[k];
   }
   return fx;
 }
 
+bool FaultInjector::message(const std::string& topic, google::protobuf::Message& msg, Time now, Time& visible) {
+  bool keep = true;
+  for (auto& f : faults_) {
+    if (f->activeAt(now) && keep && f->message(topic, msg, now, visible, keep)) f->altered(now);
+    if (!f->activeAt(now)) f->observe(topic, msg);
+  }
+  return keep;
+}
+
+void FaultInjector::release(const std::string& task, Time t, TaskRelease& r) {
+  for (auto& f : faults_)
+    if (f->activeAt(t) && f->release(task, r)) f->altered(t);
+}
+
+DriveFaults FaultInjector::drive(Time t) {
+  DriveFaults d;
+  for (auto& f : faults_)
+    if (f->activeAt(t) && f->drive(d)) f->altered(t);
+  return d;
+}
+
+std::vector<FaultActivity> FaultInjector::activity() const {
+  std::vector<FaultActivity> out;
+  for (const auto& f : faults_) out.push_back(f->activity());
+  return out;
+}
+
 void FaultInjector::save(ArchiveWriter& out) const {
   out.tag("faults");
-  out.u64(active_.size());
-  for (bool a : active_) out.boolean(a);
+  out.u64(faults_.size());
+  for (const auto& f : faults_) f->save(out);
 }
 
 void FaultInjector::load(ArchiveReader& in) {
   in.tag("faults");
-  if (in.u64() != active_.size()) throw ArchiveError("snapshot: fault plan differs from the scenario's");
-  for (std::size_t i = 0; i < active_.size(); ++i) active_[i] = in.boolean();
+  if (in.u64() != faults_.size()) throw ArchiveError("snapshot: fault plan differs from the scenario's");
+  for (auto& f : faults_) f->load(in);
 }
 
 }  // namespace terrace

@@ -41,12 +41,17 @@ bool Engine::step(Time end) {
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     if (next_release_[i] != t) continue;
     const TaskSpec& spec = specs_[i];
-    const Time visible = t + spec.latency;
+    TaskRelease release{spec.period, spec.latency, false};
+    if (release_hook_ && spec.record_event) release_hook_(spec, t, release);
+    if (!(release.period > 0) || release.latency < 0) throw std::logic_error("engine: release hook gave task " + spec.name + " a bad period or latency");
+    next_release_[i] = t + release.period;
+    if (release.skip) continue;
+    const Time visible = t + release.latency;
     if (spec.record_event) {
       TaskEvent ev;
       ev.set_task(spec.name);
       ev.set_start_ns(t);
-      ev.set_latency_ns(spec.latency);
+      ev.set_latency_ns(release.latency);
       ev.set_sequence(sequence_[i]);
       bus_.publish(task_events_, ev, t, t);
     }
@@ -57,7 +62,6 @@ bool Engine::step(Time end) {
       ScopedTimer timer(profiler_, profile_ids_[i]);
       fns_[i](ctx);
     }
-    next_release_[i] = t + spec.period;
   }
   return true;
 }

@@ -41,6 +41,14 @@ class TaskContext {
   Time visible_;
 };
 
+// A task's release as the engine will run it; a release hook (timing faults)
+// may change it. The task event records the start and the latency.
+struct TaskRelease {
+  Time period = 0;    // to the next release
+  Time latency = 0;   // output visible at start + latency
+  bool skip = false;  // not run (no task event)
+};
+
 // Called at the start of every instant, before delivery (the recorder closes
 // hash-chain checkpoints here).
 class ClockObserver {
@@ -52,11 +60,14 @@ class ClockObserver {
 class Engine {
  public:
   using TaskFn = std::function<void(TaskContext&)>;
+  using ReleaseHook = std::function<void(const TaskSpec&, Time, TaskRelease&)>;
 
   explicit Engine(Bus& bus);
   int addTask(const TaskSpec& spec, TaskFn fn);
   void setObserver(ClockObserver* obs) { observer_ = obs; }
   void setProfiler(Profiler* p) { profiler_ = p; }
+  // Asked at every release of a task with record_event set (the stack's tasks).
+  void setReleaseHook(ReleaseHook hook) { release_hook_ = std::move(hook); }
 
   // Runs every instant t with now() <= t < end. Returns the time reached (= end).
   void runUntil(Time end);
@@ -82,6 +93,7 @@ class Engine {
   bool started_ = false;
   ClockObserver* observer_ = nullptr;
   Profiler* profiler_ = nullptr;
+  ReleaseHook release_hook_;
 };
 
 }  // namespace terrace

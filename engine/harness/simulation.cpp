@@ -35,7 +35,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
       fault_events_(bus_.declare<FaultEvent>("/faults/events")),
       world_(std::make_unique<World>(model, scenario)),
       sensors_(scenario.noise, scenario.seed),
-      faults_(scenario.faults),
+      faults_(scenario.faults, scenario.seed),
       stack_(model, scenario, stack_topics_ = declareStackInternalTopics(bus_, scenario, stack_topics_)),
       watched_links_(bodyLinks(model)),
       watched_touching_(watched_links_.size(), false),
@@ -74,9 +74,9 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                     JointState js;
                     FootContact fc;
                     sensors_.sample(*world_, ctx.now(), imu, js, fc);
-                    ctx.publish(stack_topics_.imu, imu);
-                    ctx.publish(stack_topics_.joint_state, js);
-                    ctx.publish(stack_topics_.foot_contact, fc);
+                    publishSensor(ctx, stack_topics_.imu, imu);
+                    publishSensor(ctx, stack_topics_.joint_state, js);
+                    publishSensor(ctx, stack_topics_.foot_contact, fc);
                   });
   if (cameras_) {
     engine_.addTask({"cameras", periodFromRate(tm.cameras.rate_hz), 0, fromSeconds(tm.cameras.latency_ms * 1e-3)},
@@ -86,12 +86,13 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                       T.translation() = b.position;
                       T.linear() = b.orientation.toRotationMatrix();
                       cameras_->render(T, ctx.now(), images_);
-                      for (std::size_t i = 0; i < images_.size(); ++i) ctx.publish(stack_topics_.depth[i], images_[i]);
+                      for (std::size_t i = 0; i < images_.size(); ++i) publishSensor(ctx, stack_topics_.depth[i], images_[i]);
                     });
   }
   engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
                   [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
   for (const StackTask& task : stack_.tasks()) engine_.addTask(task.spec, task.step);
+  engine_.setReleaseHook([this](const TaskSpec& spec, Time t, TaskRelease& r) { faults_.release(spec.name, t, r); });
   engine_.addTask({"physics", physics_dt_}, [this](TaskContext& ctx) {
     // A malformed command (wrong array sizes) is not applied: the drives go limp.
     DriveCommand d;
@@ -106,6 +107,8 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
         d.kd[i] = drive_gains_.kd[i];
       }
     }
+    const DriveFaults drive = faults_.drive(ctx.now());
+    for (int i = 0; i < kNumJoints; ++i) d.torque_scale[i] = drive.torque_scale[i], d.torque_limit[i] = drive.torque_limit[i];
     world_->step(d, Eigen::Vector3d(effects_.base_force[0], effects_.base_force[1], effects_.base_force[2]), physics_dt_);
     if (world_->trunkContact() && !monitor_.fell) {
       monitor_.fell = true;
@@ -118,6 +121,11 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     }
     criteria_.contacts(ctx.now(), watched_touching_, watched_points_);
   });
+}
+
+void Simulation::publishSensor(TaskContext& ctx, TopicId id, google::protobuf::Message& msg) {
+  Time visible = ctx.visibleAt();
+  if (faults_.message(bus_.topic(id).name, msg, ctx.now(), visible)) bus_.publish(id, msg, ctx.now(), visible);
 }
 
 void Simulation::sampleGroundTruth(TaskContext& ctx) {

@@ -52,6 +52,8 @@ class Simulation {
 
  private:
   void sampleGroundTruth(TaskContext& ctx);
+  // A world-side message through the fault injector's interposer to the bus.
+  void publishSensor(TaskContext& ctx, TopicId id, google::protobuf::Message& msg);
 
   const Scenario& scenario_;
   Bus bus_;

@@ -4,7 +4,9 @@
 
 #include "engine/core/rng.hpp"
 #include "engine/scenario/yaml_fields.hpp"
+#include "fault_injection/fault_types.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -94,6 +96,73 @@ CameraSpec parseCamera(const std::string& file, const YAML::Node& n, const std::
   c.dropout = f.number("dropout", c.dropout, 0, 1);
   f.finish();
   return c;
+}
+
+// The fault plan, checked against the fault types' table (targets that name
+// cameras need the perception section, parsed before).
+std::vector<FaultSpec> parseFaults(YamlFields& f, const PerceptionSpec& perception) {
+  const std::string& path = f.file();
+  const YAML::Node fs = f.node("faults");
+  if (!fs.IsSequence()) f.fail(fs, "faults", "expected a list");
+  std::vector<std::string> cameras;
+  if (perception.enabled)
+    for (const CameraSpec& c : perception.cameras) cameras.push_back(c.name);
+  std::vector<FaultSpec> out;
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    const std::string key = "faults[" + std::to_string(i) + "]";
+    YamlFields c(path, fs[i], key);
+    FaultSpec spec;
+    spec.line = lineOf(fs[i]);
+    spec.type = c.requiredText("type");
+    const FaultTypeSpec* type = findFaultType(spec.type);
+    if (!type) {
+      std::string known;
+      for (const FaultTypeSpec& t : faultTypes()) known += std::string(known.empty() ? "" : ", ") + t.type;
+      c.fail(c.node("type"), key + ".type", "unknown fault type '" + spec.type + "' (" + known + ")");
+    }
+    spec.target = c.text("target", type->default_target);
+    std::vector<std::string> targets;
+    switch (type->target) {
+      case FaultTarget::kBase: targets = {"base"}; break;
+      case FaultTarget::kCamera: targets = cameras, targets.push_back("all"); break;
+      case FaultTarget::kSensor: targets = cameras, targets.insert(targets.end(), {"imu", "encoders", "contacts", "cameras"}); break;
+      case FaultTarget::kImu: targets = {"gyro", "accel"}; break;
+      case FaultTarget::kJoint:
+        targets = {"all"};
+        for (const char* leg : {"LF", "RF", "LH", "RH"})  // the robot model's joint order
+          for (const char* j : {"HAA", "HFE", "KFE"}) targets.push_back(std::string(leg) + "_" + j);
+        break;
+      case FaultTarget::kLeg: targets = {"LF", "RF", "LH", "RH", "all"}; break;
+      case FaultTarget::kTask: targets = {"estimator", "perception", "mpc", "controller", "all"}; break;
+      case FaultTarget::kMpc: targets = {"mpc"}; break;
+      case FaultTarget::kPerception: targets = {"perception"}; break;
+    }
+    if (std::find(targets.begin(), targets.end(), spec.target) == targets.end()) {
+      std::string known;
+      for (const std::string& t : targets) known += (known.empty() ? "" : ", ") + t;
+      if (targets.size() == 1 && (type->target == FaultTarget::kCamera || type->target == FaultTarget::kSensor))
+        known += "; the scenario has no cameras";
+      c.fail(c.has("target") ? c.node("target") : fs[i], key + ".target", "fault " + spec.type + " cannot target '" + spec.target + "' (" + known + ")");
+    }
+    spec.start = fromSeconds(c.requiredNumber("start", 0.0, 3600.0));
+    spec.duration = fromSeconds(c.requiredNumber("duration", 0.0, 3600.0));
+    YamlFields p(path, c.has("parameters") ? c.node("parameters") : YAML::Node(YAML::NodeType::Map), key + ".parameters");
+    for (const FaultParamSpec& ps : type->params) {
+      std::vector<double> v(static_cast<std::size_t>(ps.size), ps.fallback);
+      if (ps.size == 1) {
+        v[0] = p.number(ps.name, ps.fallback, ps.lo, ps.hi);
+      } else {
+        const std::array<double, 3> d{ps.fallback, ps.fallback, ps.fallback};
+        const std::array<double, 3> got = p.vec<3>(ps.name, d, ps.lo, ps.hi);
+        v.assign(got.begin(), got.end());
+      }
+      spec.params.emplace_back(ps.name, std::move(v));
+    }
+    p.finish();
+    c.finish();
+    out.push_back(std::move(spec));
+  }
+  return out;
 }
 
 PerceptionSpec parsePerception(YamlFields& parent) {
@@ -337,30 +406,6 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     n.finish();
   }
 
-  if (f.has("faults")) {
-    const YAML::Node fs = f.node("faults");
-    if (!fs.IsSequence()) f.fail(fs, "faults", "expected a list");
-    for (std::size_t i = 0; i < fs.size(); ++i) {
-      const std::string key = "faults[" + std::to_string(i) + "]";
-      YamlFields c(path, fs[i], key);
-      FaultSpec spec;
-      spec.line = lineOf(fs[i]);
-      spec.type = c.requiredText("type");
-      if (spec.type != "push") c.fail(c.node("type"), key + ".type", "unknown fault type '" + spec.type + "' (push)");
-      spec.target = c.text("target", "base");
-      if (spec.target != "base") c.fail(c.node("target"), key + ".target", "push acts on 'base' only");
-      spec.start = fromSeconds(c.requiredNumber("start", 0.0, 3600.0));
-      spec.duration = fromSeconds(c.requiredNumber("duration", 0.0, 3600.0));
-      if (c.has("parameters")) {
-        YamlFields p(path, c.node("parameters"), key + ".parameters");
-        spec.force = p.vec<3>("force", spec.force, -10000, 10000);
-        p.finish();
-      }
-      c.finish();
-      s.faults.push_back(spec);
-    }
-  }
-
   if (f.has("limits")) {
     YamlFields l(path, f.node("limits"), "limits");
     s.limits.min_base_height = l.number("min_base_height", s.limits.min_base_height, 0.0, 2.0);
@@ -368,6 +413,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     l.finish();
   }
   if (f.has("perception")) s.perception = parsePerception(f);
+  if (f.has("faults")) s.faults = parseFaults(f, s.perception);
   const bool gt_state = s.controller.type == "mpc" && s.controller.state_source == "ground_truth";
   if (gt_state) s.ground_truth_rate_hz = s.timing.estimator.rate_hz;
   if (f.has("recording")) {

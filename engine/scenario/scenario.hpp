@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/core/time.hpp"
@@ -145,13 +147,21 @@ struct PerceptionSpec {
   bool use_in_mpc = true;
 };
 
+// One entry of the fault plan (`faults:`); the types, their targets and
+// parameters are fault_injection/fault_types.hpp's table.
 struct FaultSpec {
-  std::string type;    // push
-  std::string target;  // base
+  std::string type;
+  std::string target;
   Time start = 0;
   Time duration = 0;
-  std::array<double, 3> force{0, 0, 0};  // push: world-frame force [N]
-  int line = 0;        // where it was declared, for messages
+  // Every parameter of the type, in the table's order, defaults filled in.
+  std::vector<std::pair<std::string, std::vector<double>>> params;
+  int line = 0;  // where it was declared, for messages
+  double param(std::string_view name, std::size_t i = 0) const {
+    for (const auto& [n, v] : params)
+      if (n == name) return v.at(i);
+    throw std::out_of_range("fault " + type + ": no parameter " + std::string(name));
+  }
 };
 
 // A pass/fail criterion of the run, evaluated by the run itself

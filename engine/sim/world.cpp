@@ -237,8 +237,9 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
   const JointVector qd = jointVelocities();
   for (int i = 0; i < kNumJoints; ++i) {
     const RobotJoint& j = model_.actuated(i);
-    double tau = cmd.torque[i] + cmd.kp[i] * (cmd.position[i] - q[i]) + cmd.kd[i] * (cmd.velocity[i] - qd[i]);
-    tau = std::clamp(tau, -j.effort, j.effort);
+    double tau = cmd.torque_scale[i] * (cmd.torque[i] + cmd.kp[i] * (cmd.position[i] - q[i]) + cmd.kd[i] * (cmd.velocity[i] - qd[i]));
+    const double limit = std::min(j.effort, cmd.torque_limit[i]);
+    tau = std::clamp(tau, -limit, limit);
     applied_[i] = tau;
     dJointAddHingeTorque(hinges_[i], tau - j.damping * qd[i]);
   }

@@ -9,6 +9,7 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct DriveCommand {
   JointVector torque = JointVector::Zero();
   JointVector kp = JointVector::Zero();
   JointVector kd = JointVector::Zero();
+  // The drive's own state (actuator faults): torque × scale, clamped to ±min(effort, limit).
+  JointVector torque_scale = JointVector::Ones();
+  JointVector torque_limit = JointVector::Constant(std::numeric_limits<double>::infinity());
 };
 
 struct BaseState {

@@ -55,7 +55,7 @@ TEST(Scenario, ParsesWhatTheFileSays) {
   ASSERT_EQ(s.commands.size(), 2u);
   EXPECT_EQ(s.commands[1].t, kSecond);
   ASSERT_EQ(s.faults.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.faults[0].force[1], 100.0);
+  EXPECT_DOUBLE_EQ(s.faults[0].param("force", 1), 100.0);
   EXPECT_EQ(s.faults[0].duration, 200 * kMillisecond);
 }
 
@@ -244,7 +244,7 @@ TEST(Scenario, OverridesSetKeysAppendFaultsAndNameTheirOrigin) {
   EXPECT_EQ(s.controller.kp, 25.0);
   EXPECT_EQ(s.commands[1].vx, 0.3);
   ASSERT_EQ(s.faults.size(), 2u);
-  EXPECT_EQ(s.faults[1].force[0], 10.0);
+  EXPECT_EQ(s.faults[1].param("force", 0), 10.0);
   // The stored text is the overridden document: it parses to the same scenario without the overrides.
   const Scenario again = parseScenario("dir/s.yaml", s.text);
   EXPECT_EQ(again.controller.kp, 25.0);

@@ -69,7 +69,7 @@ TEST(World, FeetRestOnATiltedHeightfield) {
 
 TEST(World, PushFaultMovesTheRobotAndIsLogged) {
   Scenario s = scenarioWith("    - {type: plane, height: 0}\n", "[0, 0, 0.485]");
-  s.faults.push_back(FaultSpec{"push", "base", 500 * kMillisecond, 200 * kMillisecond, {0, 150, 0}});
+  s.faults.push_back(FaultSpec{"push", "base", 500 * kMillisecond, 200 * kMillisecond, {{"force", {0, 150, 0}}}});
   const RobotModel m = loadRobotModel(s.robot);
   Simulation sim(s, m);
   sim.runUntil(700 * kMillisecond);  // end of the push: the legs' compliance gives way sideways

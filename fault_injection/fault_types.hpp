@@ -1,0 +1,89 @@
+#pragma once
+// The fault types a scenario's `faults:` list may name — one entry per type:
+// what it acts on, its targets and its parameters (defaults and ranges). The
+// scenario parser validates a plan against this table (an unknown type,
+// target or parameter names file, line and key); FaultInjector implements
+// each entry (fault_injector.cpp, one class per type, found by name).
+// Header-only data: the parser needs no link to the injector.
+#include <string_view>
+#include <vector>
+
+namespace terrace {
+
+// What a fault's target names.
+enum class FaultTarget {
+  kBase,     // "base"
+  kCamera,   // a camera's name or "all"
+  kSensor,   // "imu", "encoders", "contacts", "cameras" or a camera's name
+  kImu,      // "gyro" or "accel"
+  kJoint,    // a joint's name (LF_HAA … RH_KFE) or "all"
+  kLeg,      // LF, RF, LH, RH or "all"
+  kTask,     // a stack task (estimator, perception, mpc, controller) or "all"
+  kMpc,      // "mpc"
+  kPerception,  // "perception"
+};
+
+struct FaultParamSpec {
+  const char* name;
+  int size;  // 1: a number; 3: a list of three
+  double fallback, lo, hi;
+  const char* unit;
+};
+
+struct FaultTypeSpec {
+  const char* type;
+  const char* kind;  // sensor | timing | actuator | environment (SOTIF trigger)
+  FaultTarget target;
+  const char* default_target;
+  std::vector<FaultParamSpec> params;
+  const char* doc;
+};
+
+inline const std::vector<FaultTypeSpec>& faultTypes() {
+  static const std::vector<FaultTypeSpec> types = {
+      {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world"}},
+       "a constant force on the trunk"},
+      {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)"},
+      {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²"}},
+       "extra depth noise, σ = k·z² (stereo), on every valid pixel"},
+      {"sunlight_holes", "sensor", FaultTarget::kCamera, "all",
+       {{"patches", 1, 6.0, 0.0, 1000.0, "per image"}, {"radius_px", 1, 8.0, 1.0, 200.0, "px"}},
+       "random round patches of invalid depth (saturated stereo)"},
+      {"stale_image", "sensor", FaultTarget::kCamera, "all", {},
+       "the frame before the fault repeated with its old stamp"},
+      {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms"}},
+       "messages delivered late (stamps honest)"},
+      {"imu_bias", "sensor", FaultTarget::kImu, "gyro", {{"bias", 3, 0.0, -100.0, 100.0, "rad/s or m/s², base"}},
+       "a constant bias"},
+      {"imu_drift", "sensor", FaultTarget::kImu, "gyro", {{"rate", 3, 0.0, -10.0, 10.0, "rad/s² or m/s³, base"}},
+       "a bias growing linearly from the onset"},
+      {"imu_noise", "sensor", FaultTarget::kImu, "gyro", {{"stddev", 1, 0.05, 0.0, 100.0, "rad/s or m/s²"}},
+       "extra white noise per sample"},
+      {"encoder_noise", "sensor", FaultTarget::kJoint, "all", {{"stddev", 1, 0.01, 0.0, 1.0, "rad"}},
+       "extra white noise on the joint position"},
+      {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset"},
+      {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact"},
+      {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact"},
+      {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
+       "the MPC's modelled latency (late policies)"},
+      {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped"},
+      {"perception_overrun", "timing", FaultTarget::kPerception, "perception",
+       {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)"},
+      {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×"}},
+       "the task's period and latency stretched by the factor"},
+      {"torque_limit", "actuator", FaultTarget::kJoint, "all", {{"limit", 1, 20.0, 0.0, 1e4, "N m"}},
+       "the drive's torque limit lowered"},
+      {"weak_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {{"gain", 1, 0.5, 0.0, 1.0, "×"}},
+       "the drive's torque scaled by the gain"},
+      {"dead_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {}, "the drive gives no torque"},
+  };
+  return types;
+}
+
+inline const FaultTypeSpec* findFaultType(std::string_view type) {
+  for (const FaultTypeSpec& t : faultTypes())
+    if (type == t.type) return &t;
+  return nullptr;
+}
+
+}  // namespace terrace
