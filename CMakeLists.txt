@@ -112,6 +112,7 @@ terrace_test(test_perception_run SOURCES tests/harness/test_perception_run.cpp L
 terrace_test(test_core SOURCES tests/core/test_core.cpp LIBS terrace_core)
 terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)
 terrace_test(test_world SOURCES tests/sim/test_world.cpp LIBS terrace_harness)
+terrace_test(test_faults SOURCES tests/faults/test_faults.cpp LIBS terrace_harness)
 terrace_test(test_cross_build SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
 add_dependencies(test_cross_build terrace)
 if(TARGET terrace_x87)

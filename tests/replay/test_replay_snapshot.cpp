@@ -110,6 +110,23 @@ TEST_F(Cli, ResumedPerceptionRunContinuesBitExactly) {
   expectResumeIsBitExact("perceive_step.yaml --duration 1.2", "0.6013");
 }
 
+TEST_F(Cli, ReplayReproducesAFaultedMpcRun) {
+  // The faults are in what was recorded: the sensors' messages as the stack got
+  // them, the task events with the MPC's late and skipped releases.
+  expectReplayReproduces(
+      "trot_in_place.yaml --duration 1 --fault '{type: mpc_overrun, start: 0.3, duration: 0.2, parameters: {latency_ms: 25}}' "
+      "'{type: imu_bias, start: 0.2, duration: 0.5, parameters: {bias: [0.02, 0, 0]}}' '{type: mpc_skip, start: 0.6, duration: 0.05}' "
+      "'{type: encoder_noise, start: 0.1, duration: 0.5}' '{type: cpu_load, target: all, start: 0.7, duration: 0.1, parameters: {factor: 1.5}}'");
+}
+
+TEST_F(Cli, ResumedRunInsideCameraFaultsContinuesBitExactly) {
+  // The snapshot carries each fault's random stream and the frame a stale-image fault repeats.
+  expectResumeIsBitExact(
+      "perceive_step.yaml --duration 1.0 --fault '{type: stale_image, target: front, start: 0.4, duration: 0.5}' "
+      "'{type: sunlight_holes, target: rear, start: 0.3, duration: 0.6}' '{type: sensor_delay, target: encoders, start: 0.5, duration: 0.3}'",
+      "0.6013");
+}
+
 TEST_F(Cli, PerceptionSummaryAndLayerExport) {
   const std::string log = tmp("perceive.mcap"), csv = tmp("elevation.csv"), png = tmp("sdf.png");
   const std::string summary = tmp("summary.json");
