@@ -102,8 +102,20 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
 
   ReplayResult result;
   Time now = std::numeric_limits<Time>::min();
-  const auto advance = [&](Time t) {
+  const auto& messages = log.messages();
+  std::vector<bool> injected(messages.size(), false);
+  // An input that was in flight (published before the instant it became
+  // visible) is put back in flight before the instant's delivery, so it is
+  // delivered among the replayed stack's outputs of the same visible time in
+  // the run's order (by publish time, the bus's tie-break).
+  const auto advance = [&](Time t, std::size_t from) {
     if (t <= now) return;
+    for (std::size_t j = from; j < messages.size() && messages[j].log_time == t; ++j) {
+      const LogMessage& x = messages[j];
+      if (x.channel == kHashChannelId || outputs.count(x.channel) || !(x.publish_time < x.log_time)) continue;
+      bus.deliverBytes(x.channel, x.data, x.publish_time, x.log_time);
+      injected[j] = true;
+    }
     now = t;
     bus.setNow(t);
     recorder.beginInstant(t);
@@ -113,9 +125,11 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
     result.divergence = std::move(d);
     return result;
   };
-  for (const LogMessage& m : log.messages()) {
-    if (m.channel == kHashChannelId) continue;
-    advance(m.log_time);
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    const LogMessage& m = messages[i];
+    if (m.channel == kHashChannelId || injected[i]) continue;
+    advance(m.log_time, i);
+    if (injected[i]) continue;  // put back in flight by this instant's advance
     const TopicId id = m.channel;
     if (outputs.count(id)) {
       if (sink.produced.empty()) {
@@ -148,7 +162,7 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
     if (id == task_events) {
       TaskEvent ev;
       if (!ev.ParseFromString(m.data)) throw ReplayError(log.path() + ": undecodable task event at " + std::to_string(m.log_time));
-      TaskContext ctx(bus, ev.start_ns(), ev.start_ns() + ev.latency_ns());
+      TaskContext ctx(bus, ev.start_ns(), ev.start_ns() + ev.latency_ns(), ev.forced_failure());
       if (stack.run(ev.task(), ctx)) ++result.tasks_run;
     }
   }

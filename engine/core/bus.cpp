@@ -59,7 +59,9 @@ void Bus::deliverBytes(TopicId id, const std::string& bytes, Time start, Time vi
   }
   Pending p{visible, next_order_++, id, start, bytes};
   auto it = std::upper_bound(pending_.begin(), pending_.end(), p, [](const Pending& a, const Pending& b) {
-    return a.visible != b.visible ? a.visible < b.visible : a.order < b.order;
+    // Same visible time: publish time, then publish order (the same in a run;
+    // replay puts recorded inputs back in flight late, by their publish time).
+    return a.visible != b.visible ? a.visible < b.visible : a.start != b.start ? a.start < b.start : a.order < b.order;
   });
   pending_.insert(it, std::move(p));
 }

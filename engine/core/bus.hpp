@@ -105,7 +105,7 @@ class Bus {
 
   std::vector<Topic> topics_;
   std::vector<Slot> slots_;
-  std::deque<Pending> pending_;  // sorted by (visible, order)
+  std::deque<Pending> pending_;  // sorted by (visible, start, order)
   std::uint64_t next_order_ = 0;
   Time now_ = 0;
   RecordSink* sink_ = nullptr;
