@@ -299,12 +299,13 @@ struct ContactReading : Fault {
 
 // Timing of the target task(s): latency set, period and latency stretched, or the release skipped.
 struct TaskTimingFault : Fault {
-  enum Model { kLatency, kSkip, kLoad };
+  enum Model { kLatency, kSkip, kFail, kLoad };
   TaskTimingFault(const FaultSpec& s, std::size_t i, std::uint64_t seed, Model model) : Fault(s, i, seed), model_(model) {}
   bool release(const std::string& task, TaskRelease& r) override {
     if (spec().target != "all" && spec().target != task) return false;
     if (model_ == kLatency) r.latency = fromSeconds(spec().param("latency_ms") * 1e-3);
     if (model_ == kSkip) r.skip = true;
+    if (model_ == kFail) r.fail = true;
     if (model_ == kLoad) {
       const double k = spec().param("factor");
       r.period = static_cast<Time>(std::llround(static_cast<double>(r.period) * k));
@@ -354,6 +355,7 @@ const std::map<std::string, Maker>& makers() {
       {"contact_missing", make<ContactReading>(false)},
       {"mpc_overrun", make<TaskTimingFault>(TaskTimingFault::kLatency)},
       {"mpc_skip", make<TaskTimingFault>(TaskTimingFault::kSkip)},
+      {"mpc_nonconvergence", make<TaskTimingFault>(TaskTimingFault::kFail)},
       {"perception_overrun", make<TaskTimingFault>(TaskTimingFault::kLatency)},
       {"cpu_load", make<TaskTimingFault>(TaskTimingFault::kLoad)},
       {"torque_limit", make<DriveFault>(DriveFault::kLimit)},

@@ -67,6 +67,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
        "the MPC's modelled latency (late policies)"},
       {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped"},
+      {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window reports non-convergence"},
       {"perception_overrun", "timing", FaultTarget::kPerception, "perception",
        {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)"},
       {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×"}},

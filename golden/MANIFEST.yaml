@@ -4,10 +4,10 @@ goldens:
   - scenario: scenarios/stand.yaml
     log: stand.mcap
     seed: 1
-    hash: "8598cf996ebdbd96c50df58a0ab4a605"
+    hash: "b29e83b255e168a8419bdefc07a63431"
     messages: 24601
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -23,8 +23,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -43,10 +43,10 @@ goldens:
   - scenario: scenarios/stand_slope15.yaml
     log: stand_slope15.mcap
     seed: 2
-    hash: "dbe839f5120ea387e733ed76892bb816"
+    hash: "a78c62ca847cd2c0a6521d7c9b4ca34c"
     messages: 21001
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -62,8 +62,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -82,10 +82,10 @@ goldens:
   - scenario: scenarios/drop_settle.yaml
     log: drop_settle.mcap
     seed: 3
-    hash: "3324d776a2a284a250c474bedb9c0eb0"
+    hash: "bf036de403d137f7dbc2954ec361ab92"
     messages: 8401
-    reason: "issue 8: small, portable goldens — IMU attitude noise drawn x, y, z in sequence (gcc and clang drew it in opposite orders); policy head of 4 nodes (45 ms, the MRT's reach); joint-command gains only when they change; depth images 16UC1 millimetres; the MPC goldens cover their scenario's first 5 s; velocity_steps shortened to 5 s and push_recovery's push moved to 3.0 s; the fingerprint records the Mesa loaded at run time and OpenCV's dispatch level; the log's result carries the closed-loop verdict"
-    commit: 1139949b29e6fbb340158b20605654a6bff62f83-dirty
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -101,8 +101,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -122,10 +122,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "d8083c9f61d4bf3fa228c16414a75c6a"
-    messages: 17963
-    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
-    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
+    hash: "1d3e2bd1f9e6da4e7b8a69cb69ba11e7"
+    messages: 20062
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -141,8 +141,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -162,10 +162,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "6e97af746ce188a45a09c63f2666f67f"
-    messages: 17964
-    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
-    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
+    hash: "b6cde02131226930397231b74db74b7a"
+    messages: 20063
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -181,8 +181,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -202,10 +202,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "8fd84a91b6d3a065afbefa4d7fa4676c"
-    messages: 17964
-    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
-    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
+    hash: "9c5b9e964476f7cbb8dd4ca28335a250"
+    messages: 20063
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -221,8 +221,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -241,10 +241,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "0ad0c3324d3429dd429c57f43a68e8ea"
-    messages: 17965
-    reason: "issue 10: integral action on the commanded twist (TrackingIntegral: heading-frame velocity and yaw-rate errors integrated, bounded, held on uneven terrain; /mpc/status.tracking_lead), the COM's reference velocity v + ω × r_com (the command is the trunk's twist)"
-    commit: 56af2e23228a6638dce60c0156e9eca4d2671e07-dirty
+    hash: "e0941f980f37b5c2d8de199ee6a4d1eb"
+    messages: 20064
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -260,8 +260,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -281,10 +281,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "41d1d5671be7877186c4a0eafce963bb"
-    messages: 17965
-    reason: "issue 10 (speed): the SQP evaluates each leg's points once per stage for every term and equality, models point costs in the points' coordinates and folds them once per leg, and projects the equalities leg by leg (the same problem, different rounding); the mode schedule is a ContactSchedule (touch-down as scheduled by default)"
-    commit: fae460e4daf238bf03ba47f9e4a9ad6430c4ca56-dirty
+    hash: "8c6532e0b8d004e35d40cb4ab876dbb0"
+    messages: 20064
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -300,8 +300,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -321,10 +321,10 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "fba1a35ff85dc09c707fa6424a97ba9d"
-    messages: 3668
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "d709dd84d0752d4e6866e7a43f034804"
+    messages: 4087
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -361,10 +361,10 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "3225820479c00d8b6b950274b1f3d649"
-    messages: 3668
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "8c0f103f30238cf4710de6f65d71a8ae"
+    messages: 4087
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -401,10 +401,10 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "3151c0a9ea8af0f1b2e3f91abef631e5"
-    messages: 3668
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "76ddeb0ce92f690311b477f7961eccb3"
+    messages: 4087
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -440,10 +440,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "a479cde9bbd6485a98ba29e0978b7d6e"
-    messages: 59180
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "fe843a11b613a08b56e412a3406761a2"
+    messages: 65899
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -480,10 +480,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "36d034d17ad77afe1c94165adb84d2bd"
-    messages: 44376
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "e66786b895031e14ec01dbf282833c73"
+    messages: 49415
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -520,10 +520,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "64fd7ac7d6f821ea8a0ff1216ea1e49a"
-    messages: 51778
-    reason: "issue 10: foothold polygons seeded near the robot (depth capped at 2 cm of room beyond the inset, then the nearest 0.5 m band around the robot, the deepest in it): a tread's polygons were all off to one side"
-    commit: 6518b82650f51afc067dac5e4fd7be6a25baab0f-dirty
+    hash: "897a3e76a273fa2e12ab302b85b21248"
+    messages: 57657
+    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
+    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"

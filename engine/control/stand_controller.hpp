@@ -35,6 +35,8 @@ class StandController {
                     const BaseCommand* command);
 
   const StandControllerState& state() const { return state_; }
+  // The next step blends again from the joints where they are (taking over from another controller).
+  void restart() { state_.started = false; }
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

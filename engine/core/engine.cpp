@@ -41,7 +41,7 @@ bool Engine::step(Time end) {
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     if (next_release_[i] != t) continue;
     const TaskSpec& spec = specs_[i];
-    TaskRelease release{spec.period, spec.latency, false};
+    TaskRelease release{spec.period, spec.latency, false, false};
     if (release_hook_ && spec.record_event) release_hook_(spec, t, release);
     if (!(release.period > 0) || release.latency < 0) throw std::logic_error("engine: release hook gave task " + spec.name + " a bad period or latency");
     next_release_[i] = t + release.period;
@@ -52,11 +52,12 @@ bool Engine::step(Time end) {
       ev.set_task(spec.name);
       ev.set_start_ns(t);
       ev.set_latency_ns(release.latency);
+      ev.set_forced_failure(release.fail);
       ev.set_sequence(sequence_[i]);
       bus_.publish(task_events_, ev, t, t);
     }
     ++sequence_[i];
-    TaskContext ctx(bus_, t, visible);
+    TaskContext ctx(bus_, t, visible, release.fail);
     if (profiler_ && profile_ids_[i] < 0) profile_ids_[i] = profiler_->id(spec.name);
     {
       ScopedTimer timer(profiler_, profile_ids_[i]);

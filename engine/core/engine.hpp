@@ -29,9 +29,12 @@ struct TaskSpec {
 
 class TaskContext {
  public:
-  TaskContext(Bus& bus, Time now, Time visible) : bus_(bus), now_(now), visible_(visible) {}
+  TaskContext(Bus& bus, Time now, Time visible, bool forced_failure = false)
+      : bus_(bus), now_(now), visible_(visible), forced_failure_(forced_failure) {}
   Time now() const { return now_; }
   Time visibleAt() const { return visible_; }
+  // A timing fault asks this release to fail (the MPC reports non-convergence).
+  bool forcedFailure() const { return forced_failure_; }
   Bus& bus() { return bus_; }
   void publish(TopicId id, const google::protobuf::Message& msg) { bus_.publish(id, msg, now_, visible_); }
 
@@ -39,6 +42,7 @@ class TaskContext {
   Bus& bus_;
   Time now_;
   Time visible_;
+  bool forced_failure_;
 };
 
 // A task's release as the engine will run it; a release hook (timing faults)
@@ -47,6 +51,7 @@ struct TaskRelease {
   Time period = 0;    // to the next release
   Time latency = 0;   // output visible at start + latency
   bool skip = false;  // not run (no task event)
+  bool fail = false;  // run, told to fail (TaskContext::forcedFailure)
 };
 
 // Called at the start of every instant, before delivery (the recorder closes

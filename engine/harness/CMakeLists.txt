@@ -1,3 +1,3 @@
 add_library(terrace_harness STATIC stack.cpp simulation.cpp perception_task.cpp criteria.cpp)
 target_include_directories(terrace_harness PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(terrace_harness PUBLIC terrace_control terrace_estimation terrace_sensors terrace_faults terrace_camera terrace_perception PkgConfig::XXHASH)
+target_link_libraries(terrace_harness PUBLIC terrace_control terrace_supervisor terrace_estimation terrace_sensors terrace_faults terrace_camera terrace_perception PkgConfig::XXHASH)

@@ -64,6 +64,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                       c.set_vx(p.vx);
                       c.set_vy(p.vy);
                       c.set_yaw_rate(p.yaw_rate);
+                      c.set_reset(p.reset);
                       ctx.publish(stack_topics_.command, c);
                       ++next_command_;
                     }

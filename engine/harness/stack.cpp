@@ -1,6 +1,7 @@
 #include "engine/harness/stack.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <type_traits>
 
@@ -57,6 +58,7 @@ StackTopics stackTopics(const Scenario& scenario, TopicFn topic) {
     t.perception_output = topic(std::type_identity<PerceptionOutput>{}, "/perception/snapshot");
   }
   if (readsGroundTruth(scenario)) t.ground_truth = topic(std::type_identity<GroundTruth>{}, "/sim/ground_truth");
+  if (isMpc(scenario.controller)) t.supervisor_state = topic(std::type_identity<SupervisorState>{}, "/supervisor/state");
   return t;
 }
 
@@ -75,6 +77,7 @@ StackTopics findStackTopics(const Bus& bus, const Scenario& scenario) {
 }
 
 StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, StackTopics t) {
+  if (isMpc(scenario.controller)) t.supervisor_command = bus.declare<SupervisorCommand>("/supervisor/command", false);
   if (scenario.perception.enabled && isMpc(scenario.controller)) {
     t.terrain = bus.declare<TerrainMap>("/perception/terrain", false);
     bus.keepHistory(t.estimate, kPoseHistoryDepth);
@@ -92,6 +95,16 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     const bool perceptive = scenario.perception.enabled && scenario.perception.use_in_mpc;
     planner_ = std::make_unique<MpcPlanner>(model, config_, perceptive ? 1.0 : 0.0);
     tracker_ = std::make_unique<MotionTracker>(model, config_, planner_->params());
+    SupervisorTopics st;
+    st.depth = topics_.depth;
+    st.perception = topics_.perception_output;
+    st.policy = topics_.policy;
+    st.status = topics_.mpc_status;
+    st.command = topics_.command;
+    st.state = topics_.supervisor_state;
+    st.decision = topics_.supervisor_command;
+    supervisor_ = std::make_unique<Supervisor>(scenario.supervisor, st, periodFromRate(scenario.timing.controller.rate_hz),
+                                               fromSeconds(MpcSettings{}.horizon));
   }
   if (scenario.perception.enabled) {
     PerceptionTopics pt;
@@ -123,24 +136,38 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
                       [this](TaskContext& c) { perception_->run(c); }, [this](ArchiveWriter& a) { perception_->save(a); },
                       [this](ArchiveReader& a) { perception_->load(a); }});
   }
+  if (supervisor_) {
+    std::vector<TopicId> reads = t.depth;
+    if (t.perception_output) reads.push_back(t.perception_output);
+    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command});
+    // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
+    TaskSpec spec = task("supervisor", tm.controller);
+    spec.latency = 0;
+    tasks_.push_back({spec, reads, {t.supervisor_state}, {t.supervisor_command}, [this](TaskContext& c) { supervisor_->step(c); },
+                      [this](ArchiveWriter& a) { supervisor_->save(a); }, [this](ArchiveReader& a) { supervisor_->load(a); }});
+  }
   if (planner_) {
-    std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact};
+    std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact, t.supervisor_command};
     if (t.terrain) reads.push_back(t.terrain);
     tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { runMpc(c); },
                       [this](ArchiveWriter& a) { planner_->save(a); }, [this](ArchiveReader& a) { planner_->load(a); }});
   }
   std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command};
-  if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate}), writes.push_back(t.wbc_status);
+  if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
   tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
                     [this](ArchiveWriter& a) {
                       sent_gains_.save(a);
                       stand_.save(a);
                       if (tracker_) tracker_->save(a);
+                      a(controller_);
                     },
                     [this](ArchiveReader& a) {
                       sent_gains_.load(a);
                       stand_.load(a);
                       if (tracker_) tracker_->load(a);
+                      a(controller_);
+                      held_.Clear();
+                      if (!held_.ParseFromString(controller_.held_policy)) throw ArchiveError("snapshot: bad held policy");
                     }});
 }
 
@@ -180,7 +207,21 @@ void Stack::runMpc(TaskContext& ctx) {
   MpcPolicy policy;
   MpcStatus status;
   const FootContact* contact = bus.latest<FootContact>(topics_.foot_contact);
-  if (est && js && planner_->plan(ctx.now(), *est, *js, contact, cmd ? *cmd : BaseCommand{}, terrain, policy, status)) {
+  // The supervisor's speed limit (on the planar speed, the yaw rate scaled with it) and perceptive weight.
+  BaseCommand asked = cmd ? *cmd : BaseCommand{};
+  double weight = 1.0;
+  if (const SupervisorCommand* sc = topics_.supervisor_command ? bus.latest<SupervisorCommand>(topics_.supervisor_command) : nullptr) {
+    const double v = std::hypot(asked.vx(), asked.vy());
+    if (sc->speed_limit() >= 0.0 && v > sc->speed_limit()) {
+      const double k = sc->speed_limit() / v;
+      asked.set_vx(asked.vx() * k);
+      asked.set_vy(asked.vy() * k);
+      asked.set_yaw_rate(asked.yaw_rate() * k);
+    }
+    weight = sc->perceptive_weight();
+  }
+  if (est && js && planner_->plan(ctx.now(), *est, *js, contact, asked, terrain, policy, status, weight)) {
+    if (ctx.forcedFailure()) status.set_converged(false);
     if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
     ctx.publish(topics_.mpc_status, status);
   }
@@ -190,9 +231,20 @@ void Stack::runController(TaskContext& ctx) {
   Bus& bus = ctx.bus();
   const JointState* js = bus.latest<JointState>(topics_.joint_state);
   if (tracker_) {
+    const SupervisorCommand* sc = bus.latest<SupervisorCommand>(topics_.supervisor_command);
     const MpcPolicy* policy = bus.latest<MpcPolicy>(topics_.policy);
     const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
-    if (policy && est && js) {
+    // The MRT keeps the last policy it took while the supervisor holds it.
+    if (policy && bus.deliveredCount(topics_.policy) > controller_.policies_seen && !(sc && sc->hold_policy())) {
+      controller_.policies_seen = bus.deliveredCount(topics_.policy);
+      held_ = *policy;
+      controller_.held_policy = serializeDeterministic(held_);
+    }
+    if (held_.nodes() > 0) policy = &held_;
+    const bool stand = sc && sc->stand();
+    if (stand && !controller_.standing) stand_.restart();  // blend from where the joints are
+    controller_.standing = stand;
+    if (policy && est && js && !stand) {
       WbcDiagnostics diag;
       JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, bus.latest<FootContact>(topics_.foot_contact), diag);
       omitUnchangedGains(cmd, sent_gains_);

@@ -20,6 +20,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/estimation/state_estimator.hpp"
 #include "engine/harness/perception_task.hpp"
+#include "engine/supervisor/supervisor.hpp"
 
 namespace terrace {
 
@@ -30,7 +31,9 @@ struct StackTopics {
   std::vector<TopicId> depth;                  // perception inputs, one per camera
   TopicId ground_truth = 0;                    // perception's pose without an estimator
   TopicId perception_map = 0, perception_planes = 0, perception_output = 0;  // perception outputs
+  TopicId supervisor_state = 0;  // the mpc stack's supervisor
   TopicId terrain = 0;  // perception -> MPC, not recorded (declareStackInternalTopics)
+  TopicId supervisor_command = 0;  // supervisor -> MPC, MRT, not recorded
 };
 
 // The stack's recorded topics, declared (a run) or found (a replay, on a bus
@@ -80,6 +83,17 @@ class Stack {
   void runEstimator(TaskContext& ctx);
   void runMpc(TaskContext& ctx);
   void runController(TaskContext& ctx);
+  // The controller task's own state: the policy the MRT holds while the
+  // supervisor says so, and whether the standing controller is in charge.
+  struct ControllerMemory {
+    std::string held_policy;  // serialized, the newest one taken while not holding
+    std::uint64_t policies_seen = 0;
+    bool standing = false;
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.held_policy, s.policies_seen, s.standing);
+    }
+  };
   const RobotModel& model_;
   StackTopics topics_;
   ControllerConfig config_;
@@ -89,6 +103,9 @@ class Stack {
   std::unique_ptr<MpcPlanner> planner_;
   std::unique_ptr<MotionTracker> tracker_;
   std::unique_ptr<PerceptionTask> perception_;
+  std::unique_ptr<Supervisor> supervisor_;
+  ControllerMemory controller_;
+  MpcPolicy held_;  // controller_.held_policy parsed
   std::vector<StackTask> tasks_;
 };
 

@@ -165,7 +165,9 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
 }
 
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
-                      const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status) {
+                      const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status,
+                      double perceptive_scale) {
+  const double weight = perceptive_weight_ * perceptive_scale;
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
     return false;
@@ -191,7 +193,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   heading_.apply(tg, x(sx::theta), c);
   integral_.apply(tg, c_yaw * vx_w + s_yaw * vy_w, -s_yaw * vx_w + c_yaw * vy_w, x(sx::w + 2),
                   view && !levelAround(*view, x, integral_.level_tolerance), c);
-  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, perceptive_weight_);
+  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, weight);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);
@@ -206,7 +208,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   status.set_rejected(st.rejected);
   status.set_head_violation(st.head_violation);
   status.set_terrain_stamp_ns(view ? view->stamp : -1);
-  status.set_perceptive_weight(view ? perceptive_weight_ : 0.0);
+  status.set_perceptive_weight(view ? weight : 0.0);
   status.set_early_touch_down(legMask([&](int leg) { return schedule_.early(leg); }));
   status.set_late_touch_down(legMask([&](int leg) { return schedule_.late(leg); }));
   if (integral_.forward != 0.0 || integral_.lateral != 0.0 || integral_.yaw != 0.0)

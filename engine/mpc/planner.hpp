@@ -83,8 +83,9 @@ class MpcPlanner {
   // so the MRT keeps the last good one. `terrain`: the newest complete
   // perception snapshot (null: none yet, or no perception).
   // `contact`: the newest foot contact reading (touch-down from measurement).
+  // perceptive_scale in [0, 1] (the supervisor's ramp) multiplies the perceptive weight.
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
-            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status);
+            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0);
   const ModelParams& params() const { return params_; }
 
   void save(ArchiveWriter& out) const;

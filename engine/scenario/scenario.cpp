@@ -333,6 +333,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
       p.vx = c.number("vx", p.vx, -10.0, 10.0);
       p.vy = c.number("vy", p.vy, -10.0, 10.0);
       p.yaw_rate = c.number("yaw_rate", p.yaw_rate, -10.0, 10.0);
+      p.reset = c.flag("reset", p.reset);
       c.finish();
       if (!s.commands.empty() && p.t <= s.commands.back().t)
         c.fail(cs[i], key + ".t", "command times must increase");
@@ -413,6 +414,25 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     l.finish();
   }
   if (f.has("perception")) s.perception = parsePerception(f);
+  if (f.has("supervisor")) {
+    YamlFields v(path, f.node("supervisor"), "supervisor");
+    SupervisorConfig& c = s.supervisor;
+    c.camera_timeout_s = v.number("camera_timeout_s", c.camera_timeout_s, 0.0, 3600.0);
+    c.map_timeout_s = v.number("map_timeout_s", c.map_timeout_s, 0.0, 3600.0);
+    c.perception_timeout_s = v.number("perception_timeout_s", c.perception_timeout_s, 0.0, 3600.0);
+    c.policy_timeout_s = v.number("policy_timeout_s", c.policy_timeout_s, 0.0, 3600.0);
+    c.nonconverged_limit = static_cast<int>(v.number("nonconverged_limit", c.nonconverged_limit, 1, 1000));
+    c.perception_lost_s = v.number("perception_lost_s", c.perception_lost_s, 0.0, 3600.0);
+    c.fallback_limit_s = v.number("fallback_limit_s", c.fallback_limit_s, 0.0, 3600.0);
+    c.recover_after_s = v.number("recover_after_s", c.recover_after_s, 0.0, 3600.0);
+    c.frozen_speed = v.number("frozen_speed", c.frozen_speed, 0.0, 10.0);
+    c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
+    c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
+    c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);
+    c.weight_ramp = v.number("weight_ramp", c.weight_ramp, 1e-3, 1000.0);
+    c.stand_after_s = v.number("stand_after_s", c.stand_after_s, 0.0, 3600.0);
+    v.finish();
+  }
   if (f.has("faults")) s.faults = parseFaults(f, s.perception);
   const bool gt_state = s.controller.type == "mpc" && s.controller.state_source == "ground_truth";
   if (gt_state) s.ground_truth_rate_hz = s.timing.estimator.rate_hz;

@@ -59,6 +59,24 @@ struct CommandPoint {
   Time t = 0;
   double base_height = 0.48;
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
+  bool reset = false;  // the operator's reset (leaves SAFE_STOP)
+};
+
+// The degradation state machine's thresholds (`supervisor:`; seed §67.9 and
+// DESIGN.md's table; engine/supervisor/supervisor.hpp has the rules).
+struct SupervisorConfig {
+  double camera_timeout_s = 0.5;       // no depth image from any camera → MAP_FROZEN
+  double map_timeout_s = 1.0;          // no update fused an image → BLIND
+  double perception_timeout_s = 0.15;  // no perception update (watchdog: period + latency + margin) → SDF_STALE
+  double policy_timeout_s = 0.025;     // newest policy older (2.5 MPC periods) → MPC_FALLBACK
+  int nonconverged_limit = 3;          // consecutive non-converged solves → MPC_FALLBACK
+  double perception_lost_s = 3.0;      // no depth image that long: all perception lost → SAFE_STOP
+  double fallback_limit_s = 1.0;       // MPC_FALLBACK that long: repeated failure → SAFE_STOP
+  double recover_after_s = 0.2;        // hysteresis: a milder state only after this long
+  double frozen_speed = 0.3, blind_speed = 0.3, fallback_speed = 0.2;  // [m/s] limits
+  double speed_ramp = 0.5;             // [m/s²]
+  double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
+  double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long
 };
 
 struct ControllerConfig {
@@ -93,15 +111,20 @@ struct TaskTiming {
   double latency_ms = 0.0;
 };
 
+// Default modelled latencies: the seed's latency budget table (§67.9), the
+// middle of ANYmal D's measured range per module — point cloud 5–8 ms,
+// elevation map 10–15 ms + steppability, segmentation, SDF 5–8 ms, MPC
+// 5–10 ms, WBC 1–2 ms: 36 ms from a depth image to a joint command, inside the
+// measured 30–45 ms and the 50 ms budget (checked as requirements).
 struct Timing {
   TaskTiming physics{2000.0, 0.0};
   TaskTiming sensors{400.0, 0.0};
-  TaskTiming controller{400.0, 0.5};
+  TaskTiming controller{400.0, 1.5};
   TaskTiming commands{100.0, 0.0};
   TaskTiming estimator{400.0, 0.0};
-  TaskTiming mpc{100.0, 4.0};
-  TaskTiming cameras{20.0, 0.0};      // depth rendering (sensor side)
-  TaskTiming perception{20.0, 25.0};  // map + analysis; seed budget 15 ms + 10 ms
+  TaskTiming mpc{100.0, 7.5};
+  TaskTiming cameras{20.0, 6.5};      // depth image → point cloud
+  TaskTiming perception{20.0, 19.0};  // elevation map 12.5 ms + analysis 6.5 ms
 };
 
 struct SensorNoise {
@@ -246,6 +269,7 @@ struct Scenario {
   std::vector<FaultSpec> faults;
   Limits limits;
   PerceptionSpec perception;
+  SupervisorConfig supervisor;
   double ground_truth_rate_hz = 100.0;
   std::vector<CriterionSpec> criteria;  // no_fall first, always
   std::vector<VariationSpec> variation_specs;

@@ -230,8 +230,8 @@ TEST(Faults, TimingFaultsChangeTheMpcReleasesInTheTaskEvents) {
     const Time t = ev.start_ns();
     starts.push_back(t);
     EXPECT_EQ(ev.latency_ns(), t >= 300 * kMillisecond && t < 400 * kMillisecond ? 30 * kMillisecond
-                               : t >= 700 * kMillisecond && t < 900 * kMillisecond ? 8 * kMillisecond
-                                                                                  : 4 * kMillisecond)
+                               : t >= 700 * kMillisecond && t < 900 * kMillisecond ? 15 * kMillisecond
+                                                                                  : 7500 * kMicrosecond)
         << t;
     EXPECT_FALSE(t >= 500 * kMillisecond && t < 600 * kMillisecond) << "skipped release ran at " << t;
   }

@@ -68,7 +68,7 @@ TEST(PerceptionRun, PublishesWholeUpdatesAtTwentyHertzAfterTheModelledLatency) {
   EXPECT_EQ(c.by_topic.at("/sensors/depth/front").size(), 20u);
   for (std::size_t i = 0; i < snaps.size(); ++i) {
     EXPECT_EQ(snaps[i].publish_time, static_cast<Time>(i) * 50 * kMillisecond);
-    EXPECT_EQ(snaps[i].log_time - snaps[i].publish_time, 25 * kMillisecond);
+    EXPECT_EQ(snaps[i].log_time - snaps[i].publish_time, 19 * kMillisecond);  // the seed budget table's 12.5 + 6.5 ms
   }
   // The planes for Foxglove: every update replaces the scene, one entity per
   // plane with its boundary and each convex region as a loop.

@@ -144,9 +144,9 @@ TEST_F(Cli, PerceptionSummaryAndLayerExport) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_NE(line.find("# layer=elevation channel=/perception/map log_time_ns=225000000 rows=100 cols=100 cell_x=0.04"),
+  EXPECT_NE(line.find("# layer=elevation channel=/perception/map log_time_ns=219000000 rows=100 cols=100 cell_x=0.04"),
             std::string::npos)
-      << line;  // the grid of update 4 (200 ms), visible at 225 ms
+      << line;  // the grid of update 4 (200 ms), visible at 219 ms
   int rows = 0, finite = 0;
   while (std::getline(in, line)) {
     ++rows;
@@ -269,7 +269,7 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
   const Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap --mode exact");
   EXPECT_EQ(v.code, 1) << v.out;
   // The controller's first command becomes visible at 0.5 ms (its modelled latency).
-  EXPECT_NE(v.out.find("first divergence at t=500000 ns"), std::string::npos) << v.out;
+  EXPECT_NE(v.out.find("first divergence at t=1500000 ns"), std::string::npos) << v.out;
   EXPECT_NE(v.out.find("channel /control/joint_command, field kp[0]"), std::string::npos) << v.out;
 }
 

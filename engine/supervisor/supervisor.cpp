@@ -1,0 +1,179 @@
+#include "engine/supervisor/supervisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/core/archive.hpp"
+#include "engine/msgs/foxglove/RawImage.pb.h"
+
+namespace terrace {
+
+const char* degradedName(Degraded s) {
+  switch (s) {
+    case Degraded::kNominal: return "NOMINAL";
+    case Degraded::kSdfStale: return "SDF_STALE";
+    case Degraded::kMapFrozen: return "MAP_FROZEN";
+    case Degraded::kBlind: return "BLIND";
+    case Degraded::kMpcFallback: return "MPC_FALLBACK";
+    case Degraded::kSafeStop: return "SAFE_STOP";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr Time kReportEvery = 50 * kMillisecond;
+
+struct Condition {
+  const char* name;
+  Degraded state;
+  Time onset;
+};
+
+double ageOf(Time now, Time newest) { return toSeconds(now - std::max<Time>(newest, 0)); }
+
+// v moved toward target by at most step.
+double toward(double v, double target, double step) { return v < target ? std::min(target, v + step) : std::max(target, v - step); }
+
+}  // namespace
+
+Supervisor::Supervisor(const SupervisorConfig& config, const SupervisorTopics& topics, Time period, Time mpc_horizon)
+    : c_(config), t_(topics), period_(period), horizon_(mpc_horizon) {}
+
+void Supervisor::step(TaskContext& ctx) {
+  const Bus& bus = ctx.bus();
+  const Time now = ctx.now();
+  const double dt = toSeconds(period_);
+
+  // What the messages show.
+  for (TopicId id : t_.depth)
+    if (const auto* img = bus.latest<foxglove::RawImage>(id))
+      m_.newest_image = std::max<Time>(m_.newest_image, img->timestamp().seconds() * kSecond + img->timestamp().nanos());
+  if (t_.perception)
+    if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
+      m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
+      if (p->images_used() > 0) m_.newest_fused = std::max<Time>(m_.newest_fused, p->stamp_ns());
+    }
+  if (t_.status && bus.deliveredCount(t_.status) > m_.statuses_seen) {
+    m_.statuses_seen = bus.deliveredCount(t_.status);
+    if (bus.latest<MpcStatus>(t_.status)->converged()) {
+      m_.streak = 0;
+    } else {
+      if (m_.streak == 0) m_.first_nonconverged = now;
+      ++m_.streak;
+    }
+  }
+  bool reset = false;
+  const BaseCommand* cmd = t_.command ? bus.latest<BaseCommand>(t_.command) : nullptr;
+  if (cmd && bus.deliveredCount(t_.command) > m_.commands_seen) {
+    m_.commands_seen = bus.deliveredCount(t_.command);
+    reset = cmd->reset();
+  }
+  const MpcPolicy* policy = t_.policy ? bus.latest<MpcPolicy>(t_.policy) : nullptr;
+  const Time policy_t0 = policy ? static_cast<Time>(std::llround(policy->t0() * 1e9)) : -1;
+
+  const bool cameras = !t_.depth.empty();
+  const double camera_age = cameras ? ageOf(now, m_.newest_image) : 0.0;
+  const double map_age = t_.perception ? ageOf(now, m_.newest_fused) : 0.0;
+  const double perception_age = t_.perception ? ageOf(now, m_.newest_update) : 0.0;
+  const double policy_age = policy ? toSeconds(now - policy_t0) : 0.0;
+
+  std::vector<Condition> active;
+  if (cameras && camera_age > c_.camera_timeout_s) active.push_back({"camera_lost", Degraded::kMapFrozen, m_.newest_image});
+  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({"map_stale", Degraded::kBlind, m_.newest_fused});
+  if (t_.perception && perception_age > c_.perception_timeout_s)
+    active.push_back({"perception_late", Degraded::kSdfStale, m_.newest_update});
+  if (policy && policy_age > c_.policy_timeout_s) active.push_back({"policy_late", Degraded::kMpcFallback, policy_t0});
+  const bool nonconverged = m_.streak >= static_cast<std::uint32_t>(c_.nonconverged_limit);
+  if (nonconverged) active.push_back({"mpc_nonconverged", Degraded::kMpcFallback, m_.first_nonconverged});
+  const bool mpc_trouble = nonconverged || (policy && policy_age > c_.policy_timeout_s);
+  if (!mpc_trouble) m_.fallback_since = -1;
+  else if (m_.fallback_since < 0) m_.fallback_since = now;
+  if (cameras && camera_age > c_.perception_lost_s) active.push_back({"perception_lost", Degraded::kSafeStop, m_.newest_image});
+  if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
+    active.push_back({"mpc_failing", Degraded::kSafeStop, m_.fallback_since});
+
+  Condition wanted{"recovered", Degraded::kNominal, -1};
+  for (const Condition& c : active)
+    if (c.state > wanted.state) wanted = c;
+
+  bool transition = false;
+  const auto enter = [&](const Condition& c) {
+    m_.previous = m_.state;
+    m_.state = c.state;
+    m_.trigger = c.name;
+    m_.since = now;
+    m_.onset = c.onset;
+    m_.milder_since = -1;
+    m_.stopped_since = -1;
+    transition = true;
+  };
+  if (m_.state == Degraded::kSafeStop) {
+    if (reset && wanted.state != Degraded::kSafeStop) enter(Condition{"reset", wanted.state, -1});
+  } else if (wanted.state > m_.state) {
+    enter(wanted);
+  } else if (wanted.state < m_.state) {
+    if (m_.milder_since < 0) m_.milder_since = now;
+    if (toSeconds(now - m_.milder_since) >= c_.recover_after_s) enter(wanted);
+  } else {
+    m_.milder_since = -1;
+  }
+
+  // Effects: the strictest limit of the active conditions, ramped.
+  const bool safe_stop = m_.state == Degraded::kSafeStop;
+  double limit = std::numeric_limits<double>::infinity();
+  bool blind = safe_stop;
+  for (const Condition& c : active) {
+    const std::string n = c.name;
+    if (n == "camera_lost") limit = std::min(limit, c_.frozen_speed);
+    if (n == "map_stale") limit = std::min(limit, c_.blind_speed), blind = true;
+    if (n == "policy_late" || n == "mpc_nonconverged") limit = std::min(limit, c_.fallback_speed);
+    if (n == "perception_lost") blind = true;
+  }
+  if (safe_stop) limit = 0.0;
+  const double commanded = cmd ? std::hypot(cmd->vx(), cmd->vy()) : 0.0;
+  if (std::isfinite(limit)) {
+    // A limit starts from what is asked, then ramps down to its value.
+    if (m_.speed_limit < 0) m_.speed_limit = std::max(commanded, limit);
+    m_.speed_limit = toward(m_.speed_limit, limit, c_.speed_ramp * dt);
+  } else if (m_.speed_limit >= 0) {
+    m_.speed_limit += c_.speed_ramp * dt;
+    if (m_.speed_limit >= commanded) m_.speed_limit = -1.0;  // released once above the command
+  }
+  m_.weight = toward(m_.weight, blind ? 0.0 : 1.0, c_.weight_ramp * dt);
+  if (safe_stop && m_.speed_limit == 0.0 && m_.stopped_since < 0) m_.stopped_since = now;
+  const bool expired = policy && now - policy_t0 > horizon_;
+  const bool stand = expired || (safe_stop && m_.stopped_since >= 0 && toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
+
+  SupervisorCommand decision;
+  decision.set_speed_limit(m_.speed_limit);
+  decision.set_perceptive_weight(m_.weight);
+  decision.set_hold_policy(nonconverged);
+  decision.set_stand(stand);
+  ctx.publish(t_.decision, decision);
+
+  if (!transition && m_.last_report >= 0 && now - m_.last_report < kReportEvery) return;
+  m_.last_report = now;
+  SupervisorState s;
+  s.set_stamp_ns(now);
+  s.set_state(degradedName(m_.state));
+  s.set_previous(degradedName(m_.previous));
+  s.set_trigger(m_.trigger);
+  s.set_since_ns(m_.since);
+  s.set_onset_ns(m_.onset);
+  s.set_detection_latency_ns(m_.onset >= 0 ? m_.since - m_.onset : -1);
+  s.set_speed_limit(m_.speed_limit);
+  s.set_perceptive_weight(m_.weight);
+  s.set_hold_policy(nonconverged);
+  s.set_stand(stand);
+  for (const Condition& c : active) s.add_conditions(c.name);
+  s.set_camera_age_s(camera_age);
+  s.set_map_age_s(map_age);
+  s.set_perception_age_s(perception_age);
+  s.set_policy_age_s(policy_age);
+  s.set_nonconverged_streak(m_.streak);
+  ctx.publish(t_.state, s);
+}
+
+}  // namespace terrace

@@ -1,0 +1,86 @@
+#pragma once
+// The degradation state machine (seed §67.9, DESIGN.md), a 400 Hz task of the
+// mpc stack. It watches only what the stack's messages show — the depth
+// images' stamps, the perception updates, the MPC's policies and statuses —
+// and decides what the MPC and the MRT do (/supervisor/command) and reports
+// it (/supervisor/state).
+//
+// Conditions, each with its onset measured as the last good sample:
+//   camera_lost      no depth image from any camera for > camera_timeout_s   → MAP_FROZEN, speed ≤ frozen_speed
+//   map_stale        no perception update fused an image for > map_timeout_s → BLIND, perceptive weight → 0, speed ≤ blind_speed
+//   perception_late  no perception update for > perception_timeout_s        → SDF_STALE (the MPC keeps the previous SDF)
+//   policy_late      newest policy older than policy_timeout_s               → MPC_FALLBACK, speed ≤ fallback_speed
+//   mpc_nonconverged nonconverged_limit solves in a row not converged        → MPC_FALLBACK, the MRT holds its last converged policy
+//   perception_lost  no depth image for > perception_lost_s                  → SAFE_STOP
+//   mpc_failing      MPC_FALLBACK for > fallback_limit_s                     → SAFE_STOP
+// The state is the most severe active condition's (NOMINAL < SDF_STALE <
+// MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
+// at once, a milder one once it has held for recover_after_s. SAFE_STOP
+// (speed → 0, weight → 0, then the standing controller) is left only on a
+// command with `reset`. A policy past its horizon puts the standing controller
+// in charge in any state. Speed limit and weight ramp (speed_ramp,
+// weight_ramp): no step in what the MPC is asked.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/core/archive.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/scenario/scenario.hpp"
+
+namespace terrace {
+
+enum class Degraded { kNominal = 0, kSdfStale, kMapFrozen, kBlind, kMpcFallback, kSafeStop };
+const char* degradedName(Degraded s);
+
+struct SupervisorTopics {
+  std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
+  TopicId perception = 0;          // /perception/snapshot
+  TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
+  TopicId command = 0;             // /command/base (reset)
+  TopicId state = 0;               // out: /supervisor/state
+  TopicId decision = 0;            // out: /supervisor/command (internal)
+};
+
+struct SupervisorMemory {
+  Degraded state = Degraded::kNominal;
+  Degraded previous = Degraded::kNominal;
+  std::string trigger;
+  Time since = 0, onset = -1;
+  Time milder_since = -1;        // when the wanted state first became milder than the current
+  Time fallback_since = -1;      // MPC_FALLBACK's entry (mpc_failing)
+  Time stopped_since = -1;       // SAFE_STOP with the speed limit at 0
+  Time newest_image = -1, newest_update = -1, newest_fused = -1;
+  Time first_nonconverged = -1;  // of the current streak
+  std::uint64_t statuses_seen = 0, commands_seen = 0;
+  std::uint32_t streak = 0;
+  double speed_limit = -1.0;     // < 0: no limit in force
+  double weight = 1.0;
+  Time last_report = -1;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("supervisor");
+    a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
+      s.newest_update, s.newest_fused, s.first_nonconverged, s.statuses_seen, s.commands_seen, s.streak, s.speed_limit, s.weight,
+      s.last_report);
+  }
+};
+
+class Supervisor {
+ public:
+  // period: the task's (the ramps' step); mpc_horizon: a policy older is expired.
+  Supervisor(const SupervisorConfig& config, const SupervisorTopics& topics, Time period, Time mpc_horizon);
+  void step(TaskContext& ctx);
+  const SupervisorMemory& memory() const { return m_; }
+  void save(ArchiveWriter& out) const { out(m_); }
+  void load(ArchiveReader& in) { in(m_); }
+
+ private:
+  SupervisorConfig c_;
+  SupervisorTopics t_;
+  Time period_, horizon_;
+  SupervisorMemory m_;
+};
+
+}  // namespace terrace

@@ -1,0 +1,151 @@
+// The degradation state machine in closed loop: no false alarm while trotting,
+// each fault detected within its bound and handled (speed limited, perceptive
+// weight ramped, policy held, standing controller), automatic recovery, and
+// SAFE_STOP left only on a reset command — the robot never falls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/harness/simulation.hpp"
+
+using namespace terrace;
+
+namespace {
+
+const std::string kRobot = std::string(TERRACE_SOURCE_DIR) + "/scenarios/robots/quadruped.urdf";
+
+struct States : RecordSink {
+  TopicId id = 0;
+  std::vector<SupervisorState> trace;
+  void declare(TopicId i, const Topic& t) override {
+    if (t.name == "/supervisor/state") id = i;
+  }
+  void record(TopicId i, Time, Time, const std::string& bytes) override {
+    if (i != id) return;
+    trace.emplace_back();
+    trace.back().ParseFromString(bytes);
+  }
+  // The first report in `state` at or after `from`, or null.
+  const SupervisorState* first(const std::string& state, Time from = 0) const {
+    for (const SupervisorState& s : trace)
+      if (s.state() == state && s.stamp_ns() >= from) return &s;
+    return nullptr;
+  }
+};
+
+// Trot at 0.5 m/s on flat ground, the MPC stack; `perceptive`: two small cameras feeding it.
+std::string trot(const std::string& faults, bool perceptive, const std::string& extra_commands = "") {
+  std::ostringstream s;
+  s << "name: t\nrobot: " << kRobot << "\nduration: 10\nseed: 5\nterrain:\n  friction: 0.8\n  features:\n    - {type: plane, height: 0}\n"
+    << "initial: {base_position: [0, 0, 0.48], posture: stand}\n"
+    << "commands:\n  - {t: 0, base_height: 0.48}\n  - {t: 1, base_height: 0.48, vx: 0.5}\n" << extra_commands
+    << "controller: {type: mpc, gait: trot, gait_cycle: 0.8, kp: 20, kd: 1.5, friction: 0.6}\n";
+  if (perceptive)
+    s << "perception:\n  cameras:\n    - {name: front, position: [0.32, 0, 0], rpy_deg: [0, 30, 0], width: 64, height: 48}\n"
+      << "    - {name: rear, position: [-0.32, 0, 0], rpy_deg: [0, 30, 180], width: 64, height: 48}\n";
+  s << "faults: " << faults << "\n";
+  return s.str();
+}
+
+struct Closed {
+  Scenario scenario;
+  RobotModel model;
+  States states;
+  std::unique_ptr<Simulation> sim;
+  Closed(const std::string& text, Time until) : scenario(parseScenario("inline.yaml", text)), model(loadRobotModel(scenario.robot)) {
+    sim = std::make_unique<Simulation>(scenario, model);
+    sim->bus().setSink(&states);
+    sim->runUntil(until);
+  }
+};
+
+std::string where(const States& s) {
+  std::string out;
+  std::string last;
+  for (const SupervisorState& x : s.trace)
+    if (x.state() != last) out += " " + std::to_string(x.stamp_ns() * 1e-9) + " " + (last = x.state());
+  return "trace:" + out;
+}
+
+}  // namespace
+
+TEST(Supervisor, NoFalseAlarmWhileTrotting) {
+  Closed r(trot("[]", true), 4 * kSecond);
+  ASSERT_GT(r.states.trace.size(), 70u);  // every 50 ms
+  for (const SupervisorState& s : r.states.trace) {
+    EXPECT_EQ(s.state(), "NOMINAL") << where(r.states);
+    EXPECT_EQ(s.conditions_size(), 0) << s.stamp_ns();
+    EXPECT_EQ(s.perceptive_weight(), 1.0);
+    EXPECT_LT(s.policy_age_s(), 0.0185);  // 10 ms period + 7.5 ms latency + a tick's rounding
+  }
+  EXPECT_FALSE(r.sim->monitor().fell);
+}
+
+TEST(Supervisor, AllCamerasLostFreezesTheMapThenGoesBlindSlowsAndRecovers) {
+  // REQ-CAM-LOSS: all cameras lost > 0.5 s → MAP_FROZEN within 0.6 s, speed ≤ 0.3 m/s within 1.5 s, no fall.
+  const Time onset = 3 * kSecond;
+  Closed r(trot("[{type: camera_dropout, target: all, start: 3, duration: 2}]", true), 7 * kSecond);
+  const SupervisorState* frozen = r.states.first("MAP_FROZEN");
+  ASSERT_TRUE(frozen) << where(r.states);
+  EXPECT_EQ(frozen->trigger(), "camera_lost");
+  EXPECT_LE(frozen->since_ns() - onset, 600 * kMillisecond);
+  EXPECT_EQ(frozen->detection_latency_ns(), frozen->since_ns() - frozen->onset_ns());
+  EXPECT_LT(frozen->onset_ns(), onset);  // the last image before the dropout
+  const SupervisorState* blind = r.states.first("BLIND");
+  ASSERT_TRUE(blind) << where(r.states);
+  EXPECT_LE(blind->since_ns() - onset, 1100 * kMillisecond);
+  bool slow = false;
+  double last_weight = 1.0;
+  for (const SupervisorState& s : r.states.trace) {
+    if (s.stamp_ns() >= onset + 1500 * kMillisecond && s.stamp_ns() < onset + 2 * kSecond) {
+      EXPECT_GE(s.speed_limit(), 0.0);
+      EXPECT_LE(s.speed_limit(), 0.3 + 1e-9);
+      slow = true;
+    }
+    EXPECT_LE(std::fabs(s.perceptive_weight() - last_weight), 2.0 * 0.05 + 1e-9) << "a step in the weight at " << s.stamp_ns();
+    last_weight = s.perceptive_weight();
+  }
+  EXPECT_TRUE(slow);
+  // Cameras back at 5 s: NOMINAL again, weight back to 1.
+  const SupervisorState* back = r.states.first("NOMINAL", onset + 2 * kSecond);
+  ASSERT_TRUE(back) << where(r.states);
+  EXPECT_LT(back->since_ns(), onset + 2500 * kMillisecond);
+  EXPECT_EQ(r.states.trace.back().perceptive_weight(), 1.0);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
+
+TEST(Supervisor, NonConvergedSolvesHoldThePreviousPolicy) {
+  Closed r(trot("[{type: mpc_nonconvergence, start: 3, duration: 0.5}]", false), 5 * kSecond);
+  const SupervisorState* fb = r.states.first("MPC_FALLBACK");
+  ASSERT_TRUE(fb) << where(r.states);
+  EXPECT_EQ(fb->trigger(), "mpc_nonconverged");
+  EXPECT_LE(fb->since_ns() - 3 * kSecond, 30 * kMillisecond);  // the third solve in a row (100 Hz)
+  EXPECT_TRUE(fb->hold_policy());
+  ASSERT_TRUE(r.states.first("NOMINAL", 3500 * kMillisecond)) << where(r.states);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
+
+TEST(Supervisor, RepeatedMpcFailureStopsStandsAndWaitsForAReset) {
+  // No policy for 1.5 s: late (MPC_FALLBACK), failing for 1 s (SAFE_STOP), past its horizon (stand).
+  Closed r(trot("[{type: mpc_skip, start: 3, duration: 1.5}]", false, "  - {t: 7, base_height: 0.48, vx: 0.5, reset: true}\n"),
+           8 * kSecond);
+  const SupervisorState* fb = r.states.first("MPC_FALLBACK");
+  ASSERT_TRUE(fb) << where(r.states);
+  EXPECT_EQ(fb->trigger(), "policy_late");
+  EXPECT_LE(fb->since_ns() - 3 * kSecond, 30 * kMillisecond);
+  const SupervisorState* stop = r.states.first("SAFE_STOP");
+  ASSERT_TRUE(stop) << where(r.states);
+  EXPECT_EQ(stop->trigger(), "mpc_failing");
+  bool stood = false;
+  for (const SupervisorState& s : r.states.trace) {
+    if (s.stamp_ns() >= stop->since_ns() && s.stamp_ns() < 7 * kSecond) EXPECT_EQ(s.state(), "SAFE_STOP") << s.stamp_ns();
+    stood = stood || (s.stand() && s.stamp_ns() > 4 * kSecond);
+  }
+  EXPECT_TRUE(stood);
+  const SupervisorState* reset = r.states.first("NOMINAL", 7 * kSecond);
+  ASSERT_TRUE(reset) << where(r.states);
+  EXPECT_EQ(reset->trigger(), "reset");
+  EXPECT_EQ(reset->since_ns(), 7 * kSecond);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
