@@ -89,14 +89,7 @@ void CameraRig::render(const Eigen::Isometry3d& world_T_base, Time t, std::vecto
   }
 }
 
-void CameraRig::save(ArchiveWriter& out) const {
-  out.tag("CameraRig");
-  for (const auto& c : cameras_) c->save(out);
-}
-
-void CameraRig::load(ArchiveReader& in) {
-  in.tag("CameraRig");
-  for (const auto& c : cameras_) c->load(in);
-}
+void CameraRig::save(ArchiveWriter& out) const { out(*this); }
+void CameraRig::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -17,6 +17,9 @@
 
 namespace terrace {
 
+class ArchiveWriter;
+class ArchiveReader;
+
 extern const char* const kDepthEncoding;  // "16UC1"
 
 struct CameraMount {
@@ -48,6 +51,13 @@ class CameraRig {
   // Renders every camera from the base pose (world <- base), in mount order.
   void render(const Eigen::Isometry3d& world_T_base, Time t, std::vector<foxglove::RawImage>& images);
 
+  // Snapshot state (engine/core/archive.hpp): each camera's, in mount order.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("CameraRig");
+    for (const auto& c : s.cameras_) a(*c);
+  }
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

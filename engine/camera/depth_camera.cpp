@@ -11,8 +11,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/core/archive.hpp"
-
 namespace terrace {
 
 struct DepthCamera::Gl {
@@ -207,16 +205,6 @@ void depthPointCloud(const CameraIntrinsics& k, const std::vector<float>& depth,
       if (!std::isfinite(z)) continue;
       points.emplace_back(static_cast<float>((u - k.cx) / k.fx * z), static_cast<float>((v - k.cy) / k.fy * z), z);
     }
-}
-
-void DepthCamera::save(ArchiveWriter& out) const {
-  out.tag("DepthCamera");
-  rng_.save(out);
-}
-
-void DepthCamera::load(ArchiveReader& in) {
-  in.tag("DepthCamera");
-  rng_.load(in);
 }
 
 }  // namespace terrace

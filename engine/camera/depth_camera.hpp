@@ -24,9 +24,6 @@
 
 namespace terrace {
 
-class ArchiveWriter;
-class ArchiveReader;
-
 // Pinhole intrinsics in pixels. Pixel (u, v) = (column, row from the top) has
 // its centre at image coordinates (u, v); a camera-frame point (x, y, z)
 // projects to u = fx·x/z + cx, v = fy·y/z + cy.
@@ -83,9 +80,12 @@ class DepthCamera {
 
   const CameraIntrinsics& intrinsics() const { return k_; }
 
-  // The noise generator's state.
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp): the noise generator's.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("DepthCamera");
+    a(s.rng_);
+  }
 
  private:
   struct Gl;

@@ -4,6 +4,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -103,67 +104,77 @@ void Bus::keepHistory(TopicId id, std::size_t depth) {
   while (s.history.size() > depth) s.history.pop_front();
 }
 
-void Bus::save(ArchiveWriter& out) const {
-  out.tag("bus");
-  out.u64(topics_.size());
-  for (std::size_t i = 0; i < topics_.size(); ++i) {
-    out.str(topics_[i].name);
-    const Slot& s = slots_[i];
-    out.boolean(s.latest != nullptr);  // pass-through topics never have one
-    if (s.latest) out.str(serializeDeterministic(*s.latest));
-    out.i64(s.latest_time);
-    out.u64(s.count);
-    out.u64(s.history.size());
-    for (const auto& m : s.history) out.str(serializeDeterministic(*m));
+namespace {
+
+// A slot as a snapshot holds it: the messages as their deterministic bytes.
+struct SlotImage {
+  bool has_latest = false;  // pass-through topics never have one
+  std::string latest;
+  Time latest_time = -1;
+  std::uint64_t count = 0;
+  std::vector<std::string> history;  // oldest first
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.has_latest, s.latest, s.latest_time, s.count, s.history);
   }
-  out.u64(pending_.size());
-  for (const Pending& p : pending_) {
-    out.i64(p.visible);
-    out.u64(p.order);
-    out.u32(p.id);
-    out.i64(p.start);
-    out.str(p.bytes);
-  }
-  out.u64(next_order_);
-  out.i64(now_);
+};
+
+std::unique_ptr<google::protobuf::Message> decode(const Topic& topic, const std::string& bytes, const char* what) {
+  std::unique_ptr<google::protobuf::Message> m(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topic.type)->New());
+  if (!m->ParseFromString(bytes)) throw ArchiveError(std::string("snapshot: undecodable ") + what + " on " + topic.name);
+  return m;
 }
 
-void Bus::load(ArchiveReader& in) {
-  in.tag("bus");
-  if (in.u64() != topics_.size()) throw ArchiveError("snapshot: topic count differs from this build's stack");
-  for (std::size_t i = 0; i < topics_.size(); ++i) {
-    const std::string name = in.str();
-    if (name != topics_[i].name) throw ArchiveError("snapshot: topic " + name + " where " + topics_[i].name + " expected");
-    Slot& s = slots_[i];
-    s.latest.reset();
-    if (in.boolean()) {
-      s.latest.reset(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topics_[i].type)->New());
-      if (!s.latest->ParseFromString(in.str())) throw ArchiveError("snapshot: undecodable message on " + name);
+}  // namespace
+
+template <class A, class S>
+void Bus::fields(A& a, S& bus) {
+  a.tag("bus");
+  std::vector<std::string> names;
+  if constexpr (!A::kLoading)
+    for (const Topic& t : bus.topics_) names.push_back(t.name);
+  a(names);
+  if constexpr (A::kLoading) {
+    if (names.size() != bus.topics_.size()) throw ArchiveError("snapshot: topic count differs from this build's stack");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] != bus.topics_[i].name)
+        throw ArchiveError("snapshot: topic " + names[i] + " where " + bus.topics_[i].name + " expected");
+  }
+  for (std::size_t i = 0; i < bus.slots_.size(); ++i) {
+    auto& s = bus.slots_[i];
+    SlotImage image;
+    if constexpr (!A::kLoading) {
+      image.has_latest = s.latest != nullptr;
+      if (s.latest) image.latest = serializeDeterministic(*s.latest);
+      image.latest_time = s.latest_time;
+      image.count = s.count;
+      for (const auto& m : s.history) image.history.push_back(serializeDeterministic(*m));
     }
-    s.latest_time = in.i64();
-    s.count = in.u64();
-    const std::uint64_t kept = in.u64();
-    if (kept > s.history_depth) throw ArchiveError("snapshot: more history on " + name + " than this build keeps");
-    s.history.clear();
-    for (std::uint64_t k = 0; k < kept; ++k) {
-      s.history.emplace_back(google::protobuf::MessageFactory::generated_factory()->GetPrototype(topics_[i].type)->New());
-      if (!s.history.back()->ParseFromString(in.str())) throw ArchiveError("snapshot: undecodable history on " + name);
+    a(image);
+    if constexpr (A::kLoading) {
+      const Topic& topic = bus.topics_[i];
+      if (image.history.size() > s.history_depth)
+        throw ArchiveError("snapshot: more history on " + topic.name + " than this build keeps");
+      s.latest = image.has_latest ? decode(topic, image.latest, "message") : nullptr;
+      s.latest_time = image.latest_time;
+      s.count = image.count;
+      s.history.clear();
+      for (const std::string& m : image.history) s.history.push_back(decode(topic, m, "history"));
     }
   }
-  pending_.clear();
-  const std::uint64_t n = in.u64();
-  for (std::uint64_t k = 0; k < n; ++k) {
-    Pending p;
-    p.visible = in.i64();
-    p.order = in.u64();
-    p.id = static_cast<TopicId>(in.u32());
-    p.start = in.i64();
-    p.bytes = in.str();
-    if (p.id == 0 || p.id > topics_.size()) throw ArchiveError("snapshot: bad pending topic id");
-    pending_.push_back(std::move(p));
+  std::vector<Pending> pending;  // the archive takes vectors, not deques
+  if constexpr (!A::kLoading) pending.assign(bus.pending_.begin(), bus.pending_.end());
+  a(pending, bus.next_order_, bus.now_);
+  if constexpr (A::kLoading) {
+    for (const Pending& p : pending)
+      if (p.id == 0 || p.id > bus.topics_.size()) throw ArchiveError("snapshot: bad pending topic id");
+    bus.pending_.assign(std::make_move_iterator(pending.begin()), std::make_move_iterator(pending.end()));
   }
-  next_order_ = in.u64();
-  now_ = in.i64();
 }
+template void Bus::fields(ArchiveWriter&, const Bus&);
+template void Bus::fields(ArchiveReader&, Bus&);
+
+void Bus::save(ArchiveWriter& out) const { out(*this); }
+void Bus::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

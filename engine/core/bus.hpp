@@ -82,6 +82,12 @@ class Bus {
   Time nextPending() const;
   void deliverUpTo(Time t);
 
+  // Snapshot state (engine/core/archive.hpp): each topic's latest message,
+  // count and kept history, and the messages in flight. Defined in bus.cpp: a
+  // load checks the topics against this build's and decodes the messages.
+  template <class A, class S>
+  static void fields(A& a, S& bus);
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 
@@ -99,6 +105,10 @@ class Bus {
     TopicId id;
     Time start;
     std::string bytes;
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.visible, s.order, s.id, s.start, s.bytes);
+    }
   };
   const Slot& slot(TopicId id) const { return slots_.at(id - 1); }
   void deliver(TopicId id, const std::string& bytes, Time start, Time visible);

@@ -68,32 +68,27 @@ void Engine::runUntil(Time end) {
   now_ = std::max(now_, end);
 }
 
-void Engine::save(ArchiveWriter& out) const {
-  out.tag("engine");
-  out.i64(now_);
-  out.u64(specs_.size());
-  for (std::size_t i = 0; i < specs_.size(); ++i) {
-    out.str(specs_[i].name);
-    out.i64(specs_[i].period);
-    out.i64(specs_[i].latency);
-    out.i64(next_release_[i]);
-    out.u64(sequence_[i]);
+template <class A, class S>
+void Engine::fields(A& a, S& e) {
+  a.tag("engine");
+  a(e.now_);
+  std::vector<std::string> names;
+  if constexpr (!A::kLoading)
+    for (const TaskSpec& t : e.specs_) names.push_back(t.name);
+  a(names);
+  if constexpr (A::kLoading) {
+    if (names.size() != e.specs_.size()) throw ArchiveError("snapshot: task count differs from this build's stack");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] != e.specs_[i].name) throw ArchiveError("snapshot: task " + names[i] + " where " + e.specs_[i].name + " expected");
   }
+  for (std::size_t i = 0; i < e.specs_.size(); ++i)
+    a(e.specs_[i].period, e.specs_[i].latency, e.next_release_[i], e.sequence_[i]);
+  if constexpr (A::kLoading) e.bus_.setNow(e.now_);
 }
+template void Engine::fields(ArchiveWriter&, const Engine&);
+template void Engine::fields(ArchiveReader&, Engine&);
 
-void Engine::load(ArchiveReader& in) {
-  in.tag("engine");
-  now_ = in.i64();
-  if (in.u64() != specs_.size()) throw ArchiveError("snapshot: task count differs from this build's stack");
-  for (std::size_t i = 0; i < specs_.size(); ++i) {
-    const std::string name = in.str();
-    if (name != specs_[i].name) throw ArchiveError("snapshot: task " + name + " where " + specs_[i].name + " expected");
-    specs_[i].period = in.i64();
-    specs_[i].latency = in.i64();
-    next_release_[i] = in.i64();
-    sequence_[i] = in.u64();
-  }
-  bus_.setNow(now_);
-}
+void Engine::save(ArchiveWriter& out) const { out(*this); }
+void Engine::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -67,6 +67,12 @@ class Engine {
 
   const std::vector<TaskSpec>& tasks() const { return specs_; }
 
+  // Snapshot state (engine/core/archive.hpp): the clock and each task's
+  // timing, next release and sequence number. Defined in engine.cpp: a load
+  // checks the tasks against this build's and sets the bus's clock.
+  template <class A, class S>
+  static void fields(A& a, S& engine);
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

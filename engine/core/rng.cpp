@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "engine/core/archive.hpp"
-
 namespace terrace {
 namespace {
 
@@ -65,18 +63,6 @@ double Rng::normal() {
   spare_ = v * m;
   has_spare_ = true;
   return u * m;
-}
-
-void Rng::save(ArchiveWriter& out) const {
-  for (auto s : s_) out.u64(s);
-  out.boolean(has_spare_);
-  out.f64(spare_);
-}
-
-void Rng::load(ArchiveReader& in) {
-  for (auto& s : s_) s = in.u64();
-  has_spare_ = in.boolean();
-  spare_ = in.f64();
 }
 
 bool Rng::operator==(const Rng& o) const {

@@ -55,16 +55,7 @@ void SensorSuite::sample(const World& world, Time t, ImuReading& imu, JointState
   }
 }
 
-void SensorSuite::save(ArchiveWriter& out) const {
-  out.tag("sensors");
-  imu_rng_.save(out);
-  encoder_rng_.save(out);
-}
-
-void SensorSuite::load(ArchiveReader& in) {
-  in.tag("sensors");
-  imu_rng_.load(in);
-  encoder_rng_.load(in);
-}
+void SensorSuite::save(ArchiveWriter& out) const { out(*this); }
+void SensorSuite::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

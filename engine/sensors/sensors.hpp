@@ -15,6 +15,13 @@ class SensorSuite {
   SensorSuite(const SensorNoise& noise, std::uint64_t run_seed);
   void sample(const World& world, Time t, ImuReading& imu, JointState& joints, FootContact& contact);
 
+  // Snapshot state (engine/core/archive.hpp): the noise generators.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("sensors");
+    a(s.imu_rng_, s.encoder_rng_);
+  }
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

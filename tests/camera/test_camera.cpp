@@ -263,12 +263,12 @@ TEST(DepthCamera, NoiseStatisticsAndDeterminism) {
 
   // Save / load continues the stream exactly.
   ArchiveWriter w;
-  a.save(w);
+  w(a);
   std::vector<float> next_a;
   a.render(T, next_a);
   DepthCamera restored(mesh, CameraIntrinsics{}, noise, 12345);
   ArchiveReader r(w.bytes());
-  restored.load(r);
+  r(restored);
   EXPECT_TRUE(r.atEnd());
   std::vector<float> next_restored;
   restored.render(T, next_restored);

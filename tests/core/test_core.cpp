@@ -71,12 +71,12 @@ TEST(Rng, SaveLoadContinuesTheStreamIncludingTheSpareNormal) {
   Rng r(9);
   r.normal();  // leaves a spare
   ArchiveWriter w;
-  r.save(w);
+  w(r);
   const double next = r.normal();
   const std::uint64_t bits = r.nextU64();
   Rng s(0);
   ArchiveReader in(w.bytes());
-  s.load(in);
+  in(s);
   EXPECT_EQ(s.normal(), next);
   EXPECT_EQ(s.nextU64(), bits);
 }
@@ -187,13 +187,13 @@ TEST(Bus, KeepsTheNewestMessagesOfATopicWithHistoryThroughASnapshot) {
   EXPECT_EQ(bus.latest<BaseCommand>(kept)->base_height(), 0.4);
   EXPECT_EQ(bus.historySize(plain), 0u);
   ArchiveWriter w;
-  bus.save(w);
+  w(bus);
   Bus copy;
   copy.declare<BaseCommand>("/command/base");
   copy.declare<BaseCommand>("/command/other");
   copy.keepHistory(kept, 3);
   ArchiveReader r(w.bytes());
-  copy.load(r);
+  r(copy);
   ASSERT_EQ(copy.historySize(kept), 3u);
   for (std::size_t i = 0; i < 3; ++i)
     EXPECT_EQ(copy.history<BaseCommand>(kept, i)->base_height(), bus.history<BaseCommand>(kept, i)->base_height());
@@ -203,7 +203,7 @@ TEST(Bus, KeepsTheNewestMessagesOfATopicWithHistoryThroughASnapshot) {
   shallow.declare<BaseCommand>("/command/other");
   shallow.keepHistory(kept, 2);
   ArchiveReader r2(w.bytes());
-  EXPECT_THROW(shallow.load(r2), ArchiveError);
+  EXPECT_THROW(r2(shallow), ArchiveError);
 }
 
 TEST(Bus, ZeroLatencyIsVisibleToLaterTasksOfTheSameInstantOnly) {
@@ -272,15 +272,13 @@ TEST(Engine, SaveLoadResumesReleasesAndMessagesInFlight) {
   build(b2, e2, s2);
   e2.runUntil(23 * kMillisecond);  // a message is in flight (published at 22 ms, visible at 26 ms)
   ArchiveWriter w;
-  e2.save(w);
-  b2.save(w);
+  w(e2, b2);
   Bus b3;
   Engine e3(b3);
   std::vector<std::pair<Time, double>> s3 = s2;
   build(b3, e3, s3);
   ArchiveReader r(w.bytes());
-  e3.load(r);
-  b3.load(r);
+  r(e3, b3);
   e3.runUntil(50 * kMillisecond);
   EXPECT_EQ(s1, s3);
 }
