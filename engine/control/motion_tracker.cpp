@@ -79,14 +79,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   return cmd;
 }
 
-void MotionTracker::save(ArchiveWriter& out) const {
-  out.tag("motion_tracker");
-  schedule_.save(out);
-}
-
-void MotionTracker::load(ArchiveReader& in) {
-  in.tag("motion_tracker");
-  schedule_.load(in);
-}
+void MotionTracker::save(ArchiveWriter& out) const { out(*this); }
+void MotionTracker::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

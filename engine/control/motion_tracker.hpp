@@ -21,6 +21,13 @@ class MotionTracker {
   JointCommand track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                      WbcDiagnostics& status);
 
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("motion_tracker");
+    a(s.schedule_);
+  }
+  // For Stack, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

@@ -22,6 +22,19 @@ struct ConvexPolygon {
   // The nearest point of the polygon (p itself when inside).
   Eigen::Vector2d project(const Eigen::Vector2d& p) const;
   double area() const;
+
+  // Snapshot state (engine/core/archive.hpp): the vertices; a load rebuilds
+  // the half-planes (fewer than 3 vertices: the empty polygon).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    if constexpr (A::kLoading) {
+      std::vector<Eigen::Vector2d> v;
+      a(v);
+      s = v.size() >= 3 ? fromVertices(std::move(v)) : ConvexPolygon{};
+    } else {
+      a(s.vertices);
+    }
+  }
 };
 
 // Signed area of a closed polygon (> 0 counter-clockwise).

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <algorithm>
 
-#include "engine/core/archive.hpp"
-
 namespace terrace {
 namespace {
 
@@ -137,26 +135,6 @@ bool ContactSchedule::early(int leg) const {
 bool ContactSchedule::late(int leg) const {
   const Adjusted& a = legs_[leg];
   return a.active && !a.final && a.window.touch_down > scheduledTouchDown(a, leg);
-}
-
-void ContactSchedule::save(ArchiveWriter& out) const {
-  out.tag("contact_schedule");
-  for (const Adjusted& a : legs_) {
-    out.boolean(a.active);
-    out.f64(a.window.lift_off);
-    out.f64(a.window.touch_down);
-    out.boolean(a.final);
-  }
-}
-
-void ContactSchedule::load(ArchiveReader& in) {
-  in.tag("contact_schedule");
-  for (Adjusted& a : legs_) {
-    a.active = in.boolean();
-    a.window.lift_off = in.f64();
-    a.window.touch_down = in.f64();
-    a.final = in.boolean();
-  }
 }
 
 }  // namespace terrace

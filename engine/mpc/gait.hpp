@@ -10,9 +10,6 @@
 
 namespace terrace {
 
-class ArchiveWriter;
-class ArchiveReader;
-
 struct Gait {
   std::string name = "stance";
   double cycle = 0.8;  // [s]
@@ -82,14 +79,22 @@ class ContactSchedule {
   bool early(int leg) const;
   bool late(int leg) const;
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("contact_schedule");
+    a(s.legs_);
+  }
 
  private:
   struct Adjusted {
     bool active = false;
     Gait::Window window{0.0, 0.0};  // lift-off as scheduled; touch-down as measured or predicted
     bool final = false;             // the touch-down is measured (or the lateness cap reached)
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.active, s.window.lift_off, s.window.touch_down, s.final);
+    }
   };
   // The adjusted window when it covers t (from its lift-off to the later of its
   // scheduled and adjusted touch-downs), else null.

@@ -24,6 +24,10 @@ struct FootholdRegion {
   int plane = -1;
   int index = -1;  // in the regions of the snapshot it came from (a held region outlives its snapshot)
   double heightAt(const Eigen::Vector2d& xy) const { return (offset - normal.head<2>().dot(xy)) / normal.z(); }
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.polygon, s.normal, s.offset, s.plane, s.index);
+  }
 };
 
 // How a foothold is chosen (OCS2's region scoring, re-derived): the heuristic

@@ -107,28 +107,6 @@ void HeadingHold::apply(double now, double yaw, MpcCommand& cmd) {
   cmd.heading_offset = lead;
 }
 
-void HeadingHold::save(ArchiveWriter& out) const {
-  out.tag("heading_hold");
-  out.f64(t);
-  out.f64(heading);
-}
-
-void HeadingHold::load(ArchiveReader& in) {
-  in.tag("heading_hold");
-  t = in.f64();
-  heading = in.f64();
-}
-
-void TrackingIntegral::save(ArchiveWriter& out) const {
-  out.tag("tracking_integral");
-  for (const double v : {t, forward, lateral, yaw}) out.f64(v);
-}
-
-void TrackingIntegral::load(ArchiveReader& in) {
-  in.tag("tracking_integral");
-  for (double* v : {&t, &forward, &lateral, &yaw}) *v = in.f64();
-}
-
 namespace {
 
 // The perceived ground spans less than `tolerance` under the trunk's footprint
@@ -241,22 +219,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   return true;
 }
 
-void MpcPlanner::save(ArchiveWriter& out) const {
-  out.tag("mpc_planner");
-  schedule_.save(out);
-  integral_.save(out);
-  heading_.save(out);
-  sqp_.save(out);
-  out.u64(nonconverged_);
-}
-
-void MpcPlanner::load(ArchiveReader& in) {
-  in.tag("mpc_planner");
-  schedule_.load(in);
-  integral_.load(in);
-  heading_.load(in);
-  sqp_.load(in);
-  nonconverged_ = in.u64();
-}
+void MpcPlanner::save(ArchiveWriter& out) const { out(*this); }
+void MpcPlanner::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -12,6 +12,9 @@
 
 namespace terrace {
 
+class ArchiveWriter;
+class ArchiveReader;
+
 constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. + one period (4..14 ms); the rest covers missed cycles
 
 Gait gaitOf(const ControllerConfig& c);
@@ -52,8 +55,11 @@ struct TrackingIntegral {
   // Integrate from the last update to `now` with the estimate's heading-frame
   // velocity and yaw rate (unless `hold`), then add the correction to cmd.
   void apply(double now, double v_forward, double v_lateral, double yaw_rate, bool hold, MpcCommand& cmd);
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("tracking_integral");
+    a(s.t, s.forward, s.lateral, s.yaw);
+  }
 };
 
 // The commanded heading: what the command's yaw rate integrates to since
@@ -68,8 +74,11 @@ struct HeadingHold {
 
   // Integrate the command's yaw rate to `now`, then set cmd.heading_offset.
   void apply(double now, double yaw, MpcCommand& cmd);
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("heading_hold");
+    a(s.t, s.heading);
+  }
 };
 
 class MpcPlanner {
@@ -87,6 +96,13 @@ class MpcPlanner {
             const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status);
   const ModelParams& params() const { return params_; }
 
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("mpc_planner");
+    a(s.schedule_, s.integral_, s.heading_, s.sqp_, s.nonconverged_);
+  }
+  // For Stack, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/core/archive.hpp"
-
 namespace terrace {
 namespace {
 
@@ -857,65 +855,6 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   status.converged = status.qp_ok && !status.rejected && status.alpha > s_.alpha_min &&
                      status.head_violation < s_.converged_violation * s_.head_nodes;
   return status;
-}
-
-void SqpSolver::save(ArchiveWriter& out) const {
-  out.tag("sqp");
-  out.boolean(initialised_);
-  out.f64(traj_.t0);
-  out.u64(traj_.x.size());
-  for (const auto& x : traj_.x) out.f64s(x.data(), kNx);
-  out.u64(traj_.u.size());
-  for (const auto& u : traj_.u) out.f64s(u.data(), kNu);
-  const auto region = [&](const FootholdRegion& r) {
-    out.u64(r.polygon.vertices.size());
-    for (const Eigen::Vector2d& v : r.polygon.vertices) out.f64s(v.data(), 2);
-    out.f64s(r.normal.data(), 3);
-    out.f64(r.offset);
-    out.i64(r.plane);
-    out.i64(r.index);
-  };
-  for (const LegMemory& m : legs_) {
-    out.boolean(m.swinging);
-    out.f64s(m.lift_off.data(), 3);
-    out.boolean(m.has_region);
-    region(m.region);
-    out.boolean(m.has_planned);
-    region(m.planned);
-  }
-}
-
-void SqpSolver::load(ArchiveReader& in) {
-  in.tag("sqp");
-  initialised_ = in.boolean();
-  traj_.t0 = in.f64();
-  const std::uint64_t nx = in.u64();
-  if (nx > 100000) throw ArchiveError("snapshot: bad MPC trajectory length");
-  traj_.x.assign(nx, StateVector::Zero());
-  for (auto& x : traj_.x) in.f64s(x.data(), kNx);
-  const std::uint64_t nu = in.u64();
-  if (nu > 100000) throw ArchiveError("snapshot: bad MPC trajectory length");
-  traj_.u.assign(nu, InputVector::Zero());
-  for (auto& u : traj_.u) in.f64s(u.data(), kNu);
-  const auto region = [&](FootholdRegion& r) {
-    const std::uint64_t nv = in.u64();
-    if (nv > 1000) throw ArchiveError("snapshot: bad foothold region");
-    std::vector<Eigen::Vector2d> v(nv);
-    for (Eigen::Vector2d& p : v) in.f64s(p.data(), 2);
-    r.polygon = nv >= 3 ? ConvexPolygon::fromVertices(std::move(v)) : ConvexPolygon{};
-    in.f64s(r.normal.data(), 3);
-    r.offset = in.f64();
-    r.plane = static_cast<int>(in.i64());
-    r.index = static_cast<int>(in.i64());
-  };
-  for (LegMemory& m : legs_) {
-    m.swinging = in.boolean();
-    in.f64s(m.lift_off.data(), 3);
-    m.has_region = in.boolean();
-    region(m.region);
-    m.has_planned = in.boolean();
-    region(m.planned);
-  }
 }
 
 }  // namespace terrace

@@ -36,9 +36,6 @@
 
 namespace terrace {
 
-class ArchiveWriter;
-class ArchiveReader;
-
 struct MpcCommand {
   double vx = 0.0, vy = 0.0, yaw_rate = 0.0;  // base frame [m/s], [rad/s]
   double height = 0.48;                       // trunk height [m]
@@ -121,6 +118,10 @@ struct Trajectory {
   double t0 = 0.0;  // time of node 0 [s], gait clock
   std::vector<StateVector> x;  // N + 1
   std::vector<InputVector> u;  // N
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.t0, s.x, s.u);
+  }
 };
 
 struct SqpStatus {
@@ -161,9 +162,12 @@ class SqpSolver {
   const std::array<PlannedFoothold, kNumLegs>& footholds() const { return footholds_; }
   // Contact normal of each leg's current (or, swinging, next) stance, as used by the last iteration.
   const std::array<Eigen::Vector3d, kNumLegs>& contactNormals() const { return normals_; }
-  // The warm start is the solver's whole state: saved in snapshots.
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // The warm start is the solver's whole state: saved in snapshots (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("sqp");
+    a(s.initialised_, s.traj_, s.legs_);
+  }
   // Initial guess: standing still at the measured state with weight shared by the stance feet.
   void initialise(double t0, const StateVector& x_measured, const ContactSchedule& schedule);
 
@@ -180,6 +184,10 @@ class SqpSolver {
     bool has_region = false, has_planned = false;
     FootholdRegion region;   // held: chosen before lift-off, kept through the swing and the stance after it
     FootholdRegion planned;  // chosen in stance for the next touch-down
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.swinging, s.lift_off, s.has_region, s.region, s.has_planned, s.planned);
+    }
   };
   using StageTerm = double (SqpSolver::*)(const NodePlan&, const NodePoints&, const StateVector&, const InputVector&, StageModel*) const;
   static const StageTerm kStageTerms[];

@@ -91,10 +91,10 @@ TEST(ContactSchedule, StateRoundTripsThroughSnapshots) {
   for (double t = 0.0; t < 0.42; t += 0.01) a.update(t, readings(g, t, 0, false));
   ASSERT_TRUE(a.late(0));
   ArchiveWriter out;
-  a.save(out);
+  out(a);
   ContactSchedule b(g, measured());
   ArchiveReader in(out.bytes());
-  b.load(in);
+  in(b);
   for (double t = 0.0; t < 0.6; t += 0.005)
     for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_EQ(a.inContact(leg, t), b.inContact(leg, t));
   EXPECT_TRUE(b.late(0));

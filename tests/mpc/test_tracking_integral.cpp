@@ -95,10 +95,10 @@ TEST(TrackingIntegral, StateRoundTripsThroughSnapshots) {
   TrackingIntegral a;
   run(a, command(0.4, 0.1, 0.3), 3.0, 1.0);
   ArchiveWriter w;
-  a.save(w);
+  w(a);
   TrackingIntegral b;
   ArchiveReader r(w.bytes());
-  b.load(r);
+  r(b);
   EXPECT_TRUE(r.atEnd());
   // The same next correction, bit for bit.
   MpcCommand ca = command(0.4, 0.1, 0.3), cb = ca;
@@ -162,11 +162,11 @@ TEST(HeadingHold, StateRoundTripsThroughSnapshots) {
   c = command(0.4, 0.0, 0.1);
   a.apply(0.5, 0.22, c);
   ArchiveWriter w;
-  a.save(w);
+  w(a);
   HeadingHold b;
   b.reach = 0.1;
   ArchiveReader r(w.bytes());
-  b.load(r);
+  r(b);
   EXPECT_TRUE(r.atEnd());
   MpcCommand ca = command(0.4, 0.0, 0.1), cb = ca;
   a.apply(0.51, 0.26, ca);
