@@ -6,19 +6,8 @@
 
 namespace terrace {
 
-void DriveGains::save(ArchiveWriter& out) const {
-  out.tag("drive_gains");
-  out.boolean(known);
-  out.f64s(kp.data(), kp.size());
-  out.f64s(kd.data(), kd.size());
-}
-
-void DriveGains::load(ArchiveReader& in) {
-  in.tag("drive_gains");
-  known = in.boolean();
-  in.f64s(kp.data(), kp.size());
-  in.f64s(kd.data(), kd.size());
-}
+void DriveGains::save(ArchiveWriter& out) const { out(*this); }
+void DriveGains::load(ArchiveReader& in) { in(*this); }
 
 void omitUnchangedGains(JointCommand& cmd, DriveGains& sent) {
   if (cmd.kp_size() != kNumJoints || cmd.kd_size() != kNumJoints) return;

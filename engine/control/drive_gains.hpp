@@ -17,6 +17,13 @@ struct DriveGains {
   bool known = false;  // false until the first command with gains
   std::array<double, kNumJoints> kp{}, kd{};
 
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("drive_gains");
+    a(s.known, s.kp, s.kd);
+  }
+  // For Stack and Simulation, which save their parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 };

@@ -72,22 +72,7 @@ JointCommand StandController::step(Time t, const ImuReading* imu, const JointSta
   return out;
 }
 
-void StandController::save(ArchiveWriter& out) const {
-  out.tag("stand_controller");
-  out.boolean(state_.started);
-  out.f64(state_.target_height);
-  out.i64(state_.blend_start);
-  out.f64s(state_.blend_from.data(), kNumJoints);
-  out.f64s(state_.blend_to.data(), kNumJoints);
-}
-
-void StandController::load(ArchiveReader& in) {
-  in.tag("stand_controller");
-  state_.started = in.boolean();
-  state_.target_height = in.f64();
-  state_.blend_start = in.i64();
-  in.f64s(state_.blend_from.data(), kNumJoints);
-  in.f64s(state_.blend_to.data(), kNumJoints);
-}
+void StandController::save(ArchiveWriter& out) const { out(*this); }
+void StandController::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

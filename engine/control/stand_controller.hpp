@@ -23,6 +23,10 @@ struct StandControllerState {
   Time blend_start = 0;
   JointVector blend_from = JointVector::Zero();
   JointVector blend_to = JointVector::Zero();
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.started, s.target_height, s.blend_start, s.blend_from, s.blend_to);
+  }
 };
 
 class StandController {
@@ -35,6 +39,13 @@ class StandController {
                     const BaseCommand* command);
 
   const StandControllerState& state() const { return state_; }
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("stand_controller");
+    a(s.state_);
+  }
+  // For Stack, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 
