@@ -321,52 +321,8 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
   return e;
 }
 
-void StateEstimator::save(ArchiveWriter& out) const {
-  const EstimatorState& s = state_;
-  out.tag("state_estimator");
-  out.boolean(s.initialised);
-  out.boolean(s.anchored);
-  out.i64(s.last_stamp);
-  out.i64(s.last_joint_stamp);
-  out.f64s(s.x.data(), kN);
-  out.f64s(s.P.data(), kN * kN);
-  out.boolean(s.have_imu);
-  out.f64s(s.orientation.data(), 4);
-  out.f64s(s.gyro.data(), 3);
-  out.f64s(s.specific_force.data(), 3);
-  out.boolean(s.have_joints);
-  out.f64s(s.q.data(), kNumJoints);
-  out.f64s(s.qd.data(), kNumJoints);
-  for (bool c : s.contact) out.boolean(c);
-  for (Time c : s.contact_since) out.i64(c);
-  out.u64(s.cycles);
-  out.u64(s.rejected_inputs);
-  out.u64(s.rolled_back);
-}
-
-void StateEstimator::load(ArchiveReader& in) {
-  EstimatorState s;
-  in.tag("state_estimator");
-  s.initialised = in.boolean();
-  s.anchored = in.boolean();
-  s.last_stamp = in.i64();
-  s.last_joint_stamp = in.i64();
-  in.f64s(s.x.data(), kN);
-  in.f64s(s.P.data(), kN * kN);
-  s.have_imu = in.boolean();
-  in.f64s(s.orientation.data(), 4);
-  in.f64s(s.gyro.data(), 3);
-  in.f64s(s.specific_force.data(), 3);
-  s.have_joints = in.boolean();
-  in.f64s(s.q.data(), kNumJoints);
-  in.f64s(s.qd.data(), kNumJoints);
-  for (bool& c : s.contact) c = in.boolean();
-  for (Time& c : s.contact_since) c = in.i64();
-  s.cycles = in.u64();
-  s.rejected_inputs = in.u64();
-  s.rolled_back = in.u64();
-  state_ = s;  // only a complete read replaces the state
-}
+void StateEstimator::save(ArchiveWriter& out) const { out(*this); }
+void StateEstimator::load(ArchiveReader& in) { in(*this); }
 
 EstimatedState estimateFromGroundTruth(const RobotModel& model, Time t, const GroundTruth& g) {
   EstimatedState e;

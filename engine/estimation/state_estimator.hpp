@@ -46,7 +46,7 @@
 // max_dt, P is symmetrised after every change, and a cycle whose result is not
 // finite is rolled back. The output never contains NaN.
 //
-// All mutable state is in EstimatorState and goes through save/load.
+// All mutable state is in EstimatorState, which snapshots archive (fields).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -110,6 +110,11 @@ struct EstimatorState {
   std::uint64_t cycles = 0;
   std::uint64_t rejected_inputs = 0;     // non-finite / implausible samples skipped
   std::uint64_t rolled_back = 0;         // cycles whose result was not finite
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.initialised, s.anchored, s.last_stamp, s.last_joint_stamp, s.x, s.P, s.have_imu, s.orientation, s.gyro,
+      s.specific_force, s.have_joints, s.q, s.qd, s.contact, s.contact_since, s.cycles, s.rejected_inputs, s.rolled_back);
+  }
 };
 
 class StateEstimator {
@@ -122,6 +127,19 @@ class StateEstimator {
 
   const EstimatorState& state() const { return state_; }
   const EstimatorConfig& config() const { return config_; }
+  // Snapshot state (engine/core/archive.hpp): only a complete read replaces the state.
+  template <class A, class S>
+  static void fields(A& a, S& e) {
+    a.tag("state_estimator");
+    if constexpr (A::kLoading) {
+      EstimatorState s;
+      a(s);
+      e.state_ = s;
+    } else {
+      a(e.state_);
+    }
+  }
+  // For Stack, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

@@ -280,11 +280,11 @@ TEST_F(Estimation, SnapshotResumesBitExactly) {
   StepFn step = [&](int k, Time t, const ImuReading* i, const JointState* j, const FootContact* c) {
     if (k == snap_k) {
       ArchiveWriter w;
-      a.save(w);
+      w(a);
       snapshot = w.bytes();
       b.emplace(*model_);
       ArchiveReader rd(snapshot);
-      b->load(rd);
+      rd(*b);
       EXPECT_TRUE(rd.atEnd());
     }
     EstimatedState ea = a.step(t, i, j, c);
@@ -304,13 +304,13 @@ TEST_F(Estimation, SnapshotResumesBitExactly) {
   EXPECT_EQ(differing, 0u);
   EXPECT_NE(first_out, last_out);  // the compared outputs were not constant
   ArchiveWriter wa, wb;
-  a.save(wa);
-  b->save(wb);
+  wa(a);
+  wb(*b);
   EXPECT_EQ(wa.bytes(), wb.bytes());
   // A truncated snapshot is an error, and does not change the estimator.
   StateEstimator c(*model_);
   ArchiveReader trunc(std::string_view(snapshot).substr(0, snapshot.size() / 2));
-  EXPECT_THROW(c.load(trunc), ArchiveError);
+  EXPECT_THROW(trunc(c), ArchiveError);
   EXPECT_FALSE(c.state().initialised);
 }
 
