@@ -323,53 +323,62 @@ JointVector World::jointVelocities() const {
   return qd;
 }
 
-void World::save(ArchiveWriter& out) const {
-  out.tag("world");
-  out.u64(bodies_.size());
-  for (const Body& b : bodies_) {
-    out.f64s(dBodyGetPosition(b.id), 3);
-    out.f64s(dBodyGetQuaternion(b.id), 4);
-    out.f64s(dBodyGetRotation(b.id), 12);
-    out.f64s(dBodyGetLinearVel(b.id), 3);
-    out.f64s(dBodyGetAngularVel(b.id), 3);
+namespace {
+
+// One ODE body's state, bit for bit.
+struct BodyState {
+  std::array<dReal, 3> p{}, v{}, w{};
+  std::array<dReal, 4> q{};
+  std::array<dReal, 12> R{};
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.p, s.q, s.R, s.v, s.w);
   }
-  out.u64(ode_seed_);
-  out.f64s(applied_.data(), kNumJoints);
-  for (int i = 0; i < kNumLegs; ++i) {
-    out.boolean(foot_contact_[i]);
-    out.f64(foot_force_[i]);
-  }
-  out.boolean(trunk_contact_);
-  out.f64s(base_accel_.data(), 3);
+};
+
+template <std::size_t N>
+void copyFrom(const dReal* from, std::array<dReal, N>& to) {
+  std::copy(from, from + N, to.begin());
 }
 
-void World::load(ArchiveReader& in) {
-  in.tag("world");
-  if (in.u64() != bodies_.size()) throw ArchiveError("snapshot: body count differs from this robot");
-  for (Body& b : bodies_) {
-    double p[3], q[4], R[12], v[3], w[3];
-    in.f64s(p, 3);
-    in.f64s(q, 4);
-    in.f64s(R, 12);
-    in.f64s(v, 3);
-    in.f64s(w, 3);
-    dBodySetPosition(b.id, p[0], p[1], p[2]);
-    dBodySetQuaternion(b.id, q);  // marks the geoms moved; may renormalise, so
-    // the exact saved bits of q and R are written back: a resumed run must
-    // continue from the very same state, not a re-derived one.
-    std::copy(q, q + 4, const_cast<dReal*>(dBodyGetQuaternion(b.id)));
-    std::copy(R, R + 12, const_cast<dReal*>(dBodyGetRotation(b.id)));
-    dBodySetLinearVel(b.id, v[0], v[1], v[2]);
-    dBodySetAngularVel(b.id, w[0], w[1], w[2]);
+}  // namespace
+
+template <class A, class S>
+void World::fields(A& a, S& world) {
+  a.tag("world");
+  std::vector<BodyState> bodies;
+  if constexpr (!A::kLoading) {
+    for (const Body& b : world.bodies_) {
+      BodyState& s = bodies.emplace_back();
+      copyFrom(dBodyGetPosition(b.id), s.p);
+      copyFrom(dBodyGetQuaternion(b.id), s.q);
+      copyFrom(dBodyGetRotation(b.id), s.R);
+      copyFrom(dBodyGetLinearVel(b.id), s.v);
+      copyFrom(dBodyGetAngularVel(b.id), s.w);
+    }
   }
-  ode_seed_ = in.u64();
-  in.f64s(applied_.data(), kNumJoints);
-  for (int i = 0; i < kNumLegs; ++i) {
-    foot_contact_[i] = in.boolean();
-    foot_force_[i] = in.f64();
+  a(bodies);
+  if constexpr (A::kLoading) {
+    if (bodies.size() != world.bodies_.size()) throw ArchiveError("snapshot: body count differs from this robot");
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const dBodyID id = world.bodies_[i].id;
+      const BodyState& s = bodies[i];
+      dBodySetPosition(id, s.p[0], s.p[1], s.p[2]);
+      dBodySetQuaternion(id, s.q.data());  // marks the geoms moved; may renormalise, so
+      // the exact saved bits of q and R are written back: a resumed run must
+      // continue from the very same state, not a re-derived one.
+      std::copy(s.q.begin(), s.q.end(), const_cast<dReal*>(dBodyGetQuaternion(id)));
+      std::copy(s.R.begin(), s.R.end(), const_cast<dReal*>(dBodyGetRotation(id)));
+      dBodySetLinearVel(id, s.v[0], s.v[1], s.v[2]);
+      dBodySetAngularVel(id, s.w[0], s.w[1], s.w[2]);
+    }
   }
-  trunk_contact_ = in.boolean();
-  in.f64s(base_accel_.data(), 3);
+  a(world.ode_seed_, world.applied_, world.foot_contact_, world.foot_force_, world.trunk_contact_, world.base_accel_);
 }
+template void World::fields(ArchiveWriter&, const World&);
+template void World::fields(ArchiveReader&, World&);
+
+void World::save(ArchiveWriter& out) const { out(*this); }
+void World::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -64,6 +64,12 @@ class World {
   const TerrainModel& terrain() const { return terrain_; }
   const RobotModel& model() const { return model_; }
 
+  // Snapshot state (engine/core/archive.hpp): the bodies as ODE holds them,
+  // ODE's random seed, and the last step's torques, contacts and acceleration.
+  // Defined in world.cpp: a load checks the body count and sets the bodies.
+  template <class A, class S>
+  static void fields(A& a, S& world);
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 
