@@ -346,18 +346,7 @@ void PerceptionTask::run(TaskContext& ctx) {
   if (topics_.terrain) ctx.publish(topics_.terrain, terrainMessage(*snap));
 }
 
-void PerceptionTask::save(ArchiveWriter& out) const {
-  out.tag("perception");
-  pipeline_.save(out);
-  out.u64(updates_);
-  for (Time t : last_image_) out.i64(t);
-}
-
-void PerceptionTask::load(ArchiveReader& in) {
-  in.tag("perception");
-  pipeline_.load(in);
-  updates_ = in.u64();
-  for (Time& t : last_image_) t = in.i64();
-}
+void PerceptionTask::save(ArchiveWriter& out) const { out(*this); }
+void PerceptionTask::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -75,6 +75,14 @@ class PerceptionTask {
 
   void run(TaskContext& ctx);
 
+  // Snapshot state (engine/core/archive.hpp); one image stamp per camera.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("perception");
+    a(s.pipeline_, s.updates_);
+    for (auto& t : s.last_image_) a(t);
+  }
+  // For Stack, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

@@ -213,44 +213,27 @@ double ElevationMap::varianceAt(double x, double y) const {
   return s_.variance[static_cast<std::size_t>(r) * c_.size + c];
 }
 
-void ElevationMap::save(ArchiveWriter& out) const {
-  out.tag("elevation_map");
-  out.u64(static_cast<std::uint64_t>(c_.size));
-  out.f64(c_.resolution);
-  out.f64(s_.origin.x());
-  out.f64(s_.origin.y());
-  out.i64(s_.center_ix);
-  out.i64(s_.center_iy);
-  out.i64(s_.stamp);
-  // float -> double -> float is exact (NaN payloads included on x86-64/IEEE).
-  for (const std::vector<float>* layer : floatLayers(s_)) {
-    const std::vector<double> buf(layer->begin(), layer->end());
-    out.f64s(buf.data(), buf.size());
+template <class A, class S>
+void ElevationMap::fields(A& a, S& map) {
+  a.tag("elevation_map");
+  std::uint64_t size = static_cast<std::uint64_t>(map.c_.size);
+  double resolution = map.c_.resolution;
+  a(size, resolution);
+  if constexpr (A::kLoading) {
+    if (size != static_cast<std::uint64_t>(map.c_.size)) throw ArchiveError("snapshot: elevation map size differs");
+    if (resolution != map.c_.resolution) throw ArchiveError("snapshot: elevation map resolution differs");
+    ElevationMapState s;
+    a(s);
+    const std::size_t n = static_cast<std::size_t>(map.c_.size) * map.c_.size;
+    for (const std::vector<float>* layer : floatLayers(s))
+      if (layer->size() != n) throw ArchiveError("snapshot: elevation map layer size differs");
+    if (s.update_time.size() != n) throw ArchiveError("snapshot: elevation map update_time count differs");
+    map.s_ = std::move(s);
+  } else {
+    a(map.s_);
   }
-  out.u64(s_.update_time.size());
-  for (std::int64_t u : s_.update_time) out.i64(u);
 }
-
-void ElevationMap::load(ArchiveReader& in) {
-  in.tag("elevation_map");
-  if (in.u64() != static_cast<std::uint64_t>(c_.size)) throw ArchiveError("snapshot: elevation map size differs");
-  if (in.f64() != c_.resolution) throw ArchiveError("snapshot: elevation map resolution differs");
-  ElevationMapState s;
-  s.origin.x() = in.f64();
-  s.origin.y() = in.f64();
-  s.center_ix = in.i64();
-  s.center_iy = in.i64();
-  s.stamp = in.i64();
-  const std::size_t n = static_cast<std::size_t>(c_.size) * c_.size;
-  std::vector<double> buf(n);
-  for (std::vector<float>* layer : floatLayers(s)) {
-    in.f64s(buf.data(), n);
-    layer->assign(buf.begin(), buf.end());
-  }
-  if (in.u64() != n) throw ArchiveError("snapshot: elevation map update_time count differs");
-  s.update_time.resize(n);
-  for (std::size_t i = 0; i < n; ++i) s.update_time[i] = in.i64();
-  s_ = std::move(s);
-}
+template void ElevationMap::fields(ArchiveWriter&, const ElevationMap&);
+template void ElevationMap::fields(ArchiveReader&, ElevationMap&);
 
 }  // namespace terrace

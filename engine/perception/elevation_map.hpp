@@ -54,9 +54,6 @@
 
 namespace terrace {
 
-class ArchiveWriter;
-class ArchiveReader;
-
 struct ElevationMapConfig {
   double resolution = 0.04;  // [m] cell side
   int size = 100;            // cells per side: 4 m x 4 m
@@ -80,6 +77,13 @@ struct ElevationMapState {
   }
   std::vector<std::int64_t> update_time;  // per-cell logical time [ns] of the last update, -1 = never
   Time stamp = -1;                        // time of the last predict()
+
+  // Snapshot state (engine/core/archive.hpp); float -> double -> float is exact
+  // (NaN payloads included on x86-64/IEEE).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.origin, s.center_ix, s.center_iy, s.height, s.variance, s.offset_x, s.offset_y, s.update_time, s.stamp);
+  }
 };
 
 // What fuse() did with the points of one cloud.
@@ -127,8 +131,11 @@ class ElevationMap {
   // World (x, y) of a local cell's centre.
   Eigen::Vector2d cellCenter(int row, int col) const;
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp): the configured size and
+  // resolution, then the state. Defined in elevation_map.cpp: a load checks
+  // them and every layer's size, and replaces the state only when all match.
+  template <class A, class S>
+  static void fields(A& a, S& map);
 
  private:
   // Local (row, col) of the cell with global lattice index (ix, iy); false outside the map.

@@ -5,8 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "engine/core/archive.hpp"
-
 namespace terrace {
 
 namespace {
@@ -94,16 +92,6 @@ std::shared_ptr<const PerceptionSnapshot> PerceptionPipeline::update(Time t, con
   s->counters = k;
   s->status = statusOf(*s, c_.stale_after);
   return s;
-}
-
-void PerceptionPipeline::save(ArchiveWriter& out) const {
-  out.tag("perception_pipeline");
-  map_.save(out);
-}
-
-void PerceptionPipeline::load(ArchiveReader& in) {
-  in.tag("perception_pipeline");
-  map_.load(in);
 }
 
 }  // namespace terrace

@@ -10,7 +10,7 @@
 //   4. signedDistance on the refined steppable cells, obstacleHeights;
 //   5. counters and status flags -> a new snapshot.
 // The pipeline's only state is the elevation map (the rest is recomputed from
-// it every update), so save/load of the map makes a resumed run bit-identical.
+// it every update), so a snapshot of the map makes a resumed run bit-identical.
 // Deterministic: no clock, no randomness, no threads (see the stages' headers).
 #include <Eigen/Geometry>
 #include <array>
@@ -25,9 +25,6 @@
 #include "engine/perception/terrain_analysis.hpp"
 
 namespace terrace {
-
-class ArchiveWriter;
-class ArchiveReader;
 
 struct PerceptionConfig {
   ElevationMapConfig map;
@@ -120,8 +117,12 @@ class PerceptionPipeline {
   const PerceptionConfig& config() const { return c_; }
   const ElevationMap& map() const { return map_; }
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp): the map's.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("perception_pipeline");
+    a(s.map_);
+  }
 
  private:
   PerceptionConfig c_;

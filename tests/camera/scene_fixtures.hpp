@@ -14,13 +14,13 @@
 
 namespace terrace::fixtures {
 
-// b.load(a.save()), and the archive is consumed exactly.
+// b takes a's snapshot state, and the archive is consumed exactly.
 template <class T>
 void archiveRoundTrip(const T& a, T& b) {
   ArchiveWriter w;
-  a.save(w);
+  w(a);
   ArchiveReader rd(w.bytes());
-  b.load(rd);
+  rd(b);
   EXPECT_TRUE(rd.atEnd());
 }
 

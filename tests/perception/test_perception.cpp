@@ -336,10 +336,10 @@ TEST(ElevationMap, SaveLoadContinuesBitIdentically) {
   ElevationMap a;
   for (int i = 0; i < 4; ++i) step_map(a, i);
   ArchiveWriter w;
-  a.save(w);
+  w(a);
   ElevationMap b;
   ArchiveReader rd(w.bytes());
-  b.load(rd);
+  rd(b);
   EXPECT_TRUE(rd.atEnd());
   EXPECT_TRUE(sameState(a.state(), b.state()));
   for (int i = 4; i < 8; ++i) {
@@ -348,8 +348,8 @@ TEST(ElevationMap, SaveLoadContinuesBitIdentically) {
   }
   EXPECT_TRUE(sameState(a.state(), b.state()));
   ArchiveWriter wa, wb;
-  a.save(wa);
-  b.save(wb);
+  wa(a);
+  wb(b);
   EXPECT_EQ(wa.bytes(), wb.bytes());
   EXPECT_NE(wa.bytes(), w.bytes());
   // A map of another size refuses the snapshot.
@@ -357,5 +357,5 @@ TEST(ElevationMap, SaveLoadContinuesBitIdentically) {
   small.size = 50;
   ElevationMap s(small);
   ArchiveReader rd2(w.bytes());
-  EXPECT_THROW(s.load(rd2), ArchiveError);
+  EXPECT_THROW(rd2(s), ArchiveError);
 }

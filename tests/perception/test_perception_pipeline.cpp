@@ -395,7 +395,7 @@ TEST(PerceptionPipeline, BitIdenticalBetweenPipelines) {
   }
 }
 
-// save, load into a fresh pipeline, continue: bit-identical to the pipeline that never stopped.
+// Snapshot, restore into a fresh pipeline, continue: bit-identical to the pipeline that never stopped.
 TEST(PerceptionPipeline, SaveLoadResumesBitIdentically) {
   const std::vector<Frame> frames = walk(stepModel(), -0.3, 0.03, 8, true, DepthNoise{0.003, 0.05});
   PerceptionPipeline a;
@@ -408,15 +408,15 @@ TEST(PerceptionPipeline, SaveLoadResumesBitIdentically) {
     expectBitIdentical(*sa, *sb);
   }
   ArchiveWriter wa, wb;
-  a.save(wa);
-  b.save(wb);
+  wa(a);
+  wb(b);
   EXPECT_EQ(wa.bytes(), wb.bytes());
   // A pipeline with another map size refuses the snapshot.
   PerceptionConfig small;
   small.map.size = 50;
   PerceptionPipeline s(small);
   ArchiveReader rd2(wa.bytes());
-  EXPECT_THROW(s.load(rd2), ArchiveError);
+  EXPECT_THROW(rd2(s), ArchiveError);
 }
 
 TEST(PerceptionPipeline, RejectsInvalidConfiguration) {
