@@ -265,48 +265,27 @@ bool allPassed(const std::vector<CriterionResult>& results) {
   return true;
 }
 
-void CriteriaMonitor::save(ArchiveWriter& out) const {
-  out.tag("criteria");
-  out.u64(criteria_.size());
-  for (const auto& c : criteria_) {
-    const CriterionState& s = c->state();
-    out.f64(s.peak);
-    out.f64(s.sum);
-    out.f64(s.best);
-    out.u64(s.count);
-    out.i64(s.at);
-    out.str(s.what);
-    out.boolean(s.located);
-    out.f64s(s.where.data(), s.where.size());
-    out.i64(s.segment);
-    out.f64s(s.ring.data(), s.ring.size());
-    out.u64(s.ring_next);
-    out.u64(s.ring_fill);
+template <class A, class S>
+void CriteriaMonitor::fields(A& a, S& m) {
+  a.tag("criteria");
+  std::uint64_t n = m.criteria_.size();
+  a(n);
+  if constexpr (A::kLoading)
+    if (n != m.criteria_.size()) throw ArchiveError("snapshot: the scenario's criteria differ");
+  for (const auto& c : m.criteria_) a(c->state());
+  if constexpr (A::kLoading) {
+    std::vector<bool> touching;
+    a(touching);
+    if (touching.size() != m.touching_.size()) throw ArchiveError("snapshot: the robot's collision links differ");
+    m.touching_ = std::move(touching);
+  } else {
+    a(m.touching_);
   }
-  out.u64(touching_.size());
-  for (bool b : touching_) out.boolean(b);
 }
+template void CriteriaMonitor::fields(ArchiveWriter&, const CriteriaMonitor&);
+template void CriteriaMonitor::fields(ArchiveReader&, CriteriaMonitor&);
 
-void CriteriaMonitor::load(ArchiveReader& in) {
-  in.tag("criteria");
-  if (in.u64() != criteria_.size()) throw ArchiveError("snapshot: the scenario's criteria differ");
-  for (auto& c : criteria_) {
-    CriterionState& s = c->state();
-    s.peak = in.f64();
-    s.sum = in.f64();
-    s.best = in.f64();
-    s.count = in.u64();
-    s.at = in.i64();
-    s.what = in.str();
-    s.located = in.boolean();
-    in.f64s(s.where.data(), s.where.size());
-    s.segment = in.i64();
-    in.f64s(s.ring.data(), s.ring.size());
-    s.ring_next = in.u64();
-    s.ring_fill = in.u64();
-  }
-  if (in.u64() != touching_.size()) throw ArchiveError("snapshot: the robot's collision links differ");
-  for (std::size_t i = 0; i < touching_.size(); ++i) touching_[i] = in.boolean();
-}
+void CriteriaMonitor::save(ArchiveWriter& out) const { out(*this); }
+void CriteriaMonitor::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -58,6 +58,14 @@ struct CriterionState {
   Time segment = -1;          // the command (by start time) the average belongs to
   std::vector<double> ring;   // moving-average window, `components` values per sample
   std::uint64_t ring_next = 0, ring_fill = 0;
+  // Snapshot state (engine/core/archive.hpp); the ring has the size the
+  // criterion's spec gives it, which a load checks.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.peak, s.sum, s.best, s.count, s.at, s.what, s.located, s.where, s.segment);
+    a.f64s(s.ring.data(), s.ring.size());
+    a(s.ring_next, s.ring_fill);
+  }
 };
 
 class Criterion {
@@ -92,6 +100,12 @@ class CriteriaMonitor {
   void contacts(Time t, const std::vector<bool>& touching, const std::vector<Eigen::Vector3d>& where = {});
   std::vector<CriterionResult> evaluate(const FallStatus& fall, Time end) const;
 
+  // Snapshot state (engine/core/archive.hpp): each criterion's and which
+  // links touch. Defined in criteria.cpp: a load checks both counts against
+  // this scenario's.
+  template <class A, class S>
+  static void fields(A& a, S& monitor);
+  // For Simulation, which saves its parts by name: out(*this) / in(*this).
   void save(ArchiveWriter& out) const;
   void load(ArchiveReader& in);
 

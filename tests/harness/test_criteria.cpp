@@ -162,10 +162,10 @@ TEST(Criteria, ContactOnsetsAreCountedAndStateSurvivesASnapshot) {
   m.contacts(3, {false, false});
   feed(m, s, 0, 7, [](CriteriaSample& x) { x.forward_velocity = toSeconds(x.t) * 0.01; });
   ArchiveWriter w;
-  m.save(w);
+  w(m);
   CriteriaMonitor copy(s, {"base", "LF_THIGH"});
   ArchiveReader r(w.bytes());
-  copy.load(r);
+  r(copy);
   for (CriteriaMonitor* x : {&m, &copy}) {
     x->contacts(4, {true, false}, {Eigen::Vector3d(2.1, -0.115, 0.45), Eigen::Vector3d::Zero()});
     feed(*x, s, 7, 10, [](CriteriaSample& v) { v.forward_velocity = 0.5 + toSeconds(v.t) * 0.01; });
