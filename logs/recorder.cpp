@@ -204,43 +204,23 @@ void Recorder::finish(Time end, const KeyValues& verdict) {
   writer_.close();
 }
 
+template <class A, class S>
+void Recorder::fields(A& a, S& r) {
+  a.tag("recorder");
+  a(r.chain_, r.count_, r.sequence_, r.hash_sequence_, r.digest_sequence_, r.window_, r.next_checkpoint_, r.next_flush_);
+  if constexpr (A::kLoading) {
+    if (r.sequence_.size() > 0x10000 || r.window_.size() != r.sequence_.size()) throw ArchiveError("snapshot: bad channel count");
+    r.digest_topics_.resize(r.sequence_.size());
+  }
+}
+template void Recorder::fields(ArchiveWriter&, const Recorder&);
+template void Recorder::fields(ArchiveReader&, Recorder&);
+
 void Recorder::save(ArchiveWriter& out) {
   closeTick();
-  out.tag("recorder");
-  out.u64(chain_.high);
-  out.u64(chain_.low);
-  out.u64(count_);
-  out.u64(sequence_.size());
-  for (auto s : sequence_) out.u32(s);
-  out.u32(hash_sequence_);
-  out.u32(digest_sequence_);
-  for (const auto& w : window_) {
-    out.u64(w.digest);
-    out.u32(w.count);
-  }
-  out.i64(next_checkpoint_);
-  out.i64(next_flush_);
+  out(*this);
 }
 
-void Recorder::load(ArchiveReader& in) {
-  in.tag("recorder");
-  chain_.high = in.u64();
-  chain_.low = in.u64();
-  count_ = in.u64();
-  const std::uint64_t n = in.u64();
-  if (n > 0x10000) throw ArchiveError("snapshot: bad channel count");
-  sequence_.assign(n, 0);
-  for (auto& s : sequence_) s = in.u32();
-  hash_sequence_ = in.u32();
-  digest_sequence_ = in.u32();
-  digest_topics_.resize(n);
-  window_.assign(n, {});
-  for (auto& w : window_) {
-    w.digest = in.u64();
-    w.count = in.u32();
-  }
-  next_checkpoint_ = in.i64();
-  next_flush_ = in.i64();
-}
+void Recorder::load(ArchiveReader& in) { in(*this); }
 
 }  // namespace terrace

@@ -45,6 +45,10 @@ struct WindowDigest {
   std::uint32_t count = 0;
   void add(Time log_time, Time publish_time, const std::string& bytes);
   bool operator==(const WindowDigest&) const = default;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.digest, s.count);
+  }
 };
 
 // Topic patterns are shell globs (fnmatch, '*' also across '/': "/sensors/depth/*").
@@ -54,6 +58,10 @@ struct HashChain {
   std::uint64_t high = 0, low = 0;
   bool operator==(const HashChain&) const = default;
   std::string hex() const;  // 32 hex digits
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.high, s.low);
+  }
 };
 
 struct RecorderOptions {
@@ -91,7 +99,12 @@ class Recorder : public RecordSink, public ClockObserver {
   HashChain chain() const { return chain_; }
   std::uint64_t messageCount() const { return count_; }
 
-  // Snapshot support: the chain, counters and per-channel sequence numbers.
+  // Snapshot state (engine/core/archive.hpp): the chain, counters, per-channel
+  // sequence numbers and open digest windows. Defined in recorder.cpp: a load
+  // checks the channel count. Write it through save(), which first closes the
+  // open tick (its digest is in the chain, not in the snapshot).
+  template <class A, class S>
+  static void fields(A& a, S& recorder);
   void save(ArchiveWriter& out);
   void load(ArchiveReader& in);
 

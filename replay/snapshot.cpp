@@ -18,19 +18,7 @@ SnapshotHeader readHeader(ArchiveReader& in, const std::string& path) {
     throw SnapshotError(path + ": snapshot format " + std::to_string(version) + " is not supported (this build reads " +
                         std::to_string(kSnapshotFormatVersion) + ")");
   SnapshotHeader h;
-  h.scenario_path = in.str();
-  h.scenario_text = in.str();
-  h.robot_path = in.str();
-  h.robot_text = in.str();
-  h.seed = in.u64();
-  h.duration = in.i64();
-  h.time = in.i64();
-  const std::uint64_t n = in.u64();
-  if (n > 1000) throw SnapshotError(path + ": corrupt fingerprint section");
-  for (std::uint64_t i = 0; i < n; ++i) {
-    std::string k = in.str();
-    h.platform.emplace_back(k, in.str());
-  }
+  in(h);
   return h;
 }
 
@@ -40,18 +28,7 @@ void writeSnapshot(const std::string& path, const SnapshotHeader& h, const Simul
   ArchiveWriter out;
   out.str(kMagic);
   out.u32(kSnapshotFormatVersion);
-  out.str(h.scenario_path);
-  out.str(h.scenario_text);
-  out.str(h.robot_path);
-  out.str(h.robot_text);
-  out.u64(h.seed);
-  out.i64(h.duration);
-  out.i64(h.time);
-  out.u64(h.platform.size());
-  for (const auto& [k, v] : h.platform) {
-    out.str(k);
-    out.str(v);
-  }
+  out(h);
   sim.save(out);
   recorder.save(out);
   out.tag("end");

@@ -22,6 +22,10 @@ struct SnapshotHeader {
   Time duration = 0;
   Time time = 0;
   KeyValues platform;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.scenario_path, s.scenario_text, s.robot_path, s.robot_text, s.seed, s.duration, s.time, s.platform);
+  }
 };
 
 // Writes atomically (temporary file, then rename).
