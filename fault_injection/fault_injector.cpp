@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <utility>
 #include <stdexcept>
 
 #include "engine/core/archive.hpp"
@@ -54,22 +55,17 @@ class Fault {
     if (altered_count_++ == 0) first_altered_ = t;
   }
 
-  void save(ArchiveWriter& out) const {
-    out.tag(spec_.type);
-    out(active_, altered_count_, first_altered_);
-    rng_.save(out);
-    saveState(out);
-  }
-  void load(ArchiveReader& in) {
-    in.tag(spec_.type);
-    in(active_, altered_count_, first_altered_);
-    rng_.load(in);
-    loadState(in);
+  // The injector's part of the state, then the type's own (WithState).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag(s.spec_.type);
+    a(s.active_, s.altered_count_, s.first_altered_, s.rng_);
+    s.state(a);
   }
 
  protected:
-  virtual void saveState(ArchiveWriter&) const {}
-  virtual void loadState(ArchiveReader&) {}
+  virtual void state(ArchiveWriter&) const {}
+  virtual void state(ArchiveReader&) {}
   Rng& rng() { return rng_; }
 
  private:
@@ -91,6 +87,14 @@ class Fault {
 };
 
 namespace {
+
+// A type with state of its own lists it once, in T::own(a, s).
+template <class T>
+struct WithState : Fault {
+  using Fault::Fault;
+  void state(ArchiveWriter& a) const override { T::own(a, static_cast<const T&>(*this)); }
+  void state(ArchiveReader& a) override { T::own(a, static_cast<T&>(*this)); }
+};
 
 // The joints a target names, in the robot model's order (legs LF, RF, LH, RH × HAA, HFE, KFE).
 std::vector<int> jointsOf(const std::string& target) {
@@ -189,28 +193,27 @@ struct SunlightHoles : Fault {
 };
 
 // The newest frame of each camera before the onset, sent again with its stamp.
-struct StaleImage : Fault {
-  using Fault::Fault;
+struct StaleImage : WithState<StaleImage> {
+  using WithState::WithState;
   void observe(const std::string& topic, const google::protobuf::Message& m) override {
-    if (const auto* img = dynamic_cast<const foxglove::RawImage*>(&m)) held_[topic] = img->SerializeAsString();
+    const auto* img = dynamic_cast<const foxglove::RawImage*>(&m);
+    if (!img) return;
+    for (auto& [t, bytes] : held_)
+      if (t == topic) return void(bytes = img->SerializeAsString());
+    held_.emplace_back(topic, img->SerializeAsString());
   }
   bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
     foxglove::RawImage* img = targetImage(spec().target, m);
     if (!img) return false;
-    const auto it = held_.find(topic);
-    if (it == held_.end()) return false;  // no frame before the onset: nothing to repeat
-    img->ParseFromString(it->second);
-    return true;
+    for (const auto& [t, bytes] : held_)
+      if (t == topic) return img->ParseFromString(bytes);
+    return false;  // no frame before the onset: nothing to repeat
   }
-  void saveState(ArchiveWriter& out) const override {
-    out(std::vector<std::pair<std::string, std::string>>(held_.begin(), held_.end()));
+  template <class A, class S>
+  static void own(A& a, S& s) {
+    a(s.held_);
   }
-  void loadState(ArchiveReader& in) override {
-    std::vector<std::pair<std::string, std::string>> held;
-    in(held);
-    held_ = std::map<std::string, std::string>(held.begin(), held.end());
-  }
-  std::map<std::string, std::string> held_;
+  std::vector<std::pair<std::string, std::string>> held_;  // per topic, in first-seen order
 };
 
 struct SensorDelay : Fault {
@@ -259,8 +262,8 @@ struct EncoderNoise : Fault {
   }
 };
 
-struct EncoderStuck : Fault {
-  using Fault::Fault;
+struct EncoderStuck : WithState<EncoderStuck> {
+  using WithState::WithState;
   bool message(const std::string& topic, google::protobuf::Message& m, Time, Time&, bool&) override {
     auto* js = dynamic_cast<JointState*>(&m);
     if (topic != kJoints || !js) return false;
@@ -277,8 +280,10 @@ struct EncoderStuck : Fault {
       }
     return true;
   }
-  void saveState(ArchiveWriter& out) const override { out(held_, position_); }
-  void loadState(ArchiveReader& in) override { in(held_, position_); }
+  template <class A, class S>
+  static void own(A& a, S& s) {
+    a(s.held_, s.position_);
+  }
   bool held_ = false;
   std::vector<float> position_;
 };
@@ -419,16 +424,15 @@ std::vector<FaultActivity> FaultInjector::activity() const {
   return out;
 }
 
-void FaultInjector::save(ArchiveWriter& out) const {
-  out.tag("faults");
-  out.u64(faults_.size());
-  for (const auto& f : faults_) f->save(out);
+template <class A, class S>
+void FaultInjector::fields(A& a, S& s) {
+  a.tag("faults");
+  std::uint64_t n = s.faults_.size();
+  a(n);
+  if (n != s.faults_.size()) throw ArchiveError("snapshot: fault plan differs from the scenario's");
+  for (auto& f : s.faults_) a(*f);
 }
-
-void FaultInjector::load(ArchiveReader& in) {
-  in.tag("faults");
-  if (in.u64() != faults_.size()) throw ArchiveError("snapshot: fault plan differs from the scenario's");
-  for (auto& f : faults_) f->load(in);
-}
+template void FaultInjector::fields(ArchiveWriter&, const FaultInjector&);
+template void FaultInjector::fields(ArchiveReader&, FaultInjector&);
 
 }  // namespace terrace

@@ -65,8 +65,9 @@ class FaultInjector {
   DriveFaults drive(Time t);
   std::vector<FaultActivity> activity() const;
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state: every fault's (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s);
 
  private:
   std::vector<std::unique_ptr<Fault>> faults_;

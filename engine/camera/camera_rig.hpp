@@ -17,6 +17,9 @@
 
 namespace terrace {
 
+class ArchiveWriter;
+class ArchiveReader;
+
 extern const char* const kDepthEncoding;  // "16UC1"
 
 struct CameraMount {
@@ -48,8 +51,12 @@ class CameraRig {
   // Renders every camera from the base pose (world <- base), in mount order.
   void render(const Eigen::Isometry3d& world_T_base, Time t, std::vector<foxglove::RawImage>& images);
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp): each camera's, in mount order.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("CameraRig");
+    for (const auto& c : s.cameras_) a(*c);
+  }
 
  private:
   std::vector<CameraMount> mounts_;

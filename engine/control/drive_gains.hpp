@@ -17,8 +17,12 @@ struct DriveGains {
   bool known = false;  // false until the first command with gains
   std::array<double, kNumJoints> kp{}, kd{};
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("drive_gains");
+    a(s.known, s.kp, s.kd);
+  }
 };
 
 // Sender: clears the command's gains when they equal the last ones sent

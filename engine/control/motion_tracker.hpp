@@ -21,8 +21,12 @@ class MotionTracker {
   JointCommand track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                      WbcDiagnostics& status);
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("motion_tracker");
+    a(s.schedule_);
+  }
 
  private:
   ControllerConfig config_;

@@ -23,6 +23,10 @@ struct StandControllerState {
   Time blend_start = 0;
   JointVector blend_from = JointVector::Zero();
   JointVector blend_to = JointVector::Zero();
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.started, s.target_height, s.blend_start, s.blend_from, s.blend_to);
+  }
 };
 
 class StandController {
@@ -37,8 +41,12 @@ class StandController {
   const StandControllerState& state() const { return state_; }
   // The next step blends again from the joints where they are (taking over from another controller).
   void restart() { state_.started = false; }
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("stand_controller");
+    a(s.state_);
+  }
 
  private:
   JointVector reference(Time t) const;

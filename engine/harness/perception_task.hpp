@@ -75,8 +75,13 @@ class PerceptionTask {
 
   void run(TaskContext& ctx);
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp); one image stamp per camera.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a.tag("perception");
+    a(s.pipeline_, s.updates_);
+    for (auto& t : s.last_image_) a(t);
+  }
 
  private:
   // Pose (world <- base) and the feet of the newest pose message; false before the first.

@@ -182,56 +182,18 @@ void Simulation::sampleGroundTruth(TaskContext& ctx) {
   }
 }
 
-void Simulation::save(ArchiveWriter& out) const {
-  out.tag("simulation");
-  engine_.save(out);
-  bus_.save(out);
-  world_->save(out);
-  sensors_.save(out);
-  if (cameras_) cameras_->save(out);
-  faults_.save(out);
-  stack_.save(out);
-  drive_gains_.save(out);
-  for (double f : effects_.base_force) out.f64(f);
-  out.u64(next_command_);
-  out.boolean(monitor_.fell);
-  out.i64(monitor_.fell_at);
-  out.str(monitor_.fell_reason);
-  out.f64(monitor_.height_sq_error_sum);
-  out.u64(monitor_.height_samples);
-  out.f64(monitor_.max_height_error);
-  out.f64(monitor_.forward_velocity_sum);
-  out.f64(monitor_.velocity_sq_error_sum);
-  out.u64(monitor_.velocity_samples);
-  criteria_.save(out);
-}
-
 std::vector<CriterionResult> Simulation::criteria() const {
   return criteria_.evaluate({monitor_.fell, monitor_.fell_at, monitor_.fell_reason}, engine_.now());
 }
 
-void Simulation::load(ArchiveReader& in) {
-  in.tag("simulation");
-  engine_.load(in);
-  bus_.load(in);
-  world_->load(in);
-  sensors_.load(in);
-  if (cameras_) cameras_->load(in);
-  faults_.load(in);
-  stack_.load(in);
-  drive_gains_.load(in);
-  for (double& f : effects_.base_force) f = in.f64();
-  next_command_ = in.u64();
-  monitor_.fell = in.boolean();
-  monitor_.fell_at = in.i64();
-  monitor_.fell_reason = in.str();
-  monitor_.height_sq_error_sum = in.f64();
-  monitor_.height_samples = in.u64();
-  monitor_.max_height_error = in.f64();
-  monitor_.forward_velocity_sum = in.f64();
-  monitor_.velocity_sq_error_sum = in.f64();
-  monitor_.velocity_samples = in.u64();
-  criteria_.load(in);
+template <class A, class S>
+void Simulation::fields(A& a, S& s) {
+  a.tag("simulation");
+  a(s.engine_, s.bus_, *s.world_, s.sensors_);
+  if (s.cameras_) a(*s.cameras_);
+  a(s.faults_, s.stack_, s.drive_gains_, s.effects_.base_force, s.next_command_, s.monitor_, s.criteria_);
 }
+template void Simulation::fields(ArchiveWriter&, const Simulation&);
+template void Simulation::fields(ArchiveReader&, Simulation&);
 
 }  // namespace terrace

@@ -30,6 +30,11 @@ struct RunMonitor {
   double forward_velocity_sum = 0.0;
   double velocity_sq_error_sum = 0.0;
   std::uint64_t velocity_samples = 0;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.fell, s.fell_at, s.fell_reason, s.height_sq_error_sum, s.height_samples, s.max_height_error, s.forward_velocity_sum,
+      s.velocity_sq_error_sum, s.velocity_samples);
+  }
 };
 
 class Simulation {
@@ -47,8 +52,9 @@ class Simulation {
 
   void runUntil(Time t) { engine_.runUntil(t); }
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state (engine/core/archive.hpp): the engine, the bus, the world and every component's.
+  template <class A, class S>
+  static void fields(A& a, S& s);
 
  private:
   void sampleGroundTruth(TaskContext& ctx);

@@ -125,7 +125,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> reads = {t.imu, t.joint_state, t.foot_contact};
     if (estimatesFromGroundTruth(config_)) reads = {t.ground_truth};
     tasks_.push_back({task("estimator", tm.estimator), reads, {t.estimate}, {}, [this](TaskContext& c) { runEstimator(c); },
-                      [this](ArchiveWriter& a) { estimator_->save(a); }, [this](ArchiveReader& a) { estimator_->load(a); }});
+                      TaskState::of(*estimator_)});
   }
   if (perception_) {
     std::vector<TopicId> reads = t.depth;
@@ -133,8 +133,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> internal;
     if (t.terrain) internal.push_back(t.terrain);
     tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
-                      [this](TaskContext& c) { perception_->run(c); }, [this](ArchiveWriter& a) { perception_->save(a); },
-                      [this](ArchiveReader& a) { perception_->load(a); }});
+                      [this](TaskContext& c) { perception_->run(c); }, TaskState::of(*perception_)});
   }
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
@@ -144,31 +143,18 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     TaskSpec spec = task("supervisor", tm.controller);
     spec.latency = 0;
     tasks_.push_back({spec, reads, {t.supervisor_state}, {t.supervisor_command}, [this](TaskContext& c) { supervisor_->step(c); },
-                      [this](ArchiveWriter& a) { supervisor_->save(a); }, [this](ArchiveReader& a) { supervisor_->load(a); }});
+                      TaskState::of(*supervisor_)});
   }
   if (planner_) {
     std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact, t.supervisor_command};
     if (t.terrain) reads.push_back(t.terrain);
     tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { runMpc(c); },
-                      [this](ArchiveWriter& a) { planner_->save(a); }, [this](ArchiveReader& a) { planner_->load(a); }});
+                      TaskState::of(*planner_)});
   }
   std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command};
   if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
   tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
-                    [this](ArchiveWriter& a) {
-                      sent_gains_.save(a);
-                      stand_.save(a);
-                      if (tracker_) tracker_->save(a);
-                      a(controller_);
-                    },
-                    [this](ArchiveReader& a) {
-                      sent_gains_.load(a);
-                      stand_.load(a);
-                      if (tracker_) tracker_->load(a);
-                      a(controller_);
-                      held_.Clear();
-                      if (!held_.ParseFromString(controller_.held_policy)) throw ArchiveError("snapshot: bad held policy");
-                    }});
+                    tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_)});
 }
 
 Stack::~Stack() = default;
@@ -237,10 +223,9 @@ void Stack::runController(TaskContext& ctx) {
     // The MRT keeps the last policy it took while the supervisor holds it.
     if (policy && bus.deliveredCount(topics_.policy) > controller_.policies_seen && !(sc && sc->hold_policy())) {
       controller_.policies_seen = bus.deliveredCount(topics_.policy);
-      held_ = *policy;
-      controller_.held_policy = serializeDeterministic(held_);
+      controller_.held = *policy;
     }
-    if (held_.nodes() > 0) policy = &held_;
+    if (controller_.held.nodes() > 0) policy = &controller_.held;
     const bool stand = sc && sc->stand();
     if (stand && !controller_.standing) stand_.restart();  // blend from where the joints are
     controller_.standing = stand;
@@ -278,20 +263,16 @@ std::vector<TopicId> Stack::outputs() const {
   return out;
 }
 
-void Stack::save(ArchiveWriter& out) const {
-  out.tag("stack");
-  for (const StackTask& t : tasks_) {
-    out.tag(t.spec.name);
-    t.save(out);
+template <class A, class S>
+void Stack::fields(A& a, S& s) {
+  a.tag("stack");
+  for (const StackTask& t : s.tasks_) {
+    a.tag(t.spec.name);
+    if constexpr (A::kLoading) t.state.load(a);
+    else t.state.save(a);
   }
 }
-
-void Stack::load(ArchiveReader& in) {
-  in.tag("stack");
-  for (const StackTask& t : tasks_) {
-    in.tag(t.spec.name);
-    t.load(in);
-  }
-}
+template void Stack::fields(ArchiveWriter&, const Stack&);
+template void Stack::fields(ArchiveReader&, Stack&);
 
 }  // namespace terrace

@@ -17,6 +17,7 @@
 #include "engine/control/drive_gains.hpp"
 #include "engine/control/motion_tracker.hpp"
 #include "engine/control/stand_controller.hpp"
+#include "engine/core/archive.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/estimation/state_estimator.hpp"
 #include "engine/harness/perception_task.hpp"
@@ -52,12 +53,21 @@ StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, Stack
 // One task of the stack: its timing, the topics it reads and writes (recorded
 // ones and internal ones), its step, and the state it owns in a snapshot.
 // Wiring, replay's inputs and outputs and snapshots are derived from the list.
+// The state a task owns: its parts' field lists, for both directions.
+struct TaskState {
+  std::function<void(ArchiveWriter&)> save;
+  std::function<void(ArchiveReader&)> load;
+  template <class... T>
+  static TaskState of(T&... parts) {
+    return {[&parts...](ArchiveWriter& a) { a(parts...); }, [&parts...](ArchiveReader& a) { a(parts...); }};
+  }
+};
+
 struct StackTask {
   TaskSpec spec;
   std::vector<TopicId> reads, writes, internal_writes;
   std::function<void(TaskContext&)> step;
-  std::function<void(ArchiveWriter&)> save;
-  std::function<void(ArchiveReader&)> load;
+  TaskState state;
 };
 
 class Stack {
@@ -76,8 +86,9 @@ class Stack {
   // Every recorded topic a task writes.
   std::vector<TopicId> outputs() const;
 
-  void save(ArchiveWriter& out) const;
-  void load(ArchiveReader& in);
+  // Snapshot state: every task's, in task order (engine/core/archive.hpp).
+  template <class A, class S>
+  static void fields(A& a, S& s);
 
  private:
   void runEstimator(TaskContext& ctx);
@@ -86,12 +97,15 @@ class Stack {
   // The controller task's own state: the policy the MRT holds while the
   // supervisor says so, and whether the standing controller is in charge.
   struct ControllerMemory {
-    std::string held_policy;  // serialized, the newest one taken while not holding
+    MpcPolicy held;  // the newest policy taken while not holding
     std::uint64_t policies_seen = 0;
     bool standing = false;
     template <class A, class S>
     static void fields(A& a, S& s) {
-      a(s.held_policy, s.policies_seen, s.standing);
+      std::string held = A::kLoading ? std::string() : serializeDeterministic(s.held);
+      a(held, s.policies_seen, s.standing);
+      if constexpr (A::kLoading)
+        if (!s.held.ParseFromString(held)) throw ArchiveError("snapshot: bad held policy");
     }
   };
   const RobotModel& model_;
@@ -105,7 +119,6 @@ class Stack {
   std::unique_ptr<PerceptionTask> perception_;
   std::unique_ptr<Supervisor> supervisor_;
   ControllerMemory controller_;
-  MpcPolicy held_;  // controller_.held_policy parsed
   std::vector<StackTask> tasks_;
 };
 

@@ -73,8 +73,10 @@ class Supervisor {
   Supervisor(const SupervisorConfig& config, const SupervisorTopics& topics, Time period, Time mpc_horizon);
   void step(TaskContext& ctx);
   const SupervisorMemory& memory() const { return m_; }
-  void save(ArchiveWriter& out) const { out(m_); }
-  void load(ArchiveReader& in) { in(m_); }
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.m_);
+  }
 
  private:
   SupervisorConfig c_;
