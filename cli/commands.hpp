@@ -46,6 +46,8 @@ struct ExportOptions {
 };
 int exportCommand(const std::string& log, const ExportOptions& o);
 int replayCommand(const std::string& log, const std::string& record);
+// Exit 0: every requirement passes or is not exercised; 1: a violation; 2: bad requirements file; 3: bad log.
+int checkCommand(const std::string& log, const std::string& requirements);
 struct GoldenUpdateOptions {
   std::vector<std::string> scenarios;  // default: every one in the manifest
   std::string reason, dir = "golden";

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "check/requirements.hpp"
 #include "cli/grid_export.hpp"
 #include "logs/manifest.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -279,6 +280,35 @@ int replayCommand(const std::string& path, const std::string& record) {
     std::cerr << "terrace replay: " << e.what() << "\n";
     return kExitBadInput;
   }
+}
+
+int checkCommand(const std::string& path, const std::string& requirements) {
+  std::vector<Requirement> reqs;
+  try {
+    reqs = loadRequirements(requirements);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace check: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const auto log = openLog("check", path);
+  if (!log) return kExitBadLog;
+  if (reportProblem("check", *log)) return kExitBadLog;
+  std::vector<RequirementResult> results;
+  try {
+    results = checkRequirements(*log, reqs);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace check: " << e.what() << "\n";
+    return kExitBadLog;
+  }
+  int failed = 0, passed = 0;
+  for (const RequirementResult& r : results) {
+    std::cout << r.id << "  " << verdictName(r.verdict) << "  " << r.detail << "\n";
+    failed += r.verdict == Verdict::kFail;
+    passed += r.verdict == Verdict::kPass;
+  }
+  std::cout << "check: " << passed << " passed, " << failed << " failed, " << results.size() - passed - failed
+            << " not exercised (" << requirements << ")\n";
+  return failed ? kExitDiffers : kExitOk;
 }
 
 int goldenUpdateCommand(const GoldenUpdateOptions& o) {

@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("log", log)->required();
   replay_cmd->add_option("--record", record, "write the replayed run as a new log");
 
+  std::string requirements;
+  auto* check_cmd = app.add_subcommand("check", "requirements (fault reactions with their bounds, latency budgets) against a log");
+  check_cmd->add_option("log", log)->required();
+  check_cmd->add_option("--requirements", requirements, "the requirements YAML, e.g. scenarios/requirements.yaml")->required();
+
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
   golden_cmd->require_subcommand(1);
@@ -134,6 +139,7 @@ int main(int argc, char** argv) {
       return exportCommand(log, ex);
     }
     if (*replay_cmd) return replayCommand(log, record);
+    if (*check_cmd) return checkCommand(log, requirements);
     if (*update_cmd) return goldenUpdateCommand(gu);
     if (*campaign_cmd) return campaignCommand(camp);
   } catch (const std::exception& e) {

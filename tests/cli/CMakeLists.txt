@@ -26,5 +26,6 @@ terrace_cli_test(cli_campaign campaign.sh 240 PROCESSORS 2)
 terrace_cli_test(cli_slurm slurm.sh 300)
 set_tests_properties(cli_slurm PROPERTIES SKIP_RETURN_CODE 77)
 terrace_cli_test(cli_exit_codes exit_codes.sh 60)
+terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)

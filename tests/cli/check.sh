@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# terrace check: a faulted run's requirement verdicts with their measured
+# detection latencies, a violated bound (exit 1), a requirement the run does not
+# exercise, a latency budget broken by an injected overrun, and bad files
+# (exit 2, file:line: key) and bad logs (exit 3).
+T=$1 SRC=$2
+source "$(dirname "$0")/lib.sh"
+REQ=$SRC/scenarios/requirements.yaml
+
+section "camera loss on the perceptive flat course"
+"$T" run "$SRC/scenarios/courses/flat.yaml" --duration 6 --quiet --record "$WORK/cam.mcap" \
+  --fault '{type: camera_dropout, target: all, start: 3, duration: 2}' >/dev/null || fail "run with camera_dropout"
+"$T" check "$WORK/cam.mcap" --requirements "$REQ" >"$WORK/cam.out" 2>&1
+rc=$?
+[ "$rc" -eq 0 ] && pass "exit 0 (all exercised requirements pass)" || fail "exit $rc" "$T check $WORK/cam.mcap --requirements $REQ"
+grep -qE '^REQ-CAM-LOSS  pass  1 fault window\(s\), worst detection 0\.45[0-9]* s \(bound 0\.6 s\)' "$WORK/cam.out" &&
+  pass "REQ-CAM-LOSS passes, MAP_FROZEN 0.45 s after the loss (0.5 s after the last image)" || fail "REQ-CAM-LOSS: $(grep CAM-LOSS "$WORK/cam.out")"
+grep -qE '^REQ-MAP-STALE  pass .*worst detection 1\.00[0-9]* s' "$WORK/cam.out" && pass "REQ-MAP-STALE: BLIND 1.00 s after the loss (1 s after the last update that fused an image)" || fail "REQ-MAP-STALE: $(grep MAP-STALE "$WORK/cam.out")"
+grep -q '^REQ-MPC-LATE  not exercised' "$WORK/cam.out" && pass "an MPC requirement is not exercised by a camera fault" || fail "REQ-MPC-LATE verdict"
+
+section "MPC overrun on the blind trot: detected in time, the budget broken"
+"$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/mpc.mcap" \
+  --fault '{type: mpc_overrun, start: 3, duration: 1.5, parameters: {latency_ms: 30}}' >/dev/null || fail "run with mpc_overrun"
+"$T" check "$WORK/mpc.mcap" --requirements "$REQ" >"$WORK/mpc.out" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] && pass "exit 1 (a violation)" || fail "exit $rc, expected 1"
+grep -qE '^REQ-MPC-LATE  pass .*worst detection 0\.0[0-9]* s \(bound 0\.05 s\)' "$WORK/mpc.out" && pass "REQ-MPC-LATE passes (speed ≤ 0.2 m/s within 1 s)" || fail "REQ-MPC-LATE: $(grep MPC-LATE "$WORK/mpc.out")"
+grep -q '^REQ-LAT-MPC  fail  mpc at 3 s: modelled latency 30' "$WORK/mpc.out" && pass "REQ-LAT-MPC fails at the overrun's first release" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
+
+section "a bound the run misses"
+sed 's/within: 0.05$/within: 0.01/' "$REQ" >"$WORK/tight.yaml"
+"$T" check "$WORK/mpc.mcap" --requirements "$WORK/tight.yaml" >"$WORK/tight.out" 2>&1
+grep -qE '^REQ-MPC-LATE  fail  fault at 3 s: in the states only after 0\.0' "$WORK/tight.out" && pass "10 ms bound: fail with the measured latency" || fail "tight: $(grep MPC-LATE "$WORK/tight.out")"
+
+section "bad input"
+printf 'requirements:\n  - {id: A, when: {fault: meteor}, states: [NOMINAL], within: 1}\n' >"$WORK/bad.yaml"
+run_cmd "$WORK/o" "$WORK/e" "$T" check "$WORK/mpc.mcap" --requirements "$WORK/bad.yaml"
+[ "$RC" -eq 2 ] && grep -q "bad.yaml:2: requirements\[0\].when.fault: unknown fault type 'meteor'" "$WORK/e" && pass "unknown fault: exit 2, file:line: key" || fail "bad fault: rc $RC $(cat "$WORK/e")"
+printf 'requirements:\n  - {id: A, when: {fault: mpc_skip}, states: [CALM], within: 1}\n' >"$WORK/bad2.yaml"
+run_cmd "$WORK/o" "$WORK/e" "$T" check "$WORK/mpc.mcap" --requirements "$WORK/bad2.yaml"
+[ "$RC" -eq 2 ] && grep -q "requirements\[0\].states\[0\]: unknown state 'CALM'" "$WORK/e" && pass "unknown state: exit 2" || fail "bad state: rc $RC $(cat "$WORK/e")"
+head -c 1000 "$WORK/mpc.mcap" >"$WORK/cut.mcap"
+run_cmd "$WORK/o" "$WORK/e" "$T" check "$WORK/cut.mcap" --requirements "$REQ"
+[ "$RC" -eq 3 ] && [ -z "$CRASH" ] && pass "a truncated log: exit 3" || fail "cut log: rc $RC $CRASH"
+finish
