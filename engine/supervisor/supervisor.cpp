@@ -25,10 +25,14 @@ namespace {
 
 constexpr Time kReportEvery = 50 * kMillisecond;
 
+// A condition and its effects: the speed limit it sets (infinite: none) and
+// whether it takes the perceptive terms away.
 struct Condition {
   const char* name;
   Degraded state;
   Time onset;
+  double speed_limit = std::numeric_limits<double>::infinity();
+  bool blind = false;
 };
 
 double ageOf(Time now, Time newest) { return toSeconds(now - std::max<Time>(newest, 0)); }
@@ -80,17 +84,17 @@ void Supervisor::step(TaskContext& ctx) {
   const double policy_age = policy ? toSeconds(now - policy_t0) : 0.0;
 
   std::vector<Condition> active;
-  if (cameras && camera_age > c_.camera_timeout_s) active.push_back({"camera_lost", Degraded::kMapFrozen, m_.newest_image});
-  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({"map_stale", Degraded::kBlind, m_.newest_fused});
+  if (cameras && camera_age > c_.camera_timeout_s) active.push_back({"camera_lost", Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
+  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({"map_stale", Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
   if (t_.perception && perception_age > c_.perception_timeout_s)
     active.push_back({"perception_late", Degraded::kSdfStale, m_.newest_update});
-  if (policy && policy_age > c_.policy_timeout_s) active.push_back({"policy_late", Degraded::kMpcFallback, policy_t0});
+  if (policy && policy_age > c_.policy_timeout_s) active.push_back({"policy_late", Degraded::kMpcFallback, policy_t0, c_.fallback_speed});
   const bool nonconverged = m_.streak >= static_cast<std::uint32_t>(c_.nonconverged_limit);
-  if (nonconverged) active.push_back({"mpc_nonconverged", Degraded::kMpcFallback, m_.first_nonconverged});
+  if (nonconverged) active.push_back({"mpc_nonconverged", Degraded::kMpcFallback, m_.first_nonconverged, c_.fallback_speed});
   const bool mpc_trouble = nonconverged || (policy && policy_age > c_.policy_timeout_s);
   if (!mpc_trouble) m_.fallback_since = -1;
   else if (m_.fallback_since < 0) m_.fallback_since = now;
-  if (cameras && camera_age > c_.perception_lost_s) active.push_back({"perception_lost", Degraded::kSafeStop, m_.newest_image});
+  if (cameras && camera_age > c_.perception_lost_s) active.push_back({"perception_lost", Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), true});
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
     active.push_back({"mpc_failing", Degraded::kSafeStop, m_.fallback_since});
 
@@ -125,11 +129,8 @@ void Supervisor::step(TaskContext& ctx) {
   double limit = std::numeric_limits<double>::infinity();
   bool blind = safe_stop;
   for (const Condition& c : active) {
-    const std::string n = c.name;
-    if (n == "camera_lost") limit = std::min(limit, c_.frozen_speed);
-    if (n == "map_stale") limit = std::min(limit, c_.blind_speed), blind = true;
-    if (n == "policy_late" || n == "mpc_nonconverged") limit = std::min(limit, c_.fallback_speed);
-    if (n == "perception_lost") blind = true;
+    limit = std::min(limit, c.speed_limit);
+    blind = blind || c.blind;
   }
   if (safe_stop) limit = 0.0;
   const double commanded = cmd ? std::hypot(cmd->vx(), cmd->vy()) : 0.0;
