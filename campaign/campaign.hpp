@@ -36,6 +36,13 @@ struct Campaign {
   std::string name;
   std::string inputs_hash;  // campaign file + every scenario file it names
   std::vector<CampaignCase> cases;
+  // `requirements: FILE` (relative to the campaign file): every case's log is
+  // checked against it (terrace check) and its verdicts are in the results; a
+  // failed requirement fails the case. `judge: requirements` leaves the
+  // scenarios' own criteria out of the pass (a fault plan that stops the
+  // robot on purpose misses the goal by design); `both` (the default) keeps them.
+  std::string requirements;
+  bool judge_criteria = true;
 };
 
 // Parses and validates a campaign file and every case's scenario (with its

@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "campaign/campaign.hpp"
+
+#include "check/requirements.hpp"
 #include "engine/scenario/yaml_fields.hpp"
 #include "logs/manifest.hpp"
 
@@ -198,6 +200,14 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   if (variants.empty()) variants.push_back({"default", {}, {}});
   std::vector<Axis> plans = f.has("fault_plans") ? parseFaultPlans(path, f) : std::vector<Axis>{};
   if (plans.empty()) plans.push_back({"none", {}, {}});
+  if (f.has("requirements")) {
+    c.requirements = displayPath((fs::path(path).parent_path() / f.requiredText("requirements")).string());
+    loadRequirements(c.requirements);  // a bad file fails here, naming its own file, line and key
+  }
+  const std::string judge = f.text("judge", "both");
+  if (judge != "both" && judge != "requirements") f.fail(f.node("judge"), "judge", "expected both or requirements, got '" + judge + "'");
+  if (judge == "requirements" && c.requirements.empty()) f.fail(f.node("judge"), "judge", "judge: requirements needs a `requirements` file");
+  c.judge_criteria = judge == "both";
   f.finish();
 
   // Scenario files, in the order given; each glob sorted.
@@ -223,6 +233,12 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
 
   Hasher h;
   h.add(path, text);
+  if (!c.requirements.empty()) {
+    std::ifstream rq(c.requirements);
+    std::stringstream rt;
+    rt << rq.rdbuf();
+    h.add(c.requirements, rt.str());
+  }
   std::map<std::string, std::string> names;  // scenario name -> file
   for (const std::string& file : files) {
     const Scenario plain = loadScenario(file);

@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "campaign/campaign.hpp"
+#include "check/requirements.hpp"
 #include "campaign/report.hpp"
 #include "engine/core/profiler.hpp"
 #include "logs/log_file.hpp"
@@ -380,6 +381,31 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
     verify = text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
     passed = passed && code == kOk;
   }
+  if (!c.judge_criteria) passed = true;
+  std::string requirements;
+  if (!c.requirements.empty()) {
+    JsonWriter rj;
+    rj.beginArray();
+    try {
+      const auto log = LogFile::load(rq.record);
+      for (const RequirementResult& v : checkRequirements(*log, loadRequirements(c.requirements))) {
+        rj.begin();
+        rj.field("id", v.id);
+        rj.field("verdict", verdictName(v.verdict));
+        rj.key("measured");
+        v.measured >= 0 ? rj.value(v.measured) : rj.raw("null");
+        rj.field("bound", v.bound);
+        rj.field("detail", v.detail);
+        rj.end();
+        passed = passed && v.verdict != Verdict::kFail;
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "terrace campaign: " << k->id << ": requirements: " << e.what() << "\n";
+      passed = false;
+    }
+    rj.endArray();
+    requirements = rj.str();
+  }
   const bool keep = o.keep_logs == "all" || (o.keep_logs == "failed" && !passed);
   if (!keep) std::remove(rq.record.c_str());
   JsonWriter j;
@@ -391,6 +417,10 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   j.raw(variationsJson(r.scenario.variations));
   j.key("criteria");
   j.raw(criteriaJson(r.criteria));
+  if (!requirements.empty()) {
+    j.key("requirements");
+    j.raw(requirements);
+  }
   if (!k->golden.empty()) {
     j.field("golden", k->golden);
     j.field("verify", verify);

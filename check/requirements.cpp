@@ -42,6 +42,8 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
   if (!list || !list.IsSequence()) top.fail(list ? list : root, "requirements", "expected a list");
   top.finish();
   static const std::set<std::string> kStates = {"NOMINAL", "SDF_STALE", "MAP_FROZEN", "BLIND", "MPC_FALLBACK", "SAFE_STOP"};
+  static const std::set<std::string> kConditions = {"camera_lost",   "map_stale",       "perception_late",    "policy_late",
+                                                    "mpc_nonconverged", "perception_lost", "mpc_failing", "contact_implausible"};
   std::vector<Requirement> out;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -56,19 +58,32 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
     if (reaction == budget) f.fail(list[i], key, "expected exactly one of `when` (a fault reaction) or `latency` (a budget)");
     if (reaction) {
       YamlFields w(path, f.node("when"), key + ".when");
-      r.fault = w.requiredText("fault");
-      if (!findFaultType(r.fault)) w.fail(w.node("fault"), key + ".when.fault", "unknown fault type '" + r.fault + "'");
+      const YAML::Node fault = w.node("fault");
+      if (!fault || (!fault.IsScalar() && !fault.IsSequence()) || (fault.IsSequence() && fault.size() == 0))
+        w.fail(fault ? fault : list[i], key + ".when.fault", "expected a fault type or a list of them");
+      for (std::size_t k = 0; k < (fault.IsSequence() ? fault.size() : 1); ++k) {
+        const YAML::Node n = fault.IsSequence() ? fault[k] : fault;
+        const std::string type = n.IsScalar() ? n.Scalar() : "";
+        if (!findFaultType(type)) w.fail(n, key + ".when.fault", "unknown fault type '" + type + "'");
+        r.faults.push_back(type);
+      }
       r.target = w.text("target", "");
       r.min_duration = w.number("min_duration", 0.0, 0.0, 3600.0);
       w.finish();
-      const YAML::Node st = f.node("states");
-      if (!st || !st.IsSequence() || st.size() == 0) f.fail(st ? st : list[i], key + ".states", "expected a list of supervisor states");
-      for (std::size_t k = 0; k < st.size(); ++k) {
-        const std::string s = st[k].IsScalar() ? st[k].Scalar() : "";
-        if (!kStates.count(s)) f.fail(st[k], key + ".states[" + std::to_string(k) + "]", "unknown state '" + s + "'");
-        r.states.push_back(s);
-      }
-      r.within = f.requiredNumber("within", 0.0, 3600.0);
+      const auto names = [&](const char* field, const std::set<std::string>* known, std::vector<std::string>& out) {
+        if (!f.has(field)) return;
+        const YAML::Node st = f.node(field);
+        if (!st.IsSequence() || st.size() == 0) f.fail(st, key + "." + field, "expected a non-empty list");
+        for (std::size_t k = 0; k < st.size(); ++k) {
+          const std::string v = st[k].IsScalar() ? st[k].Scalar() : "";
+          if (v.empty() || (known && !known->count(v)))
+            f.fail(st[k], key + "." + field + "[" + std::to_string(k) + "]", "unknown " + std::string(field == std::string("states") ? "state" : "condition") + " '" + v + "'");
+          out.push_back(v);
+        }
+      };
+      names("states", &kStates, r.states);
+      names("conditions", &kConditions, r.conditions);
+      if (!r.states.empty() || !r.conditions.empty()) r.within = f.requiredNumber("within", 0.0, 3600.0);
       if (f.has("speed")) {
         YamlFields v(path, f.node("speed"), key + ".speed");
         r.max_speed = v.requiredNumber("max", 0.0, 10.0);
@@ -76,6 +91,8 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
         v.finish();
       }
       r.no_fall = f.flag("no_fall", false);
+      if (r.states.empty() && r.conditions.empty() && r.max_speed < 0 && !r.no_fall)
+        f.fail(list[i], key, "a fault reaction needs `states`, `conditions`, `speed` or `no_fall`");
     } else {
       YamlFields l(path, f.node("latency"), key + ".latency");
       r.task = l.requiredText("task");
@@ -138,9 +155,20 @@ std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::
     res.id = r.id;
     if (r.max_latency_ms >= 0) {
       res.bound = r.max_latency_ms;
-      int n = 0;
+      int n = 0, excused = 0;
+      const auto underTimingFault = [&](Time t) {
+        for (const Window& w : windows) {
+          const FaultTypeSpec* spec = findFaultType(w.type);
+          if (spec && std::string(spec->kind) == "timing" && t >= w.start && (w.end < 0 || t < w.end)) return true;
+        }
+        return false;
+      };
       for (const auto& [t, ev] : tasks)
         if (ev.task() == r.task) {
+          if (underTimingFault(ev.start_ns())) {
+            ++excused;
+            continue;
+          }
           ++n;
           const double ms = ev.latency_ns() * 1e-6;
           if (ms > res.measured) res.measured = ms;
@@ -149,35 +177,44 @@ std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::
             res.detail = r.task + " at " + seconds(toSeconds(ev.start_ns())) + ": modelled latency " + std::to_string(ms) + " ms";
           }
         }
-      if (n > 0 && res.verdict != Verdict::kFail) res.verdict = Verdict::kPass, res.detail = std::to_string(n) + " releases";
-      if (n == 0) res.detail = "no release of task " + r.task;
+      const std::string also = excused ? " (" + std::to_string(excused) + " under a timing fault not judged)" : "";
+      if (n > 0 && res.verdict != Verdict::kFail) res.verdict = Verdict::kPass, res.detail = std::to_string(n) + " releases" + also;
+      if (n == 0) res.detail = "no release of task " + r.task + " outside timing faults" + also;
       out.push_back(res);
       continue;
     }
     res.bound = r.within;
-    if (states.empty() && std::any_of(windows.begin(), windows.end(), [&](const Window& w) { return w.type == r.fault; }))
+    const auto matches = [&](const Window& w) { return std::find(r.faults.begin(), r.faults.end(), w.type) != r.faults.end(); };
+    const bool detects = !r.states.empty() || !r.conditions.empty();
+    if (states.empty() && std::any_of(windows.begin(), windows.end(), matches))
       throw RequirementError(log.path() + ": no /supervisor/state channel (a run of the mpc stack is needed for " + r.id + ")");
     int episodes = 0;
     std::string fails;
     for (const Window& w : windows) {
-      if (w.type != r.fault || (!r.target.empty() && w.target != r.target)) continue;
+      if (!matches(w) || (!r.target.empty() && w.target != r.target)) continue;
       const Time end = w.end < 0 ? log_end : w.end;
       if (toSeconds(end - w.start) < r.min_duration) continue;
       ++episodes;
       std::string why;
-      // Detection: the first report in one of the states.
+      // Detection: the first report in one of the states or with one of the conditions.
+      const auto detected = [&](const SupervisorState& s) {
+        if (std::find(r.states.begin(), r.states.end(), s.state()) != r.states.end()) return true;
+        for (const std::string& c : s.conditions())
+          if (std::find(r.conditions.begin(), r.conditions.end(), c) != r.conditions.end()) return true;
+        return false;
+      };
       Time t_s = -1;
       for (const auto& [t, s] : states)
-        if (s.stamp_ns() >= w.start && std::find(r.states.begin(), r.states.end(), s.state()) != r.states.end()) {
+        if (s.stamp_ns() >= w.start && detected(s)) {
           t_s = s.stamp_ns();
           break;
         }
       const double latency = t_s >= 0 ? toSeconds(t_s - w.start) : -1.0;
-      if (t_s < 0 || latency > r.within) {
+      if (detects && (t_s < 0 || latency > r.within)) {
         if (t_s < 0 && toSeconds(log_end - w.start) < r.within) why = "the log ends before the bound";
-        else why = t_s < 0 ? "never in the states" : "in the states only after " + seconds(latency);
+        else why = t_s < 0 ? "never detected" : "detected only after " + seconds(latency);
       }
-      res.measured = std::max(res.measured, t_s >= 0 ? latency : 1e9);
+      if (detects) res.measured = std::max(res.measured, t_s >= 0 ? latency : 1e9);
       if (why.empty() && r.max_speed >= 0) {
         Time t_v = -1;
         for (const auto& [t, s] : states)
@@ -197,10 +234,13 @@ std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::
       if (!why.empty()) fails += (fails.empty() ? "" : "; ") + std::string("fault at ") + seconds(toSeconds(w.start)) + ": " + why;
     }
     if (episodes == 0) {
-      res.detail = "no " + r.fault + " fault" + (r.target.empty() ? "" : " on " + r.target) + " in the log";
+      std::string types;
+      for (const std::string& f : r.faults) types += (types.empty() ? "" : "/") + f;
+      res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + " in the log";
     } else if (fails.empty()) {
       res.verdict = Verdict::kPass;
-      res.detail = std::to_string(episodes) + " fault window(s), worst detection " + seconds(res.measured) + " (bound " + seconds(r.within) + ")";
+      res.detail = std::to_string(episodes) + " fault window(s)" +
+                   (detects ? ", worst detection " + seconds(res.measured) + " (bound " + seconds(r.within) + ")" : "");
     } else {
       res.verdict = Verdict::kFail;
       res.detail = fails;

@@ -1,5 +1,6 @@
 #include "fault_injection/fault_injector.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -192,6 +193,43 @@ struct SunlightHoles : Fault {
   }
 };
 
+// Depth smeared along a direction: the mean of the valid depths on a segment
+// of length_px centred on each pixel; where the segment crosses an edge (two
+// neighbouring samples more than 10 % apart in depth), the stereo match fails
+// and the pixel reads invalid.
+struct MotionBlur : Fault {
+  using Fault::Fault;
+  bool message(const std::string&, google::protobuf::Message& m, Time, Time&, bool&) override {
+    foxglove::RawImage* img = targetImage(spec().target, m);
+    if (!img) return false;
+    const int W = static_cast<int>(img->width()), H = static_cast<int>(img->height());
+    if (W <= 0 || H <= 0 || img->data().size() < static_cast<std::size_t>(2 * W * H)) return false;
+    std::vector<std::uint16_t> src(static_cast<std::size_t>(W * H));
+    std::memcpy(src.data(), img->data().data(), 2 * src.size());
+    const double a = spec().param("angle_deg") * M_PI / 180.0, half = 0.5 * (spec().param("length_px") - 1.0);
+    const int n = static_cast<int>(std::lround(2 * half)) + 1;
+    forEachPixel(*img, [&](std::size_t i, std::uint16_t) -> std::uint16_t {
+      const double x = static_cast<double>(i % static_cast<std::size_t>(W)), y = static_cast<double>(i / static_cast<std::size_t>(W));
+      double sum = 0;
+      int count = 0;
+      std::uint16_t prev = 0;
+      bool edge = false;
+      for (int k = 0; k < n; ++k) {
+        const double s = n == 1 ? 0.0 : -half + 2 * half * k / (n - 1);
+        const long u = std::lround(x + s * std::cos(a)), v = std::lround(y + s * std::sin(a));
+        if (u < 0 || v < 0 || u >= W || v >= H) continue;
+        const std::uint16_t d = src[static_cast<std::size_t>(v * W + u)];
+        if (d == 0) continue;
+        edge = edge || (prev != 0 && std::abs(d - prev) > 0.1 * std::min(d, prev));
+        sum += d, ++count, prev = d;
+      }
+      if (count == 0 || edge) return 0;
+      return static_cast<std::uint16_t>(std::lround(sum / count));
+    });
+    return true;
+  }
+};
+
 // The newest frame of each camera before the onset, sent again with its stamp.
 struct StaleImage : WithState<StaleImage> {
   using WithState::WithState;
@@ -246,6 +284,34 @@ struct ImuError : Fault {
     return true;
   }
   Model model_;
+};
+
+// The IMU's attitude output rotated about the world's vertical by an angle
+// growing from the onset: the heading drifts, and with it the estimate.
+struct EstimatorDrift : Fault {
+  using Fault::Fault;
+  bool message(const std::string& topic, google::protobuf::Message& m, Time now, Time&, bool&) override {
+    auto* imu = dynamic_cast<ImuReading*>(&m);
+    if (topic != kImu || !imu || imu->orientation_size() != 4) return false;
+    const double yaw = spec().param("yaw_rate_deg_s") * M_PI / 180.0 * toSeconds(now - spec().start);
+    const Eigen::Quaterniond q(imu->orientation(0), imu->orientation(1), imu->orientation(2), imu->orientation(3));
+    const Eigen::Quaterniond d = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * q;
+    const double v[4] = {d.w(), d.x(), d.y(), d.z()};
+    for (int k = 0; k < 4; ++k) imu->set_orientation(k, static_cast<float>(v[k]));
+    return true;
+  }
+};
+
+// The localization's transform moved, as by a loop closure.
+struct MapFrameJump : Fault {
+  using Fault::Fault;
+  bool message(const std::string&, google::protobuf::Message& m, Time, Time&, bool&) override {
+    auto* f = dynamic_cast<LocalizationFrame*>(&m);
+    if (!f || f->translation_size() != 3) return false;
+    for (int k = 0; k < 3; ++k) f->set_translation(k, f->translation(k) + spec().param("offset", k));
+    f->set_yaw(f->yaw() + spec().param("yaw_deg") * M_PI / 180.0);
+    return true;
+  }
 };
 
 struct EncoderNoise : Fault {
@@ -304,7 +370,7 @@ struct ContactReading : Fault {
 
 // Timing of the target task(s): latency set, period and latency stretched, or the release skipped.
 struct TaskTimingFault : Fault {
-  enum Model { kLatency, kSkip, kFail, kLoad };
+  enum Model { kLatency, kSkip, kFail, kLoad, kJitter };
   TaskTimingFault(const FaultSpec& s, std::size_t i, std::uint64_t seed, Model model) : Fault(s, i, seed), model_(model) {}
   bool release(const std::string& task, TaskRelease& r) override {
     if (spec().target != "all" && spec().target != task) return false;
@@ -316,9 +382,23 @@ struct TaskTimingFault : Fault {
       r.period = static_cast<Time>(std::llround(static_cast<double>(r.period) * k));
       r.latency = static_cast<Time>(std::llround(static_cast<double>(r.latency) * k));
     }
+    if (model_ == kJitter) r.latency += fromSeconds(rng().uniform(0.0, spec().param("max_ms") * 1e-3));
     return true;
   }
   Model model_;
+};
+
+struct FrictionChange : Fault {
+  using Fault::Fault;
+  void world(FaultEffects& fx) override { fx.friction = spec().param("mu"); }
+};
+
+struct Payload : Fault {
+  using Fault::Fault;
+  void world(FaultEffects& fx) override {
+    fx.payload_kg += spec().param("mass");
+    for (int k = 0; k < 3; ++k) fx.payload_offset[k] = spec().param("offset", k);
+  }
 };
 
 struct DriveFault : Fault {
@@ -349,11 +429,14 @@ const std::map<std::string, Maker>& makers() {
       {"camera_dropout", make<CameraDropout>()},
       {"depth_noise", make<DepthNoise>()},
       {"sunlight_holes", make<SunlightHoles>()},
+      {"motion_blur", make<MotionBlur>()},
       {"stale_image", make<StaleImage>()},
       {"sensor_delay", make<SensorDelay>()},
       {"imu_bias", make<ImuError>(ImuError::kBias)},
       {"imu_drift", make<ImuError>(ImuError::kDrift)},
       {"imu_noise", make<ImuError>(ImuError::kNoise)},
+      {"estimator_drift", make<EstimatorDrift>()},
+      {"map_frame_jump", make<MapFrameJump>()},
       {"encoder_noise", make<EncoderNoise>()},
       {"encoder_stuck", make<EncoderStuck>()},
       {"contact_false", make<ContactReading>(true)},
@@ -363,9 +446,12 @@ const std::map<std::string, Maker>& makers() {
       {"mpc_nonconvergence", make<TaskTimingFault>(TaskTimingFault::kFail)},
       {"perception_overrun", make<TaskTimingFault>(TaskTimingFault::kLatency)},
       {"cpu_load", make<TaskTimingFault>(TaskTimingFault::kLoad)},
+      {"release_jitter", make<TaskTimingFault>(TaskTimingFault::kJitter)},
       {"torque_limit", make<DriveFault>(DriveFault::kLimit)},
       {"weak_joint", make<DriveFault>(DriveFault::kScale)},
       {"dead_joint", make<DriveFault>(DriveFault::kDead)},
+      {"friction_change", make<FrictionChange>()},
+      {"payload", make<Payload>()},
   };
   return m;
 }
@@ -391,7 +477,7 @@ FaultEffects FaultInjector::update(Time t, std::vector<FaultEvent>& events) {
     if (f->activeAt(t)) {
       const FaultEffects before = fx;
       f->world(fx);
-      if (fx.base_force != before.base_force) f->altered(t);
+      if (!(fx == before)) f->altered(t);
     }
   }
   return fx;

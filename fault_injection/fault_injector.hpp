@@ -27,8 +27,17 @@ namespace terrace {
 class ArchiveWriter;
 class ArchiveReader;
 
+// The environment's part (engine/sim WorldEffects), as the faults in force set it.
 struct FaultEffects {
   std::array<double, 3> base_force{0, 0, 0};  // world frame [N]
+  double friction = -1.0;                     // < 0: the terrain's
+  double payload_kg = 0.0;
+  std::array<double, 3> payload_offset{0, 0, 0};  // trunk frame [m]
+  bool operator==(const FaultEffects&) const = default;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.base_force, s.friction, s.payload_kg, s.payload_offset);
+  }
 };
 
 // What the drives can give, per joint (robot model order): torque × scale, then

@@ -32,7 +32,7 @@ struct FaultParamSpec {
 
 struct FaultTypeSpec {
   const char* type;
-  const char* kind;  // sensor | timing | actuator | environment (SOTIF trigger)
+  const char* kind;  // sensor | timing | estimation | actuator | environment (SOTIF trigger)
   FaultTarget target;
   const char* default_target;
   std::vector<FaultParamSpec> params;
@@ -49,6 +49,9 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"sunlight_holes", "sensor", FaultTarget::kCamera, "all",
        {{"patches", 1, 6.0, 0.0, 1000.0, "per image"}, {"radius_px", 1, 8.0, 1.0, 200.0, "px"}},
        "random round patches of invalid depth (saturated stereo)"},
+      {"motion_blur", "sensor", FaultTarget::kCamera, "all",
+       {{"length_px", 1, 9.0, 1.0, 100.0, "px"}, {"angle_deg", 1, 90.0, -180.0, 180.0, "° in the image (90: vertical)"}},
+       "depth smeared along the image motion: each pixel the mean of the valid depths on a segment through it; a segment across an edge (neighbouring samples > 10 % apart in depth) reads invalid"},
       {"stale_image", "sensor", FaultTarget::kCamera, "all", {},
        "the frame before the fault repeated with its old stamp"},
       {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms"}},
@@ -64,6 +67,12 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset"},
       {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact"},
       {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact"},
+      {"estimator_drift", "estimation", FaultTarget::kBase, "base",
+       {{"yaw_rate_deg_s", 1, 2.0, -90.0, 90.0, "°/s"}},
+       "the IMU's attitude output drifts in yaw from the onset (a heading the estimator cannot correct)"},
+      {"map_frame_jump", "estimation", FaultTarget::kBase, "base",
+       {{"offset", 3, 0.0, -0.5, 0.5, "m, world"}, {"yaw_deg", 1, 0.0, -20.0, 20.0, "°"}},
+       "the localization's map-to-odom transform jumps by the offset and yaw for the fault's duration, as after a loop closure"},
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
        "the MPC's modelled latency (late policies)"},
       {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped"},
@@ -72,11 +81,18 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)"},
       {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×"}},
        "the task's period and latency stretched by the factor"},
+      {"release_jitter", "timing", FaultTarget::kTask, "all", {{"max_ms", 1, 5.0, 0.0, 1000.0, "ms"}},
+       "each release's output delayed by a seeded uniform [0, max_ms] beyond its modelled latency"},
       {"torque_limit", "actuator", FaultTarget::kJoint, "all", {{"limit", 1, 20.0, 0.0, 1e4, "N m"}},
        "the drive's torque limit lowered"},
       {"weak_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {{"gain", 1, 0.5, 0.0, 1.0, "×"}},
        "the drive's torque scaled by the gain"},
       {"dead_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {}, "the drive gives no torque"},
+      {"friction_change", "environment", FaultTarget::kBase, "base", {{"mu", 1, 0.3, 0.0, 5.0, ""}},
+       "every contact's friction coefficient set to mu (wet or icy ground)"},
+      {"payload", "environment", FaultTarget::kBase, "base",
+       {{"mass", 1, 5.0, 0.0, 200.0, "kg"}, {"offset", 3, 0.0, -1.0, 1.0, "m, trunk frame from its centre of mass"}},
+       "a mass strapped to the trunk (its weight's moment included)"},
   };
   return types;
 }

@@ -4,10 +4,10 @@ goldens:
   - scenario: scenarios/stand.yaml
     log: stand.mcap
     seed: 1
-    hash: "b29e83b255e168a8419bdefc07a63431"
+    hash: "75efa1ce8527ce42483d62296758ab0f"
     messages: 24601
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -43,10 +43,10 @@ goldens:
   - scenario: scenarios/stand_slope15.yaml
     log: stand_slope15.mcap
     seed: 2
-    hash: "a78c62ca847cd2c0a6521d7c9b4ca34c"
+    hash: "54ec90af5470b87eee6abe3d0601ac6f"
     messages: 21001
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -82,10 +82,10 @@ goldens:
   - scenario: scenarios/drop_settle.yaml
     log: drop_settle.mcap
     seed: 3
-    hash: "bf036de403d137f7dbc2954ec361ab92"
-    messages: 8401
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    hash: "9aca906f4ca8c40d2e4df499053ebd05"
+    messages: 8415
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -122,10 +122,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "1d3e2bd1f9e6da4e7b8a69cb69ba11e7"
+    hash: "43aaf197d13d969ba061ad94aae97600"
     messages: 20062
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -162,10 +162,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "b6cde02131226930397231b74db74b7a"
-    messages: 20063
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    hash: "55e49276058aba4cdbab90e1da8cd8c3"
+    messages: 20064
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -202,10 +202,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "9c5b9e964476f7cbb8dd4ca28335a250"
+    hash: "bbe84b852e4767524f028323dfdaf149"
     messages: 20063
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -241,10 +241,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "e0941f980f37b5c2d8de199ee6a4d1eb"
-    messages: 20064
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    hash: "3f5d8a0218ad43abb89ecb5866d97924"
+    messages: 20065
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -281,10 +281,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "8c6532e0b8d004e35d40cb4ab876dbb0"
+    hash: "23e0eb91cece33087ebdcdebaaebdffe"
     messages: 20064
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -321,10 +321,10 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "d709dd84d0752d4e6866e7a43f034804"
+    hash: "4b5452d52f816a0b40eeb9923863c28d"
     messages: 4087
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -361,10 +361,10 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "8c0f103f30238cf4710de6f65d71a8ae"
+    hash: "6911b84c80285a1ab2e801ceaff1eedf"
     messages: 4087
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -401,10 +401,10 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "76ddeb0ce92f690311b477f7961eccb3"
+    hash: "517e5b139442745aff966acadc22ce41"
     messages: 4087
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -440,10 +440,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "fe843a11b613a08b56e412a3406761a2"
-    messages: 65899
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    hash: "2da0001f1f0c47dbcb8ef5b22b808c37"
+    messages: 65907
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -480,10 +480,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "e66786b895031e14ec01dbf282833c73"
-    messages: 49415
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    hash: "69586e095e429c945814b13c50045644"
+    messages: 49416
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -520,11 +520,1118 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "897a3e76a273fa2e12ab302b85b21248"
+    hash: "774ec26020ea706c89aa6fa5eb07e6b9"
     messages: 57657
-    reason: "issue 11: the supervisor's /supervisor/state in every mpc golden; default latencies from the seed's budget table (cameras 6.5 ms, perception 19, MPC 7.5, WBC 1.5)"
-    commit: e2a259d4cc656d12a3df4c105b06f1c0dda4668d-dirty
+    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/camera_dropout.yaml
+    log: fault_camera_dropout.mcap
+    seed: 301
+    duration: 3.5
+    hash: "a4e49771a25bd67b10bb561fd5baa30f"
+    messages: 14343
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/contact_false.yaml
+    log: fault_contact_false.mcap
+    seed: 313
+    duration: 3.5
+    hash: "08392c1da10d2cf97b27197db9babb0a"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/contact_missing.yaml
+    log: fault_contact_missing.mcap
+    seed: 314
+    duration: 3.5
+    hash: "d60e0cc84d5c35418dbab3e84948b690"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/cpu_load.yaml
+    log: fault_cpu_load.mcap
+    seed: 319
+    duration: 3.5
+    hash: "9733b240defb20eabe2d6bbaec91c3ee"
+    messages: 12955
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/dead_joint.yaml
+    log: fault_dead_joint.mcap
+    seed: 323
+    duration: 3.5
+    hash: "11ec7e4820ee2ba0f9aaf4e881fb453a"
+    messages: 14292
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/depth_noise.yaml
+    log: fault_depth_noise.mcap
+    seed: 302
+    duration: 3.5
+    hash: "60d996f817410c8ce382619b6526bf38"
+    messages: 14389
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/encoder_noise.yaml
+    log: fault_encoder_noise.mcap
+    seed: 311
+    duration: 3.5
+    hash: "57fc48fc702f2b15ef4cd2cba95ef400"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/encoder_stuck.yaml
+    log: fault_encoder_stuck.mcap
+    seed: 312
+    duration: 3.5
+    hash: "c78e489e812408e4417f83e06bd3eee9"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/estimator_drift.yaml
+    log: fault_estimator_drift.mcap
+    seed: 315
+    duration: 3.5
+    hash: "ea2054490b1a3d02f35045c037cb5db5"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/friction_change.yaml
+    log: fault_friction_change.mcap
+    seed: 324
+    duration: 3.5
+    hash: "5361c26e1924bef45f0d7d2312be8a44"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/imu_bias.yaml
+    log: fault_imu_bias.mcap
+    seed: 308
+    duration: 3.5
+    hash: "8cded8c8cc8237e6b795f2505dcc0329"
+    messages: 14037
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/imu_drift.yaml
+    log: fault_imu_drift.mcap
+    seed: 309
+    duration: 3.5
+    hash: "85f1fccffe45b043dd025458695462e5"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/imu_noise.yaml
+    log: fault_imu_noise.mcap
+    seed: 310
+    duration: 3.5
+    hash: "2680091c616a414f761ab5c988f473db"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/motion_blur.yaml
+    log: fault_motion_blur.mcap
+    seed: 304
+    duration: 3.5
+    hash: "835379a4f857aafb29f25da8f445977c"
+    messages: 14389
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/mpc_nonconvergence.yaml
+    log: fault_mpc_nonconvergence.mcap
+    seed: 318
+    duration: 3.5
+    hash: "ab92aed3108d4cb6110bd3d67198949f"
+    messages: 14039
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/mpc_overrun.yaml
+    log: fault_mpc_overrun.mcap
+    seed: 316
+    duration: 3.5
+    hash: "3e11c04913c058f4535ca62ce6a48a06"
+    messages: 14038
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/mpc_skip.yaml
+    log: fault_mpc_skip.mcap
+    seed: 317
+    duration: 3.5
+    hash: "a1aa69a66edcdc88e73dc46028ee27ba"
+    messages: 13947
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/payload.yaml
+    log: fault_payload.mcap
+    seed: 325
+    duration: 3.5
+    hash: "f37c76ca3d1f9231a6b1bdf28c187be1"
+    messages: 14037
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/perception_overrun.yaml
+    log: fault_perception_overrun.mcap
+    seed: 307
+    duration: 3.5
+    hash: "feb6aa5512e22007564a633bf1516bd9"
+    messages: 14390
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/push.yaml
+    log: fault_push.mcap
+    seed: 300
+    duration: 3.5
+    hash: "63f22fcdfae3d04d5240986e62c990bc"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/release_jitter.yaml
+    log: fault_release_jitter.mcap
+    seed: 320
+    duration: 3.5
+    hash: "4c2b5274a5cf4f24301a8aa1865bdb55"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/sensor_delay.yaml
+    log: fault_sensor_delay.mcap
+    seed: 306
+    duration: 3.5
+    hash: "4aae3f104205c1df2bae1b503656c27d"
+    messages: 14389
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/stale_image.yaml
+    log: fault_stale_image.mcap
+    seed: 305
+    duration: 3.5
+    hash: "ebbfd046cdc6e8c20f74049630c2dbdd"
+    messages: 14391
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/sunlight_holes.yaml
+    log: fault_sunlight_holes.mcap
+    seed: 303
+    duration: 3.5
+    hash: "ed2e2cb08af52158719b27fe70c02f05"
+    messages: 14389
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/torque_limit.yaml
+    log: fault_torque_limit.mcap
+    seed: 321
+    duration: 3.5
+    hash: "5741b6bcdd82a73dff4931cb3ec607c5"
+    messages: 14036
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/weak_joint.yaml
+    log: fault_weak_joint.mcap
+    seed: 322
+    duration: 3.5
+    hash: "671ecd572602d4458ac524fcac19b094"
+    messages: 14090
+    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
+    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    platform:
+      compiler: "GNU 12.2.0"
+      build_type: "Release"
+      cxx_flags: "-O3 -DNDEBUG -ffp-contract=off -fno-fast-math -Wall -Wextra -Wno-unused-parameter"
+      arch: "x86_64"
+      ode: "0.16.2"
+      eigen: "3.4.0"
+      opencv: "4.6.0"
+      ceres: "2.1.0"
+      sundials: "6.4.1"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      protobuf: "3.21.12"
+      yaml-cpp: "0.7.0"
+      zstd: "1.5.4"
+      xxhash: "801"
+      cpu_vector_features: "sse4.2 avx avx2 fma"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+    tolerances:
+      default: 1e-06
+      /control/joint_command: 0.01
+      /estimation/state: 0.0001
+      /mpc/policy: 0.01
+      /mpc/status: 0.01
+      /sensors/foot_contact: 0.01
+      /sensors/imu: 0.0001
+      /sensors/joint_state: 0.0001
+      /sim/ground_truth: 0.0001
+    replay_tolerances:
+      default: 1e-06
+      /control/joint_command: 0.0001
+      /mpc/policy: 0.001
+      /mpc/status: 0.001
+  - scenario: scenarios/faults/map_frame_jump.yaml
+    log: fault_map_frame_jump.mcap
+    seed: 326
+    duration: 3.5
+    hash: "c3d99970f01daff4426dbc20347aa99f"
+    messages: 14424
+    reason: "issue 11: the map-frame jump's short golden"
+    commit: 3c972cf139b68900445d24c9df3ac5a26428412a-dirty
+    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"

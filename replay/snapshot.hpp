@@ -14,7 +14,7 @@ struct SnapshotError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr int kSnapshotFormatVersion = 6;
+constexpr int kSnapshotFormatVersion = 7;
 
 struct SnapshotHeader {
   std::string scenario_path, scenario_text, robot_path, robot_text;

@@ -48,6 +48,31 @@ requirements:
     states: [MPC_FALLBACK, SAFE_STOP]
     within: 0.04
     no_fall: true
+  - id: REQ-CONTACT-STUCK-ON
+    text: WHEN a foot's contact switch is stuck reading contact, the estimator SHALL distrust it (supervisor condition contact_implausible) within 0.6 s, the speed SHALL be limited to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
+    when: {fault: contact_false}
+    conditions: [contact_implausible]
+    within: 0.6
+    speed: {max: 0.3, within: 1.5}
+    no_fall: true
+  - id: REQ-CONTACT-STUCK-OFF
+    text: WHEN a foot's contact switch is stuck reading no contact for more than 1.1 s, the estimator SHALL distrust it within 1.1 s, and the robot SHALL NOT fall.
+    when: {fault: contact_missing, min_duration: 1.1}
+    conditions: [contact_implausible]
+    within: 1.1
+    no_fall: true
+  - id: REQ-SENSOR-NO-FALL
+    text: WHEN any single sensor fault without a detection clause of its own is injected (depth noise, sunlight holes, motion blur, sensor delay, IMU bias / noise / drift, encoder noise, a stuck encoder, a camera lost), the robot SHALL NOT fall.
+    when: {fault: [depth_noise, sunlight_holes, motion_blur, sensor_delay, imu_bias, imu_noise, imu_drift, encoder_noise, encoder_stuck, camera_dropout]}
+    no_fall: true
+  - id: REQ-TIMING-NO-FALL
+    text: WHEN any single timing fault is injected (CPU load, release jitter, MPC or perception overrun, skipped MPC cycles, non-convergence), the robot SHALL NOT fall.
+    when: {fault: [cpu_load, release_jitter, mpc_overrun, mpc_skip, mpc_nonconvergence, perception_overrun]}
+    no_fall: true
+  - id: REQ-ESTIMATION-NO-FALL
+    text: WHEN the localization's map frame jumps (up to 5 cm / 2°, a loop closure) or the heading drifts, the robot SHALL NOT fall (the MPC's view of the map blends to the new frame).
+    when: {fault: [map_frame_jump, estimator_drift]}
+    no_fall: true
   - id: REQ-LAT-PERCEPTION
     text: The perception update (elevation map + analysis) SHALL stay within its 25 ms budget.
     latency: {task: perception, max_ms: 25}

@@ -1,5 +1,6 @@
 #include "engine/control/motion_tracker.hpp"
 
+#include "engine/control/safety_layer.hpp"
 #include "engine/core/archive.hpp"
 
 namespace terrace {
@@ -24,13 +25,14 @@ MotionTracker::MotionTracker(const RobotModel& model, const ControllerConfig& co
     : config_(config), params_(params), schedule_(gaitOf(config), touchDownOf(config)), wbc_(model, [&] {
         WbcConfig w;
         w.friction = config.friction;
+        w.max_normal_force = maxNormalForce(model, SafetyConfig{});
         return w;
       }()) {}
 
 JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints,
                                   const FootContact* contact, WbcDiagnostics& status) {
   const double tg = toSeconds(t);
-  schedule_.update(tg, measuredContact(contact, schedule_, tg));
+  schedule_.update(tg, measuredContact(contact, est, schedule_, tg));
   StateVector x;
   InputVector u;
   rolloutPolicy(params_, policy, tg, x, u);
@@ -67,6 +69,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   status.set_qp_status(toString(out.qp_status));
   status.set_iterations(static_cast<std::uint32_t>(out.qp_iterations));
   status.set_contact(legMask([&](int leg) { return ref.contact[leg]; }));
+  status.set_force_limited(out.force_limited);
 
   JointCommand cmd;
   for (int i = 0; i < kNumJoints; ++i) {

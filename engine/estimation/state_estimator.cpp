@@ -101,12 +101,7 @@ EstimatedState StateEstimator::step(Time t, const ImuReading* imu, const JointSt
   // Until one complete message has arrived the held angles are not a posture.
   if (!s.have_joints) leg_pos_fresh.fill(false), leg_vel_fresh.fill(false);
 
-  if (contact && contact->contact_size() == kNumLegs)
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      s.contact[leg] = contact->contact(leg);
-      if (!s.contact[leg]) s.contact_since[leg] = -1;
-      else if (s.contact_since[leg] < 0) s.contact_since[leg] = contact->stamp_ns();
-    }
+  if (contact && contact->contact_size() == kNumLegs) readContact(*contact);
 
   // Base-frame foot positions from the held joint angles.
   std::array<Vec3, kNumLegs> r{};
@@ -134,6 +129,7 @@ EstimatedState StateEstimator::step(Time t, const ImuReading* imu, const JointSt
     }
     std::array<bool, kNumLegs> vel_ok{};
     for (int leg = 0; leg < kNumLegs; ++leg) vel_ok[leg] = leg_vel_fresh[leg] && s.contact[leg];
+    gateLegVelocities(R, r, roll, vel_ok);
     update(R, r, roll, leg_pos_fresh, vel_ok);
     if (!s.anchored) {
       std::array<bool, kNumLegs> settled{};
@@ -154,6 +150,63 @@ EstimatedState StateEstimator::step(Time t, const ImuReading* imu, const JointSt
   }
   ++state_.cycles;
   return output(t, r);
+}
+
+void StateEstimator::readContact(const FootContact& contact) {
+  EstimatorState& s = state_;
+  const Time stamp = contact.stamp_ns();
+  int down = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) down += contact.contact(leg) ? 1 : 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const bool reads = contact.contact(leg);
+    if (reads) {
+      s.last_contact[leg] = stamp;
+      s.stuck_off[leg] = false;
+    } else {
+      s.stuck_on[leg] = false;
+      s.inconsistent[leg] = 0;
+      if (!s.stuck_off[leg] && s.last_contact[leg] >= 0 && down >= 2 && toSeconds(stamp - s.last_contact[leg]) > config_.contact_absent_s) {
+        s.stuck_off[leg] = true;
+        s.distrusted_since[leg] = s.last_contact[leg];
+      }
+    }
+    s.contact[leg] = reads && !s.stuck_on[leg];
+    if (!s.contact[leg]) s.contact_since[leg] = -1;
+    else if (s.contact_since[leg] < 0) s.contact_since[leg] = stamp;
+  }
+}
+
+Vec3 StateEstimator::legVelocity(int leg, const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll) const {
+  const EstimatorState& s = state_;
+  const Mat3 J = footJacobian(model_, s.q, leg);
+  return roll[leg] - R * (s.gyro.cross(r[leg]) + J * s.qd.segment<3>(leg * kJointsPerLeg));
+}
+
+void StateEstimator::gateLegVelocities(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
+                                       std::array<bool, kNumLegs>& velocity_ok) {
+  EstimatorState& s = state_;
+  if (!config_.use_leg_odometry) return;
+  const double var = config_.leg_odometry_stddev * config_.leg_odometry_stddev;
+  const Mat3 S = s.P.block<3, 3>(kV, kV) + var * Mat3::Identity();
+  const Eigen::LLT<Mat3> llt(S);
+  if (llt.info() != Eigen::Success) return;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!velocity_ok[leg]) continue;
+    const Vec3 y = legVelocity(leg, R, r, roll) - s.x.segment<3>(kV);
+    if (!(y.dot(llt.solve(y)) > config_.contact_gate)) {
+      s.inconsistent[leg] = 0;
+      continue;
+    }
+    velocity_ok[leg] = false;
+    ++s.gated;
+    if (s.inconsistent[leg]++ == 0) s.inconsistent_since[leg] = s.last_stamp;
+    if (s.inconsistent[leg] >= config_.contact_inconsistent_limit) {
+      s.stuck_on[leg] = true;  // a swing leg to the filter from now on
+      s.contact[leg] = false;
+      s.contact_since[leg] = -1;
+      s.distrusted_since[leg] = s.inconsistent_since[leg];
+    }
+  }
 }
 
 void StateEstimator::initialise(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok) {
@@ -250,8 +303,7 @@ void StateEstimator::update(const Mat3& R, const std::array<Vec3, kNumLegs>& r, 
   if (config_.use_leg_odometry) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!vel_ok[leg]) continue;
-      const Mat3 J = footJacobian(model_, s.q, leg);
-      const Vec3 z = roll[leg] - R * (s.gyro.cross(r[leg]) + J * s.qd.segment<3>(leg * kJointsPerLeg));
+      const Vec3 z = legVelocity(leg, R, r, roll);
       const double sd = config_.leg_odometry_stddev;
       for (int i = 0; i < 3; ++i) {
         H(row + i, kV + i) = 1.0;
@@ -313,6 +365,13 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
     for (int i = 0; i < 3; ++i) e.add_foot_position(clean(f[i]));
   }
   for (int leg = 0; leg < kNumLegs; ++leg) e.add_foot_contact(s.contact[leg]);
+  Time since = -1;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    if (s.stuck_on[leg] || s.stuck_off[leg]) {
+      e.set_contact_distrusted(e.contact_distrusted() | (1u << leg));
+      since = since < 0 ? s.distrusted_since[leg] : std::min(since, s.distrusted_since[leg]);
+    }
+  if (since >= 0) e.set_contact_distrusted_since_ns(since);
   for (int i = 0; i < 3; ++i) {
     const bool known = s.initialised && (i < 2 || s.anchored);
     const double sd = known ? std::sqrt(std::max(0.0, s.P(kP + i, kP + i))) : config_.unknown_stddev;

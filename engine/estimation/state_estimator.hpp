@@ -38,6 +38,16 @@
 // transient penetration of the (soft) contact does not bias the height (a foot
 // already in contact at the first cycle anchors at once: the robot is at rest).
 //
+// Contact plausibility (a stuck switch, issue 11): a stance leg's odometry
+// velocity is gated on its innovation (chi² with 3 dof, config.contact_gate),
+// so a foot that moves while its switch reads contact never drags the base
+// velocity; contact_inconsistent_limit such samples in a row distrust the
+// switch (stuck on: the leg is a swing leg to the filter) until it reads no
+// contact. A switch that reads no contact for contact_absent_s while two other
+// legs carry the robot is distrusted as stuck off (the filter already treats
+// the leg as swinging) until it reads contact. Both are reported in
+// /estimation/state with the time the readings stopped making sense.
+//
 // Robustness: non-finite or implausible inputs are skipped (last good IMU
 // orientation / gyro / specific force are held, a leg with a non-finite joint
 // angle gives no measurement), a stamp that does not advance predicts nothing
@@ -87,6 +97,9 @@ struct EstimatorConfig {
   double anchor_delay = 0.05;                 // [s]: a foot anchors z only after this long in contact (impact transient)
   double max_dt = 0.05;                      // [s]: longer gaps are integrated as this
   double unknown_stddev = 1.0e3;             // [m]: position_stddev of an unknown coordinate
+  double contact_gate = 30.0;                // chi² (3 dof) of a stance leg's velocity innovation: beyond, not fused
+  int contact_inconsistent_limit = 8;        // gated samples in a row → the switch is stuck on (20 ms at 400 Hz)
+  double contact_absent_s = 1.0;             // [s] no contact that long, two other legs down → stuck off
 };
 
 struct EstimatorState {
@@ -106,14 +119,23 @@ struct EstimatorState {
   JointVector q = JointVector::Zero(), qd = JointVector::Zero();
   std::array<bool, kNumLegs> contact{};  // from the last contact message
   std::array<Time, kNumLegs> contact_since{-1, -1, -1, -1};  // stamp of touch-down, -1 in swing
+  // Contact plausibility: the switch's last reading of contact, gated samples
+  // in a row (and the first's stamp), distrust (stuck on / off) and its onset.
+  std::array<Time, kNumLegs> last_contact{-1, -1, -1, -1};
+  std::array<int, kNumLegs> inconsistent{};
+  std::array<Time, kNumLegs> inconsistent_since{-1, -1, -1, -1};
+  std::array<bool, kNumLegs> stuck_on{}, stuck_off{};
+  std::array<Time, kNumLegs> distrusted_since{-1, -1, -1, -1};
   // Diagnostics.
   std::uint64_t cycles = 0;
   std::uint64_t rejected_inputs = 0;     // non-finite / implausible samples skipped
   std::uint64_t rolled_back = 0;         // cycles whose result was not finite
+  std::uint64_t gated = 0;               // stance-leg velocities not fused (contact_gate)
   template <class A, class S>
   static void fields(A& a, S& s) {
     a(s.initialised, s.anchored, s.last_stamp, s.last_joint_stamp, s.x, s.P, s.have_imu, s.orientation, s.gyro,
-      s.specific_force, s.have_joints, s.q, s.qd, s.contact, s.contact_since, s.cycles, s.rejected_inputs, s.rolled_back);
+      s.specific_force, s.have_joints, s.q, s.qd, s.contact, s.contact_since, s.last_contact, s.inconsistent,
+      s.inconsistent_since, s.stuck_on, s.stuck_off, s.distrusted_since, s.cycles, s.rejected_inputs, s.rolled_back, s.gated);
   }
 };
 
@@ -148,6 +170,13 @@ class StateEstimator {
   void predict(double dt, const Mat3& R, const std::array<Vec3, kNumLegs>& roll);
   void update(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
               const std::array<bool, kNumLegs>& leg_ok, const std::array<bool, kNumLegs>& velocity_ok);
+  // The switch readings in, the contact the filter believes out (plausibility above).
+  void readContact(const FootContact& contact);
+  // Gate each stance leg's odometry velocity; distrust a switch gated too long.
+  void gateLegVelocities(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
+                         std::array<bool, kNumLegs>& velocity_ok);
+  // Leg odometry's measured base velocity from leg `leg` (world).
+  Vec3 legVelocity(int leg, const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll) const;
   // World-frame velocity of each foot centre from rolling (zero when config.rolling_feet is off).
   std::array<Vec3, kNumLegs> rollingVelocity(const Mat3& R) const;
   void anchor(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok);

@@ -264,6 +264,24 @@ void PerceptionTask::run(TaskContext& ctx) {
   std::array<Eigen::Vector2d, 4> feet;
   std::array<double, 4> feet_z;
   if (!pose(bus, world_T_base, feet, feet_z)) return;  // no pose yet: nothing to place points with
+  // The map lives in the localization's map frame: everything placed in it goes through map_T_odom.
+  const LocalizationFrame* lf = topics_.map_frame ? bus.latest<LocalizationFrame>(topics_.map_frame) : nullptr;
+  const bool moved = lf && lf->translation_size() == 3 &&
+                     (lf->translation(0) != 0.0 || lf->translation(1) != 0.0 || lf->translation(2) != 0.0 || lf->yaw() != 0.0);
+  Eigen::Isometry3d map_T_odom = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d odom_T_base = world_T_base;
+  if (moved) {
+    Eigen::Isometry3d odom_T_map = Eigen::Isometry3d::Identity();
+    odom_T_map.translation() = Eigen::Vector3d(lf->translation(0), lf->translation(1), lf->translation(2));
+    odom_T_map.linear() = Eigen::AngleAxisd(lf->yaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    map_T_odom = odom_T_map.inverse();
+    world_T_base = map_T_odom * world_T_base;
+    for (int leg = 0; leg < 4; ++leg) {
+      const Eigen::Vector3d f = map_T_odom * Eigen::Vector3d(feet[leg].x(), feet[leg].y(), feet_z[leg]);
+      feet[leg] = f.head<2>();
+      feet_z[leg] = f.z();
+    }
+  }
 
   std::vector<CloudView> clouds;
   struct {
@@ -284,7 +302,9 @@ void PerceptionTask::run(TaskContext& ctx) {
     }
     depthPointCloud(mounts_[i].intrinsics, depth_[i], points_[i]);
     // At the image's capture time (ground truth has no stamps: the newest).
-    const Eigen::Isometry3d at = topics_.pose_is_estimate ? estimatedPoseAt(bus, topics_.pose, stamp, world_T_base) : world_T_base;
+    const Eigen::Isometry3d at = topics_.pose_is_estimate ? (moved ? map_T_odom * estimatedPoseAt(bus, topics_.pose, stamp, odom_T_base)
+                                                                   : estimatedPoseAt(bus, topics_.pose, stamp, odom_T_base))
+                                                          : world_T_base;
     clouds.push_back({at * mounts_[i].base_T_camera, &points_[i]});
     ++images.used;
   }
@@ -343,7 +363,12 @@ void PerceptionTask::run(TaskContext& ctx) {
   if (updates_++ % static_cast<std::uint64_t>(map_every_) == 0) ctx.publish(topics_.map, grid);
   ctx.publish(topics_.planes, planeScene(*snap));
   ctx.publish(topics_.snapshot, msg);
-  if (topics_.terrain) ctx.publish(topics_.terrain, terrainMessage(*snap));
+  if (topics_.terrain) {
+    TerrainMap t = terrainMessage(*snap);
+    if (moved)
+      for (double v : {lf->translation(0), lf->translation(1), lf->translation(2), lf->yaw()}) t.add_map_frame(v);
+    ctx.publish(topics_.terrain, t);
+  }
 }
 
 

@@ -67,6 +67,7 @@ struct PerceptionTopics {
   bool pose_is_estimate = true;
   TopicId map = 0, planes = 0, snapshot = 0;  // outputs
   TopicId terrain = 0;                        // the MPC's terrain (0: no MPC reads it)
+  TopicId map_frame = 0;                      // the localization's map-to-odom transform (0: identity)
 };
 
 class PerceptionTask {

@@ -90,6 +90,14 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                       for (std::size_t i = 0; i < images_.size(); ++i) publishSensor(ctx, stack_topics_.depth[i], images_[i]);
                     });
   }
+  if (stack_topics_.map_frame)
+    engine_.addTask({"localization", periodFromRate(scenario.localization_rate_hz)}, [this](TaskContext& ctx) {
+      LocalizationFrame f;  // perfect: the map frame is the odometry frame (a fault moves it)
+      f.set_stamp_ns(ctx.now());
+      for (int k = 0; k < 3; ++k) f.add_translation(0.0);
+      f.set_yaw(0.0);
+      publishSensor(ctx, stack_topics_.map_frame, f);
+    });
   engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
                   [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
   for (const StackTask& task : stack_.tasks()) engine_.addTask(task.spec, task.step);
@@ -110,7 +118,12 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     }
     const DriveFaults drive = faults_.drive(ctx.now());
     for (int i = 0; i < kNumJoints; ++i) d.torque_scale[i] = drive.torque_scale[i], d.torque_limit[i] = drive.torque_limit[i];
-    world_->step(d, Eigen::Vector3d(effects_.base_force[0], effects_.base_force[1], effects_.base_force[2]), physics_dt_);
+    WorldEffects fx;
+    fx.base_force = Eigen::Vector3d(effects_.base_force[0], effects_.base_force[1], effects_.base_force[2]);
+    fx.friction = effects_.friction;
+    fx.payload_kg = effects_.payload_kg;
+    fx.payload_offset = Eigen::Vector3d(effects_.payload_offset[0], effects_.payload_offset[1], effects_.payload_offset[2]);
+    world_->step(d, fx, physics_dt_);
     if (world_->trunkContact() && !monitor_.fell) {
       monitor_.fell = true;
       monitor_.fell_at = ctx.now();
@@ -191,7 +204,7 @@ void Simulation::fields(A& a, S& s) {
   a.tag("simulation");
   a(s.engine_, s.bus_, *s.world_, s.sensors_);
   if (s.cameras_) a(*s.cameras_);
-  a(s.faults_, s.stack_, s.drive_gains_, s.effects_.base_force, s.next_command_, s.monitor_, s.criteria_);
+  a(s.faults_, s.stack_, s.drive_gains_, s.effects_, s.next_command_, s.monitor_, s.criteria_);
 }
 template void Simulation::fields(ArchiveWriter&, const Simulation&);
 template void Simulation::fields(ArchiveReader&, Simulation&);

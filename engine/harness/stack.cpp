@@ -59,6 +59,8 @@ StackTopics stackTopics(const Scenario& scenario, TopicFn topic) {
   }
   if (readsGroundTruth(scenario)) t.ground_truth = topic(std::type_identity<GroundTruth>{}, "/sim/ground_truth");
   if (isMpc(scenario.controller)) t.supervisor_state = topic(std::type_identity<SupervisorState>{}, "/supervisor/state");
+  t.safety = topic(std::type_identity<SafetyEvent>{}, "/control/safety");
+  if (scenario.localization_rate_hz > 0) t.map_frame = topic(std::type_identity<LocalizationFrame>{}, "/localization/map_frame");
   return t;
 }
 
@@ -86,7 +88,7 @@ StackTopics declareStackInternalTopics(Bus& bus, const Scenario& scenario, Stack
 }
 
 Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopics& topics)
-    : model_(model), topics_(topics), config_(scenario.controller), stand_(model, holdConfig(scenario.controller)) {
+    : model_(model), topics_(topics), config_(scenario.controller), stand_(model, holdConfig(scenario.controller)), safety_(model) {
   if (isMpc(config_)) {
     EstimatorConfig ec;
     ec.initial_x = scenario.initial.base_position[0];
@@ -100,6 +102,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.perception = topics_.perception_output;
     st.policy = topics_.policy;
     st.status = topics_.mpc_status;
+    st.estimate = topics_.estimate;
     st.command = topics_.command;
     st.state = topics_.supervisor_state;
     st.decision = topics_.supervisor_command;
@@ -115,6 +118,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     pt.planes = topics_.perception_planes;
     pt.snapshot = topics_.perception_output;
     pt.terrain = topics_.terrain;
+    pt.map_frame = topics_.map_frame;
     perception_ = std::make_unique<PerceptionTask>(model, scenario.perception, pt);
   }
 
@@ -130,6 +134,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (perception_) {
     std::vector<TopicId> reads = t.depth;
     reads.push_back(isMpc(config_) ? t.estimate : t.ground_truth);
+    if (t.map_frame) reads.push_back(t.map_frame);
     std::vector<TopicId> internal;
     if (t.terrain) internal.push_back(t.terrain);
     tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
@@ -138,7 +143,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
     if (t.perception_output) reads.push_back(t.perception_output);
-    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command});
+    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = task("supervisor", tm.controller);
     spec.latency = 0;
@@ -151,7 +156,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { runMpc(c); },
                       TaskState::of(*planner_)});
   }
-  std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command};
+  std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command, t.safety};
   if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
   tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
                     tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_)});
@@ -232,14 +237,19 @@ void Stack::runController(TaskContext& ctx) {
     if (policy && est && js && !stand) {
       WbcDiagnostics diag;
       JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, bus.latest<FootContact>(topics_.foot_contact), diag);
-      omitUnchangedGains(cmd, sent_gains_);
-      ctx.publish(topics_.joint_command, cmd);
+      send(ctx, js, diag.force_limited(), cmd);
       ctx.publish(topics_.wbc_status, diag);
       return;
     }
   }
   JointCommand cmd = stand_.step(ctx.now(), bus.latest<ImuReading>(topics_.imu), js, bus.latest<FootContact>(topics_.foot_contact),
                                  bus.latest<BaseCommand>(topics_.command));
+  send(ctx, js, 0, cmd);
+}
+
+void Stack::send(TaskContext& ctx, const JointState* js, std::uint32_t force_limited, JointCommand& cmd) {
+  SafetyEvent ev;
+  if (safety_.apply(ctx.now(), js, force_limited, cmd, ev)) ctx.publish(topics_.safety, ev);
   omitUnchangedGains(cmd, sent_gains_);
   ctx.publish(topics_.joint_command, cmd);
 }

@@ -16,6 +16,7 @@
 
 #include "engine/control/drive_gains.hpp"
 #include "engine/control/motion_tracker.hpp"
+#include "engine/control/safety_layer.hpp"
 #include "engine/control/stand_controller.hpp"
 #include "engine/core/archive.hpp"
 #include "engine/core/engine.hpp"
@@ -33,6 +34,8 @@ struct StackTopics {
   TopicId ground_truth = 0;                    // perception's pose without an estimator
   TopicId perception_map = 0, perception_planes = 0, perception_output = 0;  // perception outputs
   TopicId supervisor_state = 0;  // the mpc stack's supervisor
+  TopicId safety = 0;            // the safety layer's interventions (every stack)
+  TopicId map_frame = 0;         // the localization's map-to-odom transform (input; only with a map_frame_jump fault)
   TopicId terrain = 0;  // perception -> MPC, not recorded (declareStackInternalTopics)
   TopicId supervisor_command = 0;  // supervisor -> MPC, MRT, not recorded
 };
@@ -94,6 +97,8 @@ class Stack {
   void runEstimator(TaskContext& ctx);
   void runMpc(TaskContext& ctx);
   void runController(TaskContext& ctx);
+  // The command through the safety layer (its event if it acted), then to the drives.
+  void send(TaskContext& ctx, const JointState* js, std::uint32_t force_limited, JointCommand& cmd);
   // The controller task's own state: the policy the MRT holds while the
   // supervisor says so, and whether the standing controller is in charge.
   struct ControllerMemory {
@@ -113,6 +118,7 @@ class Stack {
   ControllerConfig config_;
   DriveGains sent_gains_;  // the gains on the last joint command that carried them
   StandController stand_;  // the standing controller, and the mpc stack's start-up hold
+  SafetyLayer safety_;      // under every command the controller task sends
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<MpcPlanner> planner_;
   std::unique_ptr<MotionTracker> tracker_;

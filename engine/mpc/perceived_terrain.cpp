@@ -9,6 +9,42 @@
 
 namespace terrace {
 
+Eigen::Vector2d MapFrame::toMap(const Eigen::Vector2d& odom) const {
+  const double c = std::cos(yaw), s = std::sin(yaw), dx = odom.x() - x, dy = odom.y() - y;
+  return {c * dx + s * dy, -s * dx + c * dy};
+}
+
+Eigen::Vector2d MapFrame::toOdom(const Eigen::Vector2d& map) const { return rotate(map) + Eigen::Vector2d(x, y); }
+
+Eigen::Vector2d MapFrame::rotate(const Eigen::Vector2d& v) const {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+MapFrame MapFrame::blendedToward(const MapFrame& target, double k) const {
+  MapFrame b;
+  b.x = x + k * (target.x - x);
+  b.y = y + k * (target.y - y);
+  b.z = z + k * (target.z - z);
+  b.yaw = yaw + k * std::remainder(target.yaw - yaw, 2 * M_PI);
+  return b;
+}
+
+std::shared_ptr<const PerceivedTerrain> PerceivedTerrain::seenThrough(const MapFrame& f) const {
+  auto t = std::make_shared<PerceivedTerrain>(*this);
+  t->frame = f;
+  for (FootholdRegion& r : t->regions) {
+    std::vector<Eigen::Vector2d> v;
+    for (const Eigen::Vector2d& p : r.polygon.vertices) v.push_back(f.toOdom(p));
+    r.polygon = ConvexPolygon::fromVertices(std::move(v));
+    // n·Rᵀ(p − t) = d  ⇔  (R n)·p = d + (R n)·t.
+    const Eigen::Vector2d nxy = f.rotate(r.normal.head<2>());
+    r.normal = Eigen::Vector3d(nxy.x(), nxy.y(), r.normal.z());
+    r.offset += r.normal.dot(Eigen::Vector3d(f.x, f.y, f.z));
+  }
+  return t;
+}
+
 std::shared_ptr<const PerceivedTerrain> PerceivedTerrain::fromMessage(const TerrainMap& m) {
   auto t = std::make_shared<PerceivedTerrain>();
   t->stamp = m.stamp_ns();
@@ -37,17 +73,29 @@ std::shared_ptr<const PerceivedTerrain> PerceivedTerrain::fromMessage(const Terr
     t->regions.push_back(std::move(f));
   }
   t->nominal_height = m.nominal_height();
+  if (m.map_frame_size() == 4) {
+    t->target_frame = MapFrame{m.map_frame(0), m.map_frame(1), m.map_frame(2), m.map_frame(3)};
+    if (!std::isfinite(t->target_frame.x + t->target_frame.y + t->target_frame.z + t->target_frame.yaw))
+      throw std::invalid_argument("terrain map: bad map frame");
+  }
   return t;
 }
 
 double PerceivedTerrain::groundHeight(const Eigen::Vector2d& xy, Eigen::Vector2d* gradient) const {
-  return grid.interpolate(height, xy.x(), xy.y(), gradient);
+  if (frame.identity()) return grid.interpolate(height, xy.x(), xy.y(), gradient);
+  const Eigen::Vector2d m = frame.toMap(xy);
+  const double h = grid.interpolate(height, m.x(), m.y(), gradient) + frame.z;
+  if (gradient) *gradient = frame.rotate(*gradient);
+  return h;
 }
 
-double PerceivedTerrain::clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient) const {
+double PerceivedTerrain::clearance(const Eigen::Vector3d& p_odom, Eigen::Vector3d* gradient) const {
+  Eigen::Vector3d p = p_odom;
+  if (!frame.identity()) p << frame.toMap(p_odom.head<2>()), p_odom.z() - frame.z;
   Eigen::Vector2d gs, gh;
   const double horizontal = grid.interpolate(sdf, p.x(), p.y(), gradient ? &gs : nullptr);
   const double vertical = p.z() - grid.interpolate(obstacle_height, p.x(), p.y(), gradient ? &gh : nullptr);
+  if (gradient && !frame.identity()) gs = frame.rotate(gs), gh = frame.rotate(gh);
   if (horizontal >= vertical) {
     if (gradient) *gradient << gs, 0.0;
     return horizontal;
@@ -56,14 +104,16 @@ double PerceivedTerrain::clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gr
   return vertical;
 }
 
-double PerceivedTerrain::maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+double PerceivedTerrain::maxHeightAlong(const Eigen::Vector2d& a_odom, const Eigen::Vector2d& b_odom) const {
+  const bool moved = !frame.identity();
+  const Eigen::Vector2d a = moved ? frame.toMap(a_odom) : a_odom, b = moved ? frame.toMap(b_odom) : b_odom;
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * grid.resolution))));
   double top = -std::numeric_limits<double>::infinity();
   for (int k = 0; k <= n; ++k) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
     top = std::max(top, grid.interpolate(obstacle_height, p.x(), p.y()));
   }
-  return top;
+  return moved ? top + frame.z : top;
 }
 
 double PerceivedTerrain::shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const {

@@ -17,6 +17,24 @@ namespace terrace {
 
 class TerrainMap;
 
+// The map's frame seen from the MPC's (odometry) frame: a yaw about the
+// vertical and a translation — the localization's map-to-odom transform,
+// identity until a loop closure moves it (seed §67.9). The MPC queries the map
+// through it: p_map = Rᵀ (p_odom − t).
+struct MapFrame {
+  double x = 0.0, y = 0.0, z = 0.0, yaw = 0.0;
+  bool identity() const { return x == 0.0 && y == 0.0 && z == 0.0 && yaw == 0.0; }
+  Eigen::Vector2d toMap(const Eigen::Vector2d& odom) const;
+  Eigen::Vector2d toOdom(const Eigen::Vector2d& map) const;
+  Eigen::Vector2d rotate(const Eigen::Vector2d& v) const;  // a map-frame direction in odom
+  // Exponential smoothing toward `target` by the fraction k (the yaw the short way).
+  MapFrame blendedToward(const MapFrame& target, double k) const;
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.x, s.y, s.z, s.yaw);
+  }
+};
+
 struct FootholdRegion {
   ConvexPolygon polygon;  // world x-y, already inset by the foot radius and margin
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // of the plane, unit, z ≥ 0
@@ -76,6 +94,10 @@ class PerceivedTerrain {
 
   Time stamp = -1;
   std::uint32_t status = 0;
+  // The layers and regions are in the map frame of the message; the queries
+  // take and give odometry coordinates through `frame` (identity: the same).
+  // target_frame: the localization's transform the message was fused with.
+  MapFrame frame, target_frame;
   GridGeometry grid;
   std::vector<float> height, obstacle_height, sdf;
   std::vector<FootholdRegion> regions;
@@ -94,6 +116,8 @@ class PerceivedTerrain {
   double maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   // The ShankCheck cost of a foot sphere centre `foot` with the HFE joint at `hip`.
   double shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const;
+  // The same map seen through `f` (its regions moved into odometry coordinates).
+  std::shared_ptr<const PerceivedTerrain> seenThrough(const MapFrame& f) const;
   FootholdChoice chooseFoothold(const Eigen::Vector2d& target, const Eigen::Vector3d& hip, const FootholdSelection& s,
                                 const ShankCheck* shank = nullptr) const;
 };

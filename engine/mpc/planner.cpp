@@ -20,10 +20,14 @@ TouchDownSettings touchDownOf(const ControllerConfig& c) {
   return s;
 }
 
-std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const ContactSchedule& schedule, double t) {
+std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const EstimatedState& est, const ContactSchedule& schedule,
+                                           double t) {
   std::array<bool, kNumLegs> measured;
   const bool valid = contact && contact->contact_size() == kNumLegs;
-  for (int leg = 0; leg < kNumLegs; ++leg) measured[leg] = valid ? contact->contact(leg) : schedule.gait().inContact(leg, t);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const bool trusted = valid && !(est.contact_distrusted() & (1u << leg));
+    measured[leg] = trusted ? contact->contact(leg) : schedule.gait().inContact(leg, t);
+  }
   return measured;
 }
 
@@ -137,7 +141,8 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
         if (const TouchDownSettings td = touchDownOf(config); td.measured) s.swing.touch_down_depth = td.touch_down_depth;
         return s;
       }(), standingJoints(model, kNominalHeight)),
-      perceptive_weight_(perceptive_weight) {
+      perceptive_weight_(perceptive_weight),
+      map_frame_blend_s_(config.map_frame_blend_s) {
   integral_.k_i = config.tracking_integral;
   heading_.reach = config.heading_hold;
 }
@@ -162,8 +167,27 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
     }
   }
   const PerceivedTerrain* view = perceptive_weight_ > 0.0 ? terrain_.get() : nullptr;
+  if (view) {
+    // Toward the newest map's frame, exponentially: a loop closure never makes the terrain jump.
+    const MapFrame& target = view->target_frame;
+    MapFrame& b = map_frame_.frame;
+    if (map_frame_.since < 0 || map_frame_blend_s_ <= 0.0) {
+      b = target;
+    } else {
+      b = b.blendedToward(target, 1.0 - std::exp(-toSeconds(t - map_frame_.since) / map_frame_blend_s_));
+      if (std::fabs(b.x - target.x) + std::fabs(b.y - target.y) + std::fabs(b.z - target.z) + std::fabs(b.yaw - target.yaw) < 1e-9) b = target;
+    }
+    map_frame_.since = t;
+    if (!b.identity()) {
+      // Re-framed only when the frame or the snapshot changed (once the blend has settled, never).
+      const MapFrame& f = framed_ ? framed_->frame : b;
+      if (!framed_ || framed_->stamp != terrain_->stamp || f.x != b.x || f.y != b.y || f.z != b.z || f.yaw != b.yaw)
+        framed_ = terrain_->seenThrough(b);
+      view = framed_.get();
+    }
+  }
   const double tg = toSeconds(t);
-  schedule_.update(tg, measuredContact(contact, schedule_, tg));
+  schedule_.update(tg, measuredContact(contact, est, schedule_, tg));
   const StateVector x = mpcState(params_, est, joints);
   // The trunk's own velocity (the command's point), in the heading frame.
   const double c_yaw = std::cos(x(sx::theta)), s_yaw = std::sin(x(sx::theta));

@@ -19,9 +19,11 @@ constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. 
 
 Gait gaitOf(const ControllerConfig& c);
 TouchDownSettings touchDownOf(const ControllerConfig& c);
-// The measured contact of each leg; without a (well-formed) reading, the
-// schedule's own contact at gait time t (so nothing is adapted).
-std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const ContactSchedule& schedule, double t);
+// The measured contact of each leg; without a (well-formed) reading or where
+// the estimator distrusts the leg's switch, the schedule's own contact at gait
+// time t (so nothing is adapted).
+std::array<bool, kNumLegs> measuredContact(const FootContact* contact, const EstimatedState& est, const ContactSchedule& schedule,
+                                           double t);
 // MPC state of an estimate with measured joint angles (COM from the base pose).
 StateVector mpcState(const ModelParams& m, const EstimatedState& est, const JointState& joints);
 // Linear interpolation of a policy's input at gait time t (held at its ends).
@@ -101,7 +103,7 @@ class MpcPlanner {
   template <class A, class S>
   static void fields(A& a, S& s) {
     a.tag("mpc_planner");
-    a(s.schedule_, s.integral_, s.heading_, s.sqp_, s.nonconverged_);
+    a(s.schedule_, s.integral_, s.heading_, s.sqp_, s.nonconverged_, s.map_frame_.frame, s.map_frame_.since);
   }
 
  private:
@@ -113,6 +115,14 @@ class MpcPlanner {
   SqpSolver sqp_;
   double perceptive_weight_;
   std::uint64_t nonconverged_ = 0;
+  // The map frame the MPC queries the map through, blended toward the newest
+  // map's (seed §67.9); `since`: its last update (-1: not yet, taken at once).
+  struct {
+    MapFrame frame;
+    Time since = -1;
+  } map_frame_;
+  double map_frame_blend_s_;
+  std::shared_ptr<const PerceivedTerrain> framed_;  // terrain_ seen through map_frame_ (derived)
   // The solver's view of the terrain message of that stamp (derived from the
   // message, so not snapshot state: rebuilt after a load).
   std::shared_ptr<const PerceivedTerrain> terrain_;

@@ -360,6 +360,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
       c.fail(c.node("touch_down"), "controller.touch_down", "expected scheduled or measured, found '" + s.controller.touch_down + "'");
     s.controller.tracking_integral = c.number("tracking_integral", s.controller.tracking_integral, 0.0, 20.0);
     s.controller.heading_hold = c.number("heading_hold", s.controller.heading_hold, 0.0, 0.5);
+    s.controller.map_frame_blend_s = c.number("map_frame_blend_s", s.controller.map_frame_blend_s, 0.0, 60.0);
     s.controller.state_source = c.text("state_source", s.controller.state_source);
     if (s.controller.state_source != "estimate" && s.controller.state_source != "ground_truth")
       c.fail(c.node("state_source"), "controller.state_source",
@@ -426,6 +427,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     c.fallback_limit_s = v.number("fallback_limit_s", c.fallback_limit_s, 0.0, 3600.0);
     c.recover_after_s = v.number("recover_after_s", c.recover_after_s, 0.0, 3600.0);
     c.frozen_speed = v.number("frozen_speed", c.frozen_speed, 0.0, 10.0);
+    c.contact_speed = v.number("contact_speed", c.contact_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);
@@ -434,6 +436,8 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     v.finish();
   }
   if (f.has("faults")) s.faults = parseFaults(f, s.perception);
+  for (const FaultSpec& fs : s.faults)
+    if (fs.type == "map_frame_jump") s.localization_rate_hz = 10.0;
   const bool gt_state = s.controller.type == "mpc" && s.controller.state_source == "ground_truth";
   if (gt_state) s.ground_truth_rate_hz = s.timing.estimator.rate_hz;
   if (f.has("recording")) {

@@ -74,6 +74,7 @@ struct SupervisorConfig {
   double fallback_limit_s = 1.0;       // MPC_FALLBACK that long: repeated failure → SAFE_STOP
   double recover_after_s = 0.2;        // hysteresis: a milder state only after this long
   double frozen_speed = 0.3, blind_speed = 0.3, fallback_speed = 0.2;  // [m/s] limits
+  double contact_speed = 0.3;          // [m/s] while a contact switch is distrusted (the estimator's plausibility)
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long
@@ -104,6 +105,10 @@ struct ControllerConfig {
   // sensors; "ground_truth": the simulator's state (debugging only; the
   // ground-truth rate then defaults to the estimator's).
   std::string state_source = "estimate";
+  // mpc: time constant of the exponential blend of the map frame the MPC
+  // queries the map through toward the localization's newest (seed §67.9:
+  // after a loop closure the terrain never jumps) [s]; 0: taken at once.
+  double map_frame_blend_s = 0.5;
 };
 
 struct TaskTiming {
@@ -271,6 +276,10 @@ struct Scenario {
   PerceptionSpec perception;
   SupervisorConfig supervisor;
   double ground_truth_rate_hz = 100.0;
+  // The localization's map-to-odom transform (/localization/map_frame), at
+  // this rate; 0: none. A simulation's localization is perfect (identity), so
+  // it exists only where a map_frame_jump fault needs it to jump.
+  double localization_rate_hz = 0.0;
   std::vector<CriterionSpec> criteria;  // no_fall first, always
   std::vector<VariationSpec> variation_specs;
   std::vector<DrawnVariation> variations;  // drawn from `seed`, in file order

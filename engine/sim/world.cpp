@@ -124,6 +124,7 @@ void World::buildRobot() {
     dMass m;
     dMassSetParameters(&m, mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
     dBodySetMass(body.id, &m);
+    if (b == 0) trunk_mass_ = m;
     body.link_in_body = Eigen::Isometry3d::Identity();
     body.link_in_body.translation() = -com;
     const Eigen::Isometry3d world_body = T[rep] * body.link_in_body.inverse();
@@ -232,7 +233,8 @@ void World::setPose(const Eigen::Isometry3d& base_pose, const JointVector& q) {
   }
 }
 
-void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Time dt) {
+void World::step(const DriveCommand& cmd, const WorldEffects& effects, Time dt) {
+  const Eigen::Vector3d& base_force = effects.base_force;
   const JointVector q = jointPositions();
   const JointVector qd = jointVelocities();
   for (int i = 0; i < kNumJoints; ++i) {
@@ -245,6 +247,32 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
   }
   const dBodyID base = bodies_[0].id;
   if (base_force.squaredNorm() > 0) dBodyAddForce(base, base_force.x(), base_force.y(), base_force.z());
+  if (effects.payload_kg != payload_kg_ || effects.payload_offset != payload_offset_) {
+    // ODE keeps a body's centre of mass at its origin: the payload's mass and
+    // inertia (a point mass at the offset) join the trunk's there, and the
+    // weight's moment about the origin is added below.
+    dMass m = trunk_mass_;
+    const double k = effects.payload_kg;
+    const Eigen::Vector3d& d = effects.payload_offset;
+    const Eigen::Matrix3d Ip = k * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    m.mass += k;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.I[4 * r + c] += Ip(r, c);
+    dBodySetMass(base, &m);
+    payload_kg_ = k;
+    payload_offset_ = d;
+  }
+  if (payload_kg_ > 0 && payload_offset_.squaredNorm() > 0) {
+    dVector3 g;
+    dWorldGetGravity(world_, g);
+    const dReal* Rb = dBodyGetRotation(base);
+    const Eigen::Vector3d r(Rb[0] * payload_offset_.x() + Rb[1] * payload_offset_.y() + Rb[2] * payload_offset_.z(),
+                            Rb[4] * payload_offset_.x() + Rb[5] * payload_offset_.y() + Rb[6] * payload_offset_.z(),
+                            Rb[8] * payload_offset_.x() + Rb[9] * payload_offset_.y() + Rb[10] * payload_offset_.z());
+    const Eigen::Vector3d tau = r.cross(payload_kg_ * Eigen::Vector3d(g[0], g[1], g[2]));
+    dBodyAddTorque(base, tau.x(), tau.y(), tau.z());
+  }
+  const double mu = effects.friction >= 0 ? effects.friction : friction_;
 
   // Contacts: every robot collider against every terrain geom, in build order.
   dJointGroupEmpty(contacts_);
@@ -264,7 +292,7 @@ void World::step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Tim
       for (int k = 0; k < n; ++k) {
         dContact contact{};
         contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        contact.surface.mu = friction_;
+        contact.surface.mu = mu;
         contact.surface.soft_erp = soft_erp_;
         contact.surface.soft_cfm = soft_cfm_;
         contact.geom = cg[k];

@@ -41,6 +41,15 @@ struct BaseState {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // world
 };
 
+// What the environment adds to a physics step (faults): a force on the trunk,
+// the ground's friction changed, a payload strapped to the trunk.
+struct WorldEffects {
+  Eigen::Vector3d base_force = Eigen::Vector3d::Zero();  // world [N]
+  double friction = -1.0;                                 // μ of every contact; < 0: the terrain's
+  double payload_kg = 0.0;
+  Eigen::Vector3d payload_offset = Eigen::Vector3d::Zero();  // from the trunk's centre of mass, trunk frame [m]
+};
+
 class World {
  public:
   World(const RobotModel& model, const Scenario& scenario);
@@ -48,9 +57,9 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // One physics step of `dt`: drive law → torques (clamped), external force on
-  // the base, contacts, dWorldStep.
-  void step(const DriveCommand& cmd, const Eigen::Vector3d& base_force, Time dt);
+  // One physics step of `dt`: drive law → torques (clamped), the effects
+  // (force, payload, friction), contacts, dWorldStep.
+  void step(const DriveCommand& cmd, const WorldEffects& effects, Time dt);
 
   BaseState base() const;
   JointVector jointPositions() const;
@@ -94,6 +103,11 @@ class World {
   const RobotModel& model_;
   TerrainModel terrain_;
   double friction_, soft_erp_, soft_cfm_;
+  // The trunk's own mass properties, and the payload they carry now (a
+  // function of the effects, re-applied when they change: no state of its own).
+  dMass trunk_mass_{};
+  double payload_kg_ = 0.0;
+  Eigen::Vector3d payload_offset_ = Eigen::Vector3d::Zero();
   dWorldID world_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::vector<Body> bodies_;

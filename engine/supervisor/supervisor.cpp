@@ -74,6 +74,7 @@ void Supervisor::step(TaskContext& ctx) {
     m_.commands_seen = bus.deliveredCount(t_.command);
     reset = cmd->reset();
   }
+  const EstimatedState* est = t_.estimate ? bus.latest<EstimatedState>(t_.estimate) : nullptr;
   const MpcPolicy* policy = t_.policy ? bus.latest<MpcPolicy>(t_.policy) : nullptr;
   const Time policy_t0 = policy ? static_cast<Time>(std::llround(policy->t0() * 1e9)) : -1;
 
@@ -97,6 +98,9 @@ void Supervisor::step(TaskContext& ctx) {
   if (cameras && camera_age > c_.perception_lost_s) active.push_back({"perception_lost", Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), true});
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
     active.push_back({"mpc_failing", Degraded::kSafeStop, m_.fallback_since});
+
+  if (est && est->contact_distrusted())
+    active.push_back({"contact_implausible", Degraded::kNominal, est->contact_distrusted_since_ns(), c_.contact_speed});
 
   Condition wanted{"recovered", Degraded::kNominal, -1};
   for (const Condition& c : active)

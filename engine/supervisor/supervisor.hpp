@@ -13,6 +13,7 @@
 //   mpc_nonconverged nonconverged_limit solves in a row not converged        → MPC_FALLBACK, the MRT holds its last converged policy
 //   perception_lost  no depth image for > perception_lost_s                  → SAFE_STOP
 //   mpc_failing      MPC_FALLBACK for > fallback_limit_s                     → SAFE_STOP
+//   contact_implausible  the estimator distrusts a contact switch             → (state kept) speed ≤ contact_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -38,6 +39,7 @@ struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
   TopicId perception = 0;          // /perception/snapshot
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
+  TopicId estimate = 0;            // /estimation/state (contact plausibility)
   TopicId command = 0;             // /command/base (reset)
   TopicId state = 0;               // out: /supervisor/state
   TopicId decision = 0;            // out: /supervisor/command (internal)

@@ -109,7 +109,7 @@ WholeBodyController::WholeBodyController(const RobotModel& model, const WbcConfi
     tau_max_[i] = config_.torque_limit ? (*config_.torque_limit)[i] : model_.actuated(i).effort;
   for (int ns = 0; ns <= kNumLegs; ++ns) {
     Slot& sl = slots_[ns];
-    const int n = kNv + 3 * ns, me = 6 + 3 * ns, mi = 5 * ns + 2 * kNumJoints;
+    const int n = kNv + 3 * ns, me = 6 + 3 * ns, mi = 5 * ns + 2 * kNumJoints + (config_.max_normal_force > 0 ? ns : 0);
     sl.problem.H.setZero(n, n);
     sl.problem.g.setZero(n);
     sl.problem.A_eq.setZero(me, n);
@@ -298,6 +298,13 @@ WbcOutput WholeBodyController::compute(const RobotState& measured, const WbcRefe
     p.b_in.segment<kNumJoints>(r0) = -tau_max_ - h_.tail<kNumJoints>();
     p.b_in.segment<kNumJoints>(r1) = h_.tail<kNumJoints>() - tau_max_;
   }
+  // The contact-force limit, last (rows after the others: while none binds, the solve is the same bit for bit).
+  if (config_.max_normal_force > 0)
+    for (int k = 0; k < ns; ++k) {
+      const int r = 5 * ns + 2 * kNumJoints + k;
+      p.A_in.block<1, 3>(r, kNv + 3 * k) = -ref.contact_normal[legs[k]].transpose();
+      p.b_in[r] = -config_.max_normal_force;
+    }
 
   // ---- solve ----------------------------------------------------------------
   last_slot_ = ns;
@@ -314,6 +321,8 @@ WbcOutput WholeBodyController::compute(const RobotState& measured, const WbcRefe
   for (int k = 0; k < ns; ++k) {
     const Eigen::Vector3d f = z.segment<3>(kNv + 3 * k);
     out.force[legs[k]] = f;
+    if (config_.max_normal_force > 0 && ref.contact_normal[legs[k]].dot(f) >= config_.max_normal_force * (1 - 1e-6))
+      out.force_limited |= 1u << legs[k];
     tau.noalias() -= J_[legs[k]].rightCols<kNumJoints>().transpose() * f;
   }
   // The QP satisfies the limits to its relative feasibility tolerance; clip

@@ -88,6 +88,7 @@ struct WbcConfig {
   // Contact: friction coefficient of the (inner) pyramid and minimum normal force.
   double friction = 0.6;
   double min_normal_force = 0.0;  // [N]
+  double max_normal_force = 0.0;  // [N] λ·n ≤ this (the safety layer's contact-force limit); 0: none
   // |τ_i| ≤ torque_limit_i; unset: the model's effort limits (RobotJoint::effort).
   std::optional<JointVector> torque_limit;
   Eigen::Vector3d gravity = kGravity;
@@ -104,6 +105,7 @@ struct WbcOutput {
   WbcStatus status = WbcStatus::Fallback;
   QpStatus qp_status = QpStatus::InvalidInput;
   int qp_iterations = 0;
+  std::uint32_t force_limited = 0;  // bit l: leg l's normal force at max_normal_force
 };
 
 class WholeBodyController {

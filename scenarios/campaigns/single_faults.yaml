@@ -1,11 +1,18 @@
 # Issue 11: every sensor and timing fault type, alone, on the perceptive flat
-# course and the seed's course (5 cm step + 15° slope), 10 seeds each; each
-# case's log is then checked against scenarios/requirements.yaml.
+# course, the 15° slope and the seed's course (5 cm step + 15° slope), 10 seeds
+# each; each case's log is checked against scenarios/requirements.yaml and a
+# case passes when no requirement fails (detection within its bound, the speed
+# limit, no fall) — the courses' own goals are not judged: a fault that stops
+# the robot on purpose misses them by design.
 #   terrace campaign scenarios/campaigns/single_faults.yaml -o out/single_faults -j 2
-# Every fault starts at 4 s (walking) and lasts 2 s unless said otherwise.
+# Every fault starts at 4 s (walking; on the slope course, at its foot) and
+# lasts 2 s unless said otherwise; each case runs 9 s (3 s after the fault).
 name: single_faults
-scenarios: ["../courses/flat.yaml", "../courses/seed_course.yaml"]
+scenarios: ["../courses/flat.yaml", "../courses/slope_15.yaml", "../courses/seed_course.yaml"]
 seeds: 1..10
+duration: 9
+requirements: ../requirements.yaml
+judge: requirements
 variants:
   perceptive: {}
 fault_plans:
@@ -13,6 +20,7 @@ fault_plans:
   camera_dropout_front: {faults: [{type: camera_dropout, target: front, start: 4, duration: 2}]}
   depth_noise: {faults: [{type: depth_noise, target: all, start: 4, duration: 2, parameters: {stddev_per_m2: 0.02}}]}
   sunlight_holes: {faults: [{type: sunlight_holes, target: all, start: 4, duration: 2, parameters: {patches: 12, radius_px: 10}}]}
+  motion_blur: {faults: [{type: motion_blur, target: all, start: 4, duration: 2, parameters: {length_px: 9, angle_deg: 90}}]}
   stale_image: {faults: [{type: stale_image, target: all, start: 4, duration: 2}]}
   camera_delay: {faults: [{type: sensor_delay, target: cameras, start: 4, duration: 2, parameters: {delay_ms: 100}}]}
   imu_delay: {faults: [{type: sensor_delay, target: imu, start: 4, duration: 2, parameters: {delay_ms: 10}}]}
@@ -27,3 +35,5 @@ fault_plans:
   mpc_nonconvergence: {faults: [{type: mpc_nonconvergence, start: 4, duration: 0.5}]}
   perception_overrun: {faults: [{type: perception_overrun, start: 4, duration: 2, parameters: {latency_ms: 200}}]}
   cpu_load: {faults: [{type: cpu_load, target: all, start: 4, duration: 2, parameters: {factor: 1.5}}]}
+  release_jitter: {faults: [{type: release_jitter, target: all, start: 4, duration: 2, parameters: {max_ms: 5}}]}
+  imu_drift: {faults: [{type: imu_drift, target: gyro, start: 4, duration: 2, parameters: {rate: [0, 0, 0.01]}}]}

@@ -23,7 +23,10 @@
 #   9. --goldens: a golden case whose scenario changed (one gain) fails with
 #      verify's verdict (the first divergence on the same build) and in JUnit;
 #  10. a campaign whose binary is deleted once it runs (a rebuild) still runs
-#      every case with the binary it started with.
+#      every case with the binary it started with;
+#  11. `requirements:` checks each case's log: the verdicts are in the results,
+#      a failed requirement fails the case, `judge: requirements` leaves the
+#      scenario's own criteria out; a bad requirements file exits 2.
 # Set KEEP_WORK=1 to keep the scratch folder.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
@@ -190,6 +193,10 @@ bad variant_key $'scenarios: [scen/stand.yaml]\nvariants:\n  v: {controller.kpp:
 bad variant_range $'scenarios: [scen/stand.yaml]\nvariants:\n  v:\n    controller.kp: -1' "variant_range.yaml:4: controller.kp: value -1 out of range"
 bad fault_type $'scenarios: [scen/stand.yaml]\nfault_plans:\n  f: [{type: meteor, start: 1, duration: 1}]' "unknown fault type 'meteor'"
 bad plan_name $'scenarios: [scen/stand.yaml]\nfault_plans:\n  Big: []' "plan_name.yaml:3: fault_plans.Big: name 'Big'"
+printf 'requirements:\n  - {id: A, when: {fault: contact_false}, conditions: [itchy], within: 1}\n' >badreq.yaml
+bad req_file $'scenarios: [scen/stand.yaml]\nrequirements: badreq.yaml' "badreq.yaml:2: requirements[0].conditions[0]: unknown condition 'itchy'"
+bad judge $'scenarios: [scen/stand.yaml]\njudge: requirements' "judge.yaml:2: judge: judge: requirements needs a"
+
 mkdir -p torn && cp out/campaign.json torn/ && { head -1 out/results.jsonl; echo '{"id": "x", "sta'; tail -1 out/results.jsonl; } >torn/results.jsonl
 "$T" campaign small.yaml -o torn >torn.out 2>torn.err
 rc=$?
@@ -238,6 +245,37 @@ else
   fail "golden case with a changed gain: exit $rc, $line"
 fi
 grep -q 'message="failed: golden"' gout/junit.xml && pass "its JUnit failure names the golden" || fail "junit: $(grep -A2 testcase gout/junit.xml | head -5)"
+
+section "requirements: the verdicts in the results; a violated one fails its case"
+cat >reqs.yaml <<'EOF'
+requirements:
+  - {id: REQ-STUCK, when: {fault: contact_false}, conditions: [contact_implausible], within: 0.6, no_fall: true}
+  - {id: REQ-TIGHT, when: {fault: contact_false}, conditions: [contact_implausible], within: 0.001}
+EOF
+cat >req.yaml <<'EOF'
+name: req
+scenarios: ["scen/trot_*.yaml"]
+seeds: [1]
+duration: 2.5
+requirements: reqs.yaml
+judge: requirements
+fault_plans:
+  stuck: [{type: contact_false, target: LF, start: 1.0, duration: 1.0}]
+EOF
+"$T" campaign req.yaml -o rout >rout.txt 2>&1
+rc=$?
+python3 - rout/results.jsonl >req.txt <<'PY'
+import json, sys
+for line in open(sys.argv[1]):
+    c = json.loads(line)
+    print(c["passed"], " ".join(f"{r['id']}={r['verdict']}:{r['measured']}" for r in c["requirements"]))
+PY
+line=$(cat req.txt)
+case "$line" in
+  "False REQ-STUCK=pass:0."*" REQ-TIGHT=fail:0."*) pass "exit $rc; $line" ;;
+  *) fail "requirements in the results: exit $rc, '$line'" ;;
+esac
+[ $rc -eq 1 ] && pass "a failed requirement fails the campaign (exit 1)" || fail "exit $rc, expected 1"
 
 section "the binary deleted while the campaign runs: every case still runs with it"
 cp "$T" ./terrace_copy

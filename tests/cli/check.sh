@@ -18,19 +18,44 @@ grep -qE '^REQ-CAM-LOSS  pass  1 fault window\(s\), worst detection 0\.45[0-9]* 
 grep -qE '^REQ-MAP-STALE  pass .*worst detection 1\.00[0-9]* s' "$WORK/cam.out" && pass "REQ-MAP-STALE: BLIND 1.00 s after the loss (1 s after the last update that fused an image)" || fail "REQ-MAP-STALE: $(grep MAP-STALE "$WORK/cam.out")"
 grep -q '^REQ-MPC-LATE  not exercised' "$WORK/cam.out" && pass "an MPC requirement is not exercised by a camera fault" || fail "REQ-MPC-LATE verdict"
 
-section "MPC overrun on the blind trot: detected in time, the budget broken"
+section "MPC overrun on the blind trot: detected in time; the budget not judged under the fault"
 "$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/mpc.mcap" \
   --fault '{type: mpc_overrun, start: 3, duration: 1.5, parameters: {latency_ms: 30}}' >/dev/null || fail "run with mpc_overrun"
 "$T" check "$WORK/mpc.mcap" --requirements "$REQ" >"$WORK/mpc.out" 2>&1
 rc=$?
-[ "$rc" -eq 1 ] && pass "exit 1 (a violation)" || fail "exit $rc, expected 1"
+[ "$rc" -eq 0 ] && pass "exit 0" || fail "exit $rc, expected 0: $(cat "$WORK/mpc.out")"
 grep -qE '^REQ-MPC-LATE  pass .*worst detection 0\.0[0-9]* s \(bound 0\.05 s\)' "$WORK/mpc.out" && pass "REQ-MPC-LATE passes (speed ≤ 0.2 m/s within 1 s)" || fail "REQ-MPC-LATE: $(grep MPC-LATE "$WORK/mpc.out")"
-grep -q '^REQ-LAT-MPC  fail  mpc at 3 s: modelled latency 30' "$WORK/mpc.out" && pass "REQ-LAT-MPC fails at the overrun's first release" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
+grep -qE '^REQ-LAT-MPC  pass  [0-9]+ releases \(150 under a timing fault not judged\)' "$WORK/mpc.out" &&
+  pass "REQ-LAT-MPC: the 150 overrun releases (1.5 s at 100 Hz) are the fault's, not the budget's" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
+
+section "a budget the configuration breaks: exit 1"
+"$T" run "$SRC/scenarios/trot_flat.yaml" --duration 2 --quiet --record "$WORK/slow.mcap" --set timing.mpc.latency_ms=12 >/dev/null || fail "run with a 12 ms MPC"
+"$T" check "$WORK/slow.mcap" --requirements "$REQ" >"$WORK/slow.out" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] && pass "exit 1 (a violation)" || fail "exit $rc, expected 1"
+grep -q '^REQ-LAT-MPC  fail  mpc at 0 s: modelled latency 12' "$WORK/slow.out" && pass "REQ-LAT-MPC fails at the first release" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/slow.out")"
+
+section "a stuck contact switch on the blind trot: a condition, not a state; the no-fall clause of a fault list"
+"$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/contact.mcap" \
+  --fault '{type: contact_false, target: LF, start: 3, duration: 2}' '{type: imu_noise, target: accel, start: 3, duration: 2, parameters: {stddev: 0.2}}' >/dev/null ||
+  fail "run with contact_false"
+"$T" check "$WORK/contact.mcap" --requirements "$REQ" >"$WORK/contact.out" 2>&1
+grep -qE '^REQ-CONTACT-STUCK-ON  pass  1 fault window\(s\), worst detection 0\.[0-5][0-9]* s \(bound 0\.6 s\)' "$WORK/contact.out" &&
+  pass "REQ-CONTACT-STUCK-ON: contact_implausible within 0.6 s, slowed, no fall" || fail "REQ-CONTACT-STUCK-ON: $(grep CONTACT-STUCK-ON "$WORK/contact.out")"
+grep -qE '^REQ-SENSOR-NO-FALL  pass  1 fault window\(s\)$' "$WORK/contact.out" && pass "REQ-SENSOR-NO-FALL: the IMU noise window, judged by no fall alone" ||
+  fail "REQ-SENSOR-NO-FALL: $(grep SENSOR-NO-FALL "$WORK/contact.out")"
+"$T" run "$SRC/scenarios/faults/contact_missing.yaml" --quiet --record "$WORK/missing.mcap" >/dev/null || fail "run faults/contact_missing"
+"$T" check "$WORK/missing.mcap" --requirements "$REQ" >"$WORK/missing.out" 2>&1
+grep -qE '^REQ-CONTACT-STUCK-OFF  pass  1 fault window\(s\), worst detection (0\.9[0-9]*|1|1\.0[0-9]*) s \(bound 1\.1 s\)' "$WORK/missing.out" &&
+  pass "REQ-CONTACT-STUCK-OFF: a switch reading no contact through a stance distrusted after 1 s" || fail "REQ-CONTACT-STUCK-OFF: $(grep CONTACT-STUCK-OFF "$WORK/missing.out")"
+printf 'requirements:\n  - {id: A, when: {fault: contact_false}, conditions: [itchy], within: 1}\n' >"$WORK/bad3.yaml"
+run_cmd "$WORK/o" "$WORK/e" "$T" check "$WORK/contact.mcap" --requirements "$WORK/bad3.yaml"
+[ "$RC" -eq 2 ] && grep -q "requirements\[0\].conditions\[0\]: unknown condition 'itchy'" "$WORK/e" && pass "unknown condition: exit 2" || fail "bad condition: rc $RC $(cat "$WORK/e")"
 
 section "a bound the run misses"
 sed 's/within: 0.05$/within: 0.01/' "$REQ" >"$WORK/tight.yaml"
 "$T" check "$WORK/mpc.mcap" --requirements "$WORK/tight.yaml" >"$WORK/tight.out" 2>&1
-grep -qE '^REQ-MPC-LATE  fail  fault at 3 s: in the states only after 0\.0' "$WORK/tight.out" && pass "10 ms bound: fail with the measured latency" || fail "tight: $(grep MPC-LATE "$WORK/tight.out")"
+grep -qE '^REQ-MPC-LATE  fail  fault at 3 s: detected only after 0\.0' "$WORK/tight.out" && pass "10 ms bound: fail with the measured latency" || fail "tight: $(grep MPC-LATE "$WORK/tight.out")"
 
 section "bad input"
 printf 'requirements:\n  - {id: A, when: {fault: meteor}, states: [NOMINAL], within: 1}\n' >"$WORK/bad.yaml"

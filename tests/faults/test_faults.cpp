@@ -158,7 +158,9 @@ TEST(Faults, StuckEncoderFreezesAndContactReadsAreForced) {
   EXPECT_GT(moving, 100);
   for (const auto& [rec, fc] : r.capture.on<FootContact>("/sensors/foot_contact")) {
     const bool in = rec->publish_time >= 500 * kMillisecond && rec->publish_time < 800 * kMillisecond;
-    if (rec->publish_time > 400 * kMillisecond) EXPECT_EQ(fc.contact(3), !in) << rec->publish_time;  // standing: RH is down
+    if (rec->publish_time > 400 * kMillisecond) {
+      EXPECT_EQ(fc.contact(3), !in) << rec->publish_time;  // standing: RH is down
+    }
   }
 }
 
@@ -239,7 +241,9 @@ TEST(Faults, TimingFaultsChangeTheMpcReleasesInTheTaskEvents) {
   EXPECT_EQ(starts.size(), 80u);
   // Late policies are visible 30 ms after their start.
   for (const auto& [rec, p] : r.capture.on<MpcPolicy>("/mpc/policy"))
-    if (rec->publish_time >= 300 * kMillisecond && rec->publish_time < 400 * kMillisecond) EXPECT_EQ(rec->log_time - rec->publish_time, 30 * kMillisecond);
+    if (rec->publish_time >= 300 * kMillisecond && rec->publish_time < 400 * kMillisecond) {
+      EXPECT_EQ(rec->log_time - rec->publish_time, 30 * kMillisecond);
+    }
 }
 
 TEST(Faults, ADeadKneeGivesNoTorqueAndTheLegGivesWay) {
@@ -266,4 +270,169 @@ TEST(Faults, APushAltersTheWorldAndTheInjectorCountsIt) {
   EXPECT_EQ(events[1].time_ns(), 700 * kMillisecond);
   EXPECT_EQ(inj.activity()[0].altered, 200u);
   EXPECT_EQ(inj.activity()[0].first_altered, 500 * kMillisecond);
+}
+
+TEST(Faults, MotionBlurSmearsDepthAndInvalidatesMixedSurfaces) {
+  const std::string window = "start: 0.5, duration: 0.3";
+  FaultRun clean(standScenario("[]", true), 1000 * kMillisecond);
+  FaultRun r(standScenario("[{type: motion_blur, target: front, " + window + ", parameters: {length_px: 7, angle_deg: 90}}]", true),
+             1000 * kMillisecond);
+  const auto a = clean.capture.on<foxglove::RawImage>("/sensors/depth/front"), b = r.capture.on<foxglove::RawImage>("/sensors/depth/front");
+  ASSERT_EQ(a.size(), b.size());
+  int blurred = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const bool in = a[i].first->publish_time >= 500 * kMillisecond && a[i].first->publish_time < 800 * kMillisecond;
+    const auto pa = pixels(a[i].second), pb = pixels(b[i].second);
+    const int W = static_cast<int>(a[i].second.width()), H = static_cast<int>(a[i].second.height());
+    int changed = 0, invalidated = 0, means = 0, valid = 0;
+    for (int y = 3; y < H - 3; ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y * W + x);
+        changed += pa[k] != pb[k];
+        valid += pa[k] != 0;
+        invalidated += pa[k] != 0 && pb[k] == 0;
+        if (!in || pb[k] == 0) continue;
+        // A valid blurred pixel is the mean of the clean column segment's valid depths.
+        double sum = 0;
+        int n = 0;
+        std::uint16_t prev = 0;
+        for (int d = -3; d <= 3; ++d)
+          if (const std::uint16_t v = pa[static_cast<std::size_t>((y + d) * W + x)]) {
+            EXPECT_LE(std::abs(v - prev) * (prev != 0), 0.1 * std::min(v, prev)) << "a valid pixel across an edge";
+            sum += v, ++n, prev = v;
+          }
+        ASSERT_GT(n, 0);
+        EXPECT_EQ(pb[k], static_cast<std::uint16_t>(std::lround(sum / n))) << "pixel " << x << "," << y;
+        ++means;
+      }
+    if (!in) {
+      EXPECT_EQ(changed, 0);
+      continue;
+    }
+    ++blurred;
+    EXPECT_GT(changed, 100);      // the ground's depth varies down the image
+    EXPECT_GT(invalidated, 10);   // the box's front edge against the ground behind it
+    EXPECT_GT(means, valid / 2);  // most of the ground stays measured
+  }
+  EXPECT_EQ(blurred, 6);
+}
+
+TEST(Faults, ReleaseJitterDelaysEachReleaseBySeededAmountsWithinItsBound) {
+  const std::string mpc = "{type: mpc, gait: trot, gait_cycle: 0.8, kp: 20, kd: 1.5}";
+  const std::string plan = "[{type: release_jitter, target: mpc, start: 0.3, duration: 0.5, parameters: {max_ms: 4}}]";
+  FaultRun r(standScenario(plan, false, mpc), 1000 * kMillisecond), again(standScenario(plan, false, mpc), 1000 * kMillisecond);
+  std::vector<Time> extra;
+  for (const auto& [rec, ev] : r.capture.on<TaskEvent>("/engine/task_events"))
+    if (ev.task() == "mpc" && ev.start_ns() >= 300 * kMillisecond && ev.start_ns() < 800 * kMillisecond) {
+      extra.push_back(ev.latency_ns() - 7500 * kMicrosecond);
+    } else if (ev.task() == "mpc") {
+      EXPECT_EQ(ev.latency_ns(), 7500 * kMicrosecond);
+    }
+  ASSERT_EQ(extra.size(), 50u);
+  Time lo = extra[0], hi = extra[0];
+  for (Time e : extra) lo = std::min(lo, e), hi = std::max(hi, e);
+  EXPECT_GE(lo, 0);
+  EXPECT_LT(hi, 4 * kMillisecond);
+  EXPECT_GT(hi - lo, 2 * kMillisecond);  // spread over the bound, not a constant offset
+  // Seeded: the same plan and seed, the same delays.
+  std::size_t i = 0;
+  for (const auto& [rec, ev] : again.capture.on<TaskEvent>("/engine/task_events"))
+    if (ev.task() == "mpc" && ev.start_ns() >= 300 * kMillisecond && ev.start_ns() < 800 * kMillisecond) {
+      ASSERT_LT(i, extra.size());
+      EXPECT_EQ(ev.latency_ns() - 7500 * kMicrosecond, extra[i++]);
+    }
+}
+
+TEST(Faults, EstimatorDriftTurnsTheImuHeadingAtItsRate) {
+  FaultRun clean(standScenario("[]"), 1500 * kMillisecond);
+  FaultRun r(standScenario("[{type: estimator_drift, start: 0.5, duration: 5, parameters: {yaw_rate_deg_s: 10}}]"), 1500 * kMillisecond);
+  const auto a = clean.capture.on<ImuReading>("/sensors/imu"), b = r.capture.on<ImuReading>("/sensors/imu");
+  ASSERT_EQ(a.size(), b.size());
+  const auto yaw = [](const ImuReading& m) {
+    const Eigen::Quaterniond q(m.orientation(0), m.orientation(1), m.orientation(2), m.orientation(3));
+    return std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  };
+  const std::size_t last = a.size() - 1;
+  const double t = toSeconds(a[last].first->publish_time) - 0.5;
+  EXPECT_NEAR(yaw(b[last].second) - yaw(a[last].second), t * 10 * M_PI / 180, 1e-5);
+  EXPECT_EQ(a[10].second.SerializeAsString(), b[10].second.SerializeAsString());  // before the onset
+}
+
+TEST(Faults, LowFrictionAndAPayloadChangeTheWorld) {
+  // A payload's weight reaches the ground, on the front feet the more for a load ahead of the centre.
+  FaultRun clean(standScenario("[]"), 2000 * kMillisecond);
+  FaultRun p(standScenario("[{type: payload, start: 1.0, duration: 5, parameters: {mass: 15, offset: [0.2, 0, 0]}}]"), 2000 * kMillisecond);
+  const auto& fc = clean.sim->world().footNormalForce();
+  const auto& fp = p.sim->world().footNormalForce();
+  const double total_c = fc[0] + fc[1] + fc[2] + fc[3], total_p = fp[0] + fp[1] + fp[2] + fp[3];
+  EXPECT_NEAR(total_p - total_c, 15 * 9.81, 0.05 * 15 * 9.81);
+  EXPECT_GT((fp[0] + fp[1]) / total_p, (fc[0] + fc[1]) / total_c + 0.05);  // LF, RF
+  // On ice (μ = 0.05) a side push the standing robot resists on dry ground slides it.
+  const std::string push = "{type: push, start: 1.0, duration: 0.5, parameters: {force: [0, 60, 0]}}";
+  FaultRun dry(standScenario("[" + push + "]"), 2000 * kMillisecond);
+  FaultRun ice(standScenario("[" + push + ", {type: friction_change, start: 0.9, duration: 5, parameters: {mu: 0.05}}]"), 2000 * kMillisecond);
+  EXPECT_LT(std::fabs(dry.sim->world().base().position.y()), 0.03);
+  EXPECT_GT(ice.sim->world().base().position.y(), dry.sim->world().base().position.y() + 0.05);
+}
+
+namespace {
+
+// The largest change from one MPC cycle to the next of a leg's next foothold
+// while it is the same touch-down on the same region and not yet held, within
+// [from, to) — how far the terrain the MPC sees moves under a foothold.
+double largestFootholdStep(const Capture& c, Time from, Time to) {
+  struct Last {
+    double time = -1;
+    int region = -2;
+    bool held = true;
+    Eigen::Vector3d p;
+  };
+  std::array<Last, kNumLegs> last;
+  double worst = 0;
+  for (const auto& [rec, st] : c.on<MpcStatus>("/mpc/status")) {
+    for (const MpcFoothold& f : st.footholds()) {
+      if (f.target_size() != 3 || f.leg() >= kNumLegs) continue;
+      Last& l = last[f.leg()];
+      const Eigen::Vector3d p(f.target(0), f.target(1), f.target(2));
+      if (rec->publish_time >= from && rec->publish_time < to && l.time == f.time() && l.region == f.region() && !l.held && !f.held())
+        worst = std::max(worst, (p - l.p).norm());
+      l = {f.time(), f.region(), f.held(), p};
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Faults, AfterAMapFrameJumpTheFootholdsMoveContinuouslyWhereTheBlendIsOn) {
+  // The localization's map frame jumps 5 cm forward, 5 cm up and 2° at 1.5 s on the perceptive trot.
+  const std::string path = std::string(TERRACE_SOURCE_DIR) + "/scenarios/faults/map_frame_jump.yaml";
+  const auto measure = [&](const std::string& blend, double& before, double& after, bool& fell) {
+    LoadOptions lo;
+    ScenarioOverride o;
+    o.key = "controller.map_frame_blend_s";
+    o.value = blend;
+    lo.overrides.push_back(o);
+    const Scenario s = loadScenario(path, lo);
+    const RobotModel model = loadRobotModel(s.robot);
+    Simulation sim(s, model);
+    Capture cap;
+    sim.bus().setSink(&cap);
+    sim.runUntil(2500 * kMillisecond);
+    before = largestFootholdStep(cap, 600 * kMillisecond, 1500 * kMillisecond);
+    after = largestFootholdStep(cap, 1500 * kMillisecond, 2500 * kMillisecond);
+    fell = sim.monitor().fell;
+  };
+  double b0, a0, b1, a1;
+  bool f0, f1;
+  measure("0", b0, a0, f0);
+  measure("0.5", b1, a1, f1);
+  EXPECT_EQ(b0, b1);  // the same run until the jump
+  ASSERT_GT(b0, 0.0);
+  // Taken at once, the jump moves a foothold by about its size in one cycle;
+  // blended (τ 0.5 s), no more than the footholds move on their own.
+  EXPECT_GT(a0, 0.05);
+  EXPECT_GT(a0, 2.5 * b0);
+  EXPECT_LE(a1, b1);
+  EXPECT_FALSE(f1);
 }

@@ -86,7 +86,8 @@ TEST_F(Cli, ReplayReproducesEveryOutputAndTheLog) {
   ASSERT_EQ(sh(kTerrace + " run " + kSource + "/scenarios/drop_settle.yaml --duration 1.5 --quiet --record " + log).code, 0);
   const Result r = sh(kTerrace + " replay " + log + " --record " + again);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("600 stack outputs"), std::string::npos) << r.out;  // 400 Hz x 1.5 s
+  // 400 Hz x 1.5 s: a joint command each, and the safety layer's events where the landing saturates the drives.
+  EXPECT_NE(r.out.find("614 stack outputs from 600 task runs"), std::string::npos) << r.out;
   const Result v = sh(kTerrace + " verify " + again + " --golden " + log);
   EXPECT_EQ(v.code, 0) << v.out;
 }

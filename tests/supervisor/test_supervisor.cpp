@@ -139,7 +139,9 @@ TEST(Supervisor, RepeatedMpcFailureStopsStandsAndWaitsForAReset) {
   EXPECT_EQ(stop->trigger(), "mpc_failing");
   bool stood = false;
   for (const SupervisorState& s : r.states.trace) {
-    if (s.stamp_ns() >= stop->since_ns() && s.stamp_ns() < 7 * kSecond) EXPECT_EQ(s.state(), "SAFE_STOP") << s.stamp_ns();
+    if (s.stamp_ns() >= stop->since_ns() && s.stamp_ns() < 7 * kSecond) {
+      EXPECT_EQ(s.state(), "SAFE_STOP") << s.stamp_ns();
+    }
     stood = stood || (s.stand() && s.stamp_ns() > 4 * kSecond);
   }
   EXPECT_TRUE(stood);

@@ -547,7 +547,9 @@ LoopResult runClosedLoop(double push_force_y, double push_start, double push_dur
     for (int j = 0; j < substeps; ++j) {
       const double ts = toSeconds(t);
       const bool push = ts >= push_start && ts < push_start + push_duration;
-      world.step(cmd, push ? Eigen::Vector3d(0.0, push_force_y, 0.0) : Eigen::Vector3d::Zero(), dt);
+      WorldEffects fx;
+      if (push) fx.base_force = Eigen::Vector3d(0.0, push_force_y, 0.0);
+      world.step(cmd, fx, dt);
       r.trunk_contact = r.trunk_contact || world.trunkContact();
       t += dt;
     }

@@ -1,0 +1,31 @@
+# Fault scenario (issue 11, docs/FAULTS.md): friction_change on the blind trot.
+# wet ground (μ 0.3 under the MPC's 0.6).
+# A short golden (golden/fault_friction_change.mcap: the supervisor state, fault events and
+# safety layer in full, the rest as digests) keeps the state trace bit for bit;
+#   terrace run scenarios/faults/friction_change.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml
+name: fault_friction_change
+description: Trot at 0.5 m/s on flat ground; friction_change from 1.5 s.
+robot: ../robots/quadruped.urdf
+duration: 3.5
+seed: 324
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+  - {t: 0.5, base_height: 0.48, vx: 0.5}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+faults:
+  - {type: friction_change, start: 1.5, duration: 1.2, parameters: {mu: 0.3}}
+criteria:
+  - {type: no_trunk_contact}

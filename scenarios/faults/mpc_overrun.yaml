@@ -1,0 +1,31 @@
+# Fault scenario (issue 11, docs/FAULTS.md): mpc_overrun on the blind trot.
+# REQ-MPC-LATE: late policies, MPC_FALLBACK in 17.5 ms, slowed; SAFE_STOP after 1 s of it.
+# A short golden (golden/fault_mpc_overrun.mcap: the supervisor state, fault events and
+# safety layer in full, the rest as digests) keeps the state trace bit for bit;
+#   terrace run scenarios/faults/mpc_overrun.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml
+name: fault_mpc_overrun
+description: Trot at 0.5 m/s on flat ground; mpc_overrun from 1.5 s.
+robot: ../robots/quadruped.urdf
+duration: 3.5
+seed: 316
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+  - {t: 0.5, base_height: 0.48, vx: 0.5}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+faults:
+  - {type: mpc_overrun, start: 1.5, duration: 1.2, parameters: {latency_ms: 30}}
+criteria:
+  - {type: no_trunk_contact}

@@ -1,0 +1,31 @@
+# Fault scenario (issue 11, docs/FAULTS.md): release_jitter on the blind trot.
+# REQ-TIMING-NO-FALL: seeded latency jitter on every task.
+# A short golden (golden/fault_release_jitter.mcap: the supervisor state, fault events and
+# safety layer in full, the rest as digests) keeps the state trace bit for bit;
+#   terrace run scenarios/faults/release_jitter.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml
+name: fault_release_jitter
+description: Trot at 0.5 m/s on flat ground; release_jitter from 1.5 s.
+robot: ../robots/quadruped.urdf
+duration: 3.5
+seed: 320
+terrain:
+  friction: 0.8
+  features:
+    - {type: plane, height: 0.0}
+initial:
+  base_position: [0.0, 0.0, 0.48]
+  posture: stand
+commands:
+  - {t: 0.0, base_height: 0.48}
+  - {t: 0.5, base_height: 0.48, vx: 0.5}
+controller:
+  type: mpc
+  gait: trot
+  gait_cycle: 0.8
+  kp: 20
+  kd: 1.5
+  friction: 0.6
+faults:
+  - {type: release_jitter, target: all, start: 1.5, duration: 1.2, parameters: {max_ms: 5}}
+criteria:
+  - {type: no_trunk_contact}
