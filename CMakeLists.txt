@@ -97,6 +97,7 @@ add_subdirectory(replay)
 add_subdirectory(check)
 add_subdirectory(run)
 add_subdirectory(campaign)
+add_subdirectory(report)
 add_subdirectory(cli)
 add_subdirectory(engine/scenario)
 

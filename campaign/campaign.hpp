@@ -75,7 +75,4 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
 // child process under its timeout and writes its result, whatever happens.
 int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id);
 
-// A shell word: the string itself when it is safe, else single-quoted.
-std::string shellQuote(const std::string& s);
-
 }  // namespace terrace

@@ -167,14 +167,6 @@ std::string displayPath(const fs::path& p) { return p.lexically_normal().string(
 
 }  // namespace
 
-std::string shellQuote(const std::string& s) {
-  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") == std::string::npos)
-    return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   const std::string text = readText(path, "campaign file");
   YAML::Node root;

@@ -49,30 +49,8 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-// A YAML value in flow style, one line (for command lines).
-std::string flowYaml(const std::string& text) {
-  YAML::Emitter e;
-  e.SetMapFormat(YAML::Flow);
-  e.SetSeqFormat(YAML::Flow);
-  e << YAML::Load(text);
-  return e.c_str();
-}
-
 std::string reproduceCommand(const CampaignCase& c) {
-  std::string cmd = "terrace run " + shellQuote(c.scenario_path) + " --seed " + std::to_string(c.seed);
-  if (c.duration_s) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, *c.duration_s);  // shortest exact form
-    cmd += " --duration " + std::string(buf, r.ptr);
-  }
-  for (const ScenarioOverride& o : c.overrides) {
-    if (o.append) {
-      const YAML::Node list = YAML::Load(o.value);
-      for (std::size_t i = 0; i < list.size(); ++i) cmd += " --fault " + shellQuote(flowYaml(YAML::Dump(list[i])));
-    } else {
-      cmd += " --set " + shellQuote(o.key + "=" + flowYaml(o.value));
-    }
-  }
+  std::string cmd = runCommandLine(c.scenario_path, c.seed, c.duration_s, c.overrides);
   cmd += " --record " + shellQuote(c.id + ".mcap");
   if (!c.golden.empty()) cmd += " && terrace verify " + shellQuote(c.id + ".mcap") + " --golden " + shellQuote(c.golden);
   return cmd;

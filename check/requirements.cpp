@@ -114,15 +114,9 @@ struct Window {
 
 template <class T>
 std::vector<std::pair<Time, T>> messagesOf(const LogFile& log, const std::string& topic) {
-  std::vector<std::pair<Time, T>> out;
-  const LogChannel* c = log.channelByTopic(topic);
-  if (!c) return out;
-  for (const LogMessage& m : log.messages())
-    if (m.channel == c->id) {
-      T x;
-      if (!x.ParseFromString(m.data)) throw RequirementError(log.path() + ": undecodable message on " + topic);
-      out.emplace_back(m.log_time, std::move(x));
-    }
+  std::size_t bad = 0;
+  auto out = decodeAll<T>(log, topic, &bad);
+  if (bad) throw RequirementError(log.path() + ": undecodable message on " + topic);
   return out;
 }
 

@@ -61,6 +61,12 @@ struct CampaignCommandOptions {
   bool restart = false, slurm = false, collect = false, goldens = false;
   std::string one_case, run_case;  // --case ID (supervised), --run-case ID (in this process)
 };
+struct ReportCommandOptions {
+  std::string input, output, requirements;
+  bool pdf = false, images = true;
+};
+// 0 report written (whatever its verdict), 2 bad input or no Chromium for --pdf, 3 unreadable log.
+int reportCommand(const ReportCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
 

@@ -16,45 +16,10 @@
 
 #include "cli/commands.hpp"
 #include "engine/msgs/foxglove/Grid.pb.h"
+#include "logs/grid_layer.hpp"
 
 namespace terrace {
 namespace {
-
-using Field = foxglove::PackedElementField;
-
-int fieldBytes(Field::NumericType t) {
-  switch (t) {
-    case Field::UINT8:
-    case Field::INT8: return 1;
-    case Field::UINT16:
-    case Field::INT16: return 2;
-    case Field::UINT32:
-    case Field::INT32:
-    case Field::FLOAT32: return 4;
-    case Field::FLOAT64: return 8;
-    default: return 0;
-  }
-}
-
-template <class T>
-double readAs(const char* p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return static_cast<double>(v);
-}
-
-double readField(const char* p, Field::NumericType t) {
-  switch (t) {
-    case Field::UINT8: return readAs<std::uint8_t>(p);
-    case Field::INT8: return readAs<std::int8_t>(p);
-    case Field::UINT16: return readAs<std::uint16_t>(p);
-    case Field::INT16: return readAs<std::int16_t>(p);
-    case Field::UINT32: return readAs<std::uint32_t>(p);
-    case Field::INT32: return readAs<std::int32_t>(p);
-    case Field::FLOAT32: return readAs<float>(p);
-    default: return readAs<double>(p);
-  }
-}
 
 // cli/png_writer.cpp's entry point, from terrace_png.so beside the executable.
 using WritePng = int (*)(const char*, const std::uint8_t*, int, int, char*, int);
@@ -94,24 +59,15 @@ int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOp
   foxglove::Grid g;
   if (!g.ParseFromString(pick->data))
     return fail("cannot decode " + ch.topic + " message " + std::to_string(pick->sequence), kExitBadLog);
-  const Field* field = nullptr;
-  std::string names;
-  for (const Field& f : g.fields()) {
-    names += " " + f.name();
-    if (f.name() == o.layer) field = &f;
-  }
-  if (!field) return fail(ch.topic + " has no layer '" + o.layer + "'; it has:" + names, kExitBadInput);
-  const std::uint64_t cols = g.column_count(), stride = g.cell_stride(), row_stride = g.row_stride();
-  const int bytes = fieldBytes(field->type());
   const std::string where = ch.topic + " message " + std::to_string(pick->sequence);
-  if (cols == 0 || bytes == 0 || field->offset() + bytes > stride || row_stride < cols * stride || g.data().size() % row_stride != 0)
-    return fail(where + ": inconsistent grid (column_count, strides, field '" + o.layer + "' or data size)", kExitBadLog);
-  const std::uint64_t rows = g.data().size() / row_stride;
-
-  std::vector<double> v(rows * cols);
-  for (std::uint64_t r = 0; r < rows; ++r)
-    for (std::uint64_t c = 0; c < cols; ++c)
-      v[r * cols + c] = readField(g.data().data() + r * row_stride + c * stride + field->offset(), field->type());
+  GridLayer layer;
+  std::string why;
+  if (!readGridLayer(g, o.layer, layer, why)) {
+    const bool absent = why.rfind("no layer", 0) == 0;
+    return fail((absent ? ch.topic + " has " : where + ": ") + why, absent ? kExitBadInput : kExitBadLog);
+  }
+  const std::size_t rows = layer.rows, cols = layer.cols;
+  const std::vector<double>& v = layer.values;
 
   if (o.format == "csv") {
     std::ofstream file;
@@ -125,12 +81,11 @@ int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOp
                   "# layer=%s channel=%s log_time_ns=%lld rows=%llu cols=%llu cell_x=%.17g cell_y=%.17g corner_x=%.17g "
                   "corner_y=%.17g (row 0 = lowest y, column 0 = lowest x)\n",
                   o.layer.c_str(), ch.topic.c_str(), static_cast<long long>(pick->log_time), static_cast<unsigned long long>(rows),
-                  static_cast<unsigned long long>(cols), g.cell_size().x(), g.cell_size().y(), g.pose().position().x(),
-                  g.pose().position().y());
+                  static_cast<unsigned long long>(cols), layer.cell_x, layer.cell_y, layer.corner_x, layer.corner_y);
     os << head;
     char cell[32];
-    for (std::uint64_t r = 0; r < rows; ++r) {
-      for (std::uint64_t c = 0; c < cols; ++c) {
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t c = 0; c < cols; ++c) {
         const double x = v[r * cols + c];
         if (std::isnan(x)) std::snprintf(cell, sizeof cell, "nan");
         else std::snprintf(cell, sizeof cell, "%.9g", x);
@@ -145,8 +100,8 @@ int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOp
   for (double x : v)
     if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
   cv::Mat gray(static_cast<int>(rows), static_cast<int>(cols), CV_8UC1), mask(gray.size(), CV_8UC1);
-  for (std::uint64_t r = 0; r < rows; ++r)
-    for (std::uint64_t c = 0; c < cols; ++c) {
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) {
       const double x = v[r * cols + c];
       const int img_row = static_cast<int>(rows - 1 - r);  // +y up
       const bool ok = std::isfinite(x);
@@ -159,7 +114,6 @@ int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOp
   colour.setTo(cv::Scalar(0, 0, 0), mask == 0);
   cv::Mat big;
   cv::resize(colour, big, cv::Size(), 4, 4, cv::INTER_NEAREST);
-  std::string why;
   const WritePng write = loadPngWriter(why);
   if (!write) return fail(why, kExitBadInput);
   char error[512] = "";

@@ -82,6 +82,15 @@ int main(int argc, char** argv) {
   check_cmd->add_option("log", log)->required();
   check_cmd->add_option("--requirements", requirements, "the requirements YAML, e.g. scenarios/requirements.yaml")->required();
 
+  ReportCommandOptions rep;
+  auto* report_cmd = app.add_subcommand("report", "one self-contained HTML report of a log or of a campaign folder");
+  report_cmd->add_option("input", rep.input, "a log (.mcap) or a campaign results folder")->required();
+  report_cmd->add_option("-o,--output", rep.output, "the HTML file to write")->required();
+  report_cmd->add_option("--requirements", rep.requirements,
+                         "requirements YAML to judge a log by (default: scenarios/requirements.yaml when it exists)");
+  report_cmd->add_flag("--pdf", rep.pdf, "also print it to PDF (same name, .pdf) with headless Chromium");
+  report_cmd->add_flag("!--no-images", rep.images, "skip the OSMesa views of the robot");
+
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
   golden_cmd->require_subcommand(1);
@@ -140,6 +149,7 @@ int main(int argc, char** argv) {
     }
     if (*replay_cmd) return replayCommand(log, record);
     if (*check_cmd) return checkCommand(log, requirements);
+    if (*report_cmd) return reportCommand(rep);
     if (*update_cmd) return goldenUpdateCommand(gu);
     if (*campaign_cmd) return campaignCommand(camp);
   } catch (const std::exception& e) {

@@ -111,4 +111,20 @@ class LogFile {
   mutable google::protobuf::DynamicMessageFactory factory_{&pool_};
 };
 
+// Every message of `topic` decoded as T, with its log time; messages that do
+// not parse are skipped and counted in `undecodable`.
+template <class T>
+std::vector<std::pair<Time, T>> decodeAll(const LogFile& log, const std::string& topic, std::size_t* undecodable = nullptr) {
+  std::vector<std::pair<Time, T>> out;
+  const LogChannel* c = log.channelByTopic(topic);
+  if (!c) return out;
+  for (const LogMessage& m : log.messages())
+    if (m.channel == c->id) {
+      T x;
+      if (x.ParseFromString(m.data)) out.emplace_back(m.log_time, std::move(x));
+      else if (undecodable) ++*undecodable;
+    }
+  return out;
+}
+
 }  // namespace terrace

@@ -69,7 +69,8 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
                           {"duration_ns", std::to_string(run.duration)},
                           {"start_ns", std::to_string(run.start)},
                           {"origin", run.origin},
-                          {"variations", run.variations}}});
+                          {"variations", run.variations},
+                          {"reproduce", run.reproduce}}});
   writer_.writeAttachment({0, 0, "scenario.yaml", "application/yaml", run.scenario_text});
   writer_.writeAttachment({0, 0, "robot.urdf", "application/xml", run.robot_text});
 
@@ -184,6 +185,10 @@ void Recorder::beginInstant(Time t) {
     if (writing_) writer_.flushChunk();
     while (next_flush_ <= t) next_flush_ += kFlushPeriod;
   }
+}
+
+void Recorder::writeMetadata(const std::string& name, const KeyValues& entries) {
+  if (writing_ && !finished_) writer_.writeMetadata({name, entries});
 }
 
 void Recorder::finish(Time end, const KeyValues& verdict) {

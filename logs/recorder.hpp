@@ -79,6 +79,7 @@ struct RunInfo {
   Time start = 0;       // > 0 when resumed from a snapshot
   std::string origin;   // "run", "resume", "replay"
   std::string variations = "{}";  // the values drawn from the seed (JSON object)
+  std::string reproduce;          // the command line that runs it again
 };
 
 class Recorder : public RecordSink, public ClockObserver {
@@ -91,6 +92,9 @@ class Recorder : public RecordSink, public ClockObserver {
   void record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) override;
   void beginInstant(Time t) override;
 
+  // A metadata record outside the hash chain (measured compute times: they
+  // describe the machine, not the run, and differ between two identical runs).
+  void writeMetadata(const std::string& name, const KeyValues& entries);
   // Closes the last tick, writes the final checkpoint at `end` and the result
   // metadata (hash, counts and the run's `verdict`, e.g. fell), then the
   // summary. The file is complete only after this.

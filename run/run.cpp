@@ -11,6 +11,10 @@
 #include "replay/snapshot.hpp"
 #include "run/json.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+
 namespace terrace {
 namespace {
 
@@ -113,7 +117,43 @@ std::string summaryJson(const RunResult& r, const Simulation& sim, const Profile
   return j.str();
 }
 
+// A YAML value in flow style, one line (for command lines).
+std::string flowYaml(const std::string& text) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << YAML::Load(text);
+  return e.c_str();
+}
+
 }  // namespace
+
+std::string shellQuote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string runCommandLine(const std::string& scenario_path, std::uint64_t seed, std::optional<double> duration_s,
+                           const std::vector<ScenarioOverride>& overrides) {
+  std::string cmd = "terrace run " + shellQuote(scenario_path) + " --seed " + std::to_string(seed);
+  if (duration_s) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, *duration_s);  // shortest exact form
+    cmd += " --duration " + std::string(buf, r.ptr);
+  }
+  for (const ScenarioOverride& o : overrides) {
+    if (o.append) {
+      const YAML::Node list = YAML::Load(o.value);
+      for (std::size_t i = 0; i < list.size(); ++i) cmd += " --fault " + shellQuote(flowYaml(YAML::Dump(list[i])));
+    } else {
+      cmd += " --set " + shellQuote(o.key + "=" + flowYaml(o.value));
+    }
+  }
+  return cmd;
+}
 
 std::string variationsJson(const std::vector<DrawnVariation>& vs) {
   JsonWriter j;
@@ -184,7 +224,9 @@ RunResult runScenario(const RunRequest& rq) {
   const std::string robot_text = snapshot ? snapshot->header().robot_text : readRobotDescription(scenario.robot);
   RunInfo info{scenario.name, scenario.path,  scenario.text,       scenario.robot, robot_text, scenario.seed,
                end,           snapshot ? snapshot->header().time : 0, snapshot ? "resume" : "run",
-               variationsJson(scenario.variations)};
+               variationsJson(scenario.variations),
+               snapshot ? "terrace run --resume " + shellQuote(rq.resume)
+                        : runCommandLine(rq.scenario_path, scenario.seed, rq.duration_s, rq.load.overrides)};
   // The fingerprint of this run: the Mesa it rendered with, if any, as loaded.
   Fingerprint fp = buildFingerprint();
   if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
@@ -231,6 +273,13 @@ RunResult runScenario(const RunRequest& rq) {
   }
   verdict.emplace_back("passed", out.passed ? "true" : "false");
   verdict.emplace_back("criteria", criteriaJson(out.criteria));
+  KeyValues profile;
+  for (const TimingStats& t : prof.stats()) {
+    profile.emplace_back(t.name + ".count", std::to_string(t.count));
+    profile.emplace_back(t.name + ".median_ms", jsonNumber(t.median_ms));
+    profile.emplace_back(t.name + ".p99_ms", jsonNumber(t.p99_ms));
+  }
+  rec->writeMetadata("terrace.profile", profile);
   rec->finish(end, verdict);
   out.wall_s = (Profiler::nowMs() - t0) * 1e-3;
   out.simulated = end - (snapshot ? snapshot->header().time : 0);

@@ -54,6 +54,13 @@ RunResult runScenario(const RunRequest& request);
 // the old file or the new one, never a part.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+// "terrace run PATH --seed N [--duration S] [--set K=V]... [--fault F]...":
+// the command line that runs the scenario with these overrides again.
+std::string runCommandLine(const std::string& scenario_path, std::uint64_t seed, std::optional<double> duration_s,
+                           const std::vector<ScenarioOverride>& overrides);
+// A shell word: the string itself when it is safe, else single-quoted.
+std::string shellQuote(const std::string& s);
+
 // The criteria as a JSON array [{name, type, passed, value, limit, detail}].
 std::string criteriaJson(const std::vector<CriterionResult>& criteria);
 // The drawn variations as a JSON object {key: value}.

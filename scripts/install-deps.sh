@@ -10,6 +10,9 @@ PKGS=(
   libosmesa6-dev libgl-dev libyaml-cpp-dev libxxhash-dev libzstd-dev zlib1g-dev libcli11-dev
   libprotobuf-dev protobuf-compiler libgtest-dev
   nodejs
+  # terrace report --pdf prints through headless Chromium; the suite opens a
+  # report in it (console errors, a screenshot that is not blank).
+  chromium fonts-dejavu-core
   # terrace campaign --slurm submits with sbatch; the suite starts a one-node
   # Slurm (slurmctld + slurmd, munge) to run a campaign through it.
   slurm-client slurmctld slurmd munge

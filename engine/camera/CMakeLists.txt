@@ -2,7 +2,7 @@
 # find_library: the build checks OSMesa is installed even though it loads it at run time.
 find_library(OSMESA_LIB OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-add_library(terrace_camera STATIC terrain_mesh.cpp depth_camera.cpp camera_rig.cpp)
+add_library(terrace_camera STATIC osmesa.cpp terrain_mesh.cpp depth_camera.cpp camera_rig.cpp colour_view.cpp)
 target_include_directories(terrace_camera PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(terrace_camera PRIVATE ${OSMESA_INCLUDE_DIR})
 # libOSMesa is dlopen()ed by the first DepthCamera (see depth_camera.cpp), not linked.

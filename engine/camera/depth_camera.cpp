@@ -1,9 +1,6 @@
 #include "engine/camera/depth_camera.hpp"
 
-#include <GL/osmesa.h>
-#include <GL/gl.h>
-
-#include <dlfcn.h>
+#include "engine/camera/osmesa.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -18,52 +15,6 @@ struct DepthCamera::Gl {
   std::vector<unsigned char> colour;  // the context's RGBA colour buffer
   std::vector<float> raw;             // depth buffer read-back, bottom row first
 };
-
-namespace {
-
-#define TERRACE_OSMESA_FNS(X) X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaDestroyContext) X(glClear) X(glClearColor) X(glClearDepth) X(glDepthFunc) X(glDepthMask) X(glDepthRange) X(glDisable) X(glDisableClientState) X(glDrawElements) X(glEnable) X(glEnableClientState) X(glFinish) X(glGetError) X(glGetString) X(glLoadMatrixd) X(glMatrixMode) X(glPixelStorei) X(glReadPixels) X(glVertexPointer) X(glViewport)
-
-// libOSMesa is loaded when the first camera is made, not at program start: it
-// brings LLVM (~60 ms of dynamic loading) that commands which never render
-// (info, verify, export, ...) should not pay for.
-struct OsMesaApi {
-#define TERRACE_OSMESA_FN(name) decltype(&::name) name = nullptr;
-  TERRACE_OSMESA_FNS(TERRACE_OSMESA_FN)
-#undef TERRACE_OSMESA_FN
-};
-
-const OsMesaApi& osmesa() {
-  static const OsMesaApi api = [] {
-    void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
-    if (!lib) throw std::runtime_error(std::string("DepthCamera: cannot load libOSMesa (install libosmesa6): ") + dlerror());
-    OsMesaApi a;
-#define TERRACE_OSMESA_FN(name)                                                                        \
-  a.name = reinterpret_cast<decltype(&::name)>(dlsym(lib, #name));                                      \
-  if (!a.name) throw std::runtime_error("DepthCamera: libOSMesa lacks " #name);
-    TERRACE_OSMESA_FNS(TERRACE_OSMESA_FN)
-#undef TERRACE_OSMESA_FN
-    return a;
-  }();
-  return api;
-}
-
-std::string& loadedMesa() {
-  static std::string version;  // set by the first camera's context
-  return version;
-}
-
-void forceSingleThreadedMesa() {
-  // See the header: llvmpipe must rasterise on the calling thread. Mesa reads
-  // the variables when its screen is created (first context), so set them before.
-  static const bool done = [] {
-    setenv("LP_NUM_THREADS", "0", 1);
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-    return true;
-  }();
-  (void)done;
-}
-}  // namespace
 
 CameraIntrinsics CameraIntrinsics::fromFov(int width, int height, double hfov_deg, double vfov_deg, double near,
                                            double far) {

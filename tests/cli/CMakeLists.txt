@@ -29,3 +29,4 @@ terrace_cli_test(cli_exit_codes exit_codes.sh 60)
 terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
+terrace_cli_test(cli_report report.sh 240)

@@ -1,0 +1,131 @@
+// `terrace report LOG|CAMPAIGN_DIR -o report.html [--pdf]`: flags, files and
+// the PDF printer only; the pages are built by report/.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "logs/log_file.hpp"
+#include "report/campaign_report.hpp"
+#include "report/log_report.hpp"
+#include "run/run.hpp"
+
+namespace terrace {
+namespace fs = std::filesystem;
+namespace {
+
+int fail(const std::string& what, int code) {
+  std::cerr << "terrace report: " << what << "\n";
+  return code;
+}
+
+std::string findChromium() {
+  const char* env = std::getenv("TERRACE_CHROMIUM");
+  if (env && *env) return env;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  for (const char* name : {"chromium", "chromium-browser", "google-chrome", "google-chrome-stable"}) {
+    std::size_t start = 0;
+    while (start <= dirs.size()) {
+      const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+      const fs::path p = fs::path(dirs.substr(start, end - start)) / name;
+      if (::access(p.c_str(), X_OK) == 0) return p.string();
+      start = end + 1;
+    }
+  }
+  return "";
+}
+
+// Headless Chromium prints the page (its own process; no network: the page fetches nothing).
+int printPdf(const std::string& html, const std::string& pdf) {
+  const std::string chromium = findChromium();
+  if (chromium.empty()) return fail("--pdf needs headless Chromium (apt-get install chromium, or set TERRACE_CHROMIUM)", kExitBadInput);
+  const std::string url = "file://" + fs::absolute(html).string();
+  const std::string profile = (fs::temp_directory_path() / ("terrace-chromium-" + std::to_string(getpid()))).string();
+  const std::vector<std::string> args = {chromium, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                                         "--user-data-dir=" + profile, "--no-pdf-header-footer", "--print-to-pdf=" + pdf, url};
+  const pid_t pid = fork();
+  if (pid < 0) return fail("fork failed", kExitBadInput);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    if (FILE* f = std::freopen("/dev/null", "w", stdout)) (void)f;
+    if (FILE* f = std::freopen("/dev/null", "w", stderr)) (void)f;
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::error_code ec;
+  fs::remove_all(profile, ec);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(pdf) || fs::file_size(pdf) == 0)
+    return fail(chromium + " could not print " + html + " to " + pdf, kExitBadInput);
+  return kExitOk;
+}
+
+}  // namespace
+
+int reportCommand(const ReportCommandOptions& o) {
+  if (o.output.empty()) return fail("give the report's path with -o FILE", kExitBadInput);
+  std::string requirements = o.requirements;
+  if (requirements.empty() && !fs::is_directory(o.input) && fs::exists("scenarios/requirements.yaml"))
+    requirements = "scenarios/requirements.yaml";
+  std::string html;
+  std::vector<std::string> notes;
+  std::string summary;
+  try {
+    if (fs::is_directory(o.input)) {
+      CampaignReportOptions co;
+      co.output = o.output;
+      co.case_options.images = o.images;
+      co.case_options.requirements = o.requirements;
+      const CampaignReport r = campaignReport(o.input, co);
+      for (const auto& [path, page] : r.case_reports) {
+        fs::create_directories(fs::path(path).parent_path());
+        writeFileAtomically(path, page);
+      }
+      html = r.html;
+      notes = r.notes;
+      summary = std::to_string(r.passed) + " of " + std::to_string(r.cases) + " cases pass; " + std::to_string(r.case_reports.size()) +
+                " case reports";
+    } else {
+      std::unique_ptr<LogFile> log;
+      try {
+        log = LogFile::load(o.input);
+      } catch (const std::exception& e) {
+        return fail(e.what(), kExitBadLog);
+      }
+      LogReportOptions lo;
+      lo.requirements = requirements;
+      lo.images = o.images;
+      const LogReport r = logReport(*log, lo);
+      html = r.html;
+      notes = r.notes;
+      summary = std::string("verdict ") + (r.passed ? "PASS" : "FAIL") + (requirements.empty() ? "" : " (criteria and " + requirements + ")");
+    }
+  } catch (const ScenarioError& e) {
+    return fail(e.what(), kExitBadInput);
+  } catch (const std::exception& e) {
+    return fail(e.what(), kExitBadInput);
+  }
+  try {
+    writeFileAtomically(o.output, html);
+  } catch (const std::exception& e) {
+    return fail(e.what(), kExitBadInput);
+  }
+  for (const auto& n : notes) std::cerr << "terrace report: note: " << n << "\n";
+  std::cout << "report: " << o.output << " (" << summary << ")\n";
+  if (o.pdf) {
+    fs::path pdf = o.output;
+    pdf.replace_extension(".pdf");
+    if (const int rc = printPdf(o.output, pdf.string()); rc != kExitOk) return rc;
+    std::cout << "pdf: " << pdf.string() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace terrace

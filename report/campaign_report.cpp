@@ -1,0 +1,198 @@
+#include "report/campaign_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "logs/log_file.hpp"
+#include "report/page.hpp"
+#include "report/svg.hpp"
+#include "run/json.hpp"
+
+namespace terrace {
+namespace fs = std::filesystem;
+namespace {
+
+std::string fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "–";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string rateColour(double r) {
+  if (r >= 1.0) return "#cfeedd";
+  if (r >= 0.8) return "#f3efc4";
+  if (r > 0.0) return "#f6d9c4";
+  return "#f1c6c2";
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+// A strip of dots (one per case) on [0, max(bound, worst)] with the bound marked.
+std::string latencyStrip(const std::vector<double>& v, double bound) {
+  const double W = 220, H = 22, hi = std::max(bound, v.empty() ? bound : *std::max_element(v.begin(), v.end())) * 1.05;
+  if (!(hi > 0)) return "";
+  std::ostringstream o;
+  o << "<svg width='" << W << "' height='" << H << "' viewBox='0 0 " << W << " " << H << "'><line x1='0' x2='" << W
+    << "' y1='11' y2='11' stroke='#ccc'/>";
+  for (double x : v)
+    o << "<circle cx='" << fmt(x / hi * W, 1) << "' cy='11' r='3' fill='" << (x <= bound ? "#3a9d5d" : "#b3261e") << "' opacity='0.5'/>";
+  o << "<line x1='" << fmt(bound / hi * W, 1) << "' x2='" << fmt(bound / hi * W, 1)
+    << "' y1='2' y2='20' stroke='#b3261e' stroke-width='2'><title>bound " << fmt(bound) << "</title></line></svg>";
+  return o.str();
+}
+
+struct ReqStats {
+  int pass = 0, fail = 0, na = 0;
+  double bound = 0;
+  std::vector<double> measured;
+};
+
+}  // namespace
+
+CampaignReport campaignReport(const std::string& dir, const CampaignReportOptions& opt) {
+  CampaignReport out;
+  const std::string results_path = (fs::path(dir) / "results.jsonl").string();
+  std::ifstream in(results_path);
+  if (!in) throw std::runtime_error(results_path + ": cannot read (not a campaign results folder?)");
+  std::vector<JsonValue> results;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    std::string why;
+    auto v = parseJson(line, &why);
+    if (!v || v->type != JsonValue::Type::Object) throw std::runtime_error(results_path + ":" + std::to_string(n) + ": " + why);
+    results.push_back(std::move(*v));
+  }
+  std::string name = fs::path(dir).filename().string();
+  if (std::ifstream cj((fs::path(dir) / "campaign.json").string()); cj) {
+    std::stringstream ss;
+    ss << cj.rdbuf();
+    if (auto c = parseJson(ss.str())) name = c->str("name", name);
+  }
+
+  // Pass-rate matrix: rows fault plans, columns scenario (× variant where there are several).
+  std::vector<std::string> rows, cols;
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> cell;  // passed, total
+  std::map<std::string, ReqStats> reqs;
+  std::vector<std::string> req_order;
+  std::vector<const JsonValue*> failed;
+  bool variants = false;
+  for (const JsonValue& r : results) variants |= !r.str("variant").empty() && r.str("variant") != "default";
+  for (const JsonValue& r : results) {
+    const std::string row = r.str("fault_plan", "none");
+    const std::string col = r.str("scenario") + (variants ? " · " + r.str("variant") : "");
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
+    auto& c = cell[{row, col}];
+    c.second++;
+    ++out.cases;
+    if (r.flag("passed")) ++c.first, ++out.passed;
+    else failed.push_back(&r);
+    if (const JsonValue* rq = r.get("requirements"); rq && rq->type == JsonValue::Type::Array)
+      for (const JsonValue& v : rq->items) {
+        const std::string id = v.str("id");
+        if (!reqs.count(id)) req_order.push_back(id);
+        ReqStats& s = reqs[id];
+        const std::string verdict = v.str("verdict");
+        (verdict == "pass" ? s.pass : verdict == "fail" ? s.fail : s.na)++;
+        s.bound = v.num("bound", s.bound);
+        const double m = v.num("measured", -1);
+        if (verdict != "not exercised" && m >= 0) s.measured.push_back(m);
+      }
+  }
+
+  std::ostringstream o;
+  o << "<h1>terrace campaign report: " << htmlEscape(name) << "</h1><p class='sub'>" << htmlEscape(dir) << " — " << out.passed << " of "
+    << out.cases << " cases pass" << (out.cases ? " (" + fmt(100.0 * out.passed / out.cases, 1) + " %)" : "") << "</p>";
+  o << "<h2>Pass rates</h2><table><tr><th>fault plan</th>";
+  for (const auto& c : cols) o << "<th>" << htmlEscape(c) << "</th>";
+  o << "</tr>";
+  for (const auto& r : rows) {
+    o << "<tr><td><code>" << htmlEscape(r) << "</code></td>";
+    for (const auto& c : cols) {
+      const auto it = cell.find({r, c});
+      if (it == cell.end()) {
+        o << "<td class='na'>–</td>";
+        continue;
+      }
+      const double rate = static_cast<double>(it->second.first) / it->second.second;
+      o << "<td class='num' style='background:" << rateColour(rate) << "'>" << it->second.first << "/" << it->second.second << "</td>";
+    }
+    o << "</tr>";
+  }
+  o << "</table>";
+
+  if (!req_order.empty()) {
+    o << "<h2>Requirements</h2><table><tr><th>id</th><th>pass</th><th>fail</th><th>not exercised</th><th>detection latency / "
+         "budget: min · median · p95 · max</th><th>bound</th><th>distribution (red line: bound)</th></tr>";
+    for (const auto& id : req_order) {
+      const ReqStats& s = reqs[id];
+      const auto& m = s.measured;
+      o << "<tr><td><code>" << htmlEscape(id) << "</code></td><td class='num pass'>" << s.pass << "</td><td class='num"
+        << (s.fail ? " fail" : "") << "'>" << s.fail << "</td><td class='num na'>" << s.na << "</td><td class='num'>"
+        << (m.empty() ? "–" : fmt(quantile(m, 0) ) + " · " + fmt(quantile(m, 0.5)) + " · " + fmt(quantile(m, 0.95)) + " · " + fmt(quantile(m, 1)))
+        << "</td><td class='num'>" << fmt(s.bound) << "</td><td>" << (m.empty() ? "" : latencyStrip(m, s.bound)) << "</td></tr>";
+    }
+    o << "</table><p class='sub'>Latencies in seconds for fault reactions, milliseconds for latency budgets (as the requirement's bound).</p>";
+  }
+
+  o << "<h2>Failed cases</h2>";
+  if (failed.empty()) o << "<p class='pass'>none</p>";
+  else {
+    o << "<table><tr><th>case</th><th>status</th><th>what failed</th><th>reproduce</th></tr>";
+    const fs::path out_path(opt.output.empty() ? "report.html" : opt.output);
+    const std::string cases_dir_name = out_path.stem().string() + "_cases";
+    int reported = 0;
+    for (const JsonValue* r : failed) {
+      const std::string id = r->str("id");
+      std::string what;
+      if (const JsonValue* c = r->get("criteria"); c && c->type == JsonValue::Type::Array)
+        for (const JsonValue& x : c->items)
+          if (!x.flag("passed", true)) what += (what.empty() ? "" : "; ") + x.str("name") + ": " + x.str("detail");
+      if (const JsonValue* q = r->get("requirements"); q && q->type == JsonValue::Type::Array)
+        for (const JsonValue& x : q->items)
+          if (x.str("verdict") == "fail") what += (what.empty() ? "" : "; ") + x.str("id") + ": " + x.str("detail");
+      if (what.empty()) what = r->str("error");
+      std::string link = htmlEscape(id);
+      const JsonValue* lg = r->get("log");
+      std::string log_path = lg && lg->type == JsonValue::Type::String ? lg->text : "";
+      if (!log_path.empty() && !fs::exists(log_path)) log_path = (fs::path(dir) / "logs" / (id + ".mcap")).string();
+      if (!log_path.empty() && fs::exists(log_path) && reported < opt.max_case_reports) {
+        try {
+          const auto log = LogFile::load(log_path);
+          LogReport rep = logReport(*log, opt.case_options);
+          const std::string rel = cases_dir_name + "/" + id + ".html";
+          out.case_reports.emplace_back((out_path.parent_path() / rel).string(), rep.html);
+          link = "<a href='" + htmlEscape(rel) + "'>" + htmlEscape(id) + "</a>";
+          ++reported;
+        } catch (const std::exception& e) {
+          out.notes.push_back(id + ": no case report: " + e.what());
+        }
+      } else if (log_path.empty()) {
+        link += " <span class='na'>(log not kept)</span>";
+      }
+      o << "<tr><td>" << link << "</td><td class='fail'>" << htmlEscape(r->str("status")) << "</td><td>" << htmlEscape(what)
+        << "</td><td><code>" << htmlEscape(r->str("reproduce")) << "</code></td></tr>";
+    }
+    o << "</table>";
+  }
+  if (!out.notes.empty()) {
+    o << "<h2>Notes</h2><ul>";
+    for (const auto& n : out.notes) o << "<li>" << htmlEscape(n) << "</li>";
+    o << "</ul>";
+  }
+  out.html = reportPage("terrace campaign report: " + name, o.str());
+  return out;
+}
+
+}  // namespace terrace
