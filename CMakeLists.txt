@@ -125,6 +125,8 @@ if(TARGET terrace_x87)
 endif()
 terrace_test(test_replay_snapshot SOURCES tests/replay/test_replay_snapshot.cpp LIBS terrace_logs)
 add_dependencies(test_replay_snapshot terrace)
+terrace_test(test_log_seek SOURCES tests/logs/test_log_seek.cpp LIBS terrace_logs)
+add_dependencies(test_log_seek terrace)
 add_test(NAME golden_logs COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/verify_goldens.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
 set_tests_properties(golden_logs PROPERTIES PROCESSORS 2)  # a campaign, two cases at a time
 add_test(NAME golden_budget COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/budget.sh ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,7 @@ BUILD ?= build/release
 CLANG_BUILD ?= build/clang
 SHELL := /bin/bash
 JOBS ?= $(shell nproc)
-SCENARIO ?= scenarios/stand.yaml
+SCENARIO ?= scenarios/faults/camera_dropout.yaml
 
 .PHONY: deps build demo test clang-build test-gcc test-clang bench clean
 

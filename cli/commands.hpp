@@ -37,7 +37,9 @@ std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& se
 // within the manifest's tolerances) or "replay" (the golden's inputs through
 // this build's stack within the replay tolerances, then the log's verdict).
 int verifyCommand(const std::string& log, const std::string& golden, const std::string& manifest, const std::string& mode);
-int diffCommand(const std::string& a, const std::string& b);
+// Same build: the first divergence by seeking through the hash checkpoints, then (unless
+// first_only) a per-channel summary; across builds: within tolerances, by scanning.
+int diffCommand(const std::string& a, const std::string& b, bool first_only);
 int infoCommand(const std::string& log, bool json);
 struct ExportOptions {
   std::string channel, format = "csv", output;

@@ -16,6 +16,7 @@
 #include "engine/scenario/scenario.hpp"
 #include "logs/compare.hpp"
 #include "logs/log_file.hpp"
+#include "logs/log_seek.hpp"
 #include "replay/replay.hpp"
 #include "replay/verify.hpp"
 #include "run/json.hpp"
@@ -118,14 +119,67 @@ int verifyCommand(const std::string& log_path, const std::string& golden_path, c
   return verifyLogs(*log, *golden, tol, replay_tol, mode, std::cout);
 }
 
-int diffCommand(const std::string& a_path, const std::string& b_path) {
+namespace {
+
+void printChannelDivergences(const LogFile& a, const LogFile& b, std::ostream& out) {
+  const std::vector<ChannelDivergence> chans = channelDivergences(a, b, defaultTolerances());
+  if (chans.empty()) return;
+  out << "per-channel divergence (messages paired in order; error: the largest absolute difference over floating-point fields; "
+         "tolerance: the closed-loop one of golden/MANIFEST.yaml's defaults):\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "  %-28s %15s %10s %12s %10s %10s %11s %12s\n", "channel", "messages a/b", "differ", "first [s]",
+                "max error", "at [s]", "tolerance", "over from [s]");
+  out << line;
+  for (const ChannelDivergence& c : chans) {
+    const std::string counts = std::to_string(c.count_a) + "/" + std::to_string(c.count_b);
+    const auto t = [](Time x) { return x < 0 ? std::string("-") : std::to_string(toSeconds(x)).substr(0, 8); };
+    char err[32], tol[32];
+    std::snprintf(err, sizeof err, "%.3g", c.max_error);
+    std::snprintf(tol, sizeof tol, "%.3g", c.tolerance);
+    std::snprintf(line, sizeof line, "  %-28s %15s %10s %12s %10s %10s %11s %12s\n", c.topic.c_str(), counts.c_str(),
+                  c.digest_only ? "digest" : std::to_string(c.differing).c_str(), t(c.first).c_str(), c.digest_only ? "-" : err,
+                  t(c.max_at).c_str(), tol, c.over ? (t(c.first_over) + " (" + std::to_string(c.over) + ")").c_str() : "-");
+    out << line;
+  }
+}
+
+}  // namespace
+
+int diffCommand(const std::string& a_path, const std::string& b_path, bool first_only) {
+  // Same build: find the first divergent window by seeking through the hash
+  // checkpoints; the full logs are read only for the per-channel summary.
+  std::optional<Divergence> seek;
+  SeekStats stats;
+  try {
+    seek = seekFirstDivergence(a_path, b_path, &stats);
+  } catch (const std::exception& e) {
+    std::cerr << "terrace diff: " << e.what() << "\n";
+    return kExitBadLog;
+  }
+  if (seek) {
+    char how[160];
+    std::snprintf(how, sizeof how, " (found by seeking: %d checkpoints compared, %zu of %zu chunks decoded)", stats.probes,
+                  stats.chunks_decoded, stats.chunks_total);
+    if (!seek->found) {
+      std::cout << "diff: OK — " << a_path << " matches " << b_path << " bit for bit" << how << "\n";
+      return kExitOk;
+    }
+    std::cout << "diff: FAILED — " << formatDivergence(*seek, "a", "b") << how << "\n" << std::flush;
+    if (first_only) return kExitDiffers;
+  }
   const auto a = openLog("diff", a_path);
   const auto b = openLog("diff", b_path);
   if (!a || !b) return kExitBadLog;
   const bool bad_a = reportProblem("diff", *a), bad_b = reportProblem("diff", *b);
   if (bad_a || bad_b) return kExitBadLog;
-  const bool same_build = platformDifferences(a->platformKey(), b->platformKey()).empty();
-  return compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build, std::cout);
+  int rc = kExitDiffers;
+  if (!seek) {
+    const bool same_build = platformDifferences(a->platformKey(), b->platformKey()).empty();
+    rc = compareAndReport("diff", *a, *b, "a", "b", defaultTolerances(), same_build, std::cout);
+    if (rc != kExitDiffers || first_only) return rc;
+  }
+  printChannelDivergences(*a, *b, std::cout);
+  return rc;
 }
 
 int infoCommand(const std::string& path, bool json) {

@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   auto* diff_cmd = app.add_subcommand("diff", "first tick, channel and field where two logs part");
   diff_cmd->add_option("a", log)->required();
   diff_cmd->add_option("b", other)->required();
+  bool first_only = false;
+  diff_cmd->add_flag("--first", first_only, "only the first divergence (no per-channel summary, which reads both logs whole)");
 
   auto* info_cmd = app.add_subcommand("info", "channels, counts, time span, fingerprint, hash, completeness");
   info_cmd->add_option("log", log)->required();
@@ -141,7 +143,7 @@ int main(int argc, char** argv) {
       return runCommand(run);
     }
     if (*verify_cmd) return verifyCommand(log, golden, manifest, verify_mode);
-    if (*diff_cmd) return diffCommand(log, other);
+    if (*diff_cmd) return diffCommand(log, other, first_only);
     if (*info_cmd) return infoCommand(log, json);
     if (*export_cmd) {
       if (*export_time_opt) ex.time_s = export_time;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 namespace terrace {
@@ -329,6 +330,54 @@ double maxFloatDifference(const Message& a, const Message& b) {
     }
   }
   return worst;
+}
+
+std::vector<ChannelDivergence> channelDivergences(const LogFile& a, const LogFile& b, const Tolerances& tol) {
+  // Each topic's messages, in order, in both logs.
+  std::map<std::string, std::pair<std::vector<const LogMessage*>, std::vector<const LogMessage*>>> by_topic;
+  std::vector<std::string> order;
+  const auto collect = [&](const LogFile& log, bool first) {
+    for (const LogMessage& m : log.messages()) {
+      if (m.channel == kHashChannelId || m.channel == kDigestChannelId) continue;
+      const std::string t = topicOf(log, m);
+      auto [it, fresh] = by_topic.try_emplace(t);
+      if (fresh) order.push_back(t);
+      (first ? it->second.first : it->second.second).push_back(&m);
+    }
+  };
+  collect(a, true);
+  collect(b, false);
+  std::vector<ChannelDivergence> out;
+  for (const std::string& t : order) {
+    const auto& [ma, mb] = by_topic[t];
+    ChannelDivergence c;
+    c.topic = t;
+    c.count_a = a.digestOnly(t) ? a.digestedCount(t) : ma.size();
+    c.count_b = b.digestOnly(t) ? b.digestedCount(t) : mb.size();
+    c.tolerance = tol.forTopic(t);
+    c.digest_only = a.digestOnly(t) || b.digestOnly(t);
+    const std::size_t n = std::min(ma.size(), mb.size());
+    for (std::size_t i = 0; i < n && !c.digest_only; ++i) {
+      const LogMessage& x = *ma[i];
+      const LogMessage& y = *mb[i];
+      if (x.data == y.data && x.log_time == y.log_time && x.publish_time == y.publish_time) continue;
+      ++c.differing;
+      if (c.first < 0) c.first = std::min(x.log_time, y.log_time);
+      double err = 0.0;
+      const auto px = a.decode(x), py = b.decode(y);
+      if (px && py) err = maxFloatDifference(*px, *py);
+      if (err > c.max_error) c.max_error = err, c.max_at = x.log_time;
+      if (err > c.tolerance) {
+        ++c.over;
+        if (c.first_over < 0) c.first_over = x.log_time;
+      }
+    }
+    if (ma.size() != mb.size() && c.first < 0 && !c.digest_only)
+      c.first = n < ma.size() ? ma[n]->log_time : mb[n]->log_time;
+    if (c.digest_only && c.count_a != c.count_b) c.first = 0;
+    if (c.differing || c.count_a != c.count_b) out.push_back(c);
+  }
+  return out;
 }
 
 std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b) {

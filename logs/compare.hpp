@@ -42,6 +42,24 @@ Divergence compareMessages(const LogFile& log_a, const LogMessage& a, const LogF
 // infinite). Fields of other types are not looked at.
 double maxFloatDifference(const google::protobuf::Message& a, const google::protobuf::Message& b);
 
+// How far two logs part on each channel: messages paired in order per topic,
+// the first pair that is not bit-identical, the largest absolute difference
+// over their floating-point fields (and when), and where it exceeds the
+// channel's tolerance. Digest-only channels compare counts only.
+struct ChannelDivergence {
+  std::string topic;
+  std::uint64_t count_a = 0, count_b = 0;
+  std::uint64_t differing = 0;  // pairs not bit-identical
+  Time first = -1;              // the first such pair (or where one log's messages run out); -1 none
+  double max_error = 0.0;
+  Time max_at = -1;
+  double tolerance = 0.0;
+  std::uint64_t over = 0;       // pairs whose error exceeds the tolerance
+  Time first_over = -1;
+  bool digest_only = false;
+};
+std::vector<ChannelDivergence> channelDivergences(const LogFile& a, const LogFile& b, const Tolerances& tol);
+
 std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b);
 
 }  // namespace terrace

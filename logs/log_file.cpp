@@ -39,6 +39,66 @@ std::string LogProblem::describe(const std::string& path) const {
   return path + ": " + toString(status) + " at byte " + std::to_string(offset) + " (" + record + "): " + what;
 }
 
+void LogFile::addChannel(const mcap::Channel& c, const mcap::Schema* schema) {
+  LogChannel ch;
+  ch.id = c.id;
+  ch.topic = c.topic;
+  if (schema) {
+    ch.schema_name = schema->name;
+    ch.schema_encoding = schema->encoding;
+    if (schema->encoding == "protobuf") {
+      google::protobuf::FileDescriptorSet set;
+      if (set.ParseFromString(schema->data)) {
+        for (const auto& f : set.file())
+          if (!pool_.FindFileByName(f.name())) pool_.BuildFile(f);
+        ch.type = pool_.FindMessageTypeByName(schema->name);
+      }
+    }
+  }
+  channels_.push_back(ch);
+}
+
+void LogFile::addMessage(const mcap::Message& m, LogChannel* channel) {
+  if (channel) ++channel->count;
+  if (m.channel_id == kHashChannelId) {
+    HashCheckpoint cp;
+    if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size())))
+      checkpoints_.push_back({cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), messages_.size()});
+  } else if (m.channel_id == kDigestChannelId) {
+    ChannelDigests d;
+    if (d.ParseFromArray(m.data.data(), static_cast<int>(m.data.size()))) {
+      DigestWindow w{d.end_ns(), {}};
+      for (const auto& e : d.channels()) w.channels[e.topic()] = {e.digest(), e.count()};
+      digests_.push_back(std::move(w));
+    }
+  }
+  messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time), std::string(m.data)});
+}
+
+bool LogFile::addMetadata(const mcap::MetadataRecord& r) {
+  metadata_.emplace_back(r.name, r.entries);
+  if (r.name == "terrace.format")
+    for (const auto& [k, val] : r.entries)
+      if (k == "format_version" && val != std::to_string(kLogFormatVersion)) {
+        problem_ = {LogStatus::UnsupportedVersion, 0, "Metadata terrace.format",
+                    "format_version " + val + " is not supported by this build (it reads version " + std::to_string(kLogFormatVersion) + ")"};
+        return false;
+      }
+  return true;
+}
+
+void LogFile::finishLoad() {
+  std::sort(channels_.begin(), channels_.end(), [](const LogChannel& a, const LogChannel& b) { return a.id < b.id; });
+  // The digest-only channels: as the result lists them, or (cut short) as the digests name them.
+  std::set<std::string> digest_only;
+  std::stringstream topics(metadataValue("terrace.digest_only", "topics"));
+  for (std::string t; std::getline(topics, t, ',');)
+    if (!t.empty()) digest_only.insert(t);
+  for (const auto& w : digests_)
+    for (const auto& [t, d] : w.channels) digest_only.insert(t);
+  digest_only_.assign(digest_only.begin(), digest_only.end());
+}
+
 std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
   std::unique_ptr<LogFile> log(new LogFile());
   log->path_ = path;
@@ -50,56 +110,16 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
   mcap::Reader::Visitor v;
   v.schema = [&](const mcap::Schema& s) { schemas[s.id] = s; };
   v.channel = [&](const mcap::Channel& c) {
-    LogChannel ch;
-    ch.id = c.id;
-    ch.topic = c.topic;
     const auto it = schemas.find(c.schema_id);
-    if (it != schemas.end()) {
-      ch.schema_name = it->second.name;
-      ch.schema_encoding = it->second.encoding;
-      if (it->second.encoding == "protobuf") {
-        google::protobuf::FileDescriptorSet set;
-        if (set.ParseFromString(it->second.data)) {
-          for (const auto& f : set.file())
-            if (!log->pool_.FindFileByName(f.name())) log->pool_.BuildFile(f);
-          ch.type = log->pool_.FindMessageTypeByName(it->second.name);
-        }
-      }
-    }
     channel_index[c.id] = log->channels_.size();
-    log->channels_.push_back(ch);
+    log->addChannel(c, it == schemas.end() ? nullptr : &it->second);
   };
   v.message = [&](const mcap::Message& m) {
     if (!version_ok) return;
     const auto it = channel_index.find(m.channel_id);
-    if (it != channel_index.end()) ++log->channels_[it->second].count;
-    if (m.channel_id == kHashChannelId) {
-      HashCheckpoint cp;
-      if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size())))
-        log->checkpoints_.push_back({cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), log->messages_.size()});
-    } else if (m.channel_id == kDigestChannelId) {
-      ChannelDigests d;
-      if (d.ParseFromArray(m.data.data(), static_cast<int>(m.data.size()))) {
-        DigestWindow w{d.end_ns(), {}};
-        for (const auto& e : d.channels()) w.channels[e.topic()] = {e.digest(), e.count()};
-        log->digests_.push_back(std::move(w));
-      }
-    }
-    log->messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time),
-                              std::string(m.data)});
+    log->addMessage(m, it == channel_index.end() ? nullptr : &log->channels_[it->second]);
   };
-  v.metadata = [&](const mcap::MetadataRecord& r) {
-    log->metadata_.emplace_back(r.name, r.entries);
-    if (r.name == "terrace.format") {
-      for (const auto& [k, val] : r.entries)
-        if (k == "format_version" && val != std::to_string(kLogFormatVersion)) {
-          version_ok = false;
-          log->problem_ = {LogStatus::UnsupportedVersion, 0, "Metadata terrace.format",
-                           "format_version " + val + " is not supported by this build (it reads version " +
-                               std::to_string(kLogFormatVersion) + ")"};
-        }
-    }
-  };
+  v.metadata = [&](const mcap::MetadataRecord& r) { version_ok = log->addMetadata(r) && version_ok; };
   v.attachment = [&](const mcap::Attachment& a) { log->attachments_.emplace_back(a.name, a.data); };
 
   const mcap::ReadError err = reader.scan(v);
@@ -119,15 +139,53 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
     log->problem_ = {LogStatus::Truncated, 0, "Metadata terrace.result", "the run did not finish (no result record)"};
   if (version_ok && err.ok() && !log->metadata("terrace.format"))
     log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.format", "not a terrace log (no terrace.format record)"};
-  std::sort(log->channels_.begin(), log->channels_.end(), [](const LogChannel& a, const LogChannel& b) { return a.id < b.id; });
-  // The digest-only channels: as the result lists them, or (cut short) as the digests name them.
-  std::set<std::string> digest_only;
-  std::stringstream topics(log->metadataValue("terrace.digest_only", "topics"));
-  for (std::string t; std::getline(topics, t, ',');)
-    if (!t.empty()) digest_only.insert(t);
-  for (const auto& w : log->digests_)
-    for (const auto& [t, d] : w.channels) digest_only.insert(t);
-  log->digest_only_.assign(digest_only.begin(), digest_only.end());
+  log->finishLoad();
+  return log;
+}
+
+std::unique_ptr<LogFile> LogFile::loadWindow(mcap::Reader& reader, const std::string& path, Time after, Time until) {
+  std::unique_ptr<LogFile> log(new LogFile());
+  log->path_ = path;
+  const mcap::Summary& sum = reader.summary();
+  for (const auto& [id, c] : sum.channels) {
+    const auto it = sum.schemas.find(c.schema_id);
+    log->addChannel(c, it == sum.schemas.end() ? nullptr : &it->second);
+  }
+  for (const mcap::MetadataIndexInfo& mi : sum.metadata) {
+    mcap::MetadataRecord r;
+    if (const mcap::ReadError e = reader.metadataAt(mi, r); !e.ok()) {
+      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what};
+      return log;
+    }
+    if (!log->addMetadata(r)) return log;
+  }
+  // Keep what follows the checkpoint at `after` (exclusive; from the start when
+  // after < 0) up to the checkpoint at `until` (inclusive), in file order.
+  bool open = after < 0;
+  std::map<std::uint16_t, std::size_t> index;
+  for (std::size_t i = 0; i < log->channels_.size(); ++i) index[log->channels_[i].id] = i;
+  for (const mcap::ChunkIndexInfo& ci : sum.chunks) {
+    if (static_cast<Time>(ci.message_end_time) < std::max<Time>(after, 0) || static_cast<Time>(ci.message_start_time) > until) continue;
+    bool done = false;
+    const mcap::ReadError e = reader.chunkMessages(ci, [&](const mcap::Message& m) {
+      if (done) return;
+      const bool hash = m.channel_id == kHashChannelId;
+      if (!open) {
+        if (hash && static_cast<Time>(m.log_time) == after) open = true;
+        return;
+      }
+      const auto it = index.find(m.channel_id);
+      log->addMessage(m, it == index.end() ? nullptr : &log->channels_[it->second]);
+      if (hash && static_cast<Time>(m.log_time) == until) done = true;
+    });
+    ++log->chunk_count_;
+    if (!e.ok()) {
+      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what};
+      return log;
+    }
+    if (done) break;
+  }
+  log->finishLoad();
   return log;
 }
 

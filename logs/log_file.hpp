@@ -60,6 +60,12 @@ class LogFile {
  public:
   // Throws mcap::Error when the file cannot be opened or read at all.
   static std::unique_ptr<LogFile> load(const std::string& path);
+  // Only the messages after the checkpoint at `after` (< 0: from the start) up
+  // to and with the checkpoint at `until`, decoded from the chunks whose time
+  // range overlaps them; channels and metadata from the index (`reader` has
+  // read it: mcap::Reader::readIndex). For comparing one window of two logs
+  // without reading them whole (logs/log_seek.hpp).
+  static std::unique_ptr<LogFile> loadWindow(mcap::Reader& reader, const std::string& path, Time after, Time until);
 
   const std::string& path() const { return path_; }
   const LogProblem& problem() const { return problem_; }
@@ -97,6 +103,10 @@ class LogFile {
 
  private:
   LogFile() = default;
+  void addChannel(const mcap::Channel& c, const mcap::Schema* schema);
+  void addMessage(const mcap::Message& m, LogChannel* channel);
+  bool addMetadata(const mcap::MetadataRecord& r);  // false: an unsupported format version (problem_ says so)
+  void finishLoad();
   std::string path_;
   LogProblem problem_;
   std::vector<LogChannel> channels_;

@@ -225,6 +225,16 @@ class Reader {
   // to its start). Returns status Ok on success.
   ReadError loadChunk(uint64_t chunk_offset, std::string& records);
 
+  // Seeking, not scanning: the summary section found through the Footer
+  // (schemas, channels, chunk and metadata indexes; the data section is not
+  // read or checked). Fails on a file without a complete footer and summary.
+  ReadError readIndex();
+  // The Message records of one indexed chunk, in chunk order (views into a buffer
+  // that lives only during the call).
+  ReadError chunkMessages(const ChunkIndexInfo& chunk, const std::function<void(const Message&)>& visit);
+  // The Metadata record an index entry points at.
+  ReadError metadataAt(const MetadataIndexInfo& index, MetadataRecord& out);
+
  private:
   explicit Reader(std::string bytes, int);
   struct State;

@@ -100,6 +100,25 @@ bool parseMessage(Cur c, Message& m) {
   return true;
 }
 
+std::string parseChunkIndex(Cur c, ChunkIndexInfo& ci) {
+  uint32_t mlen;
+  std::string_view map;
+  if (!(c.num(ci.message_start_time) && c.num(ci.message_end_time) && c.num(ci.chunk_start_offset) &&
+        c.num(ci.chunk_length) && c.num(mlen) && c.view(mlen, map) && c.num(ci.message_index_length) &&
+        c.str32(ci.compression) && c.num(ci.compressed_size) && c.num(ci.uncompressed_size)))
+    return "ChunkIndex fields exceed the record";
+  if (mlen % 10 != 0) return "ChunkIndex message_index_offsets length is not a multiple of 10";
+  Cur m{reinterpret_cast<const uint8_t*>(map.data()), map.size()};
+  while (m.n > 0) {
+    uint16_t id;
+    uint64_t off;
+    m.num(id);
+    m.num(off);
+    ci.message_index_offsets.emplace_back(id, off);
+  }
+  return {};
+}
+
 struct Event {
   uint8_t kind;  // 0 schema, 1 channel, 2 message
   uint32_t idx;
@@ -293,6 +312,93 @@ ReadError Reader::loadChunk(uint64_t off, std::string& records) {
 }
 
 uint64_t Reader::chunksRead() const { return st_->seen_chunks.size(); }
+
+ReadError Reader::readIndex() {
+  summary_ = Summary{};
+  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
+  const uint64_t size = data_.size();
+  if (size < 8 + kFooterRecordSize + 8 || std::memcmp(d + size - 8, kMagic, 8) != 0 ||
+      d[size - 8 - kFooterRecordSize] != static_cast<uint8_t>(Op::Footer))
+    return err(ReadStatus::Truncated, size, "Footer", "no footer: the file is not complete (scan it instead)");
+  const uint64_t footer = size - 8 - kFooterRecordSize;
+  Cur f{d + footer + 9, kFooterRecordSize - 9};
+  uint64_t summary_start = 0, offset_start = 0;
+  f.num(summary_start), f.num(offset_start);
+  if (summary_start == 0) return err(ReadStatus::Corrupt, footer, "Footer", "the file has no summary section");
+  const uint64_t end = offset_start != 0 ? offset_start : footer;
+  if (summary_start > end || end > footer) return err(ReadStatus::Corrupt, footer, "Footer", "summary offsets out of range");
+  for (uint64_t pos = summary_start; pos < end;) {
+    if (end - pos < 9) return err(ReadStatus::Corrupt, pos, "summary", "record prefix overruns the summary");
+    const uint8_t op = d[pos];
+    uint64_t len;
+    std::memcpy(&len, d + pos + 1, 8);
+    if (len > end - pos - 9) return err(ReadStatus::Corrupt, pos, opcodeName(op), "record overruns the summary");
+    Cur c{d + pos + 9, len};
+    switch (static_cast<Op>(op)) {
+      case Op::Schema: {
+        Schema sc;
+        if (!parseSchema(c, sc)) return err(ReadStatus::Corrupt, pos, "Schema", "fields exceed the record");
+        summary_.schemas.emplace(sc.id, sc);
+        break;
+      }
+      case Op::Channel: {
+        Channel ch;
+        if (!parseChannel(c, ch)) return err(ReadStatus::Corrupt, pos, "Channel", "fields exceed the record");
+        summary_.channels.emplace(ch.id, ch);
+        break;
+      }
+      case Op::ChunkIndex: {
+        ChunkIndexInfo ci;
+        if (std::string e = parseChunkIndex(c, ci); !e.empty()) return err(ReadStatus::Corrupt, pos, "ChunkIndex", e);
+        summary_.chunks.push_back(std::move(ci));
+        break;
+      }
+      case Op::MetadataIndex: {
+        MetadataIndexInfo m;
+        if (!(c.num(m.offset) && c.num(m.length) && c.str32(m.name)))
+          return err(ReadStatus::Corrupt, pos, "MetadataIndex", "fields exceed the record");
+        summary_.metadata.push_back(std::move(m));
+        break;
+      }
+      default: break;  // statistics, attachment indexes, ...: not needed to seek
+    }
+    pos += 9 + len;
+  }
+  summary_.present = true;
+  summary_.summary_start = summary_start;
+  summary_.summary_offset_start = offset_start;
+  return {};
+}
+
+ReadError Reader::chunkMessages(const ChunkIndexInfo& ci, const std::function<void(const Message&)>& visit) {
+  std::string records;
+  if (ReadError e = loadChunk(ci.chunk_start_offset, records); !e.ok()) return e;
+  Cur r{reinterpret_cast<const uint8_t*>(records.data()), records.size()};
+  while (r.n > 0) {
+    uint8_t op;
+    uint64_t len;
+    if (!r.num(op) || !r.num(len) || len > r.n)
+      return err(ReadStatus::Corrupt, ci.chunk_start_offset, "Chunk", "inner record overruns the chunk");
+    Cur ic{r.p, len};
+    r.p += len;
+    r.n -= len;
+    if (op != static_cast<uint8_t>(Op::Message)) continue;
+    Message m;
+    if (!parseMessage(ic, m)) return err(ReadStatus::Corrupt, ci.chunk_start_offset, "Chunk", "inner Message fields exceed the record");
+    visit(m);
+  }
+  return {};
+}
+
+ReadError Reader::metadataAt(const MetadataIndexInfo& mi, MetadataRecord& out) {
+  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
+  const uint64_t size = data_.size();
+  if (mi.offset > size || mi.length < 9 || mi.length > size - mi.offset || d[mi.offset] != static_cast<uint8_t>(Op::Metadata))
+    return err(ReadStatus::Corrupt, mi.offset, "Metadata", "the MetadataIndex does not point at a Metadata record");
+  Cur c{d + mi.offset + 9, mi.length - 9};
+  if (!c.str32(out.name) || !c.strMap(out.entries)) return err(ReadStatus::Corrupt, mi.offset, "Metadata", "fields exceed the record");
+  return {};
+}
 
 ReadError Reader::scan(const Visitor& vis) {
   State& st = *st_;
@@ -570,21 +676,7 @@ ReadError Reader::scan(const Visitor& vis) {
       }
       case Op::ChunkIndex: {
         ChunkIndexInfo ci;
-        uint32_t mlen;
-        std::string_view map;
-        if (!(c.num(ci.message_start_time) && c.num(ci.message_end_time) && c.num(ci.chunk_start_offset) &&
-              c.num(ci.chunk_length) && c.num(mlen) && c.view(mlen, map) && c.num(ci.message_index_length) &&
-              c.str32(ci.compression) && c.num(ci.compressed_size) && c.num(ci.uncompressed_size)))
-          return corrupt("ChunkIndex fields exceed the record");
-        if (mlen % 10 != 0) return corrupt("ChunkIndex message_index_offsets length is not a multiple of 10");
-        Cur m{reinterpret_cast<const uint8_t*>(map.data()), map.size()};
-        while (m.n > 0) {
-          uint16_t id;
-          uint64_t off;
-          m.num(id);
-          m.num(off);
-          ci.message_index_offsets.emplace_back(id, off);
-        }
+        if (std::string e = parseChunkIndex(c, ci); !e.empty()) return corrupt(e);
         if (!seen(st.seen_chunks, ci.chunk_start_offset, ci.chunk_length))
           return corrupt("ChunkIndex does not point at a Chunk record of the data section");
         summary_.chunks.push_back(std::move(ci));
