@@ -25,7 +25,7 @@ Time parseTime(const std::string& s) {
 // One log opened by its index, with the checkpoints of the chunks it decoded.
 class Seeker {
  public:
-  explicit Seeker(const std::string& path) : path_(path), reader_(path) {}
+  explicit Seeker(const std::string& path) : path_(path), reader_(path, true) {}
 
   bool open() {
     if (!reader_.readIndex().ok()) return false;

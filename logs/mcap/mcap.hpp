@@ -192,6 +192,10 @@ class Reader {
  public:
   // Reads the whole file into memory. Throws Error only when the file cannot be opened/read.
   explicit Reader(const std::string& path);
+  // With `map`, the file is mmap()ed instead of read: for seeking through a large
+  // log (readIndex, chunkMessages), where only the chunks asked for are touched.
+  // The file must not shrink while the Reader lives.
+  Reader(const std::string& path, bool map);
   static Reader fromBytes(std::string bytes);
   Reader(Reader&&) noexcept;
   Reader& operator=(Reader&&) noexcept;
@@ -200,7 +204,7 @@ class Reader {
   // Valid after the Header has been parsed (the constructor tries; scan() re-parses).
   const std::string& profile() const;
   const std::string& library() const;
-  const std::string& bytes() const { return data_; }
+  std::string_view bytes() const { return {base_, size_}; }
 
   struct Visitor {
     std::function<void(const Schema&)> schema;
@@ -237,8 +241,12 @@ class Reader {
 
  private:
   explicit Reader(std::string bytes, int);
+  void parseHeader();
   struct State;
-  std::string data_;
+  struct Storage;                     // the bytes read, or the mapping
+  std::unique_ptr<Storage> storage_;  // heap-held, so base_ survives a move
+  const char* base_ = nullptr;
+  size_t size_ = 0;
   std::string profile_, library_;
   Summary summary_;
   std::unique_ptr<State> st_;

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zstd.h>
@@ -247,13 +248,58 @@ struct Reader::State {
   }
 };
 
-Reader::Reader(std::string bytes, int) : data_(std::move(bytes)), st_(std::make_unique<State>()) {
+struct Reader::Storage {
+  std::string owned;
+  void* map = nullptr;
+  size_t map_size = 0;
+  ~Storage() {
+    if (map) ::munmap(map, map_size);
+  }
+};
+
+Reader::Reader(std::string bytes, int) : storage_(std::make_unique<Storage>()), st_(std::make_unique<State>()) {
+  storage_->owned = std::move(bytes);
+  base_ = storage_->owned.data();
+  size_ = storage_->owned.size();
+  parseHeader();
+}
+
+Reader::Reader(const std::string& path, bool map) : Reader(std::string(), 0) {
+  if (!map) {
+    *this = Reader(path);
+    return;
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error("mcap reader: cannot open " + path + ": " + std::strerror(errno));
+  struct stat sb {};
+  if (::fstat(fd, &sb) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw Error("mcap reader: cannot stat " + path + ": " + std::strerror(e));
+  }
+  if (sb.st_size > 0) {
+    void* m = ::mmap(nullptr, static_cast<size_t>(sb.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (m == MAP_FAILED) {
+      const int e = errno;
+      ::close(fd);
+      throw Error("mcap reader: cannot map " + path + ": " + std::strerror(e));
+    }
+    storage_->map = m;
+    storage_->map_size = static_cast<size_t>(sb.st_size);
+    base_ = static_cast<const char*>(m);
+    size_ = storage_->map_size;
+  }
+  ::close(fd);
+  parseHeader();
+}
+
+void Reader::parseHeader() {
   // Best-effort header parse so profile()/library() work before scan().
-  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
-  if (data_.size() >= 17 && std::memcmp(d, kMagic, 8) == 0 && d[8] == static_cast<uint8_t>(Op::Header)) {
+  const auto* d = reinterpret_cast<const uint8_t*>(base_);
+  if (size_ >= 17 && std::memcmp(d, kMagic, 8) == 0 && d[8] == static_cast<uint8_t>(Op::Header)) {
     uint64_t len;
     std::memcpy(&len, d + 9, 8);
-    if (len <= data_.size() - 17) {
+    if (len <= size_ - 17) {
       Cur c{d + 17, len};
       std::string p, l;
       if (c.str32(p) && c.str32(l)) {
@@ -295,8 +341,8 @@ const std::string& Reader::profile() const { return profile_; }
 const std::string& Reader::library() const { return library_; }
 
 ReadError Reader::loadChunk(uint64_t off, std::string& records) {
-  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
-  const uint64_t size = data_.size();
+  const auto* d = reinterpret_cast<const uint8_t*>(base_);
+  const uint64_t size = size_;
   if (off > size || size - off < 9) return err(ReadStatus::Truncated, off, "Chunk", "chunk offset past end of file");
   if (d[off] != static_cast<uint8_t>(Op::Chunk))
     return err(ReadStatus::Corrupt, off, opcodeName(d[off]), "not a Chunk record");
@@ -315,8 +361,8 @@ uint64_t Reader::chunksRead() const { return st_->seen_chunks.size(); }
 
 ReadError Reader::readIndex() {
   summary_ = Summary{};
-  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
-  const uint64_t size = data_.size();
+  const auto* d = reinterpret_cast<const uint8_t*>(base_);
+  const uint64_t size = size_;
   if (size < 8 + kFooterRecordSize + 8 || std::memcmp(d + size - 8, kMagic, 8) != 0 ||
       d[size - 8 - kFooterRecordSize] != static_cast<uint8_t>(Op::Footer))
     return err(ReadStatus::Truncated, size, "Footer", "no footer: the file is not complete (scan it instead)");
@@ -391,8 +437,8 @@ ReadError Reader::chunkMessages(const ChunkIndexInfo& ci, const std::function<vo
 }
 
 ReadError Reader::metadataAt(const MetadataIndexInfo& mi, MetadataRecord& out) {
-  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
-  const uint64_t size = data_.size();
+  const auto* d = reinterpret_cast<const uint8_t*>(base_);
+  const uint64_t size = size_;
   if (mi.offset > size || mi.length < 9 || mi.length > size - mi.offset || d[mi.offset] != static_cast<uint8_t>(Op::Metadata))
     return err(ReadStatus::Corrupt, mi.offset, "Metadata", "the MetadataIndex does not point at a Metadata record");
   Cur c{d + mi.offset + 9, mi.length - 9};
@@ -404,8 +450,8 @@ ReadError Reader::scan(const Visitor& vis) {
   State& st = *st_;
   st.reset();
   summary_ = Summary{};
-  const auto* d = reinterpret_cast<const uint8_t*>(data_.data());
-  const uint64_t size = data_.size();
+  const auto* d = reinterpret_cast<const uint8_t*>(base_);
+  const uint64_t size = size_;
 
   // ---- leading magic
   if (size < 8) {
