@@ -98,6 +98,7 @@ add_subdirectory(check)
 add_subdirectory(run)
 add_subdirectory(campaign)
 add_subdirectory(report)
+add_subdirectory(bisect)
 add_subdirectory(cli)
 add_subdirectory(engine/scenario)
 

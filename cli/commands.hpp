@@ -69,6 +69,14 @@ struct ReportCommandOptions {
 };
 // 0 report written (whatever its verdict), 2 bad input or no Chromium for --pdf, 3 unreadable log.
 int reportCommand(const ReportCommandOptions& o);
+struct BisectCommandOptions {
+  std::string good, bad, scenario, work_dir;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  int jobs = 2;
+};
+// 0 the first differing commit named, 1 good and bad give the same log, 2 bad input (revisions, scenario).
+int bisectCommand(const BisectCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
 

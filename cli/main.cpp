@@ -93,6 +93,18 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--pdf", rep.pdf, "also print it to PDF (same name, .pdf) with headless Chromium");
   report_cmd->add_flag("!--no-images", rep.images, "skip the OSMesa views of the robot");
 
+  BisectCommandOptions bis;
+  std::uint64_t bisect_seed = 0;
+  double bisect_duration = 0;
+  auto* bisect_cmd = app.add_subcommand("bisect", "the first commit whose log of a scenario differs, and where its log parts from its parent's");
+  bisect_cmd->add_option("scenario", bis.scenario, "scenario YAML (relative to the repository's top level)")->required();
+  bisect_cmd->add_option("--good", bis.good, "a revision with the old behaviour")->required();
+  bisect_cmd->add_option("--bad", bis.bad, "a later revision with the new behaviour")->required();
+  auto* bisect_seed_opt = bisect_cmd->add_option("--seed", bisect_seed, "the run's seed (default: the scenario's)");
+  auto* bisect_duration_opt = bisect_cmd->add_option("--duration", bisect_duration, "run only the first S seconds");
+  bisect_cmd->add_option("--work", bis.work_dir, "worktrees, binaries and logs (default: ~/.cache/terrace/bisect/REPO)");
+  bisect_cmd->add_option("-j,--jobs", bis.jobs, "build jobs")->check(CLI::Range(1, 256));
+
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
   golden_cmd->require_subcommand(1);
@@ -152,6 +164,11 @@ int main(int argc, char** argv) {
     if (*replay_cmd) return replayCommand(log, record);
     if (*check_cmd) return checkCommand(log, requirements);
     if (*report_cmd) return reportCommand(rep);
+    if (*bisect_cmd) {
+      if (*bisect_seed_opt) bis.seed = bisect_seed;
+      if (*bisect_duration_opt) bis.duration_s = bisect_duration;
+      return bisectCommand(bis);
+    }
     if (*update_cmd) return goldenUpdateCommand(gu);
     if (*campaign_cmd) return campaignCommand(camp);
   } catch (const std::exception& e) {

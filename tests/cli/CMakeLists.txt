@@ -30,3 +30,5 @@ terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
 terrace_cli_test(cli_report report.sh 240)
+# Builds the probed commits of a throw-away repository (Release, from ccache: ~1 min warm).
+terrace_cli_test(cli_bisect bisect.sh 900)

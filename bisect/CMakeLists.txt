@@ -1,0 +1,4 @@
+# terrace_bisect: the first commit whose log of a scenario differs (git worktrees, the project's build).
+add_library(terrace_bisect STATIC bisect.cpp)
+target_include_directories(terrace_bisect PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(terrace_bisect PUBLIC terrace_logs PRIVATE PkgConfig::XXHASH)
