@@ -99,6 +99,7 @@ add_subdirectory(run)
 add_subdirectory(campaign)
 add_subdirectory(report)
 add_subdirectory(bisect)
+add_subdirectory(minimize)
 add_subdirectory(cli)
 add_subdirectory(engine/scenario)
 

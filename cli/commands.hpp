@@ -77,6 +77,16 @@ struct BisectCommandOptions {
 };
 // 0 the first differing commit named, 1 good and bad give the same log, 2 bad input (revisions, scenario).
 int bisectCommand(const BisectCommandOptions& o);
+struct MinimizeCommandOptions {
+  std::string case_name;  // a scenario file, or with `campaign` a case id
+  std::string campaign, criterion, requirements, output;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  std::vector<std::string> sets, faults;
+  bool quiet = false;
+};
+// 0 a minimal plan printed, 1 nothing to minimize (the case passes, or fails without faults), 2 bad input.
+int minimizeCommand(const MinimizeCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
 

@@ -105,6 +105,21 @@ int main(int argc, char** argv) {
   bisect_cmd->add_option("--work", bis.work_dir, "worktrees, binaries and logs (default: ~/.cache/terrace/bisect/REPO)");
   bisect_cmd->add_option("-j,--jobs", bis.jobs, "build jobs")->check(CLI::Range(1, 256));
 
+  MinimizeCommandOptions mini;
+  std::uint64_t minimize_seed = 0;
+  double minimize_duration = 0;
+  auto* minimize_cmd = app.add_subcommand("minimize", "the smallest fault plan that still fails the case the same way (ddmin)");
+  minimize_cmd->add_option("case", mini.case_name, "a scenario with a fault plan, or with --campaign a case id")->required();
+  minimize_cmd->add_option("--campaign", mini.campaign, "the campaign file CASE belongs to");
+  auto* minimize_seed_opt = minimize_cmd->add_option("--seed", minimize_seed, "the run's seed (default: the scenario's)");
+  auto* minimize_duration_opt = minimize_cmd->add_option("--duration", minimize_duration, "the run's length [s]");
+  minimize_cmd->add_option("--set", mini.sets, "KEY=VALUE scenario overrides, as for run")->take_all();
+  minimize_cmd->add_option("--fault", mini.faults, "faults appended to the plan, as for run")->take_all();
+  minimize_cmd->add_option("--criterion", mini.criterion, "the criterion name or requirement id that must keep failing (default: the first that fails)");
+  minimize_cmd->add_option("--requirements", mini.requirements, "requirements YAML (its ids become criteria)");
+  minimize_cmd->add_option("-o,--output", mini.output, "write the scenario with the minimal plan here");
+  minimize_cmd->add_flag("--quiet", mini.quiet, "no line per run");
+
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
   golden_cmd->require_subcommand(1);
@@ -164,6 +179,11 @@ int main(int argc, char** argv) {
     if (*replay_cmd) return replayCommand(log, record);
     if (*check_cmd) return checkCommand(log, requirements);
     if (*report_cmd) return reportCommand(rep);
+    if (*minimize_cmd) {
+      if (*minimize_seed_opt) mini.seed = minimize_seed;
+      if (*minimize_duration_opt) mini.duration_s = minimize_duration;
+      return minimizeCommand(mini);
+    }
     if (*bisect_cmd) {
       if (*bisect_seed_opt) bis.seed = bisect_seed;
       if (*bisect_duration_opt) bis.duration_s = bisect_duration;

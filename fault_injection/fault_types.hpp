@@ -6,6 +6,7 @@
 // each entry (fault_injector.cpp, one class per type, found by name).
 // Header-only data: the parser needs no link to the injector.
 #include <string_view>
+#include <limits>
 #include <vector>
 
 namespace terrace {
@@ -28,6 +29,9 @@ struct FaultParamSpec {
   int size;  // 1: a number; 3: a list of three
   double fallback, lo, hi;
   const char* unit;
+  // The value at which the parameter has no effect (what `terrace minimize`
+  // shrinks a magnitude toward); NaN: none (a shape, or the scenario's own value).
+  double neutral = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct FaultTypeSpec {
@@ -41,37 +45,37 @@ struct FaultTypeSpec {
 
 inline const std::vector<FaultTypeSpec>& faultTypes() {
   static const std::vector<FaultTypeSpec> types = {
-      {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world"}},
+      {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world", 0.0}},
        "a constant force on the trunk"},
       {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)"},
-      {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²"}},
+      {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²", 0.0}},
        "extra depth noise, σ = k·z² (stereo), on every valid pixel"},
       {"sunlight_holes", "sensor", FaultTarget::kCamera, "all",
-       {{"patches", 1, 6.0, 0.0, 1000.0, "per image"}, {"radius_px", 1, 8.0, 1.0, 200.0, "px"}},
+       {{"patches", 1, 6.0, 0.0, 1000.0, "per image", 0.0}, {"radius_px", 1, 8.0, 1.0, 200.0, "px"}},
        "random round patches of invalid depth (saturated stereo)"},
       {"motion_blur", "sensor", FaultTarget::kCamera, "all",
-       {{"length_px", 1, 9.0, 1.0, 100.0, "px"}, {"angle_deg", 1, 90.0, -180.0, 180.0, "° in the image (90: vertical)"}},
+       {{"length_px", 1, 9.0, 1.0, 100.0, "px", 1.0}, {"angle_deg", 1, 90.0, -180.0, 180.0, "° in the image (90: vertical)"}},
        "depth smeared along the image motion: each pixel the mean of the valid depths on a segment through it; a segment across an edge (neighbouring samples > 10 % apart in depth) reads invalid"},
       {"stale_image", "sensor", FaultTarget::kCamera, "all", {},
        "the frame before the fault repeated with its old stamp"},
-      {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms"}},
+      {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms", 0.0}},
        "messages delivered late (stamps honest)"},
-      {"imu_bias", "sensor", FaultTarget::kImu, "gyro", {{"bias", 3, 0.0, -100.0, 100.0, "rad/s or m/s², base"}},
+      {"imu_bias", "sensor", FaultTarget::kImu, "gyro", {{"bias", 3, 0.0, -100.0, 100.0, "rad/s or m/s², base", 0.0}},
        "a constant bias"},
-      {"imu_drift", "sensor", FaultTarget::kImu, "gyro", {{"rate", 3, 0.0, -10.0, 10.0, "rad/s² or m/s³, base"}},
+      {"imu_drift", "sensor", FaultTarget::kImu, "gyro", {{"rate", 3, 0.0, -10.0, 10.0, "rad/s² or m/s³, base", 0.0}},
        "a bias growing linearly from the onset"},
-      {"imu_noise", "sensor", FaultTarget::kImu, "gyro", {{"stddev", 1, 0.05, 0.0, 100.0, "rad/s or m/s²"}},
+      {"imu_noise", "sensor", FaultTarget::kImu, "gyro", {{"stddev", 1, 0.05, 0.0, 100.0, "rad/s or m/s²", 0.0}},
        "extra white noise per sample"},
-      {"encoder_noise", "sensor", FaultTarget::kJoint, "all", {{"stddev", 1, 0.01, 0.0, 1.0, "rad"}},
+      {"encoder_noise", "sensor", FaultTarget::kJoint, "all", {{"stddev", 1, 0.01, 0.0, 1.0, "rad", 0.0}},
        "extra white noise on the joint position"},
       {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset"},
       {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact"},
       {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact"},
       {"estimator_drift", "estimation", FaultTarget::kBase, "base",
-       {{"yaw_rate_deg_s", 1, 2.0, -90.0, 90.0, "°/s"}},
+       {{"yaw_rate_deg_s", 1, 2.0, -90.0, 90.0, "°/s", 0.0}},
        "the IMU's attitude output drifts in yaw from the onset (a heading the estimator cannot correct)"},
       {"map_frame_jump", "estimation", FaultTarget::kBase, "base",
-       {{"offset", 3, 0.0, -0.5, 0.5, "m, world"}, {"yaw_deg", 1, 0.0, -20.0, 20.0, "°"}},
+       {{"offset", 3, 0.0, -0.5, 0.5, "m, world", 0.0}, {"yaw_deg", 1, 0.0, -20.0, 20.0, "°", 0.0}},
        "the localization's map-to-odom transform jumps by the offset and yaw for the fault's duration, as after a loop closure"},
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
        "the MPC's modelled latency (late policies)"},
@@ -79,19 +83,19 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window reports non-convergence"},
       {"perception_overrun", "timing", FaultTarget::kPerception, "perception",
        {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)"},
-      {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×"}},
+      {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×", 1.0}},
        "the task's period and latency stretched by the factor"},
-      {"release_jitter", "timing", FaultTarget::kTask, "all", {{"max_ms", 1, 5.0, 0.0, 1000.0, "ms"}},
+      {"release_jitter", "timing", FaultTarget::kTask, "all", {{"max_ms", 1, 5.0, 0.0, 1000.0, "ms", 0.0}},
        "each release's output delayed by a seeded uniform [0, max_ms] beyond its modelled latency"},
-      {"torque_limit", "actuator", FaultTarget::kJoint, "all", {{"limit", 1, 20.0, 0.0, 1e4, "N m"}},
+      {"torque_limit", "actuator", FaultTarget::kJoint, "all", {{"limit", 1, 20.0, 0.0, 1e4, "N m", 10000.0}},
        "the drive's torque limit lowered"},
-      {"weak_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {{"gain", 1, 0.5, 0.0, 1.0, "×"}},
+      {"weak_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {{"gain", 1, 0.5, 0.0, 1.0, "×", 1.0}},
        "the drive's torque scaled by the gain"},
       {"dead_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {}, "the drive gives no torque"},
       {"friction_change", "environment", FaultTarget::kBase, "base", {{"mu", 1, 0.3, 0.0, 5.0, ""}},
        "every contact's friction coefficient set to mu (wet or icy ground)"},
       {"payload", "environment", FaultTarget::kBase, "base",
-       {{"mass", 1, 5.0, 0.0, 200.0, "kg"}, {"offset", 3, 0.0, -1.0, 1.0, "m, trunk frame from its centre of mass"}},
+       {{"mass", 1, 5.0, 0.0, 200.0, "kg", 0.0}, {"offset", 3, 0.0, -1.0, 1.0, "m, trunk frame from its centre of mass", 0.0}},
        "a mass strapped to the trunk (its weight's moment included)"},
   };
   return types;

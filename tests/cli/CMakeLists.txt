@@ -32,3 +32,4 @@ terrace_cli_test(cli_mcap_core mcap_core.sh 360)
 terrace_cli_test(cli_report report.sh 240)
 # Builds the probed commits of a throw-away repository (Release, from ccache: ~1 min warm).
 terrace_cli_test(cli_bisect bisect.sh 900)
+terrace_cli_test(cli_minimize minimize.sh 240)
