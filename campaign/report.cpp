@@ -17,24 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string xmlEscape(const std::string& s) {
-  std::string o;
-  for (unsigned char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default:
-        // XML 1.0 allows no other control characters.
-        if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') o += "?";
-        else o += static_cast<char>(c);
-    }
-  }
-  return o;
-}
-
 std::string seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3f", s);

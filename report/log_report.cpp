@@ -354,7 +354,7 @@ std::string requirementsSection(const LogFile& log, const std::string& path, boo
     }
     o << "<tr><td class='req'><code>" << htmlEscape(r.id) << "</code><div>" << htmlEscape(q ? q->text : "") << "</div></td>"
       << verdictCell(r.verdict) << "<td class='num'>" << (r.measured >= 0 ? fmt(r.measured, 3) + unit : "–") << "</td><td class='num'>"
-      << fmt(r.bound, 3) << unit << "</td><td>" << bar << "</td><td>" << htmlEscape(r.detail) << "</td></tr>";
+      << (r.bound > 0 ? fmt(r.bound, 3) + unit : "–") << "</td><td>" << bar << "</td><td class='detail'>" << htmlEscape(r.detail) << "</td></tr>";
   }
   o << "</table>";
   return o.str();

@@ -11,7 +11,8 @@ main{max-width:1000px;margin:0 auto;padding:18px 22px 60px;background:#fff;box-s
 h1{font-size:22px;margin:6px 0 2px}h2{font-size:17px;margin:26px 0 8px;border-bottom:1px solid #d8dde3;padding-bottom:3px}
 .sub{color:#5a6470}table{border-collapse:collapse;margin:6px 0 10px;font-size:13px}
 td,th{border:1px solid #d8dde3;padding:3px 7px;text-align:left;vertical-align:top}th{background:#eef1f4}
-td.num{text-align:right;font-variant-numeric:tabular-nums}
+td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
+table{max-width:100%}td.detail{overflow-wrap:anywhere}svg.plot,svg.timeline,svg.map{max-width:100%;height:auto}
 .pass{color:#11703a;font-weight:bold}.fail{color:#b3261e;font-weight:bold}.na{color:#7a828c}
 code,pre{font:12px "DejaVu Sans Mono",monospace;background:#f1f3f5;padding:1px 4px;border-radius:3px}
 pre{padding:8px;overflow-x:auto;white-space:pre-wrap}
@@ -21,7 +22,7 @@ svg .marker{stroke:#6c4ab6;stroke-width:1;stroke-dasharray:3,3}svg .cursor{strok
 svg .inbar{fill:#fff;font-size:10.5px}svg .scale{fill:#fff;font-size:11px}
 .figs{display:flex;flex-wrap:wrap;gap:10px}.figs figure{margin:0}figcaption{font-size:12px;color:#4a545f;max-width:480px}
 #readout{position:fixed;right:12px;bottom:12px;background:#1d232bdd;color:#fff;padding:3px 8px;border-radius:4px;font-size:12px;display:none}
-td.req{min-width:380px;max-width:460px}td.req div{font-size:11.5px;color:#4a545f}
+td.req{min-width:300px;max-width:420px;overflow-wrap:normal}td.req div{font-size:11.5px;color:#4a545f}
 .bar{display:inline-block;height:10px;background:#3b7dd8;vertical-align:middle}
 )CSS";
 

@@ -1,5 +1,7 @@
 #include "report/svg.hpp"
 
+#include "run/json.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,21 +48,7 @@ std::string timeAxis(double t0, double t1, double x0, double x1, double y_top, d
 
 }  // namespace
 
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string htmlEscape(const std::string& s) { return xmlEscape(s); }
 
 std::string svgTimePlot(const TimePlot& p) {
   const double W = p.width, H = p.height, x0 = kLeft, x1 = W - kRight, y0 = kTop, y1 = H - kBottom;
@@ -158,7 +146,7 @@ std::string svgTimePlot(const TimePlot& p) {
 
 std::string svgTimeline(double t0, double t1, const std::vector<TimelineRow>& rows, const std::vector<Marker>& markers, int width) {
   const double row_h = 22, label_w = 150;
-  const double W = width, x0 = label_w, x1 = W - 20, y0 = 8, H = y0 + row_h * rows.size() + 28;
+  const double W = width, x0 = label_w, x1 = W - 44, y0 = 8, H = y0 + row_h * rows.size() + 28;
   if (!(t1 > t0)) t1 = t0 + 1.0;
   const auto X = [&](double t) { return x0 + (std::clamp(t, t0, t1) - t0) / (t1 - t0) * (x1 - x0); };
   std::ostringstream o;

@@ -56,6 +56,25 @@ std::string jsonEscape(const std::string& s) {
   return o + "\"";
 }
 
+std::string xmlEscape(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (unsigned char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&apos;"; break;
+      default:
+        // XML 1.0 allows no other control characters.
+        if (c < 0x20 && c != '\n' && c != '\t' && c != '\r') o += "?";
+        else o += static_cast<char>(c);
+    }
+  }
+  return o;
+}
+
 std::string jsonNumber(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[32];

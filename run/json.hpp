@@ -12,6 +12,9 @@
 namespace terrace {
 
 std::string jsonEscape(const std::string& s);
+// Text for XML or HTML (JUnit files, reports): & < > " ' as entities, control
+// characters XML 1.0 forbids as '?'.
+std::string xmlEscape(const std::string& s);
 std::string jsonNumber(double v);  // null for NaN/inf
 
 class JsonWriter {

@@ -74,20 +74,9 @@ std::vector<Rgb8> renderColourView(const ColouredMesh& mesh, const ViewPose& vie
     }
   }
 
-  gl.glViewport(0, 0, W, H);
-  gl.glDisable(GL_CULL_FACE);
-  gl.glDisable(GL_LIGHTING);
-  gl.glEnable(GL_DEPTH_TEST);
-  gl.glDepthFunc(GL_LESS);
-  gl.glDepthMask(GL_TRUE);
   gl.glShadeModel(GL_FLAT);
-  gl.glClearDepth(1.0);
-  gl.glClearColor(0.86f, 0.91f, 0.96f, 1.0f);
-  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadMatrixd(P.data());
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadMatrixd(MV.data());
+  const float sky[4] = {0.86f, 0.91f, 0.96f, 1.0f};
+  beginFrame(gl, W, H, P.data(), MV.data(), sky);
   if (!xyz.empty()) {
     gl.glEnableClientState(GL_VERTEX_ARRAY);
     gl.glEnableClientState(GL_COLOR_ARRAY);

@@ -93,21 +93,9 @@ void DepthCamera::render(const Eigen::Isometry3d& world_T_camera, std::vector<fl
   flip(2, 2) = -1.0;
   const Eigen::Matrix4d MV = flip * world_T_camera.inverse().matrix();
 
-  gl.glViewport(0, 0, W, H);
-  gl.glDisable(GL_CULL_FACE);
-  gl.glDisable(GL_LIGHTING);
   gl.glDisable(GL_DITHER);
-  gl.glEnable(GL_DEPTH_TEST);
-  gl.glDepthFunc(GL_LESS);
-  gl.glDepthMask(GL_TRUE);
-  gl.glDepthRange(0.0, 1.0);
-  gl.glClearDepth(1.0);
-  gl.glClearColor(0, 0, 0, 0);
-  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  gl.glMatrixMode(GL_PROJECTION);
-  gl.glLoadMatrixd(P.data());
-  gl.glMatrixMode(GL_MODELVIEW);
-  gl.glLoadMatrixd(MV.data());
+  const float clear[4] = {0, 0, 0, 0};
+  beginFrame(gl, W, H, P.data(), MV.data(), clear);
   if (!indices_.empty()) {
     gl.glEnableClientState(GL_VERTEX_ARRAY);
     gl.glVertexPointer(3, GL_FLOAT, 0, vertices_.data());

@@ -28,6 +28,23 @@ std::string& loadedMesa() {
   return version;
 }
 
+void beginFrame(const OsMesaApi& gl, int width, int height, const double* projection, const double* modelview, const float clear[4]) {
+  gl.glViewport(0, 0, width, height);
+  gl.glDisable(GL_CULL_FACE);
+  gl.glDisable(GL_LIGHTING);
+  gl.glEnable(GL_DEPTH_TEST);
+  gl.glDepthFunc(GL_LESS);
+  gl.glDepthMask(GL_TRUE);
+  gl.glDepthRange(0.0, 1.0);
+  gl.glClearDepth(1.0);
+  gl.glClearColor(clear[0], clear[1], clear[2], clear[3]);
+  gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.glMatrixMode(GL_PROJECTION);
+  gl.glLoadMatrixd(projection);
+  gl.glMatrixMode(GL_MODELVIEW);
+  gl.glLoadMatrixd(modelview);
+}
+
 void forceSingleThreadedMesa() {
   // Mesa reads the variables when its screen is created (first context).
   static const bool done = [] {

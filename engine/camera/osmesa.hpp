@@ -30,6 +30,12 @@ const OsMesaApi& osmesa();
 // MESA_SHADER_CACHE_DISABLE=true before the first context.
 void forceSingleThreadedMesa();
 
+// The state every offscreen frame starts from: the viewport, no culling or
+// fixed-function lighting, a depth test (less, written, range 0..1), both
+// buffers cleared (colour to `clear`), and the projection and model-view
+// matrices (column-major).
+void beginFrame(const OsMesaApi& gl, int width, int height, const double* projection, const double* modelview, const float clear[4]);
+
 // "GL_VERSION; GL_RENDERER" of the first context (set by the first depth camera).
 std::string& loadedMesa();
 

@@ -35,7 +35,7 @@ PY
     echo "FAIL $scenario: no result for case $id in the golden campaign"; fail=1; continue
   fi
   if [ "$mine" != "$hash" ]; then
-    echo "FAIL $scenario (seed $seed): log hash $mine != golden hash $hash — this build is not bit-identical to the golden's ($status)"
+    echo "FAIL $scenario (seed $seed): log hash $mine != golden hash $hash — this build is not bit-identical to the golden's ($status${verify:+: $verify})"
     [ -f "$tmp/campaign/logs/$id.mcap" ] && "$terrace" verify "$tmp/campaign/logs/$id.mcap" --golden "golden/$log" --mode exact | sed 's/^/     /'
     echo "     reproduce: $reproduce"; fail=1; continue
   fi
