@@ -224,6 +224,7 @@ struct Data {
   std::vector<FaultWindow> windows;
   std::vector<Moment> transitions;
   double t0 = 0, t1 = 1;
+  std::string absent = " in the log";  // how to say a channel is missing
 };
 
 Data readData(const LogFile& log) {
@@ -235,6 +236,8 @@ Data readData(const LogFile& log) {
   d.tasks = decodeAll<TaskEvent>(log, "/engine/task_events");
   d.mpc = decodeAll<MpcStatus>(log, "/mpc/status");
   d.perception = decodeAll<PerceptionOutput>(log, "/perception/snapshot");
+  if (!log.digestOnlyTopics().empty())
+    d.absent = " in this thinned log (it keeps some channels as digests only; re-run its scenario with terrace run to see them)";
   d.t0 = sec(log.startTime());
   d.t1 = std::max(d.t0 + 1e-3, sec(log.endTime()));
   std::map<std::uint32_t, std::size_t> open;
@@ -365,7 +368,7 @@ std::string timelineSection(const Data& d, std::vector<std::string>& notes) {
   o << "<h2>Supervisor and faults</h2>";
   std::vector<TimelineRow> rows;
   TimelineRow states{"supervisor", {}};
-  if (d.sup.empty()) notes.push_back("no /supervisor/state in the log: the state timeline is empty");
+  if (d.sup.empty()) notes.push_back("no /supervisor/state" + d.absent + ": the state timeline is empty");
   for (std::size_t i = 0; i < d.sup.size(); ++i) {
     const std::string& s = d.sup[i].second.state();
     const double a = sec(d.sup[i].first), b = i + 1 < d.sup.size() ? sec(d.sup[i + 1].first) : d.t1;
@@ -402,7 +405,7 @@ std::string motionSection(const Data& d, std::vector<std::string>& notes) {
   std::ostringstream o;
   o << "<h2>Trunk motion</h2>";
   if (d.gt.empty()) {
-    notes.push_back("no /sim/ground_truth in the log: no motion plots");
+    notes.push_back("no /sim/ground_truth" + d.absent + ": no motion plots");
     return o.str() + "<p class='na'>no ground truth recorded</p>";
   }
   Series vx{"forward velocity", "#1f5fbf"}, vy{"lateral velocity", "#1f5fbf"}, wz{"yaw rate", "#1f5fbf"};
@@ -464,7 +467,7 @@ std::string footholdSection(const LogFile& log, const Data& d, std::vector<std::
     for (const MpcFoothold& f : s.footholds())
       if (f.target_size() == 3 && f.leg() < kNumLegs) touchdowns[{f.leg(), std::llround(f.time() * 1000)}] = {t, f};
   if (touchdowns.empty() && !ch) {
-    notes.push_back("no /mpc/status footholds and no /perception/map: no foothold view");
+    notes.push_back("no /mpc/status footholds and no /perception/map" + d.absent + ": no foothold view");
     return o.str() + "<p class='na'>no footholds (not an MPC run) and no elevation map</p>";
   }
   // Views at the first fault's onset (if any) and at the end.
@@ -629,7 +632,7 @@ std::string viewsSection(const LogFile& log, const Data& d, const LogReportOptio
   const std::string* scenario_text = log.attachment("scenario.yaml");
   const std::string* robot_text = log.attachment("robot.urdf");
   if (!scenario_text || !robot_text || d.gt.empty()) {
-    notes.push_back("no views: the log lacks its scenario, robot or ground truth");
+    notes.push_back("no views: no scenario, robot or ground truth" + d.absent);
     return o.str() + "<p class='na'>the log lacks its scenario.yaml / robot.urdf attachment or ground truth</p>";
   }
   std::vector<Moment> moments;

@@ -27,7 +27,7 @@ import json, sys
 for l in open(sys.argv[1]):
     r = json.loads(l)
     if r["id"] == sys.argv[2]:
-        print("%s|%s|%s|%s" % (r["status"], r.get("log_hash") or "none", r.get("verify", r.get("error", "")), r["reproduce"]))
+        print("%s|%s|%s|%s" % (r["status"], r.get("log_hash") or "none", r.get("verify", r.get("error", "")) + ((" — stderr: " + r["stderr_tail"][-600:].replace("\n", " / ")) if r.get("stderr_tail") else ""), r["reproduce"]))
 PY
 )
   IFS='|' read -r status mine verify reproduce <<<"$line"
