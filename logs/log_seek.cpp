@@ -12,16 +12,6 @@
 namespace terrace {
 namespace {
 
-Time parseTime(const std::string& s) {
-  try {
-    std::size_t used = 0;
-    const long long v = std::stoll(s, &used);
-    return used == s.size() ? v : -1;
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
 // One log opened by its index, with the checkpoints of the chunks it decoded.
 class Seeker {
  public:
@@ -32,15 +22,10 @@ class Seeker {
     chunks_ = reader_.summary().chunks;
     std::sort(chunks_.begin(), chunks_.end(),
               [](const mcap::ChunkIndexInfo& x, const mcap::ChunkIndexInfo& y) { return x.message_start_time < y.message_start_time; });
-    for (const mcap::MetadataIndexInfo& mi : reader_.summary().metadata) {
-      if (mi.name != "terrace.run" && mi.name != "terrace.result") continue;
-      mcap::MetadataRecord r;
-      if (!reader_.metadataAt(mi, r).ok()) return false;
-      for (const auto& [k, v] : r.entries) {
-        if (mi.name == "terrace.run" && k == "start_ns") start_ = parseTime(v);
-        if (mi.name == "terrace.result" && k == "end_ns") end_ = parseTime(v);
-      }
-    }
+    // Channels and metadata only (an empty window): start, end and build fingerprint.
+    meta_ = LogFile::loadWindow(reader_, path_, -1, -1);
+    if (!meta_->complete() || !meta_->metadata("terrace.run") || !meta_->metadata("terrace.result")) return false;
+    start_ = meta_->startTime(), end_ = meta_->endTime();
     return start_ >= 0 && end_ >= start_;
   }
 
@@ -68,6 +53,7 @@ class Seeker {
   }
 
   std::unique_ptr<LogFile> window(Time after, Time until) { return LogFile::loadWindow(reader_, path_, after, until); }
+  const LogFile& metadata() const { return *meta_; }
   Time start() const { return start_; }
   Time end() const { return end_; }
   std::size_t decodes() const { return decodes_; }
@@ -79,6 +65,7 @@ class Seeker {
   std::vector<mcap::ChunkIndexInfo> chunks_;
   std::map<std::size_t, std::map<Time, Checkpoint>> decoded_;  // chunk → its checkpoints
   std::size_t decodes_ = 0;
+  std::unique_ptr<LogFile> meta_;
   Time start_ = -1, end_ = -1;
 };
 
@@ -90,7 +77,7 @@ std::optional<Divergence> seekFirstDivergence(const std::string& path_a, const s
   Seeker a(path_a), b(path_b);
   if (!a.open() || !b.open() || a.start() != b.start()) return std::nullopt;
   // Bit for bit is promised on one build only; across builds the caller compares within tolerances.
-  if (!platformDifferences(a.window(-1, -1)->platformKey(), b.window(-1, -1)->platformKey()).empty()) return std::nullopt;
+  if (!platformDifferences(a.metadata().platformKey(), b.metadata().platformKey()).empty()) return std::nullopt;
   // The checkpoint grid: every 10 ms of logical time after the start, then the end.
   std::vector<Time> grid;
   const Time last = std::min(a.end(), b.end());

@@ -17,12 +17,6 @@ namespace terrace {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fmt(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "–";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 std::string rateColour(double r) {
   if (r >= 1.0) return "#cfeedd";
@@ -45,9 +39,9 @@ std::string latencyStrip(const std::vector<double>& v, double bound) {
   o << "<svg width='" << W << "' height='" << H << "' viewBox='0 0 " << W << " " << H << "'><line x1='0' x2='" << W
     << "' y1='11' y2='11' stroke='#ccc'/>";
   for (double x : v)
-    o << "<circle cx='" << fmt(x / hi * W, 1) << "' cy='11' r='3' fill='" << (x <= bound ? "#3a9d5d" : "#b3261e") << "' opacity='0.5'/>";
-  o << "<line x1='" << fmt(bound / hi * W, 1) << "' x2='" << fmt(bound / hi * W, 1)
-    << "' y1='2' y2='20' stroke='#b3261e' stroke-width='2'><title>bound " << fmt(bound) << "</title></line></svg>";
+    o << "<circle cx='" << fixed(x / hi * W, 1) << "' cy='11' r='3' fill='" << (x <= bound ? "#3a9d5d" : "#b3261e") << "' opacity='0.5'/>";
+  o << "<line x1='" << fixed(bound / hi * W, 1) << "' x2='" << fixed(bound / hi * W, 1)
+    << "' y1='2' y2='20' stroke='#b3261e' stroke-width='2'><title>bound " << fixed(bound) << "</title></line></svg>";
   return o.str();
 }
 
@@ -113,7 +107,7 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
 
   std::ostringstream o;
   o << "<h1>terrace campaign report: " << htmlEscape(name) << "</h1><p class='sub'>" << htmlEscape(dir) << " — " << out.passed << " of "
-    << out.cases << " cases pass" << (out.cases ? " (" + fmt(100.0 * out.passed / out.cases, 1) + " %)" : "") << "</p>";
+    << out.cases << " cases pass" << (out.cases ? " (" + fixed(100.0 * out.passed / out.cases, 1) + " %)" : "") << "</p>";
   o << "<h2>Pass rates</h2><table><tr><th>fault plan</th>";
   for (const auto& c : cols) o << "<th>" << htmlEscape(c) << "</th>";
   o << "</tr>";
@@ -140,8 +134,8 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
       const auto& m = s.measured;
       o << "<tr><td><code>" << htmlEscape(id) << "</code></td><td class='num pass'>" << s.pass << "</td><td class='num"
         << (s.fail ? " fail" : "") << "'>" << s.fail << "</td><td class='num na'>" << s.na << "</td><td class='num'>"
-        << (m.empty() ? "–" : fmt(quantile(m, 0) ) + " · " + fmt(quantile(m, 0.5)) + " · " + fmt(quantile(m, 0.95)) + " · " + fmt(quantile(m, 1)))
-        << "</td><td class='num'>" << fmt(s.bound) << "</td><td>" << (m.empty() ? "" : latencyStrip(m, s.bound)) << "</td></tr>";
+        << (m.empty() ? "–" : fixed(quantile(m, 0) ) + " · " + fixed(quantile(m, 0.5)) + " · " + fixed(quantile(m, 0.95)) + " · " + fixed(quantile(m, 1)))
+        << "</td><td class='num'>" << fixed(s.bound) << "</td><td>" << (m.empty() ? "" : latencyStrip(m, s.bound)) << "</td></tr>";
     }
     o << "</table><p class='sub'>Latencies in seconds for fault reactions, milliseconds for latency budgets (as the requirement's bound).</p>";
   }

@@ -29,12 +29,6 @@ namespace {
 using Eigen::Vector3d;
 using Eigen::Vector3f;
 
-std::string fmt(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "–";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 double sec(Time t) { return toSeconds(t); }
 
@@ -277,7 +271,7 @@ std::string headerSection(const LogFile& log, const Data& d, const std::string& 
   const std::string name = log.metadataValue("terrace.run", "scenario_name");
   o << "<h1>terrace report: " << htmlEscape(name.empty() ? log.path() : name) << "</h1>";
   o << "<p class='sub'>" << htmlEscape(log.path()) << " — " << htmlEscape(toString(log.problem().status)) << " log, "
-    << fmt(d.t1 - d.t0, 2) << " s simulated</p>";
+    << fixed(d.t1 - d.t0, 2) << " s simulated</p>";
   o << "<table>";
   const auto row = [&](const std::string& k, const std::string& v) { o << "<tr><th>" << k << "</th><td>" << v << "</td></tr>"; };
   row("scenario", "<code>" + htmlEscape(log.metadataValue("terrace.run", "scenario_path")) + "</code>");
@@ -310,7 +304,7 @@ std::string criteriaSection(const LogFile& log, bool& passed) {
   passed = log.metadataValue("terrace.result", "passed") == "true";
   o << "<p>Criteria: " << (passed ? "<span class='pass'>all pass</span>" : "<span class='fail'>FAILED</span>");
   if (fell == "true")
-    o << " — the robot fell at " << fmt(sec(std::stoll("0" + log.metadataValue("terrace.result", "fell_at_ns"))), 3) << " s ("
+    o << " — the robot fell at " << fixed(sec(std::stoll("0" + log.metadataValue("terrace.result", "fell_at_ns"))), 3) << " s ("
       << htmlEscape(log.metadataValue("terrace.result", "fell_reason")) << ")";
   o << "</p>";
   const auto doc = parseJson(log.metadataValue("terrace.result", "criteria"));
@@ -318,18 +312,18 @@ std::string criteriaSection(const LogFile& log, bool& passed) {
     o << "<table><tr><th>criterion</th><th>type</th><th>verdict</th><th>value</th><th>limit</th><th>detail</th></tr>";
     for (const JsonValue& c : doc->items)
       o << "<tr><td>" << htmlEscape(c.str("name")) << "</td><td>" << htmlEscape(c.str("type")) << "</td>" << verdictCell(c.flag("passed"))
-        << "<td class='num'>" << fmt(c.num("value", NAN), 4) << "</td><td class='num'>" << fmt(c.num("limit", NAN), 4) << "</td><td>"
+        << "<td class='num'>" << fixed(c.num("value", NAN), 4) << "</td><td class='num'>" << fixed(c.num("limit", NAN), 4) << "</td><td>"
         << htmlEscape(c.str("detail")) << "</td></tr>";
     o << "</table>";
   }
   return o.str();
 }
 
-std::string requirementsSection(const LogFile& log, const std::string& path, bool& passed, std::vector<std::string>& notes) {
+std::string requirementsSection(const LogFile& log, const std::string& path, const std::vector<Requirement>& reqs, bool& passed,
+                                std::vector<std::string>& notes) {
   if (path.empty()) return "";
   std::ostringstream o;
   o << "<h2>Requirements</h2>";
-  const std::vector<Requirement> reqs = loadRequirements(path);
   std::vector<RequirementResult> results;
   try {
     results = checkRequirements(log, reqs);
@@ -352,12 +346,12 @@ std::string requirementsSection(const LogFile& log, const std::string& path, boo
     std::string bar;
     if (r.measured >= 0 && r.bound > 0) {
       const double frac = std::min(1.0, r.measured / r.bound);
-      bar = "<span class='bar' style='width:" + fmt(60 * frac, 0) + "px;background:" + (r.measured <= r.bound ? "#3a9d5d" : "#b3261e") +
+      bar = "<span class='bar' style='width:" + fixed(60 * frac, 0) + "px;background:" + (r.measured <= r.bound ? "#3a9d5d" : "#b3261e") +
             "'></span>";
     }
     o << "<tr><td class='req'><code>" << htmlEscape(r.id) << "</code><div>" << htmlEscape(q ? q->text : "") << "</div></td>"
-      << verdictCell(r.verdict) << "<td class='num'>" << (r.measured >= 0 ? fmt(r.measured, 3) + unit : "–") << "</td><td class='num'>"
-      << (r.bound > 0 ? fmt(r.bound, 3) + unit : "–") << "</td><td>" << bar << "</td><td class='detail'>" << htmlEscape(r.detail) << "</td></tr>";
+      << verdictCell(r.verdict) << "<td class='num'>" << (r.measured >= 0 ? fixed(r.measured, 3) + unit : "–") << "</td><td class='num'>"
+      << (r.bound > 0 ? fixed(r.bound, 3) + unit : "–") << "</td><td>" << bar << "</td><td class='detail'>" << htmlEscape(r.detail) << "</td></tr>";
   }
   o << "</table>";
   return o.str();
@@ -391,14 +385,27 @@ std::string timelineSection(const Data& d, std::vector<std::string>& notes) {
       if (s.state() == d.sup[i - 1].second.state()) continue;
       rows_out.push_back({sec(s.since_ns() >= 0 ? s.since_ns() : d.sup[i].first),
                           "<td>" + htmlEscape(s.previous()) + " → <b style='color:" + stateColour(s.state()) + "'>" + htmlEscape(s.state()) +
-                              "</b> (" + htmlEscape(s.trigger()) + ")</td><td class='num'>" + (s.onset_ns() >= 0 ? fmt(sec(s.onset_ns())) : "–") +
-                              "</td><td class='num'>" + (s.detection_latency_ns() >= 0 ? fmt(sec(s.detection_latency_ns())) : "–") + "</td>"});
+                              "</b> (" + htmlEscape(s.trigger()) + ")</td><td class='num'>" + (s.onset_ns() >= 0 ? fixed(sec(s.onset_ns())) : "–") +
+                              "</td><td class='num'>" + (s.detection_latency_ns() >= 0 ? fixed(sec(s.detection_latency_ns())) : "–") + "</td>"});
     }
     std::stable_sort(rows_out.begin(), rows_out.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [t, r] : rows_out) o << "<tr><td class='num'>" << fmt(t) << "</td>" << r << "</tr>";
+    for (const auto& [t, r] : rows_out) o << "<tr><td class='num'>" << fixed(t) << "</td>" << r << "</tr>";
     o << "</table>";
   }
   return o.str();
+}
+
+Series line(const char* name, const char* colour) {
+  Series s;
+  s.name = name, s.color = colour;
+  return s;
+}
+
+// A dashed step function (commands, limits).
+Series stepped(const char* name, const char* colour) {
+  Series s = line(name, colour);
+  s.step = s.dashed = true;
+  return s;
 }
 
 std::string motionSection(const Data& d, std::vector<std::string>& notes) {
@@ -408,12 +415,12 @@ std::string motionSection(const Data& d, std::vector<std::string>& notes) {
     notes.push_back("no /sim/ground_truth" + d.absent + ": no motion plots");
     return o.str() + "<p class='na'>no ground truth recorded</p>";
   }
-  Series vx{"forward velocity", "#1f5fbf"}, vy{"lateral velocity", "#1f5fbf"}, wz{"yaw rate", "#1f5fbf"};
-  Series cvx{"command", "#222", {}, {}, true, true}, cvy{"command", "#222", {}, {}, true, true}, cwz{"command", "#222", {}, {}, true, true};
-  Series lim{"speed limit", "#c2452d", {}, {}, true, true};
-  Series h{"height above terrain", "#1f5fbf"}, ch{"commanded height", "#222", {}, {}, true, true};
-  Series roll{"roll", "#e6194b"}, pitch{"pitch", "#3c78d8"}, yaw{"yaw", "#2e9e44"};
-  Series px{"x", "#e6194b"}, py{"y", "#3c78d8"}, pz{"z", "#2e9e44"};
+  Series vx = line("forward velocity", "#1f5fbf"), vy = line("lateral velocity", "#1f5fbf"), wz = line("yaw rate", "#1f5fbf");
+  Series cvx = stepped("command", "#222"), cvy = stepped("command", "#222"), cwz = stepped("command", "#222");
+  Series lim = stepped("speed limit", "#c2452d");
+  Series h = line("height above terrain", "#1f5fbf"), ch = stepped("commanded height", "#222");
+  Series roll = line("roll", "#e6194b"), pitch = line("pitch", "#3c78d8"), yaw = line("yaw", "#2e9e44");
+  Series px = line("x", "#e6194b"), py = line("y", "#3c78d8"), pz = line("z", "#2e9e44");
   for (const auto& [t, g] : d.gt) {
     if (g.base_position_size() != 3 || g.base_linear_velocity_size() != 3 || g.base_angular_velocity_size() != 3) continue;
     const double ts = sec(t);
@@ -504,7 +511,7 @@ std::string footholdSection(const LogFile& log, const Data& d, std::vector<std::
               std::isfinite(x) ? viridis(hi > lo ? (x - lo) / (hi - lo) : 0.5) : Rgb{40, 40, 40};
         }
       v.image_uri = pngDataUri(im);
-      v.caption = "elevation " + fmt(lo, 2) + " … " + fmt(hi, 2) + " m (viridis; grey: unobserved)";
+      v.caption = "elevation " + fixed(lo, 2) + " … " + fixed(hi, 2) + " m (viridis; grey: unobserved)";
     } else {
       // Blind: the trunk's path and its footholds on a plain background.
       double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -557,11 +564,11 @@ std::string footholdSection(const LogFile& log, const Data& d, std::vector<std::
       if (t > when + 1 * kSecond || t < when - 3 * kSecond) continue;
       if (f.target(0) < v.x0 || f.target(0) > v.x1 || f.target(1) < v.y0 || f.target(1) > v.y1) continue;
       v.points.push_back({f.target(0), f.target(1), 3.2, kLegColour[f.leg()],
-                          std::string(kLegNames[f.leg()]) + " touch-down at gait t=" + fmt(f.time(), 2) + " s, z=" + fmt(f.target(2), 3) +
+                          std::string(kLegNames[f.leg()]) + " touch-down at gait t=" + fixed(f.time(), 2) + " s, z=" + fixed(f.target(2), 3) +
                               " m" + (f.region() >= 0 ? ", region " + std::to_string(f.region()) : ", no region") + (f.held() ? ", held" : "")});
       ++shown;
     }
-    o << "<figure>" << svgMap(v) << "<figcaption>" << htmlEscape(label) << " (map of t=" << fmt(sec(map_t), 2) << " s): "
+    o << "<figure>" << svgMap(v) << "<figcaption>" << htmlEscape(label) << " (map of t=" << fixed(sec(map_t), 2) << " s): "
       << htmlEscape(v.caption) << ". " << shown
       << " planned touch-downs of the 3 s before (LF red, RF blue, LH green, RH orange); white: plane boundaries; cyan: convex "
          "foothold regions, yellow: chosen; magenta: the trunk's path.</figcaption></figure>";
@@ -576,7 +583,7 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::string latencySection(const LogFile& log, const Data& d, const std::string& requirements_path) {
+std::string latencySection(const LogFile& log, const Data& d, const std::vector<Requirement>& reqs) {
   std::ostringstream o;
   o << "<h2>Latency budget per task</h2>";
   std::vector<std::string> order;
@@ -587,14 +594,13 @@ std::string latencySection(const LogFile& log, const Data& d, const std::string&
   }
   if (order.empty()) return o.str() + "<p class='na'>no /engine/task_events in the log</p>";
   std::map<std::string, double> budget;
-  if (!requirements_path.empty())
-    for (const Requirement& r : loadRequirements(requirements_path))
-      if (r.max_latency_ms >= 0) budget[r.task] = r.max_latency_ms;
+  for (const Requirement& r : reqs)
+    if (r.max_latency_ms >= 0) budget[r.task] = r.max_latency_ms;
   const KeyValues* prof = log.metadata("terrace.profile");
   const auto profiled = [&](const std::string& key) -> std::string {
     if (!prof) return "–";
     for (const auto& [k, v] : *prof)
-      if (k == key) return fmt(std::atof(v.c_str()), 3);
+      if (k == key) return fixed(std::atof(v.c_str()), 3);
     return "–";
   };
   o << "<table><tr><th>task</th><th>releases</th><th>period [ms]</th><th>modelled latency median / max [ms]</th><th>budget [ms]</th>"
@@ -613,9 +619,9 @@ std::string latencySection(const LogFile& log, const Data& d, const std::string&
     for (double l : lat) misses += std::isfinite(period) && l > period;
     const double max_lat = lat.empty() ? NAN : *std::max_element(lat.begin(), lat.end());
     const auto b = budget.find(task);
-    o << "<tr><td>" << htmlEscape(task) << "</td><td class='num'>" << ev.size() << "</td><td class='num'>" << fmt(period, 2)
-      << "</td><td class='num'>" << fmt(median(lat), 2) << " / " << fmt(max_lat, 2) << "</td><td class='num'>"
-      << (b == budget.end() ? "–" : fmt(b->second, 1) + (max_lat > b->second ? " <span class='fail'>exceeded</span>" : "")) << "</td><td class='num'>"
+    o << "<tr><td>" << htmlEscape(task) << "</td><td class='num'>" << ev.size() << "</td><td class='num'>" << fixed(period, 2)
+      << "</td><td class='num'>" << fixed(median(lat), 2) << " / " << fixed(max_lat, 2) << "</td><td class='num'>"
+      << (b == budget.end() ? "–" : fixed(b->second, 1) + (max_lat > b->second ? " <span class='fail'>exceeded</span>" : "")) << "</td><td class='num'>"
       << (misses ? "<span class='fail'>" + std::to_string(misses) + "</span>" : "0") << "</td><td class='num'>" << forced
       << "</td><td class='num'>" << profiled(task + ".median_ms") << " / " << profiled(task + ".p99_ms") << "</td></tr>";
   }
@@ -669,8 +675,8 @@ std::string viewsSection(const LogFile& log, const Data& d, const LogReportOptio
       RgbImage im(W, H);
       for (std::size_t i = 0; i < px.size(); ++i) im.pixels[i] = {px[i][0], px[i][1], px[i][2]};
       const SupervisorState* s = at(d.sup, m.t);
-      o << "<figure><img width='" << W << "' height='" << H << "' alt='robot at " << fmt(sec(m.t), 2) << " s' src='" << pngDataUri(im)
-        << "'><figcaption><b>t = " << fmt(sec(m.t), 3) << " s</b>: " << htmlEscape(m.what)
+      o << "<figure><img width='" << W << "' height='" << H << "' alt='robot at " << fixed(sec(m.t), 2) << " s' src='" << pngDataUri(im)
+        << "'><figcaption><b>t = " << fixed(sec(m.t), 3) << " s</b>: " << htmlEscape(m.what)
         << (s ? " — state " + htmlEscape(s->state()) : "") << "</figcaption></figure>";
     }
     o << "</div>";
@@ -686,16 +692,17 @@ std::string viewsSection(const LogFile& log, const Data& d, const LogReportOptio
 LogReport logReport(const LogFile& log, const LogReportOptions& opt) {
   LogReport out;
   const Data d = readData(log);
+  const std::vector<Requirement> reqs = opt.requirements.empty() ? std::vector<Requirement>{} : loadRequirements(opt.requirements);
   if (!log.complete()) out.notes.push_back(log.problem().describe(log.path()));
   std::ostringstream body;
   body << headerSection(log, d, opt.requirements);
   bool passed = false;
   body << criteriaSection(log, passed);
-  body << requirementsSection(log, opt.requirements, passed, out.notes);
+  body << requirementsSection(log, opt.requirements, reqs, passed, out.notes);
   body << timelineSection(d, out.notes);
   body << motionSection(d, out.notes);
   body << footholdSection(log, d, out.notes);
-  body << latencySection(log, d, opt.requirements);
+  body << latencySection(log, d, reqs);
   if (opt.images) body << viewsSection(log, d, opt, out.notes);
   if (!out.notes.empty()) {
     body << "<h2>Notes</h2><ul>";

@@ -13,11 +13,7 @@ namespace {
 
 constexpr double kLeft = 64, kRight = 150, kTop = 24, kBottom = 28;
 
-std::string f(double v, int digits = 1) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string f(double v, int digits = 1) { return fixed(v, digits); }
 
 std::string g(double v) {
   char buf[32];
@@ -49,6 +45,13 @@ std::string timeAxis(double t0, double t1, double x0, double x1, double y_top, d
 }  // namespace
 
 std::string htmlEscape(const std::string& s) { return xmlEscape(s); }
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "–";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
 
 std::string svgTimePlot(const TimePlot& p) {
   const double W = p.width, H = p.height, x0 = kLeft, x1 = W - kRight, y0 = kTop, y1 = H - kBottom;

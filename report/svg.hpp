@@ -7,6 +7,8 @@
 namespace terrace {
 
 std::string htmlEscape(const std::string& s);
+// v with `digits` decimals; "–" when it is not finite (the reports' one number format).
+std::string fixed(double v, int digits = 3);
 
 struct Series {
   std::string name, color;
