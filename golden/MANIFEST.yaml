@@ -440,10 +440,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "2da0001f1f0c47dbcb8ef5b22b808c37"
+    hash: "025eb734a7fc7b9d43f647b6e65691dc"
     messages: 65907
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -460,8 +460,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -480,10 +480,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "69586e095e429c945814b13c50045644"
-    messages: 49416
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    hash: "de0f8a8297a750726bb633f5311d9021"
+    messages: 49415
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -500,8 +500,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -520,10 +520,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "774ec26020ea706c89aa6fa5eb07e6b9"
-    messages: 57657
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    hash: "0589698040a2720e79d156cb9ac54953"
+    messages: 57658
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -540,8 +540,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -561,10 +561,10 @@ goldens:
     log: fault_camera_dropout.mcap
     seed: 301
     duration: 3.5
-    hash: "a4e49771a25bd67b10bb561fd5baa30f"
+    hash: "d8cccddce0c9d8c3750407ba84bd8996"
     messages: 14343
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -581,8 +581,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -766,10 +766,10 @@ goldens:
     log: fault_depth_noise.mcap
     seed: 302
     duration: 3.5
-    hash: "60d996f817410c8ce382619b6526bf38"
+    hash: "fc54b4d3d5089e7de59fb484402452af"
     messages: 14389
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -786,8 +786,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1094,10 +1094,10 @@ goldens:
     log: fault_motion_blur.mcap
     seed: 304
     duration: 3.5
-    hash: "835379a4f857aafb29f25da8f445977c"
+    hash: "2244a79c8e0d014e8c480ebc777b7c55"
     messages: 14389
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1114,8 +1114,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1299,10 +1299,10 @@ goldens:
     log: fault_perception_overrun.mcap
     seed: 307
     duration: 3.5
-    hash: "feb6aa5512e22007564a633bf1516bd9"
+    hash: "6f1e2e970e6b4104a095e796efda276a"
     messages: 14390
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1319,8 +1319,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1422,10 +1422,10 @@ goldens:
     log: fault_sensor_delay.mcap
     seed: 306
     duration: 3.5
-    hash: "4aae3f104205c1df2bae1b503656c27d"
+    hash: "89c5e43c12487de6a19651e892fd12f6"
     messages: 14389
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1442,8 +1442,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1463,10 +1463,10 @@ goldens:
     log: fault_stale_image.mcap
     seed: 305
     duration: 3.5
-    hash: "ebbfd046cdc6e8c20f74049630c2dbdd"
+    hash: "7d5b196f23458cfb2131258eb9f5d717"
     messages: 14391
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1483,8 +1483,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1504,10 +1504,10 @@ goldens:
     log: fault_sunlight_holes.mcap
     seed: 303
     duration: 3.5
-    hash: "ed2e2cb08af52158719b27fe70c02f05"
+    hash: "20335ff08bdc48550e632e2e33b2bb38"
     messages: 14389
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1524,8 +1524,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1627,10 +1627,10 @@ goldens:
     log: fault_map_frame_jump.mcap
     seed: 326
     duration: 3.5
-    hash: "c3d99970f01daff4426dbc20347aa99f"
+    hash: "a40c98fb9a560d9ad84a76978ad7a907"
     messages: 14424
-    reason: "issue 11: the map-frame jump's short golden"
-    commit: 3c972cf139b68900445d24c9df3ac5a26428412a-dirty
+    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
+    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
     digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1647,8 +1647,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01

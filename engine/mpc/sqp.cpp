@@ -124,6 +124,7 @@ struct SqpSolver::Swing {
   Eigen::Vector2d pull = Eigen::Vector2d::Zero();  // the foothold the last node is pulled to (blended)
   SwingHeights heights;                            // absolute [m]
   double path_weight = 0;                          // of the swing path term: how much of an edge the swing climbs
+  double path_delay = 0;                           // the path's x-y runs over progress [delay, 1] (fitPathToEdge)
   const FootholdRegion* region = nullptr;          // of the stance that follows; null: none
 };
 
@@ -232,6 +233,56 @@ Eigen::Vector2d SqpSolver::clearOfEdgeBehind(const Eigen::Vector3d& start, const
   return behind < need ? region.polygon.project(xy + (need - behind) * dir) : xy;
 }
 
+namespace {
+// σ(s) = 3s² − 2s³ and its inverse on [0, 1] (bisection: σ is monotone).
+double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
+double inverseSmoothstep(double f) {
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 30; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (smoothstep(m) < f ? lo : hi) = m;
+  }
+  return lo;
+}
+}  // namespace
+
+void SqpSolver::fitPathToEdge(Swing& sw) const {
+  // Climbing, the foot must be above the edge before it reaches it: with the
+  // path's σ(s) over the whole swing, a foot climbing to a riser close to its
+  // start came to it still below the nosing and caught on it (stairs_18).
+  // Find the edge (where the ground along the step first rises above the
+  // start's) and the progress s_up at which the height profile is edge_margin
+  // over the terrain beyond it; then the path's x-y runs over [delay, 1]
+  // instead of [0, 1], so that the foot stays climb_edge_distance short of
+  // the edge until s_up.
+  const PerceptiveSettings& ps = s_.perceptive;
+  const double rise_min = ps.shank_check.min_rise;
+  if (!(sw.target.z() > sw.start.z() + rise_min)) return;
+  const Eigen::Vector2d a = sw.start.head<2>(), step = sw.target.head<2>() - a;
+  const double length = step.norm();
+  if (!(length > 0.05)) return;
+  const Eigen::Vector2d dir = step / length;
+  const double base = sw.start.z() - ps.foot_radius + 0.5 * rise_min;
+  const double ds = 0.5 * terrain_->grid.resolution;
+  double edge = -1;
+  for (double d = 0.0; d <= length; d += ds)
+    if (terrain_->groundHeight(a + d * dir) > base) {
+      edge = d;
+      break;
+    }
+  if (!(edge >= 0)) return;
+  const double top = terrain_->maxHeightAlong(a + edge * dir, sw.target.head<2>()) + ps.foot_radius + ps.edge_margin;
+  const double duration = sw.touch_down - sw.lift_off;
+  double s_up = 0.5;
+  for (int k = 0; k <= 50; ++k)
+    if (s_.swing.z(0.01 * k, duration, sw.heights) >= top) {
+      s_up = 0.01 * k;
+      break;
+    }
+  const double u = inverseSmoothstep(std::clamp((edge - ps.foot_radius - ps.climb_edge_distance) / length, 0.0, 1.0));
+  if (s_up > u) sw.path_delay = std::clamp((s_up - u) / (1.0 - u), 0.0, ps.max_path_delay);
+}
+
 FootholdChoice SqpSolver::chooseFoothold(const Eigen::Vector2d& heuristic, double touch_down, double start_z, const StateVector& x0,
                                          int leg) const {
   const PerceptiveSettings& ps = s_.perceptive;
@@ -325,6 +376,7 @@ void SqpSolver::planSwings(double t0, const StateVector& x0, const MpcCommand& c
         // while high, not drop onto the tread it stands on), none on the level.
         const double rise = obstacle - ps.swing_clearance - std::min(sw.start.z(), sw.target.z());
         sw.path_weight = std::clamp(rise / ps.path_rise, 0.0, 1.0);
+        fitPathToEdge(sw);
       }
       out.push_back(sw);
     }
@@ -362,7 +414,8 @@ void SqpSolver::planNodes(double t0, const StateVector& x0, const MpcCommand& cm
       }
       const double length = nominal_foot_[0].x() - nominal_foot_[2].x();
       node.xr(sx::p + 2) += w_ * 0.5 * (front + hind);
-      node.xr(sx::theta + 1) = w_ * s_.perceptive.pitch_from_slope * -std::atan2(front - hind, length);
+      const double gain = front < hind ? s_.perceptive.descent_pitch_from_slope : s_.perceptive.pitch_from_slope;
+      node.xr(sx::theta + 1) = w_ * gain * -std::atan2(front - hind, length);
     }
     for (int leg = 0; leg < kNumLegs; ++leg) {
       LegNode& l = node.legs[leg];
@@ -505,7 +558,8 @@ double SqpSolver::swingPathTerm(const NodePlan& p, const NodePoints& kin, const 
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegNode& l = p.legs[leg];
     if (l.contact || !l.swing || !(l.swing->path_weight > 0.0)) continue;
-    const double s = std::clamp(l.progress, 0.0, 1.0), sigma = s * s * (3.0 - 2.0 * s);
+    const double s = std::clamp((l.progress - l.swing->path_delay) / (1.0 - l.swing->path_delay), 0.0, 1.0);
+    const double sigma = smoothstep(s);
     const double weight = s_.perceptive.w_swing_path * l.swing->path_weight;
     const Eigen::Vector2d start = l.swing->start.head<2>(), target = l.swing->target.head<2>();
     const Eigen::Vector2d res = kin[leg].foot.head<2>() - (start + sigma * (target - start));

@@ -61,6 +61,11 @@ struct PerceptiveSettings {
   // high, not while rising off the ground below it. On the level: no cost.
   double w_swing_path = 5000.0;  // [1/(m² s)]
   double path_rise = 0.1;        // [m]
+  // Climbing an edge, the path's x-y waits (SqpSolver::fitPathToEdge): the
+  // foot stays climb_edge_distance short of the edge until the height profile
+  // is edge_margin above the terrain beyond it; the wait is at most
+  // max_path_delay of the swing.
+  double edge_margin = 0.02, climb_edge_distance = 0.02, max_path_delay = 0.4;  // [m], [1]
   // SDF clearance (seed §67.4; OCS2: μ 2.5, δ 5 mm): swing feet need
   // clearance − foot radius ≥ a bump from swing_margin_end at lift-off and
   // touch-down to swing_margin_mid at mid-swing; knees ≥ knee_radius always.
@@ -81,6 +86,13 @@ struct PerceptiveSettings {
   // trunk's front, middle and rear underside points (base frame, yaw only).
   double w_body_clearance = 50.0, body_clearance = 0.08;  // [1/m² s], [m]
   double pitch_from_slope = 1.0;  // the trunk pitches by this fraction of the fore-aft terrain slope
+  // Stepping down, the hind legs' knees (backward) trail their shanks across
+  // the edge the feet leave unless the hind hips are high: where the terrain
+  // under the front feet lies below that under the hind feet the trunk
+  // pitches by descent_pitch_from_slope of the slope (1.0: the hind shanks
+  // touched the edges; 1.4: the front hips so low that the front shanks
+  // touched the last nosing; docs/BENCHMARKS.md).
+  double descent_pitch_from_slope = 1.3;
   std::array<double, 3> body_points_x{-0.25, 0.0, 0.25};   // [m]
   double body_points_z = -0.1;                             // [m]
 };
@@ -198,6 +210,8 @@ class SqpSolver {
   // The region for a touch-down at `touch_down` (gait time) of a swing from
   // start_z: chooseFoothold with the hip and shank of the previous plan.
   FootholdChoice chooseFoothold(const Eigen::Vector2d& heuristic, double touch_down, double start_z, const StateVector& x0, int leg) const;
+  // The swing path's delay for a climb (Swing::path_delay).
+  void fitPathToEdge(Swing& sw) const;
   // A foothold in `region` moved forward along the step from `start` until the shank clears the edge it steps down from.
   Eigen::Vector2d clearOfEdgeBehind(const Eigen::Vector3d& start, const Eigen::Vector2d& xy, const FootholdRegion& region) const;
   // The heuristic foothold (Raibert + capture point) for a touch-down at t0 + tau.

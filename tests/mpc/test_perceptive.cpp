@@ -177,6 +177,44 @@ TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
   EXPECT_GT(tr.x.back()(sx::p + 2), tr.x.front()(sx::p + 2) + 0.02);
 }
 
+TEST(PerceptiveMpc, ClimbingARiserCloseAheadTheFootRisesBeforeItMovesOn) {
+  // Trotting at 0.5 m/s, LF (in stance until 0.8 s) stands 0.12 m (9 cm from the sphere's front)
+  // before an 18.5 cm riser, as on stairs_18 where a foot came to the riser still below its nosing
+  // and caught on it: its next swing's x-y path waits until the height profile is over the top, so
+  // the planned foot passes the riser's face above the nosing. Without the wait (max_path_delay 0)
+  // the plan runs into the face.
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  StateVector x = standingState(p, q0, 0.48);
+  x(sx::v) = 0.5;
+  const double rise = 0.185, edge = footPositionWorld(p, x, 0).x() + 0.12, t0 = 0.4;
+  const auto terrain = PerceivedTerrain::fromMessage(stepMap(edge, rise));
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  const auto lowest_at_face = [&](double max_delay, double& touch_down_z) {
+    MpcSettings settings;
+    settings.perceptive.max_path_delay = max_delay;
+    SqpSolver sqp(p, settings, q0);
+    for (int it = 0; it < 20; ++it) EXPECT_TRUE(sqp.iterate(t0, x, cmd, ContactSchedule(Gait::trot()), terrain.get(), 1.0).qp_ok);
+    // LF's swing 0.8 .. 1.2 s: the foot sphere's lowest centre while its front is within 2 cm of the face or past it.
+    double lowest = 1e9;
+    for (int k = 0; t0 + k * settings.dt < 1.2; ++k) {
+      const Eigen::Vector3d foot = footPositionWorld(p, sqp.solution().x[k], 0);
+      if (t0 + k * settings.dt > 0.8 && foot.x() + 0.03 > edge - 0.02) lowest = std::min(lowest, foot.z());
+    }
+    touch_down_z = sqp.footholds()[0].target.z();
+    return lowest;
+  };
+  double td_with = 0, td_without = 0;
+  const double with = lowest_at_face(MpcSettings{}.perceptive.max_path_delay, td_with), without = lowest_at_face(0.0, td_without);
+  std::printf("[perceptive] LF at an 18.5 cm riser 12 cm ahead: foot centre %.3f m over the nosing at the face (%.3f without the wait)\n",
+              with - rise, without - rise);
+  EXPECT_NEAR(td_with, rise + 0.03, 1e-9);  // it steps up
+  EXPECT_NEAR(td_without, rise + 0.03, 1e-9);
+  EXPECT_GT(with, rise + 0.03);     // the sphere clears the nosing
+  EXPECT_LT(without, rise + 0.03);  // the rule had work to do
+}
+
 TEST(PerceptiveMpc, StepsDownFarEnoughPastTheEdgeForTheShankToClearIt) {
   // The robot trots toward a 15 cm step down 0.12 m ahead of its front feet. The knees point
   // backward, so the shank trails over the edge just left: the front feet's next footholds land at
