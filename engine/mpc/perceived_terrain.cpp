@@ -116,6 +116,13 @@ double PerceivedTerrain::maxHeightAlong(const Eigen::Vector2d& a_odom, const Eig
   return moved ? top + frame.z : top;
 }
 
+double PerceivedTerrain::firstRise(const Eigen::Vector2d& from, const Eigen::Vector2d& dir, double length, double level) const {
+  const double ds = 0.5 * grid.resolution;
+  for (double d = 0.0; d < length; d += ds)
+    if (groundHeight(from + d * dir) > level) return d;
+  return length;
+}
+
 double PerceivedTerrain::shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const {
   // In the plane of the heading: u forward, w up from the hip; the thigh
   // turns by the knee angle a from the hip-foot line, away from the foot's side.

@@ -114,6 +114,9 @@ class PerceivedTerrain {
   double clearance(const Eigen::Vector3d& p, Eigen::Vector3d* gradient = nullptr) const;
   // Highest obstacle_height on the segment a → b (samples half a cell apart, both ends included).
   double maxHeightAlong(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Distance from `from` along the unit `dir` to the first point (samples half a cell apart, from 0
+  // to below `length`) whose ground height exceeds `level`; `length` if none does (an edge's foot).
+  double firstRise(const Eigen::Vector2d& from, const Eigen::Vector2d& dir, double length, double level) const;
   // The ShankCheck cost of a foot sphere centre `foot` with the HFE joint at `hip`.
   double shankCost(const Eigen::Vector3d& hip, const Eigen::Vector3d& foot, const ShankCheck& c) const;
   // The same map seen through `f` (its regions moved into odometry coordinates).

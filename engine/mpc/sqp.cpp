@@ -222,13 +222,7 @@ Eigen::Vector2d SqpSolver::clearOfEdgeBehind(const Eigen::Vector3d& start, const
   const double drop = terrain_->maxHeightAlong(start.head<2>(), xy) - ground;
   if (!(drop > ps.descent_min_drop)) return xy;
   // The edge: where the ground behind the foothold first rises above it.
-  const double ds = 0.5 * terrain_->grid.resolution;
-  double behind = length;
-  for (double d = 0.0; d < length; d += ds)
-    if (terrain_->groundHeight(xy - d * dir) > ground + 0.5 * ps.descent_min_drop) {
-      behind = d;
-      break;
-    }
+  const double behind = terrain_->firstRise(xy, -dir, length, ground + 0.5 * ps.descent_min_drop);
   const double need = drop + ps.descent_edge_margin;
   return behind < need ? region.polygon.project(xy + (need - behind) * dir) : xy;
 }
@@ -263,14 +257,8 @@ void SqpSolver::fitPathToEdge(Swing& sw) const {
   if (!(length > 0.05)) return;
   const Eigen::Vector2d dir = step / length;
   const double base = sw.start.z() - ps.foot_radius + 0.5 * rise_min;
-  const double ds = 0.5 * terrain_->grid.resolution;
-  double edge = -1;
-  for (double d = 0.0; d <= length; d += ds)
-    if (terrain_->groundHeight(a + d * dir) > base) {
-      edge = d;
-      break;
-    }
-  if (!(edge >= 0)) return;
+  const double edge = terrain_->firstRise(a, dir, length, base);
+  if (!(edge < length)) return;
   const double top = terrain_->maxHeightAlong(a + edge * dir, sw.target.head<2>()) + ps.foot_radius + ps.edge_margin;
   const double duration = sw.touch_down - sw.lift_off;
   double s_up = 0.5;
