@@ -27,6 +27,7 @@ struct RunOptions {
   int zstd_level = 3;
   std::vector<std::string> digest_only;
   bool quiet = false;
+  bool serial = false;
 };
 
 int runCommand(const RunOptions& o);

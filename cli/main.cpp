@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
                       "TOPIC pattern ('*' wildcard): hash the channel's messages but write only per-window digests (a thinned log)")
       ->take_all();
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
+  run_cmd->add_flag("--serial", run.serial, "run the MPC and perception in place, not beside the clock (the same log, slower)");
 
   std::string log, golden, manifest, other, record;
   bool json = false;

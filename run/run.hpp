@@ -30,6 +30,7 @@ struct RunRequest {
   std::optional<double> snapshot_at_s;   // with `snapshot`
   std::string snapshot;
   std::string resume;                    // a snapshot file to continue from
+  bool serial = false;                   // every task on one thread (the same log, slower)
   // Called after every logical second (progress lines).
   std::function<void(const Scenario&, Time now, Time end)> progress;
 };

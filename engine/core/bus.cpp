@@ -58,7 +58,12 @@ void Bus::deliverBytes(TopicId id, const std::string& bytes, Time start, Time vi
     deliver(id, bytes, start, visible);
     return;
   }
-  Pending p{visible, next_order_++, id, start, bytes};
+  publishReserved(id, bytes, start, visible, next_order_++);
+}
+
+void Bus::publishReserved(TopicId id, const std::string& bytes, Time start, Time visible, std::uint64_t order) {
+  if (visible <= now_ || visible < start) throw std::logic_error("bus: a reserved publish on " + topic(id).name + " is not in flight");
+  Pending p{visible, order, id, start, bytes};
   auto it = std::upper_bound(pending_.begin(), pending_.end(), p, [](const Pending& a, const Pending& b) {
     // Same visible time: publish time, then publish order (the same in a run;
     // replay puts recorded inputs back in flight late, by their publish time).

@@ -59,6 +59,12 @@ class Bus {
   void publish(TopicId id, const google::protobuf::Message& msg, Time start, Time visible);
   // Delivers an already-serialized message (open-loop replay feeds recorded inputs this way).
   void deliverBytes(TopicId id, const std::string& bytes, Time start, Time visible);
+  // A place in the publish order, taken now for messages published later
+  // (a concurrent task's, engine.hpp): among messages of the same visible and
+  // start time they go where a publish now would have put them.
+  std::uint64_t reserveOrder() { return next_order_++; }
+  // Puts a message in flight (visible > now()) at a reserved place.
+  void publishReserved(TopicId id, const std::string& bytes, Time start, Time visible, std::uint64_t order);
 
   // Newest delivered message on `id`, or nullptr before the first one.
   template <class T>

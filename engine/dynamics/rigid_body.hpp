@@ -26,7 +26,8 @@
 // base; links on fixed joints (feet, imu_link) are merged into their parent
 // body. All working buffers live inside the object (mutable), so the const
 // methods allocate nothing, and one object must not be used concurrently
-// (the project runs no threads). Every result is a deterministic function of
+// (each task owns its own; the MPC and perception may run on worker threads,
+// engine/core/engine.hpp). Every result is a deterministic function of
 // its inputs.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

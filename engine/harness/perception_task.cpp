@@ -258,19 +258,23 @@ Eigen::Isometry3d estimatedPoseAt(const Bus& bus, TopicId estimate, Time stamp, 
   return transform(p0 + a * (basePosition(*after) - p0), baseOrientation(*before).slerp(a, baseOrientation(*after)));
 }
 
-void PerceptionTask::run(TaskContext& ctx) {
+void PerceptionTask::run(TaskContext& ctx) { prepare(ctx)(ctx); }
+
+Engine::TaskFn PerceptionTask::prepare(TaskContext& ctx) {
   const Bus& bus = ctx.bus();
   Eigen::Isometry3d world_T_base;
   std::array<Eigen::Vector2d, 4> feet;
   std::array<double, 4> feet_z;
-  if (!pose(bus, world_T_base, feet, feet_z)) return;  // no pose yet: nothing to place points with
+  if (!pose(bus, world_T_base, feet, feet_z)) return [](TaskContext&) {};  // no pose yet: nothing to place points with
   // The map lives in the localization's map frame: everything placed in it goes through map_T_odom.
   const LocalizationFrame* lf = topics_.map_frame ? bus.latest<LocalizationFrame>(topics_.map_frame) : nullptr;
   const bool moved = lf && lf->translation_size() == 3 &&
                      (lf->translation(0) != 0.0 || lf->translation(1) != 0.0 || lf->translation(2) != 0.0 || lf->yaw() != 0.0);
+  std::array<double, 4> map_frame{};  // x, y, z, yaw of the map frame in odometry
   Eigen::Isometry3d map_T_odom = Eigen::Isometry3d::Identity();
   const Eigen::Isometry3d odom_T_base = world_T_base;
   if (moved) {
+    map_frame = {lf->translation(0), lf->translation(1), lf->translation(2), lf->yaw()};
     Eigen::Isometry3d odom_T_map = Eigen::Isometry3d::Identity();
     odom_T_map.translation() = Eigen::Vector3d(lf->translation(0), lf->translation(1), lf->translation(2));
     odom_T_map.linear() = Eigen::AngleAxisd(lf->yaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -283,11 +287,9 @@ void PerceptionTask::run(TaskContext& ctx) {
     }
   }
 
-  std::vector<CloudView> clouds;
-  struct {
-    std::uint32_t used = 0, rejected = 0;
-    std::string problem;
-  } images;
+  // The new images, decoded here (the work has no bus), each with the pose it was captured from.
+  std::vector<std::pair<std::size_t, Eigen::Isometry3d>> fresh;
+  Images images;
   for (std::size_t i = 0; i < mounts_.size(); ++i) {
     const foxglove::RawImage* img = bus.latest<foxglove::RawImage>(topics_.depth[i]);
     if (!img) continue;
@@ -300,14 +302,26 @@ void PerceptionTask::run(TaskContext& ctx) {
       if (images.problem.empty()) images.problem = mounts_[i].topic + ": " + why;
       continue;
     }
-    depthPointCloud(mounts_[i].intrinsics, depth_[i], points_[i]);
     // At the image's capture time (ground truth has no stamps: the newest).
     const Eigen::Isometry3d at = topics_.pose_is_estimate ? (moved ? map_T_odom * estimatedPoseAt(bus, topics_.pose, stamp, odom_T_base)
                                                                    : estimatedPoseAt(bus, topics_.pose, stamp, odom_T_base))
                                                           : world_T_base;
-    clouds.push_back({at * mounts_[i].base_T_camera, &points_[i]});
+    fresh.emplace_back(i, at);
     ++images.used;
   }
+  return [this, world_T_base, feet, feet_z, moved, map_frame, fresh = std::move(fresh), images = std::move(images)](TaskContext& out) {
+    std::vector<CloudView> clouds;
+    for (const auto& [i, at] : fresh) {
+      depthPointCloud(mounts_[i].intrinsics, depth_[i], points_[i]);
+      clouds.push_back({at * mounts_[i].base_T_camera, &points_[i]});
+    }
+    update(out, world_T_base, feet, feet_z, clouds, images, moved ? &map_frame : nullptr);
+  };
+}
+
+void PerceptionTask::update(TaskContext& ctx, const Eigen::Isometry3d& world_T_base, const std::array<Eigen::Vector2d, 4>& feet,
+                            const std::array<double, 4>& feet_z, const std::vector<CloudView>& clouds, const Images& images,
+                            const std::array<double, 4>* map_frame) {
   // The footprint at the estimated feet's mean height less the foot radius.
   Footprint fp;
   fp.centre = world_T_base.translation().head<2>();
@@ -365,8 +379,8 @@ void PerceptionTask::run(TaskContext& ctx) {
   ctx.publish(topics_.snapshot, msg);
   if (topics_.terrain) {
     TerrainMap t = terrainMessage(*snap);
-    if (moved)
-      for (double v : {lf->translation(0), lf->translation(1), lf->translation(2), lf->yaw()}) t.add_map_frame(v);
+    if (map_frame)
+      for (double v : *map_frame) t.add_map_frame(v);
     ctx.publish(topics_.terrain, t);
   }
 }

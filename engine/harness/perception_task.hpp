@@ -75,6 +75,9 @@ class PerceptionTask {
   PerceptionTask(const RobotModel& model, const PerceptionSpec& spec, const PerceptionTopics& topics);
 
   void run(TaskContext& ctx);
+  // At a release: the pose and the new images from the bus; the returned work
+  // fuses them, analyses the map and publishes (Engine::addConcurrentTask).
+  Engine::TaskFn prepare(TaskContext& ctx);
 
   // Snapshot state (engine/core/archive.hpp); one image stamp per camera.
   template <class A, class S>
@@ -88,6 +91,15 @@ class PerceptionTask {
   // Pose (world <- base) and the feet of the newest pose message; false before the first.
   bool pose(const Bus& bus, Eigen::Isometry3d& world_T_base, std::array<Eigen::Vector2d, 4>& feet,
             std::array<double, 4>& feet_z) const;
+
+  struct Images {
+    std::uint32_t used = 0, rejected = 0;
+    std::string problem;  // the first rejected image's
+  };
+  // Fuses the clouds, analyses the map and publishes; map_frame: x, y, z, yaw (null: identity).
+  void update(TaskContext& ctx, const Eigen::Isometry3d& world_T_base, const std::array<Eigen::Vector2d, 4>& feet,
+              const std::array<double, 4>& feet_z, const std::vector<CloudView>& clouds, const Images& images,
+              const std::array<double, 4>* map_frame);
 
   const RobotModel& model_;
   std::vector<CameraMount> mounts_;

@@ -100,7 +100,10 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     });
   engine_.addTask({"ground_truth", periodFromRate(scenario.ground_truth_rate_hz)},
                   [this](TaskContext& ctx) { sampleGroundTruth(ctx); });
-  for (const StackTask& task : stack_.tasks()) engine_.addTask(task.spec, task.step);
+  for (const StackTask& task : stack_.tasks()) {
+    if (task.prepare) engine_.addConcurrentTask(task.spec, task.prepare);
+    else engine_.addTask(task.spec, task.step);
+  }
   engine_.setReleaseHook([this](const TaskSpec& spec, Time t, TaskRelease& r) { faults_.release(spec.name, t, r); });
   engine_.addTask({"physics", physics_dt_}, [this](TaskContext& ctx) {
     // A malformed command (wrong array sizes) is not applied: the drives go limp.
@@ -136,6 +139,8 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     criteria_.contacts(ctx.now(), watched_touching_, watched_points_);
   });
 }
+
+Simulation::~Simulation() { engine_.quiesce(); }
 
 void Simulation::publishSensor(TaskContext& ctx, TopicId id, google::protobuf::Message& msg) {
   Time visible = ctx.visibleAt();

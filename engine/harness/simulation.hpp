@@ -40,6 +40,7 @@ struct RunMonitor {
 class Simulation {
  public:
   Simulation(const Scenario& scenario, const RobotModel& model, Profiler* profiler = nullptr);
+  ~Simulation();  // the stack's work in flight ends before the stack does
 
   Bus& bus() { return bus_; }
   const Bus& bus() const { return bus_; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -129,7 +130,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> reads = {t.imu, t.joint_state, t.foot_contact};
     if (estimatesFromGroundTruth(config_)) reads = {t.ground_truth};
     tasks_.push_back({task("estimator", tm.estimator), reads, {t.estimate}, {}, [this](TaskContext& c) { runEstimator(c); },
-                      TaskState::of(*estimator_)});
+                      TaskState::of(*estimator_), {}});
   }
   if (perception_) {
     std::vector<TopicId> reads = t.depth;
@@ -138,7 +139,8 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> internal;
     if (t.terrain) internal.push_back(t.terrain);
     tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
-                      [this](TaskContext& c) { perception_->run(c); }, TaskState::of(*perception_)});
+                      [this](TaskContext& c) { perception_->run(c); }, TaskState::of(*perception_),
+                      [this](TaskContext& c) { return perception_->prepare(c); }});
   }
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
@@ -148,18 +150,18 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     TaskSpec spec = task("supervisor", tm.controller);
     spec.latency = 0;
     tasks_.push_back({spec, reads, {t.supervisor_state}, {t.supervisor_command}, [this](TaskContext& c) { supervisor_->step(c); },
-                      TaskState::of(*supervisor_)});
+                      TaskState::of(*supervisor_), {}});
   }
   if (planner_) {
     std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact, t.supervisor_command};
     if (t.terrain) reads.push_back(t.terrain);
-    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { runMpc(c); },
-                      TaskState::of(*planner_)});
+    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { prepareMpc(c)(c); },
+                      TaskState::of(*planner_), [this](TaskContext& c) { return prepareMpc(c); }});
   }
   std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command, t.safety};
   if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
   tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
-                    tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_)});
+                    tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_), {}});
 }
 
 Stack::~Stack() = default;
@@ -189,15 +191,17 @@ void Stack::runEstimator(TaskContext& ctx) {
                                                  bus.latest<FootContact>(topics_.foot_contact)));
 }
 
-void Stack::runMpc(TaskContext& ctx) {
+Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
   Bus& bus = ctx.bus();
   const EstimatedState* est = bus.latest<EstimatedState>(topics_.estimate);
   const JointState* js = bus.latest<JointState>(topics_.joint_state);
+  if (!est || !js) return [](TaskContext&) {};
   const BaseCommand* cmd = bus.latest<BaseCommand>(topics_.command);
-  const TerrainMap* terrain = topics_.terrain ? bus.latest<TerrainMap>(topics_.terrain) : nullptr;
-  MpcPolicy policy;
-  MpcStatus status;
   const FootContact* contact = bus.latest<FootContact>(topics_.foot_contact);
+  if (topics_.terrain && bus.deliveredCount(topics_.terrain) != mpc_terrain_count_) {
+    mpc_terrain_count_ = bus.deliveredCount(topics_.terrain);
+    mpc_terrain_ = std::make_shared<const TerrainMap>(*bus.latest<TerrainMap>(topics_.terrain));
+  }
   // The supervisor's speed limit (on the planar speed, the yaw rate scaled with it) and perceptive weight.
   BaseCommand asked = cmd ? *cmd : BaseCommand{};
   double weight = 1.0;
@@ -211,11 +215,16 @@ void Stack::runMpc(TaskContext& ctx) {
     }
     weight = sc->perceptive_weight();
   }
-  if (est && js && planner_->plan(ctx.now(), *est, *js, contact, asked, terrain, policy, status, weight)) {
-    if (ctx.forcedFailure()) status.set_converged(false);
-    if (policy.nodes() > 0) ctx.publish(topics_.policy, policy);
-    ctx.publish(topics_.mpc_status, status);
-  }
+  std::optional<FootContact> touch;
+  if (contact) touch = *contact;
+  return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, weight](TaskContext& out) {
+    MpcPolicy policy;
+    MpcStatus status;
+    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight)) return;
+    if (out.forcedFailure()) status.set_converged(false);
+    if (policy.nodes() > 0) out.publish(topics_.policy, policy);
+    out.publish(topics_.mpc_status, status);
+  };
 }
 
 void Stack::runController(TaskContext& ctx) {

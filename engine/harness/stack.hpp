@@ -71,6 +71,9 @@ struct StackTask {
   std::vector<TopicId> reads, writes, internal_writes;
   std::function<void(TaskContext&)> step;
   TaskState state;
+  // Set for a task whose work may run beside the clock (Engine::addConcurrentTask):
+  // it reads the task's inputs and returns the work; `step` runs both in place.
+  Engine::PrepareFn prepare;
 };
 
 class Stack {
@@ -95,7 +98,8 @@ class Stack {
 
  private:
   void runEstimator(TaskContext& ctx);
-  void runMpc(TaskContext& ctx);
+  // The MPC's inputs, read from the bus at its release; the returned work plans and publishes.
+  Engine::TaskFn prepareMpc(TaskContext& ctx);
   void runController(TaskContext& ctx);
   // The command through the safety layer (its event if it acted), then to the drives.
   void send(TaskContext& ctx, const JointState* js, std::uint32_t force_limited, JointCommand& cmd);
@@ -125,6 +129,9 @@ class Stack {
   std::unique_ptr<PerceptionTask> perception_;
   std::unique_ptr<Supervisor> supervisor_;
   ControllerMemory controller_;
+  // The terrain snapshot the MPC's work reads, copied once per perception update.
+  std::shared_ptr<const TerrainMap> mpc_terrain_;
+  std::uint64_t mpc_terrain_count_ = 0;
   std::vector<StackTask> tasks_;
 };
 

@@ -282,3 +282,109 @@ TEST(Engine, SaveLoadResumesReleasesAndMessagesInFlight) {
   e3.runUntil(50 * kMillisecond);
   EXPECT_EQ(s1, s3);
 }
+
+namespace {
+
+// A stack in miniature: a 1 kHz world task, a concurrent 100 Hz planner with
+// state of its own and 4 ms latency (one release made late beyond its period,
+// one with no latency), a plain task publishing at the planner's visible time
+// and start, and a reader of the planner's output.
+struct Pipeline {
+  Bus bus;
+  Capture cap;
+  Engine engine{bus};
+  TopicId a = bus.declare<BaseCommand>("/a"), s1 = bus.declare<BaseCommand>("/s1"), s2 = bus.declare<BaseCommand>("/s2"),
+          same = bus.declare<BaseCommand>("/same");
+  double planner_state = 0.0;
+  std::vector<double> seen;
+  explicit Pipeline(bool concurrent) {
+    bus.setSink(&cap);
+    engine.setConcurrency(concurrent);
+    engine.addTask({"world", kMillisecond}, [this](TaskContext& ctx) { ctx.publish(a, cmd(toSeconds(ctx.now()))); });
+    engine.addConcurrentTask({"planner", 10 * kMillisecond, 0, 4 * kMillisecond, true}, [this](TaskContext& ctx) -> Engine::TaskFn {
+      const double input = ctx.bus().latest<BaseCommand>(a)->base_height();
+      return [this, input](TaskContext& out) {
+        volatile double x = 0.0;  // long enough for the clock to run on meanwhile
+        for (int i = 0; i < 200000; ++i) x = x + 1e-9 * i;
+        planner_state = 0.5 * planner_state + input;
+        out.publish(s1, cmd(planner_state));
+        out.publish(s2, cmd(-planner_state));
+      };
+    });
+    engine.addTask({"same", 10 * kMillisecond, 0, 4 * kMillisecond}, [this](TaskContext& ctx) { ctx.publish(same, cmd(1)); });
+    engine.addTask({"reader", kMillisecond}, [this](TaskContext& ctx) {
+      const BaseCommand* c = ctx.bus().latest<BaseCommand>(s1);
+      seen.push_back(c ? c->base_height() : -1.0);
+    });
+    engine.setReleaseHook([](const TaskSpec&, Time t, TaskRelease& r) {
+      if (t == 30 * kMillisecond) r.latency = 15 * kMillisecond;  // still in flight at the next release
+      if (t == 60 * kMillisecond) r.latency = 0;                  // runs in place
+    });
+  }
+};
+
+bool sameRecords(const Capture& x, const Capture& y) {
+  if (x.recs.size() != y.recs.size()) return false;
+  for (std::size_t i = 0; i < x.recs.size(); ++i)
+    if (x.recs[i].id != y.recs[i].id || x.recs[i].log_time != y.recs[i].log_time || x.recs[i].publish_time != y.recs[i].publish_time ||
+        x.recs[i].bytes != y.recs[i].bytes)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(Engine, AConcurrentTaskGivesTheInPlaceRecordBitForBit) {
+  Pipeline serial(false), concurrent(true);
+  serial.engine.runUntil(100 * kMillisecond);
+  concurrent.engine.runUntil(100 * kMillisecond);
+  ASSERT_EQ(serial.seen.size(), 100u);
+  EXPECT_EQ(serial.seen, concurrent.seen);
+  EXPECT_TRUE(sameRecords(serial.cap, concurrent.cap));
+  // The planner's output is visible at release + 4 ms, not before; the late
+  // 30 ms release's at 45 ms, after the 40 ms release's (the newest delivered wins).
+  EXPECT_EQ(concurrent.seen[3], -1.0);
+  EXPECT_EQ(concurrent.seen[4], 0.0);
+  EXPECT_EQ(concurrent.seen[34], concurrent.seen[24]);
+  EXPECT_NE(concurrent.seen[44], concurrent.seen[43]);
+  EXPECT_NE(concurrent.seen[45], concurrent.seen[44]);
+  // Where /s1, /s2 and /same share visible and start time, they are recorded in task order.
+  std::vector<TopicId> at14;
+  for (const Capture::Rec& r : concurrent.cap.recs)
+    if (r.log_time == 14 * kMillisecond && r.publish_time == 10 * kMillisecond) at14.push_back(r.id);
+  EXPECT_EQ(at14, (std::vector<TopicId>{concurrent.s1, concurrent.s2, concurrent.same}));
+}
+
+TEST(Engine, ASnapshotCarriesTheStagedOutputOfWorkInFlight) {
+  Pipeline whole(true);
+  whole.engine.runUntil(100 * kMillisecond);
+  Pipeline first(true);
+  first.engine.runUntil(32 * kMillisecond);  // the 30 ms release in flight until 45 ms
+  ArchiveWriter w;
+  w(first.engine, first.bus);
+  w.f64(first.planner_state);
+  Pipeline second(true);
+  ArchiveReader r(w.bytes());
+  r(second.engine, second.bus);
+  second.planner_state = r.f64();
+  second.seen = first.seen;
+  second.cap.recs = first.cap.recs;
+  second.engine.runUntil(100 * kMillisecond);
+  EXPECT_EQ(second.seen, whole.seen);
+  EXPECT_TRUE(sameRecords(second.cap, whole.cap));
+}
+
+TEST(Engine, AConcurrentTasksErrorsReachTheCaller) {
+  for (const bool read_bus : {false, true}) {
+    Bus bus;
+    Engine engine(bus);
+    const TopicId t = bus.declare<BaseCommand>("/t");
+    engine.addConcurrentTask({"w", 10 * kMillisecond, 0, 2 * kMillisecond}, [&, read_bus](TaskContext&) -> Engine::TaskFn {
+      return [&, read_bus](TaskContext& out) {
+        if (read_bus) out.bus().latest<BaseCommand>(t);  // the work has no bus: a logic error
+        throw std::runtime_error("planner failed");
+      };
+    });
+    EXPECT_ANY_THROW(engine.runUntil(5 * kMillisecond)) << "read_bus " << read_bus;
+  }
+}
