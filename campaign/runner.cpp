@@ -189,7 +189,7 @@ std::vector<std::string> childArgs(const CampaignOptions& o, const std::string& 
   } else {
     a.push_back(o.campaign_arg);
   }
-  a.insert(a.end(), {"-o", o.dir, mode, id, "--keep-logs", o.keep_logs});
+  a.insert(a.end(), {"-o", o.dir, mode, id, "--keep-logs", o.keep_logs, "-j", std::to_string(o.jobs)});
   return a;
 }
 
@@ -329,6 +329,8 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   rq.load.overrides = k->overrides;
   rq.duration_s = k->duration_s;
   rq.record = logPath(o.dir, k->id);
+  // Cases run side by side share the cores already.
+  rq.concurrency = o.jobs > 1 ? Concurrency::None : Concurrency::All;
   RunResult r;
   // The run itself: loading, setup, the loop, the log, and tearing the simulation down.
   const double run_start = Profiler::nowMs();

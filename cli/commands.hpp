@@ -27,7 +27,8 @@ struct RunOptions {
   int zstd_level = 3;
   std::vector<std::string> digest_only;
   bool quiet = false;
-  bool serial = false;
+  bool serial = false;  // = concurrency "none"
+  std::string concurrency = "all";
 };
 
 int runCommand(const RunOptions& o);

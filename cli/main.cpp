@@ -40,7 +40,11 @@ int main(int argc, char** argv) {
                       "TOPIC pattern ('*' wildcard): hash the channel's messages but write only per-window digests (a thinned log)")
       ->take_all();
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
-  run_cmd->add_flag("--serial", run.serial, "run the MPC and perception in place, not beside the clock (the same log, slower)");
+  run_cmd->add_option("--concurrency", run.concurrency,
+                      "all: the MPC and perception compute beside the clock, the MPC's node loops on two threads; solver: only "
+                      "the node loops; none: one thread. The same log at every level")
+      ->check(CLI::IsMember({"all", "solver", "none"}));
+  run_cmd->add_flag("--serial", run.serial, "= --concurrency none");
 
   std::string log, golden, manifest, other, record;
   bool json = false;

@@ -221,7 +221,7 @@ RunResult runScenario(const RunRequest& rq) {
 
   Profiler prof;
   Simulation sim(scenario, model, &prof);
-  sim.engine().setConcurrency(!rq.serial);
+  sim.setConcurrency(rq.concurrency);
   const std::string robot_text = snapshot ? snapshot->header().robot_text : readRobotDescription(scenario.robot);
   RunInfo info{scenario.name, scenario.path,  scenario.text,       scenario.robot, robot_text, scenario.seed,
                end,           snapshot ? snapshot->header().time : 0, snapshot ? "resume" : "run",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/time.hpp"
+#include "engine/harness/concurrency.hpp"
 #include "engine/harness/criteria.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "logs/recorder.hpp"
@@ -30,7 +31,7 @@ struct RunRequest {
   std::optional<double> snapshot_at_s;   // with `snapshot`
   std::string snapshot;
   std::string resume;                    // a snapshot file to continue from
-  bool serial = false;                   // every task on one thread (the same log, slower)
+  Concurrency concurrency = Concurrency::All;  // the same log at every level
   // Called after every logical second (progress lines).
   std::function<void(const Scenario&, Time now, Time end)> progress;
 };

@@ -60,4 +60,25 @@ void Worker::loop() {
   }
 }
 
+void SplitLoop::setSplit(bool split) {
+  if (split && !worker_) worker_ = std::make_unique<Worker>();
+  if (!split) worker_.reset();
+}
+
+void SplitLoop::run(int n, const std::function<void(int, int)>& body) {
+  const int half = n / 2;
+  if (!worker_ || half == 0) {
+    body(0, n);
+    return;
+  }
+  worker_->start([&body, half, n] { body(half, n); });
+  try {
+    body(0, half);
+  } catch (...) {
+    worker_->waitQuietly();
+    throw;
+  }
+  worker_->wait();
+}
+
 }  // namespace terrace

@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -33,6 +34,23 @@ class Worker {
   bool busy_ = false, stop_ = false;
   std::exception_ptr error_;
   std::thread thread_;  // last: started once the members it uses exist
+};
+
+// A loop over independent indices, split in two contiguous halves: the first
+// on the caller's thread, the second on a worker. Every index is computed by
+// the same code whichever thread runs it and writes only its own results, so
+// the output does not depend on the split (sums over indices are the caller's,
+// in index order, after run()).
+class SplitLoop {
+ public:
+  explicit SplitLoop(bool split = false) { setSplit(split); }
+  void setSplit(bool split);
+  bool split() const { return worker_ != nullptr; }
+  // body(begin, end) over [0, n); the worker's exception is rethrown here.
+  void run(int n, const std::function<void(int, int)>& body);
+
+ private:
+  std::unique_ptr<Worker> worker_;
 };
 
 }  // namespace terrace

@@ -11,6 +11,7 @@
 #include "engine/camera/camera_rig.hpp"
 #include "engine/harness/criteria.hpp"
 #include "engine/core/engine.hpp"
+#include "engine/harness/concurrency.hpp"
 #include "engine/harness/stack.hpp"
 #include "engine/sensors/sensors.hpp"
 #include "engine/sim/world.hpp"
@@ -52,6 +53,10 @@ class Simulation {
   std::vector<CriterionResult> criteria() const;
 
   void runUntil(Time t) { engine_.runUntil(t); }
+  void setConcurrency(Concurrency c) {
+    engine_.setConcurrency(c == Concurrency::All);
+    stack_.setSplitSolver(c != Concurrency::None);
+  }
 
   // Snapshot state (engine/core/archive.hpp): the engine, the bus, the world and every component's.
   template <class A, class S>

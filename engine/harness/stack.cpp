@@ -263,6 +263,10 @@ void Stack::send(TaskContext& ctx, const JointState* js, std::uint32_t force_lim
   ctx.publish(topics_.joint_command, cmd);
 }
 
+void Stack::setSplitSolver(bool split) {
+  if (planner_) planner_->setSplitNodes(split);
+}
+
 std::vector<TopicId> Stack::inputs() const {
   std::vector<TopicId> written, in;
   for (const StackTask& t : tasks_) {

@@ -98,6 +98,8 @@ class MpcPlanner {
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
             const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0);
   const ModelParams& params() const { return params_; }
+  // The SQP's per-node loops over two threads (SqpSolver::setSplitNodes).
+  void setSplitNodes(bool split) { sqp_.setSplitNodes(split); }
 
   // Snapshot state (engine/core/archive.hpp).
   template <class A, class S>

@@ -166,6 +166,7 @@ SqpSolver::SqpSolver(const ModelParams& model, const MpcSettings& settings, cons
   wr_.segment<12>(su::f).setConstant(s_.w_force);
   wr_.segment<12>(su::qd).setConstant(s_.w_joint_vel);
   stages_.resize(n_);
+  merit_.resize(n_);
   dx_.resize(n_ + 1);
   du_.resize(n_);
   plan_.resize(n_ + 1);
@@ -720,23 +721,97 @@ void SqpSolver::shift(double t0) {
   traj_.t0 = t0;
 }
 
-double SqpSolver::evaluate(const Trajectory& tr, double& defect, double& eq, double* head) const {
+double SqpSolver::evaluate(const Trajectory& tr, double& defect, double& eq, double* head) {
+  nodes_.run(n_, [&](int begin, int end) {
+    StateVector xn;
+    for (int k = begin; k < end; ++k) {
+      NodeMerit& m = merit_[k];
+      m.cost = stage(k, tr.x[k], tr.u[k], nullptr, m.eq);
+      rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
+      m.defect = (xn - tr.x[k + 1]).lpNorm<1>();
+    }
+  });
   double cost = 0;
   defect = 0;
   eq = 0;
   if (head) *head = 0;
-  StateVector xn;
   for (int k = 0; k < n_; ++k) {
-    double e;
-    cost += stage(k, tr.x[k], tr.u[k], nullptr, e);
-    rk2Step(model_, tr.x[k], tr.u[k], s_.dt, xn);
-    const double d = (xn - tr.x[k + 1]).lpNorm<1>();
-    defect += d;
-    eq += e;
-    if (head && k < s_.head_nodes) *head += d + e;
+    const NodeMerit& m = merit_[k];
+    cost += m.cost;
+    defect += m.defect;
+    eq += m.eq;
+    if (head && k < s_.head_nodes) *head += m.defect + m.eq;
   }
   cost += terminalCost(tr.x[n_] - plan_[n_].xr);
   return cost;
+}
+
+void SqpSolver::linearise(int k) {
+  Stage& g = stages_[k];
+  NodeMerit& m = merit_[k];
+  const StateVector& x = traj_.x[k];
+  const InputVector& u = traj_.u[k];
+  StateMatrix A;
+  InputMatrix B;
+  StateVector xn;
+  rk2Linearization(model_, x, u, s_.dt, xn, A, B);
+  const StateVector defect = xn - traj_.x[k + 1];
+  m.defect = defect.lpNorm<1>();
+  StageModel lq;
+  m.cost = stage(k, x, u, &lq, m.eq);
+
+  // Projection, leg by leg (D is block-diagonal: a leg's rows involve only
+  // its inputs u_l = [f_l, q̇_l]), with a rank-revealing QR of D_lᵀ = Q R Πᵀ:
+  // the first r pivoted rows are independent, D_l,Π = R₁ᵀ Q₁ᵀ on them, and
+  // δu_l = −Q₁ R₁⁻ᵀ (Πᵀ (C δx + e))₁..r + Q₂ ũ_l. Rows beyond the rank are dropped.
+  g.Px_full.setZero();
+  g.p0.setZero();
+  MatX Pu = MatX::Zero(kNu, kNu);
+  int free = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    constexpr int kLegInputs = 6;
+    const int row0 = lq.leg_rows[leg], rows = lq.leg_rows[leg + 1] - row0;
+    const int idx[kLegInputs] = {su::f + 3 * leg, su::f + 3 * leg + 1, su::f + 3 * leg + 2,
+                                 su::qd + 3 * leg, su::qd + 3 * leg + 1, su::qd + 3 * leg + 2};
+    using LegCols = Eigen::Matrix<double, kLegInputs, Dynamic, 0, kLegInputs, kLegInputs>;
+    LegCols Dt(kLegInputs, rows);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < kLegInputs; ++j) Dt(j, i) = lq.D(row0 + i, idx[j]);
+    Eigen::ColPivHouseholderQR<LegCols> qr(Dt);
+    qr.setThreshold(1e-9);
+    const int rank = static_cast<int>(qr.rank());
+    const Eigen::Matrix<double, kLegInputs, kLegInputs> Qf = qr.householderQ();
+    const Eigen::Matrix<double, Dynamic, Dynamic, 0, kLegInputs, kLegInputs> R1 =
+        qr.matrixR().topLeftCorner(rank, rank).template triangularView<Eigen::Upper>();
+    Eigen::Matrix<double, Dynamic, kNx, 0, kLegInputs, kNx> Cp(rank, kNx);
+    Eigen::Matrix<double, Dynamic, 1, 0, kLegInputs, 1> ep(rank);
+    for (int i = 0; i < rank; ++i) {
+      const int row = row0 + qr.colsPermutation().indices()(i);
+      Cp.row(i) = lq.C.row(row);
+      ep(i) = lq.e(row);
+    }
+    // Dpinv = Q₁ R₁⁻ᵀ = (R₁⁻¹ Q₁ᵀ)ᵀ  (6 x r), so that D_l,Π,1..r Dpinv = R₁ᵀ Q₁ᵀ Q₁ R₁⁻ᵀ = I.
+    const LegCols Dpinv = R1.template triangularView<Eigen::Upper>().solve(Qf.leftCols(rank).transpose()).transpose();
+    const Eigen::Matrix<double, kLegInputs, kNx> Px = -Dpinv * Cp;
+    const Eigen::Matrix<double, kLegInputs, 1> p0 = -Dpinv * ep;
+    for (int j = 0; j < kLegInputs; ++j) {
+      g.Px_full.row(idx[j]) = Px.row(j);
+      g.p0(idx[j]) = p0(j);
+      for (int c = rank; c < kLegInputs; ++c) Pu(idx[j], free + c - rank) = Qf(j, c);
+    }
+    free += kLegInputs - rank;
+  }
+  g.Pu = Pu.leftCols(free);
+
+  g.A = A + B * g.Px_full;
+  g.B = B * g.Pu;
+  g.b = defect + B * g.p0;
+  const InputVector Rp0r = lq.R * g.p0 + lq.r;
+  g.Q = lq.Q + g.Px_full.transpose() * lq.R * g.Px_full;
+  g.S = g.Pu.transpose() * lq.R * g.Px_full;
+  g.R = g.Pu.transpose() * lq.R * g.Pu;
+  g.q = lq.q + g.Px_full.transpose() * Rp0r;
+  g.r = g.Pu.transpose() * Rp0r;
 }
 
 SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
@@ -753,75 +828,16 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   planNodes(t0, x0, cmd, schedule);
 
   std::vector<Stage>& st = stages_;
+  // Each node's linear-quadratic model, node by node (independent: split over two threads).
+  nodes_.run(n_, [&](int begin, int end) {
+    for (int k = begin; k < end; ++k) linearise(k);
+  });
   // The merit of the current iterate, from the same evaluations as the linearisation.
   double cost0 = 0, defect0 = 0, eq0 = 0;
   for (int k = 0; k < n_; ++k) {
-    Stage& g = st[k];
-    const StateVector& x = traj_.x[k];
-    const InputVector& u = traj_.u[k];
-    StateMatrix A;
-    InputMatrix B;
-    StateVector xn;
-    rk2Linearization(model_, x, u, s_.dt, xn, A, B);
-    const StateVector defect = xn - traj_.x[k + 1];
-    defect0 += defect.lpNorm<1>();
-    StageModel lq;
-    double eq;
-    cost0 += stage(k, x, u, &lq, eq);
-    eq0 += eq;
-
-    // Projection, leg by leg (D is block-diagonal: a leg's rows involve only
-    // its inputs u_l = [f_l, q̇_l]), with a rank-revealing QR of D_lᵀ = Q R Πᵀ:
-    // the first r pivoted rows are independent, D_l,Π = R₁ᵀ Q₁ᵀ on them, and
-    // δu_l = −Q₁ R₁⁻ᵀ (Πᵀ (C δx + e))₁..r + Q₂ ũ_l. Rows beyond the rank are dropped.
-    g.Px_full.setZero();
-    g.p0.setZero();
-    MatX Pu = MatX::Zero(kNu, kNu);
-    int free = 0;
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      constexpr int kLegInputs = 6;
-      const int row0 = lq.leg_rows[leg], rows = lq.leg_rows[leg + 1] - row0;
-      const int idx[kLegInputs] = {su::f + 3 * leg, su::f + 3 * leg + 1, su::f + 3 * leg + 2,
-                                   su::qd + 3 * leg, su::qd + 3 * leg + 1, su::qd + 3 * leg + 2};
-      using LegCols = Eigen::Matrix<double, kLegInputs, Dynamic, 0, kLegInputs, kLegInputs>;
-      LegCols Dt(kLegInputs, rows);
-      for (int i = 0; i < rows; ++i)
-        for (int j = 0; j < kLegInputs; ++j) Dt(j, i) = lq.D(row0 + i, idx[j]);
-      Eigen::ColPivHouseholderQR<LegCols> qr(Dt);
-      qr.setThreshold(1e-9);
-      const int rank = static_cast<int>(qr.rank());
-      const Eigen::Matrix<double, kLegInputs, kLegInputs> Qf = qr.householderQ();
-      const Eigen::Matrix<double, Dynamic, Dynamic, 0, kLegInputs, kLegInputs> R1 =
-          qr.matrixR().topLeftCorner(rank, rank).template triangularView<Eigen::Upper>();
-      Eigen::Matrix<double, Dynamic, kNx, 0, kLegInputs, kNx> Cp(rank, kNx);
-      Eigen::Matrix<double, Dynamic, 1, 0, kLegInputs, 1> ep(rank);
-      for (int i = 0; i < rank; ++i) {
-        const int row = row0 + qr.colsPermutation().indices()(i);
-        Cp.row(i) = lq.C.row(row);
-        ep(i) = lq.e(row);
-      }
-      // Dpinv = Q₁ R₁⁻ᵀ = (R₁⁻¹ Q₁ᵀ)ᵀ  (6 x r), so that D_l,Π,1..r Dpinv = R₁ᵀ Q₁ᵀ Q₁ R₁⁻ᵀ = I.
-      const LegCols Dpinv = R1.template triangularView<Eigen::Upper>().solve(Qf.leftCols(rank).transpose()).transpose();
-      const Eigen::Matrix<double, kLegInputs, kNx> Px = -Dpinv * Cp;
-      const Eigen::Matrix<double, kLegInputs, 1> p0 = -Dpinv * ep;
-      for (int j = 0; j < kLegInputs; ++j) {
-        g.Px_full.row(idx[j]) = Px.row(j);
-        g.p0(idx[j]) = p0(j);
-        for (int c = rank; c < kLegInputs; ++c) Pu(idx[j], free + c - rank) = Qf(j, c);
-      }
-      free += kLegInputs - rank;
-    }
-    g.Pu = Pu.leftCols(free);
-
-    g.A = A + B * g.Px_full;
-    g.B = B * g.Pu;
-    g.b = defect + B * g.p0;
-    const InputVector Rp0r = lq.R * g.p0 + lq.r;
-    g.Q = lq.Q + g.Px_full.transpose() * lq.R * g.Px_full;
-    g.S = g.Pu.transpose() * lq.R * g.Px_full;
-    g.R = g.Pu.transpose() * lq.R * g.Pu;
-    g.q = lq.q + g.Px_full.transpose() * Rp0r;
-    g.r = g.Pu.transpose() * Rp0r;
+    cost0 += merit_[k].cost;
+    defect0 += merit_[k].defect;
+    eq0 += merit_[k].eq;
   }
   cost0 += terminalCost(traj_.x[n_] - plan_[n_].xr);
   StateMatrix P = (s_.terminal_scale * wq_).asDiagonal();

@@ -30,6 +30,8 @@
 // Barriers are OCS2's relaxed log barrier with (μ, δ).
 #include <vector>
 
+#include "engine/core/worker.hpp"
+
 #include "engine/mpc/gait.hpp"
 #include "engine/mpc/kinodynamic_model.hpp"
 #include "engine/mpc/perceived_terrain.hpp"
@@ -165,6 +167,9 @@ class SqpSolver {
   SqpSolver& operator=(const SqpSolver&) = delete;
 
   int nodes() const { return n_; }
+  // Split the per-node loops (linearisation, line-search evaluation) over two
+  // threads: the same bits, sooner when a second core is free.
+  void setSplitNodes(bool split) { nodes_.setSplit(split); }
   // One real-time iteration at gait time t0 from the measured state, against
   // `terrain` (null: blind) with the perceptive terms at `perceptive_weight`.
   SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
@@ -238,7 +243,9 @@ class SqpSolver {
                           StageModel* lq) const;
   double terminalCost(const StateVector& dx) const;
   // Cost, defects and equality violation (all nodes, and the head's) of a candidate trajectory.
-  double evaluate(const Trajectory& tr, double& defect, double& eq, double* head = nullptr) const;
+  double evaluate(const Trajectory& tr, double& defect, double& eq, double* head = nullptr);
+  // Node k's model (stages_[k]: dynamics, cost and equalities, projected) and merit terms at traj_.
+  void linearise(int k);
   void shift(double t0);
 
   ModelParams model_;
@@ -258,6 +265,11 @@ class SqpSolver {
   std::array<PlannedFoothold, kNumLegs> footholds_;
   std::array<Eigen::Vector3d, kNumLegs> normals_;
   std::vector<Stage> stages_;                     // workspace, reused every iteration
+  struct NodeMerit {
+    double cost = 0, defect = 0, eq = 0;
+  };
+  std::vector<NodeMerit> merit_;  // per node, summed in node order
+  SplitLoop nodes_;               // the per-node loops, over one or two threads
   std::vector<StateVector> dx_;
   std::vector<InputVector> du_;
   Trajectory trial_;

@@ -125,6 +125,32 @@ TEST(PerceptiveMpc, WeightZeroIsTheBlindProblemExactly) {
   for (int k = 0; k <= blind.nodes(); ++k) ASSERT_EQ(blind.solution().x[k], zero.solution().x[k]) << "node " << k;
 }
 
+TEST(PerceptiveMpc, NodeLoopsOverTwoThreadsGiveTheSameBits) {
+  // Walking onto a step with every perceptive term on: the linearisation and
+  // the line search split over two threads plan what one thread plans.
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  const auto terrain = PerceivedTerrain::fromMessage(stepMap(0.3, 0.15));
+  SqpSolver one(p, MpcSettings{}, q0), two(p, MpcSettings{}, q0);
+  two.setSplitNodes(true);
+  StateVector x = standingState(p, q0, 0.48);
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  const ContactSchedule schedule(Gait::trot());
+  for (int it = 0; it < 20; ++it) {
+    const SqpStatus a = one.iterate(0.01 * it, x, cmd, schedule, terrain.get(), 1.0);
+    const SqpStatus b = two.iterate(0.01 * it, x, cmd, schedule, terrain.get(), 1.0);
+    ASSERT_TRUE(a.qp_ok);
+    EXPECT_EQ(a.merit, b.merit) << "iteration " << it;
+    EXPECT_EQ(a.alpha, b.alpha) << "iteration " << it;
+    x = one.solution().x[1];  // the plan's next node: the state moves as the plan does
+  }
+  for (int k = 0; k <= one.nodes(); ++k) {
+    ASSERT_EQ(one.solution().x[k], two.solution().x[k]) << "node " << k;
+    if (k < one.nodes()) ASSERT_EQ(one.solution().u[k], two.solution().u[k]) << "node " << k;
+  }
+}
+
 TEST(PerceptiveMpc, StepsOntoAStepWithFootholdsInRegionsAndSwingsOverTheEdge) {
   // The robot stands 0.1 m before a 15 cm step and trots forward: the front feet's next touch-downs go
   // into a region (not onto the edge), the swing that crosses the edge clears it, and the body rises.
