@@ -34,6 +34,32 @@ for task in s[0]["timing"]:
 PY
 done
 
+# The perceptive closed loop at each --concurrency level (the same log at each,
+# checked here by hash), the levels interleaved so a drift of the machine's
+# speed hits them alike.
+echo
+echo "== courses/flat (perceptive, 20 s) at each --concurrency level, $runs runs each"
+for i in $(seq "$runs"); do
+  for level in all loops none; do
+    "$build/terrace" run scenarios/courses/flat.yaml --concurrency "$level" --record "$tmp/flat.mcap" \
+      --summary-json "$tmp/flat.$level.$i.json" --quiet
+  done
+done
+python3 - "$tmp" "$runs" <<'PY'
+import json, statistics, sys
+tmp, runs = sys.argv[1], int(sys.argv[2])
+hashes = set()
+print(f"  {'level':<8}{'RTF':>7}{'mpc ms':>9}{'mpc p99':>9}{'mpc_wait':>10}{'perception':>12}{'cameras':>9}")
+for level in ("all", "loops", "none"):
+    s = [json.load(open(f"{tmp}/flat.{level}.{i}.json")) for i in range(1, runs + 1)]
+    hashes.update(x["log_hash"] for x in s)
+    med = lambda f: statistics.median(f(x) for x in s)
+    t = lambda task, k="median_ms": (lambda x: x["timing"].get(task, {}).get(k, 0.0))
+    print(f"  {level:<8}{med(lambda x: x['realtime_factor']):>7.2f}{med(t('mpc')):>9.3f}{med(t('mpc', 'p99_ms')):>9.3f}"
+          f"{med(t('mpc_wait')):>10.3f}{med(t('perception')):>12.3f}{med(t('cameras')):>9.3f}")
+print("  log hash identical at every level:", "yes" if len(hashes) == 1 else f"NO ({len(hashes)} hashes)")
+PY
+
 echo
 "$build/bench_mcap_writer"
 for b in engine/dynamics/bench_dynamics engine/qp/bench_qp engine/wbc/bench_wbc engine/estimation/bench_estimation engine/camera/bench_camera engine/perception/bench_perception; do

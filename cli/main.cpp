@@ -41,9 +41,9 @@ int main(int argc, char** argv) {
       ->take_all();
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
   run_cmd->add_option("--concurrency", run.concurrency,
-                      "all: the MPC and perception compute beside the clock, the MPC's node loops on two threads; solver: only "
-                      "the node loops; none: one thread. The same log at every level")
-      ->check(CLI::IsMember({"all", "solver", "none"}));
+                      "all: the MPC and perception compute beside the clock, their loops split over two threads; loops: only "
+                      "the split loops; none: one thread. The same log at every level")
+      ->check(CLI::IsMember({"all", "loops", "none"}));
   run_cmd->add_flag("--serial", run.serial, "= --concurrency none");
 
   std::string log, golden, manifest, other, record;

@@ -33,7 +33,7 @@ int runCommand(const RunOptions& o) {
   rq.snapshot_at_s = o.snapshot_at_s;
   rq.snapshot = o.snapshot;
   rq.resume = o.resume;
-  rq.concurrency = o.serial || o.concurrency == "none" ? Concurrency::None : o.concurrency == "solver" ? Concurrency::Solver : Concurrency::All;
+  rq.concurrency = o.serial || o.concurrency == "none" ? Concurrency::None : o.concurrency == "loops" ? Concurrency::Loops : Concurrency::All;
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   if (progress)
     rq.progress = [](const Scenario& s, Time now, Time end) {

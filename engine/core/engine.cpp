@@ -167,6 +167,9 @@ void Engine::InFlight::fields(A& a, S& s) {
 template <class A, class S>
 void Engine::fields(A& a, S& e) {
   a.tag("engine");
+  if constexpr (!A::kLoading)
+    for (const auto& w : e.workers_)
+      if (w && w->busy()) throw std::logic_error("engine: a snapshot with work still running (settle() first)");
   a(e.now_);
   std::vector<std::string> names;
   if constexpr (!A::kLoading)

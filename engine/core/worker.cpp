@@ -39,6 +39,11 @@ void Worker::waitQuietly() noexcept {
   error_ = nullptr;
 }
 
+bool Worker::busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busy_;
+}
+
 void Worker::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {

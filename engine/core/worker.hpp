@@ -25,10 +25,11 @@ class Worker {
   void wait();
   // As wait(), but drops the job's exception (destructors).
   void waitQuietly() noexcept;
+  bool busy() const;
 
  private:
   void loop();
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::function<void()> job_;
   bool busy_ = false, stop_ = false;

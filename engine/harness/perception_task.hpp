@@ -78,6 +78,8 @@ class PerceptionTask {
   // At a release: the pose and the new images from the bus; the returned work
   // fuses them, analyses the map and publishes (Engine::addConcurrentTask).
   Engine::TaskFn prepare(TaskContext& ctx);
+  // The analysis's cell loops over two threads (PerceptionPipeline::setSplit).
+  void setSplit(bool split) { pipeline_.setSplit(split); }
 
   // Snapshot state (engine/core/archive.hpp); one image stamp per camera.
   template <class A, class S>

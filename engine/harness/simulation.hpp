@@ -55,7 +55,7 @@ class Simulation {
   void runUntil(Time t) { engine_.runUntil(t); }
   void setConcurrency(Concurrency c) {
     engine_.setConcurrency(c == Concurrency::All);
-    stack_.setSplitSolver(c != Concurrency::None);
+    stack_.setSplitLoops(c != Concurrency::None);
   }
 
   // Snapshot state (engine/core/archive.hpp): the engine, the bus, the world and every component's.

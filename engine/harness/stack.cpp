@@ -263,8 +263,9 @@ void Stack::send(TaskContext& ctx, const JointState* js, std::uint32_t force_lim
   ctx.publish(topics_.joint_command, cmd);
 }
 
-void Stack::setSplitSolver(bool split) {
+void Stack::setSplitLoops(bool split) {
   if (planner_) planner_->setSplitNodes(split);
+  if (perception_) perception_->setSplit(split);
 }
 
 std::vector<TopicId> Stack::inputs() const {

@@ -92,8 +92,8 @@ class Stack {
   // Every recorded topic a task writes.
   std::vector<TopicId> outputs() const;
 
-  // The MPC's per-node loops over two threads or one (the same bits).
-  void setSplitSolver(bool split);
+  // The MPC's node loops and perception's cell loops over two threads or one (the same bits).
+  void setSplitLoops(bool split);
 
   // Snapshot state: every task's, in task order (engine/core/archive.hpp).
   template <class A, class S>

@@ -10,14 +10,14 @@ namespace terrace {
 namespace {
 
 // Steps 2–4 of update() on a map state: every layer of a snapshot except counters and status.
-std::shared_ptr<PerceptionSnapshot> analyse(const PerceptionConfig& c, const ElevationMapState& map, Time t) {
+std::shared_ptr<PerceptionSnapshot> analyse(const PerceptionConfig& c, const ElevationMapState& map, Time t, SplitLoop* split) {
   auto s = std::make_shared<PerceptionSnapshot>();
   s->stamp = t;
   s->grid = GridGeometry{c.map.size, c.map.resolution, map.origin};
   s->map = map;
-  s->terrain = analyseTerrain(map, c.map.resolution, c.steppability);
+  s->terrain = analyseTerrain(map, c.map.resolution, c.steppability, split);
   s->planes = segmentPlanes(s->terrain, map, c.planes);
-  s->sdf = signedDistance(s->grid, s->planes.refined_steppable, c.sdf);
+  s->sdf = signedDistance(s->grid, s->planes.refined_steppable, c.sdf, split);
   s->obstacle_height = obstacleHeights(s->sdf, s->terrain.centre_height, c.sdf);
   s->nominal_height = c.nominal_height;
   return s;
@@ -65,7 +65,7 @@ PerceptionPipeline::PerceptionPipeline(const PerceptionConfig& c) : c_(c), map_(
   if (c_.stale_after < 0 || !std::isfinite(c_.nominal_height))
     throw std::invalid_argument("PerceptionPipeline: stale_after must be >= 0 and nominal_height finite");
   // One analysis of the empty map, so that an invalid stage configuration throws here, not in update().
-  analyse(c_, map_.state(), 0);
+  analyse(c_, map_.state(), 0, nullptr);
 }
 
 std::shared_ptr<const PerceptionSnapshot> PerceptionPipeline::update(Time t, const Eigen::Vector2d& robot_xy,
@@ -88,7 +88,7 @@ std::shared_ptr<const PerceptionSnapshot> PerceptionPipeline::update(Time t, con
     k.points_outside += f.outside;
     k.points_rejected += f.rejected;
   }
-  std::shared_ptr<PerceptionSnapshot> s = analyse(c_, map_.state(), t);
+  std::shared_ptr<PerceptionSnapshot> s = analyse(c_, map_.state(), t, split_.split() ? &split_ : nullptr);
   s->counters = k;
   s->status = statusOf(*s, c_.stale_after);
   return s;

@@ -115,6 +115,8 @@ class PerceptionPipeline {
                                                    const std::vector<CloudView>& clouds, const Footprint* footprint = nullptr);
 
   const PerceptionConfig& config() const { return c_; }
+  // The analysis's cell loops over two threads (the same snapshot; SplitLoop).
+  void setSplit(bool split) { split_.setSplit(split); }
   const ElevationMap& map() const { return map_; }
 
   // Snapshot state (engine/core/archive.hpp): the map's.
@@ -127,6 +129,7 @@ class PerceptionPipeline {
  private:
   PerceptionConfig c_;
   ElevationMap map_;
+  SplitLoop split_;
 };
 
 }  // namespace terrace

@@ -143,7 +143,7 @@ cv::Mat discKernel(int k) {
 
 }  // namespace
 
-TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, const SteppabilityConfig& c) {
+TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, const SteppabilityConfig& c, SplitLoop* rows) {
   if (!(resolution > 0.0)) throw std::invalid_argument("analyseTerrain: resolution must be > 0");
   if (c.window < 3 || c.window % 2 == 0) throw std::invalid_argument("analyseTerrain: window must be odd and >= 3");
   const int n = squareSide(map.height.size());
@@ -167,42 +167,47 @@ TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, co
   const float* const height = map.height.data();
   const float* const ox = map.offset_x.empty() ? nullptr : map.offset_x.data();
   const float* const oy = map.offset_x.empty() ? nullptr : map.offset_y.data();
-  std::vector<WindowPoint> pts(static_cast<std::size_t>(c.window) * c.window);
-  for (int r = 0; r < n; ++r)
-    for (int col = 0; col < n; ++col) {
-      const std::size_t idx = static_cast<std::size_t>(r) * n + col;
-      if (std::isnan(height[idx])) continue;
-      // The observed cells of the window, in (row, col) order.
-      std::size_t count = 0;
-      double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
-      const int c0 = std::max(0, col - half), c1 = std::min(n - 1, col + half);
-      for (int rr = std::max(0, r - half); rr <= std::min(n - 1, r + half); ++rr) {
-        const double dy = (rr - r) * resolution;
-        for (int cc = c0; cc <= c1; ++cc) {
-          const std::size_t j = static_cast<std::size_t>(rr) * n + cc;
-          const double h = height[j];
-          if (std::isnan(h)) continue;
-          pts[count++] = {(cc - col) * resolution + (ox ? ox[j] : 0.0), dy + (oy ? oy[j] : 0.0), h};
-          hmin = std::min(hmin, h);
-          hmax = std::max(hmax, h);
+  // Each cell's fit reads the map and writes that cell only.
+  const auto cellsOfRows = [&](int row_begin, int row_end) {
+    std::vector<WindowPoint> pts(static_cast<std::size_t>(c.window) * c.window);
+    for (int r = row_begin; r < row_end; ++r)
+      for (int col = 0; col < n; ++col) {
+        const std::size_t idx = static_cast<std::size_t>(r) * n + col;
+        if (std::isnan(height[idx])) continue;
+        // The observed cells of the window, in (row, col) order.
+        std::size_t count = 0;
+        double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+        const int c0 = std::max(0, col - half), c1 = std::min(n - 1, col + half);
+        for (int rr = std::max(0, r - half); rr <= std::min(n - 1, r + half); ++rr) {
+          const double dy = (rr - r) * resolution;
+          for (int cc = c0; cc <= c1; ++cc) {
+            const std::size_t j = static_cast<std::size_t>(rr) * n + cc;
+            const double h = height[j];
+            if (std::isnan(h)) continue;
+            pts[count++] = {(cc - col) * resolution + (ox ? ox[j] : 0.0), dy + (oy ? oy[j] : 0.0), h};
+            hmin = std::min(hmin, h);
+            hmax = std::max(hmax, h);
+          }
         }
+        const double step = hmax - hmin;
+        L.step_height[idx] = static_cast<float>(step);
+        const PlaneFit fit = fitPlane(pts.data(), count, min_spread2);
+        if (!fit.determined) continue;
+        L.slope_deg[idx] = static_cast<float>(fit.slope_deg);
+        L.roughness[idx] = static_cast<float>(fit.rms);
+        L.gradient_x[idx] = static_cast<float>(fit.a);
+        L.gradient_y[idx] = static_cast<float>(fit.b);
+        L.steppable[idx] = (fit.slope_deg <= c.max_slope_deg && fit.rms <= c.max_roughness && step <= c.max_step) ? 1 : 0;
       }
-      const double step = hmax - hmin;
-      L.step_height[idx] = static_cast<float>(step);
-      const PlaneFit fit = fitPlane(pts.data(), count, min_spread2);
-      if (!fit.determined) continue;
-      L.slope_deg[idx] = static_cast<float>(fit.slope_deg);
-      L.roughness[idx] = static_cast<float>(fit.rms);
-      L.gradient_x[idx] = static_cast<float>(fit.a);
-      L.gradient_y[idx] = static_cast<float>(fit.b);
-      L.steppable[idx] = (fit.slope_deg <= c.max_slope_deg && fit.rms <= c.max_roughness && step <= c.max_step) ? 1 : 0;
-    }
+  };
+  if (rows) rows->run(n, cellsOfRows);
+  else cellsOfRows(0, n);
   L.centre_height = fillUnobserved(centreHeights(map, L), n);
   return L;
 }
 
 SignedDistanceField signedDistance(const GridGeometry& grid, const std::vector<std::uint8_t>& steppable,
-                                   const SdfConfig& c) {
+                                   const SdfConfig& c, SplitLoop* split) {
   checkMask(grid, steppable.size(), c, "signedDistance");
   const int n = grid.size;
   const std::size_t cells = grid.cells();
@@ -232,8 +237,12 @@ SignedDistanceField signedDistance(const GridGeometry& grid, const std::vector<s
   cv::bitwise_not(obstacle, free_mask);
   // distanceTransform: per non-zero pixel, the distance to the nearest zero pixel.
   cv::Mat to_obstacle, to_free;
-  cv::distanceTransform(free_mask, to_obstacle, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  cv::distanceTransform(obstacle, to_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const auto transforms = [&](int begin, int end) {
+    for (int i = begin; i < end; ++i)
+      cv::distanceTransform(i == 0 ? free_mask : obstacle, i == 0 ? to_obstacle : to_free, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  };
+  if (split) split->run(2, transforms);
+  else transforms(0, 2);
   cv::Mat field(n, n, CV_32F);
   for (std::size_t i = 0; i < cells; ++i) {
     const double v = (static_cast<double>(to_obstacle.ptr<float>(0)[i]) - to_free.ptr<float>(0)[i]) * grid.resolution;

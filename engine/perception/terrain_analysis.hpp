@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/core/worker.hpp"
 #include "engine/perception/elevation_map.hpp"
 #include "engine/geometry/grid.hpp"
 
@@ -81,8 +82,10 @@ struct TerrainLayers {
 // step_height ≤ max_step (all finite); otherwise 0. centre_height as above.
 // `map.height.size()` must be a perfect square (the map size) and the offset
 // layers that size or empty; throws std::invalid_argument otherwise, or when
-// c.window is even or < 3, or resolution ≤ 0.
-TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, const SteppabilityConfig& c = {});
+// c.window is even or < 3, or resolution ≤ 0. `rows`: the cells' loop split
+// over two threads row by row (the same layers; null: one thread).
+TerrainLayers analyseTerrain(const ElevationMapState& map, double resolution, const SteppabilityConfig& c = {},
+                             SplitLoop* rows = nullptr);
 
 // Seed §67.4 step 1: the obstacle set is inflated and raised before the
 // distance transform.
@@ -121,8 +124,9 @@ struct SignedDistanceField {
 // in-grid distance; constant, so the gradient is zero) and any_free = false.
 // Throws std::invalid_argument when the mask is not grid-sized or the grid is
 // empty, or dilation_cells < 0, or the sigma is negative / not finite.
+// `split`: the two distance transforms on two threads (the same field).
 SignedDistanceField signedDistance(const GridGeometry& grid, const std::vector<std::uint8_t>& steppable,
-                                   const SdfConfig& c = {});
+                                   const SdfConfig& c = {}, SplitLoop* split = nullptr);
 
 // The obstacle-height layer for swing clearance (seed §67.4: non-steppable
 // cells raised by the vertical margin and inflated): a cell of the inflated

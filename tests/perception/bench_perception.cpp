@@ -1,11 +1,12 @@
-// Perception timings on this machine, single thread; not a test. Prints:
+// Perception timings on this machine; not a test. Prints:
 //  1. the median time of ElevationMap::fuse for one depth-camera frame (212 x 120, the courses'
 //     cameras: a RealSense D435 downsampled) over a ramp-and-step terrain;
 //  2. for a robot walking over that terrain with a front and a rear camera (one 212 x 120 frame each per
 //     update, 100 x 100 cells): the medians of the map update (predict + recenter + fuse of both clouds),
 //     of the analysis stages (steppability, segmentation, SDF + obstacle heights) on the same map, and
 //     of PerceptionPipeline::update as a whole (both parts plus building the snapshot) — issue 10's
-//     target is ≤ 3 ms for map update + steppability + segmentation (with foothold regions) + SDF.
+//     target is ≤ 3 ms for map update + steppability + segmentation (with foothold regions) + SDF;
+//     on one thread, then with the analysis's cell loops split over two (the same layers).
 // Usage: bench_perception [fuse_frames=500] [updates=100]
 #include <algorithm>
 #include <cmath>
@@ -57,10 +58,12 @@ void benchFuse(const TerrainModel& model, int frames) {
               frames, ms[ms.size() / 2], ms[ms.size() * 9 / 10], ms.front(), pts.size(), fused);
 }
 
-void benchPipeline(const TerrainModel& model, int updates) {
+void benchPipeline(const TerrainModel& model, int updates, bool split) {
   DepthCamera cam(terrainMesh(model), coursesCamera(), DepthNoise{0.002, 0.01}, 2);
   const PerceptionConfig cfg;
   PerceptionPipeline pipe(cfg);
+  pipe.setSplit(split);
+  SplitLoop loops(split);
   ElevationMap map(cfg.map);  // fed the same input, for the map-update time alone
   std::vector<float> depth;
   std::vector<std::vector<Eigen::Vector3f>> clouds(2);
@@ -85,11 +88,11 @@ void benchPipeline(const TerrainModel& model, int updates) {
     map_ms.push_back(Profiler::nowMs() - t0);
 
     t0 = Profiler::nowMs();
-    const TerrainLayers L = analyseTerrain(map.state(), cfg.map.resolution, cfg.steppability);
+    const TerrainLayers L = analyseTerrain(map.state(), cfg.map.resolution, cfg.steppability, split ? &loops : nullptr);
     const double t1 = Profiler::nowMs();
     const PlaneSegmentation seg = segmentPlanes(L, map.state(), cfg.planes);
     const double t2 = Profiler::nowMs();
-    const SignedDistanceField sdf = signedDistance(seg.grid, seg.refined_steppable, cfg.sdf);
+    const SignedDistanceField sdf = signedDistance(seg.grid, seg.refined_steppable, cfg.sdf, split ? &loops : nullptr);
     const std::vector<float> obstacle = obstacleHeights(sdf, L.centre_height, cfg.sdf);
     const double t3 = Profiler::nowMs();
     steppability_ms.push_back(t1 - t0);
@@ -103,11 +106,11 @@ void benchPipeline(const TerrainModel& model, int updates) {
     update_ms.push_back(Profiler::nowMs() - t0);
     if (snapshot->planes.planes.size() != planes) std::printf("bench_perception: pipeline and stages disagree\n");
   }
-  std::printf("bench_perception: %d updates (2 cameras 212x120, %zu points, 100x100 cells, %zu planes last): "
+  std::printf("bench_perception: %s, %d updates (2 cameras 212x120, %zu points, 100x100 cells, %zu planes last): "
               "map update median %.3f ms; analysis median %.3f ms (steppability %.3f, segmentation %.3f, "
               "SDF + obstacle heights %.3f); map update + analysis %.3f ms (target <= 3 ms); "
               "PerceptionPipeline::update median %.3f ms\n",
-              updates, points, planes, median(map_ms), median(analysis_ms), median(steppability_ms), median(planes_ms),
+              split ? "cell loops over two threads" : "one thread", updates, points, planes, median(map_ms), median(analysis_ms), median(steppability_ms), median(planes_ms),
               median(sdf_ms), median(map_ms) + median(analysis_ms), median(update_ms));
 }
 
@@ -119,6 +122,7 @@ int main(int argc, char** argv) {
   const Terrain terrain = fixtures::rampAndStep();
   const TerrainModel model(terrain);
   benchFuse(model, frames);
-  benchPipeline(model, updates);
+  benchPipeline(model, updates, false);
+  benchPipeline(model, updates, true);
   return 0;
 }

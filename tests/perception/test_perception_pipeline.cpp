@@ -3,6 +3,7 @@
 // statuses, bit-identical output between pipelines and across save / load.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -393,6 +394,21 @@ TEST(PerceptionPipeline, BitIdenticalBetweenPipelines) {
     const auto sb = b.update(i * kPeriod, frames[i].robot, frames[i].views());
     expectBitIdentical(*sa, *sb);
   }
+}
+
+// The analysis's cell loops over two threads give the snapshot one thread gives.
+TEST(PerceptionPipeline, CellLoopsOverTwoThreadsGiveTheSameSnapshot) {
+  const std::vector<Frame> frames = walk(stepModel(), -0.3, 0.03, 8, true, DepthNoise{0.003, 0.05});
+  PerceptionPipeline one, two;
+  two.setSplit(true);
+  std::size_t steppable = 0;
+  for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+    const auto sa = one.update(i * kPeriod, frames[i].robot, frames[i].views());
+    const auto sb = two.update(i * kPeriod, frames[i].robot, frames[i].views());
+    expectBitIdentical(*sa, *sb);
+    steppable = static_cast<std::size_t>(std::count(sa->terrain.steppable.begin(), sa->terrain.steppable.end(), 1));
+  }
+  EXPECT_GT(steppable, 100u);  // a map with content, both halves of it
 }
 
 // Snapshot, restore into a fresh pipeline, continue: bit-identical to the pipeline that never stopped.
