@@ -67,13 +67,13 @@ void Engine::runInPlace(std::size_t i, TaskContext& ctx) {
 }
 
 void Engine::launch(std::size_t i, TaskContext& ctx) {
+  TaskFn work = prepares_[i](ctx);
   InFlight& f = in_flight_[i];
   f.active = true;
   f.start = ctx.now();
   f.visible = ctx.visibleAt();
   f.order = bus_.reserveOrder();
   f.staged.clear();
-  TaskFn work = prepares_[i](ctx);
   if (!workers_[i]) workers_[i] = std::make_unique<Worker>();
   workers_[i]->start([&f, work = std::move(work), fail = ctx.forcedFailure()] {
     const double t0 = Profiler::nowMs();
@@ -86,11 +86,13 @@ void Engine::launch(std::size_t i, TaskContext& ctx) {
 void Engine::commit(std::size_t i) {
   InFlight& f = in_flight_[i];
   const double w0 = Profiler::nowMs();
-  if (workers_[i]) workers_[i]->wait();
+  if (workers_[i]) workers_[i]->wait();  // none after a snapshot's load: the work ran before it
   if (profiler_ && workers_[i]) {
-    // How long the clock waited for the work: the part of it on the critical path.
+    // The work's time, and how long the clock waited for it: the part of it on the critical path.
+    if (profile_ids_[i] < 0) profile_ids_[i] = profiler_->id(specs_[i].name);
     if (wait_ids_[i] < 0) wait_ids_[i] = profiler_->id(specs_[i].name + "_wait");
     profiler_->add(wait_ids_[i], Profiler::nowMs() - w0);
+    profiler_->add(profile_ids_[i], f.ms);
   }
   f.active = false;
   for (const StagedMessage& m : f.staged) {
@@ -98,10 +100,6 @@ void Engine::commit(std::size_t i) {
     bus_.publishReserved(m.id, m.bytes, f.start, f.visible, f.order);
   }
   f.staged.clear();
-  if (profiler_ && workers_[i]) {
-    if (profile_ids_[i] < 0) profile_ids_[i] = profiler_->id(specs_[i].name);
-    profiler_->add(profile_ids_[i], f.ms);
-  }
 }
 
 void Engine::settle() {
