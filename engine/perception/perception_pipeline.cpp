@@ -16,7 +16,7 @@ std::shared_ptr<PerceptionSnapshot> analyse(const PerceptionConfig& c, const Ele
   s->grid = GridGeometry{c.map.size, c.map.resolution, map.origin};
   s->map = map;
   s->terrain = analyseTerrain(map, c.map.resolution, c.steppability, split);
-  s->planes = segmentPlanes(s->terrain, map, c.planes);
+  s->planes = segmentPlanes(s->terrain, map, c.planes, split);
   s->sdf = signedDistance(s->grid, s->planes.refined_steppable, c.sdf, split);
   s->obstacle_height = obstacleHeights(s->sdf, s->terrain.centre_height, c.sdf);
   s->nominal_height = c.nominal_height;

@@ -422,7 +422,7 @@ Foothold PlaneSegmentation::foothold(const Eigen::Vector2d& p) const {
   return f;
 }
 
-PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapState& map, const PlaneConfig& c) {
+PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapState& map, const PlaneConfig& c, SplitLoop* split) {
   const int n = layers.size;
   const std::size_t cells = static_cast<std::size_t>(n) * (n > 0 ? n : 0);
   if (n <= 0 || layers.steppable.size() != cells || layers.gradient_x.size() != cells ||
@@ -449,37 +449,61 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
   const std::int32_t* lab = labels.ptr<std::int32_t>(0);
   for (int i = 0; i < n * n; ++i)
     if (lab[i] > 0) members[static_cast<std::size_t>(lab[i])].push_back(i);
-  // Keeps a region as a plane if it is large and flat enough.
+  // A region's verdict, and its plane (fit, refined, outlined, foothold polygons) if large and flat enough.
   enum class Verdict { Kept, TooSmall, TooRough };
+  struct Candidate {
+    Verdict verdict;
+    PlaneSegment plane;
+  };
   auto consider = [&](int label, std::vector<int> region) {
-    PlaneSegment s;
+    Candidate k{Verdict::Kept, {}};
+    PlaneSegment& s = k.plane;
     s.label = label;
     s.cell_count = static_cast<int>(region.size());
     s.cells = std::move(region);
-    if (s.cell_count < c.min_cells) return Verdict::TooSmall;
-    fitPlane(map, out.grid, s);
-    if (s.rms > c.max_plane_rms) return Verdict::TooRough;
-    refinePlane(map, out.grid, c, s);
-    const RegionMask k = regionMask(s.cells, n);
-    s.boundary = boundaryPolygon(k, out.grid);
-    s.polygons = footholdRegions(k, out.grid, c);
-    const int seg = static_cast<int>(out.planes.size());
-    for (int idx : s.cells) {
-      out.segment[static_cast<std::size_t>(idx)] = seg;
-      out.refined_steppable[static_cast<std::size_t>(idx)] = 1;
+    if (s.cell_count < c.min_cells) {
+      k.verdict = Verdict::TooSmall;
+      return k;
     }
-    out.planes.push_back(std::move(s));
-    return Verdict::Kept;
+    fitPlane(map, out.grid, s);
+    if (s.rms > c.max_plane_rms) {
+      k.verdict = Verdict::TooRough;
+      return k;
+    }
+    refinePlane(map, out.grid, c, s);
+    const RegionMask m = regionMask(s.cells, n);
+    s.boundary = boundaryPolygon(m, out.grid);
+    s.polygons = footholdRegions(m, out.grid, c);
+    return k;
   };
+  // Component by component (independent: split over two threads), a too rough one split by its normals.
+  std::vector<std::vector<Candidate>> candidates(static_cast<std::size_t>(std::max(count, 1)));
+  const auto components = [&](int begin, int end) {
+    for (int l = begin + 1; l < end + 1; ++l) {
+      std::vector<Candidate>& mine = candidates[static_cast<std::size_t>(l)];
+      mine.push_back(consider(l, members[static_cast<std::size_t>(l)]));
+      if (mine.front().verdict == Verdict::TooRough)
+        for (std::vector<int>& region : splitByNormals(members[static_cast<std::size_t>(l)], layers, c.max_normal_deviation_deg))
+          mine.push_back(consider(l, std::move(region)));
+    }
+  };
+  if (split) split->run(std::max(count - 1, 0), components);
+  else components(0, std::max(count - 1, 0));
+  // The planes in component order.
   for (int l = 1; l < count; ++l) {
-    const Verdict v = consider(l, members[static_cast<std::size_t>(l)]);
-    out.rejected_small += v == Verdict::TooSmall;
-    if (v != Verdict::TooRough) continue;
-    ++out.split;
-    for (std::vector<int>& region : splitByNormals(members[static_cast<std::size_t>(l)], layers, c.max_normal_deviation_deg)) {
-      const Verdict w = consider(l, std::move(region));
-      out.rejected_small += w == Verdict::TooSmall;
-      out.rejected_rough += w == Verdict::TooRough;
+    const std::vector<Candidate>& mine = candidates[static_cast<std::size_t>(l)];
+    out.split += mine.front().verdict == Verdict::TooRough;
+    for (std::size_t j = 0; j < mine.size(); ++j) {
+      const Verdict v = mine[j].verdict;
+      out.rejected_small += v == Verdict::TooSmall;
+      out.rejected_rough += j > 0 && v == Verdict::TooRough;
+      if (v != Verdict::Kept) continue;
+      const int seg = static_cast<int>(out.planes.size());
+      for (int idx : mine[j].plane.cells) {
+        out.segment[static_cast<std::size_t>(idx)] = seg;
+        out.refined_steppable[static_cast<std::size_t>(idx)] = 1;
+      }
+      out.planes.push_back(std::move(candidates[static_cast<std::size_t>(l)][j].plane));
     }
   }
   return out;

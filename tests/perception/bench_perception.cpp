@@ -90,7 +90,7 @@ void benchPipeline(const TerrainModel& model, int updates, bool split) {
     t0 = Profiler::nowMs();
     const TerrainLayers L = analyseTerrain(map.state(), cfg.map.resolution, cfg.steppability, split ? &loops : nullptr);
     const double t1 = Profiler::nowMs();
-    const PlaneSegmentation seg = segmentPlanes(L, map.state(), cfg.planes);
+    const PlaneSegmentation seg = segmentPlanes(L, map.state(), cfg.planes, split ? &loops : nullptr);
     const double t2 = Profiler::nowMs();
     const SignedDistanceField sdf = signedDistance(seg.grid, seg.refined_steppable, cfg.sdf, split ? &loops : nullptr);
     const std::vector<float> obstacle = obstacleHeights(sdf, L.centre_height, cfg.sdf);
