@@ -46,7 +46,7 @@ int Engine::addTask(const TaskSpec& spec, TaskFn fn) {
 
 int Engine::addConcurrentTask(const TaskSpec& spec, PrepareFn prepare) {
   if (!prepare) throw std::invalid_argument("task " + spec.name + ": no work");
-  const int i = addTask(spec, nullptr);
+  const int i = addTask(spec, [prepare](TaskContext& ctx) { prepare(ctx)(ctx); });  // in place
   prepares_[static_cast<std::size_t>(i)] = std::move(prepare);
   return i;
 }
@@ -62,8 +62,7 @@ Time Engine::nextInstant() const {
 void Engine::runInPlace(std::size_t i, TaskContext& ctx) {
   if (profiler_ && profile_ids_[i] < 0) profile_ids_[i] = profiler_->id(specs_[i].name);
   ScopedTimer timer(profiler_, profile_ids_[i]);
-  if (prepares_[i]) prepares_[i](ctx)(ctx);
-  else fns_[i](ctx);
+  fns_[i](ctx);
 }
 
 void Engine::launch(std::size_t i, TaskContext& ctx) {

@@ -139,8 +139,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> internal;
     if (t.terrain) internal.push_back(t.terrain);
     tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
-                      [this](TaskContext& c) { perception_->run(c); }, TaskState::of(*perception_),
-                      [this](TaskContext& c) { return perception_->prepare(c); }});
+                      {}, TaskState::of(*perception_), [this](TaskContext& c) { return perception_->prepare(c); }});
   }
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
@@ -155,13 +154,16 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (planner_) {
     std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact, t.supervisor_command};
     if (t.terrain) reads.push_back(t.terrain);
-    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, [this](TaskContext& c) { prepareMpc(c)(c); },
+    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, {},
                       TaskState::of(*planner_), [this](TaskContext& c) { return prepareMpc(c); }});
   }
   std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command, t.safety};
   if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
   tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
                     tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_), {}});
+  // A concurrent task's step in place is its prepare's work, run at once (replay, --concurrency none).
+  for (StackTask& t : tasks_)
+    if (t.prepare) t.step = [p = t.prepare](TaskContext& c) { p(c)(c); };
 }
 
 Stack::~Stack() = default;

@@ -72,7 +72,7 @@ struct StackTask {
   std::function<void(TaskContext&)> step;
   TaskState state;
   // Set for a task whose work may run beside the clock (Engine::addConcurrentTask):
-  // it reads the task's inputs and returns the work; `step` runs both in place.
+  // it reads the task's inputs and returns the work; `step` (derived) runs both in place.
   Engine::PrepareFn prepare;
 };
 
