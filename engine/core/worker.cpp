@@ -1,5 +1,6 @@
 #include "engine/core/worker.hpp"
 
+#include <exception>
 #include <stdexcept>
 #include <utility>
 
@@ -84,6 +85,33 @@ void SplitLoop::run(int n, const std::function<void(int, int)>& body) {
     throw;
   }
   worker_->wait();
+}
+
+void SplitLoop::runEach(int n, const std::function<void(int)>& body) {
+  if (!worker_ || n < 2) {
+    for (int i = 0; i < n; ++i) body(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  struct Failure {
+    int index = -1;
+    std::exception_ptr error;
+  };
+  const auto take = [&](Failure& f) {
+    for (int i; !failed.load() && (i = next.fetch_add(1)) < n;) try {
+        body(i);
+      } catch (...) {
+        f = {i, std::current_exception()};
+        failed = true;
+      }
+  };
+  Failure mine, theirs;
+  worker_->start([&] { take(theirs); });
+  take(mine);
+  worker_->wait();
+  if (mine.error && (!theirs.error || mine.index < theirs.index)) std::rethrow_exception(mine.error);
+  if (theirs.error) std::rethrow_exception(theirs.error);
 }
 
 }  // namespace terrace

@@ -3,6 +3,7 @@
 // tasks (engine.hpp) each own one, so a task's releases run in order and never
 // overlap. A job's exception is kept and rethrown by wait() on the caller's
 // thread.
+#include <atomic>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -37,8 +38,9 @@ class Worker {
   std::thread thread_;  // last: started once the members it uses exist
 };
 
-// A loop over independent indices, split in two contiguous halves: the first
-// on the caller's thread, the second on a worker. Every index is computed by
+// A loop over independent indices, split in two contiguous halves (run: the
+// first on the caller's thread, the second on a worker) or handed out one at
+// a time to both (runEach). Every index is computed by
 // the same code whichever thread runs it and writes only its own results, so
 // the output does not depend on the split (sums over indices are the caller's,
 // in index order, after run()).
@@ -49,6 +51,10 @@ class SplitLoop {
   bool split() const { return worker_ != nullptr; }
   // body(begin, end) over [0, n); the worker's exception is rethrown here.
   void run(int n, const std::function<void(int, int)>& body);
+  // body(i) for every i in [0, n), both threads taking the next index as they
+  // come free (jobs of unequal cost: put the dearest first). Once an index
+  // throws, no new one starts; the lowest index's exception is rethrown here.
+  void runEach(int n, const std::function<void(int)>& body);
 
  private:
   std::unique_ptr<Worker> worker_;

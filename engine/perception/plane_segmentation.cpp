@@ -449,7 +449,7 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
   const std::int32_t* lab = labels.ptr<std::int32_t>(0);
   for (int i = 0; i < n * n; ++i)
     if (lab[i] > 0) members[static_cast<std::size_t>(lab[i])].push_back(i);
-  // A region's verdict, and its plane (fit, refined, outlined, foothold polygons) if large and flat enough.
+  // A region's verdict, and its plane (fit) if large and flat enough.
   enum class Verdict { Kept, TooSmall, TooRough };
   struct Candidate {
     Verdict verdict;
@@ -463,32 +463,42 @@ PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapS
     s.cells = std::move(region);
     if (s.cell_count < c.min_cells) {
       k.verdict = Verdict::TooSmall;
-      return k;
+    } else {
+      fitPlane(map, out.grid, s);
+      if (s.rms > c.max_plane_rms) k.verdict = Verdict::TooRough;
     }
-    fitPlane(map, out.grid, s);
-    if (s.rms > c.max_plane_rms) {
-      k.verdict = Verdict::TooRough;
-      return k;
+    return k;
+  };
+  // Component by component, a too rough one split by its normals.
+  std::vector<std::vector<Candidate>> candidates(static_cast<std::size_t>(std::max(count, 1)));
+  std::vector<PlaneSegment*> by_size;  // the kept planes, to be sorted
+  for (int l = 1; l < count; ++l) {
+    std::vector<Candidate>& mine = candidates[static_cast<std::size_t>(l)];
+    mine.push_back(consider(l, members[static_cast<std::size_t>(l)]));
+    if (mine.front().verdict == Verdict::TooRough)
+      for (std::vector<int>& region : splitByNormals(members[static_cast<std::size_t>(l)], layers, c.max_normal_deviation_deg))
+        mine.push_back(consider(l, std::move(region)));
+    for (Candidate& k : mine)
+      if (k.verdict == Verdict::Kept) by_size.push_back(&k.plane);
+  }
+  // Each kept plane's two independent jobs (they write different fields): the
+  // robust refinement, and the outline with its foothold polygons. Over two
+  // threads, the largest planes first (their jobs cost the most).
+  std::stable_sort(by_size.begin(), by_size.end(), [](const PlaneSegment* a, const PlaneSegment* b) { return a->cell_count > b->cell_count; });
+  const auto job = [&](int j) {
+    PlaneSegment& s = *by_size[static_cast<std::size_t>(j / 2)];
+    if (j % 2 == 1) {
+      refinePlane(map, out.grid, c, s);
+      return;
     }
-    refinePlane(map, out.grid, c, s);
     const RegionMask m = regionMask(s.cells, n);
     s.boundary = boundaryPolygon(m, out.grid);
     s.polygons = footholdRegions(m, out.grid, c);
-    return k;
   };
-  // Component by component (independent: split over two threads), a too rough one split by its normals.
-  std::vector<std::vector<Candidate>> candidates(static_cast<std::size_t>(std::max(count, 1)));
-  const auto components = [&](int begin, int end) {
-    for (int l = begin + 1; l < end + 1; ++l) {
-      std::vector<Candidate>& mine = candidates[static_cast<std::size_t>(l)];
-      mine.push_back(consider(l, members[static_cast<std::size_t>(l)]));
-      if (mine.front().verdict == Verdict::TooRough)
-        for (std::vector<int>& region : splitByNormals(members[static_cast<std::size_t>(l)], layers, c.max_normal_deviation_deg))
-          mine.push_back(consider(l, std::move(region)));
-    }
-  };
-  if (split) split->run(std::max(count - 1, 0), components);
-  else components(0, std::max(count - 1, 0));
+  const int jobs = 2 * static_cast<int>(by_size.size());
+  if (split) split->runEach(jobs, job);
+  else
+    for (int j = 0; j < jobs; ++j) job(j);
   // The planes in component order.
   for (int l = 1; l < count; ++l) {
     const std::vector<Candidate>& mine = candidates[static_cast<std::size_t>(l)];

@@ -1,12 +1,15 @@
-// The logical clock, the bus's visibility rules, the seeded generators and the
+// The logical clock, the bus's visibility rules, the seeded generators, the split loops and the
 // snapshot archive.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <string>
 
 #include "engine/core/archive.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/core/rng.hpp"
+#include "engine/core/worker.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 
 using namespace terrace;
@@ -386,5 +389,41 @@ TEST(Engine, AConcurrentTasksErrorsReachTheCaller) {
       };
     });
     EXPECT_ANY_THROW(engine.runUntil(5 * kMillisecond)) << "read_bus " << read_bus;
+  }
+}
+
+TEST(SplitLoop, EveryIndexRunsOnceAndTheLowestFailureIsTheOneRethrown) {
+  for (const bool split : {false, true}) {
+    SplitLoop loop(split);
+    // Jobs of very unequal cost: each index's slot written once, by whichever thread took it.
+    std::vector<int> runs(37, 0);
+    std::vector<double> value(37, 0.0);
+    loop.runEach(37, [&](int i) {
+      ++runs[static_cast<std::size_t>(i)];
+      double x = i;
+      for (int k = 0; k < (i % 5 == 0 ? 20000 : 10); ++k) x = std::sqrt(x + k);
+      value[static_cast<std::size_t>(i)] = x;
+    });
+    for (int i = 0; i < 37; ++i) {
+      EXPECT_EQ(runs[static_cast<std::size_t>(i)], 1) << "split " << split << " index " << i;
+      double x = i;
+      for (int k = 0; k < (i % 5 == 0 ? 20000 : 10); ++k) x = std::sqrt(x + k);
+      EXPECT_EQ(value[static_cast<std::size_t>(i)], x) << "split " << split << " index " << i;
+    }
+    // Indices 3 and 4 fail: 3's error is the one the caller sees, as with one thread, whichever
+    // thread ran which; no index past a failure starts once it is known (at most the ones in hand).
+    for (int repeat = 0; repeat < 20; ++repeat) {
+      std::atomic<int> started{0};
+      try {
+        loop.runEach(1000, [&](int i) {
+          ++started;
+          if (i == 3 || i == 4) throw std::runtime_error("job " + std::to_string(i));
+        });
+        ADD_FAILURE() << "no exception";
+      } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "job 3") << "split " << split;
+      }
+      EXPECT_LT(started.load(), 1000) << "split " << split;
+    }
   }
 }
