@@ -11,6 +11,7 @@
 #include "engine/core/time.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/scenario/yaml_fields.hpp"
+#include "engine/supervisor/vocabulary.hpp"
 #include "fault_injection/fault_types.hpp"
 #include "logs/log_file.hpp"
 
@@ -41,9 +42,8 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
   const YAML::Node list = top.node("requirements");
   if (!list || !list.IsSequence()) top.fail(list ? list : root, "requirements", "expected a list");
   top.finish();
-  static const std::set<std::string> kStates = {"NOMINAL", "SDF_STALE", "MAP_FROZEN", "BLIND", "MPC_FALLBACK", "SAFE_STOP"};
-  static const std::set<std::string> kConditions = {"camera_lost",   "map_stale",       "perception_late",    "policy_late",
-                                                    "mpc_nonconverged", "perception_lost", "mpc_failing", "contact_implausible"};
+  static const std::set<std::string> kStates(kDegradedNames.begin(), kDegradedNames.end());
+  static const std::set<std::string> kConditions(kConditionNames.begin(), kConditionNames.end());
   std::vector<Requirement> out;
   std::set<std::string> ids;
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -70,19 +70,23 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
       r.target = w.text("target", "");
       r.min_duration = w.number("min_duration", 0.0, 0.0, 3600.0);
       w.finish();
-      const auto names = [&](const char* field, const std::set<std::string>* known, std::vector<std::string>& out) {
+      const auto names = [&](const char* field, const std::set<std::string>& known, std::vector<std::string>& out) {
         if (!f.has(field)) return;
         const YAML::Node st = f.node(field);
         if (!st.IsSequence() || st.size() == 0) f.fail(st, key + "." + field, "expected a non-empty list");
         for (std::size_t k = 0; k < st.size(); ++k) {
           const std::string v = st[k].IsScalar() ? st[k].Scalar() : "";
-          if (v.empty() || (known && !known->count(v)))
-            f.fail(st[k], key + "." + field + "[" + std::to_string(k) + "]", "unknown " + std::string(field == std::string("states") ? "state" : "condition") + " '" + v + "'");
+          if (v.empty() || !known.count(v)) {
+            std::string all;  // the supervisor's vocabulary, for the message
+            for (const std::string& name : known) all += (all.empty() ? "" : ", ") + name;
+            f.fail(st[k], key + "." + field + "[" + std::to_string(k) + "]",
+                   "unknown " + std::string(field == std::string("states") ? "state" : "condition") + " '" + v + "' (one of " + all + ")");
+          }
           out.push_back(v);
         }
       };
-      names("states", &kStates, r.states);
-      names("conditions", &kConditions, r.conditions);
+      names("states", kStates, r.states);
+      names("conditions", kConditions, r.conditions);
       if (!r.states.empty() || !r.conditions.empty()) r.within = f.requiredNumber("within", 0.0, 3600.0);
       if (f.has("speed")) {
         YamlFields v(path, f.node("speed"), key + ".speed");

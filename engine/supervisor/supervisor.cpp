@@ -9,18 +9,6 @@
 
 namespace terrace {
 
-const char* degradedName(Degraded s) {
-  switch (s) {
-    case Degraded::kNominal: return "NOMINAL";
-    case Degraded::kSdfStale: return "SDF_STALE";
-    case Degraded::kMapFrozen: return "MAP_FROZEN";
-    case Degraded::kBlind: return "BLIND";
-    case Degraded::kMpcFallback: return "MPC_FALLBACK";
-    case Degraded::kSafeStop: return "SAFE_STOP";
-  }
-  return "?";
-}
-
 namespace {
 
 constexpr Time kReportEvery = 50 * kMillisecond;
@@ -85,22 +73,22 @@ void Supervisor::step(TaskContext& ctx) {
   const double policy_age = policy ? toSeconds(now - policy_t0) : 0.0;
 
   std::vector<Condition> active;
-  if (cameras && camera_age > c_.camera_timeout_s) active.push_back({"camera_lost", Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
-  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({"map_stale", Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
+  if (cameras && camera_age > c_.camera_timeout_s) active.push_back({conditionName(ConditionId::kCameraLost), Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
+  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
   if (t_.perception && perception_age > c_.perception_timeout_s)
-    active.push_back({"perception_late", Degraded::kSdfStale, m_.newest_update});
-  if (policy && policy_age > c_.policy_timeout_s) active.push_back({"policy_late", Degraded::kMpcFallback, policy_t0, c_.fallback_speed});
+    active.push_back({conditionName(ConditionId::kPerceptionLate), Degraded::kSdfStale, m_.newest_update});
+  if (policy && policy_age > c_.policy_timeout_s) active.push_back({conditionName(ConditionId::kPolicyLate), Degraded::kMpcFallback, policy_t0, c_.fallback_speed});
   const bool nonconverged = m_.streak >= static_cast<std::uint32_t>(c_.nonconverged_limit);
-  if (nonconverged) active.push_back({"mpc_nonconverged", Degraded::kMpcFallback, m_.first_nonconverged, c_.fallback_speed});
+  if (nonconverged) active.push_back({conditionName(ConditionId::kMpcNonconverged), Degraded::kMpcFallback, m_.first_nonconverged, c_.fallback_speed});
   const bool mpc_trouble = nonconverged || (policy && policy_age > c_.policy_timeout_s);
   if (!mpc_trouble) m_.fallback_since = -1;
   else if (m_.fallback_since < 0) m_.fallback_since = now;
-  if (cameras && camera_age > c_.perception_lost_s) active.push_back({"perception_lost", Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), true});
+  if (cameras && camera_age > c_.perception_lost_s) active.push_back({conditionName(ConditionId::kPerceptionLost), Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), true});
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
-    active.push_back({"mpc_failing", Degraded::kSafeStop, m_.fallback_since});
+    active.push_back({conditionName(ConditionId::kMpcFailing), Degraded::kSafeStop, m_.fallback_since});
 
   if (est && est->contact_distrusted())
-    active.push_back({"contact_implausible", Degraded::kNominal, est->contact_distrusted_since_ns(), c_.contact_speed});
+    active.push_back({conditionName(ConditionId::kContactImplausible), Degraded::kNominal, est->contact_distrusted_since_ns(), c_.contact_speed});
 
   Condition wanted{"recovered", Degraded::kNominal, -1};
   for (const Condition& c : active)

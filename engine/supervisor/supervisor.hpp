@@ -29,11 +29,10 @@
 #include "engine/core/engine.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/scenario/scenario.hpp"
+#include "engine/supervisor/vocabulary.hpp"
 
 namespace terrace {
 
-enum class Degraded { kNominal = 0, kSdfStale, kMapFrozen, kBlind, kMpcFallback, kSafeStop };
-const char* degradedName(Degraded s);
 
 struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
