@@ -33,7 +33,6 @@
 
 namespace terrace {
 
-
 struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
   TopicId perception = 0;          // /perception/snapshot

@@ -396,19 +396,20 @@ TEST(SplitLoop, EveryIndexRunsOnceAndTheLowestFailureIsTheOneRethrown) {
   for (const bool split : {false, true}) {
     SplitLoop loop(split);
     // Jobs of very unequal cost: each index's slot written once, by whichever thread took it.
+    const auto work = [](int i) {
+      double x = i;
+      for (int k = 0; k < (i % 5 == 0 ? 20000 : 10); ++k) x = std::sqrt(x + k);
+      return x;
+    };
     std::vector<int> runs(37, 0);
     std::vector<double> value(37, 0.0);
     loop.runEach(37, [&](int i) {
       ++runs[static_cast<std::size_t>(i)];
-      double x = i;
-      for (int k = 0; k < (i % 5 == 0 ? 20000 : 10); ++k) x = std::sqrt(x + k);
-      value[static_cast<std::size_t>(i)] = x;
+      value[static_cast<std::size_t>(i)] = work(i);
     });
     for (int i = 0; i < 37; ++i) {
       EXPECT_EQ(runs[static_cast<std::size_t>(i)], 1) << "split " << split << " index " << i;
-      double x = i;
-      for (int k = 0; k < (i % 5 == 0 ? 20000 : 10); ++k) x = std::sqrt(x + k);
-      EXPECT_EQ(value[static_cast<std::size_t>(i)], x) << "split " << split << " index " << i;
+      EXPECT_EQ(value[static_cast<std::size_t>(i)], work(i)) << "split " << split << " index " << i;
     }
     // Indices 3 and 4 fail: 3's error is the one the caller sees, as with one thread, whichever
     // thread ran which; no index past a failure starts once it is known (at most the ones in hand).
