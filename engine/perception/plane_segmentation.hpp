@@ -128,8 +128,9 @@ struct PlaneSegmentation {
 // heights used are finite. Throws std::invalid_argument when the sizes
 // disagree or the config is invalid (min_cells < 1, max_polygons < 0,
 // foothold_inset < 0, min_polygon_area ≤ 0, a bad RegionGrowing, max_plane_rms
-// or max_normal_deviation_deg not ≥ 0). `split`: the components' planes over
-// two threads (the same segmentation; null: one thread).
+// or max_normal_deviation_deg not ≥ 0). `split`: each plane's robust refit and
+// its outline + foothold polygons as jobs over two threads (the same
+// segmentation; null: one thread).
 PlaneSegmentation segmentPlanes(const TerrainLayers& layers, const ElevationMapState& map, const PlaneConfig& c = {},
                                 SplitLoop* split = nullptr);
 
