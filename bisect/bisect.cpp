@@ -29,9 +29,9 @@ struct Proc {
 // Runs args[0] with args in `cwd`; output to `log` (appended) or captured.
 Proc runProcess(const std::vector<std::string>& args, const std::string& cwd = "", const std::string& log = "") {
   int pipefd[2] = {-1, -1};
-  if (log.empty() && pipe(pipefd) != 0) throw BisectError("pipe failed");
+  if (log.empty() && pipe(pipefd) != 0) throw BisectError("pipe failed", 4);
   const pid_t pid = fork();
-  if (pid < 0) throw BisectError("fork failed");
+  if (pid < 0) throw BisectError("fork failed", 4);
   if (pid == 0) {
     const int out = log.empty() ? pipefd[1] : ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (out < 0) _exit(126);
@@ -89,7 +89,7 @@ class Git {
   }
   std::string must(const std::vector<std::string>& args, const std::string& what) const {
     const Proc p = (*this)(args);
-    if (p.code != 0) throw BisectError(what + ": " + trim(p.out));
+    if (p.code != 0) throw BisectError(what + ": " + trim(p.out), 4);
     return trim(p.out);
   }
 
@@ -263,10 +263,10 @@ BisectResult bisect(const BisectOptions& o) {
     return p;
   };
   const BisectProbe g = record(prober.probe(good), nullptr);
-  if (!g.tested) throw BisectError("--good " + o.good + " cannot be tested: " + g.skipped);
+  if (!g.tested) throw BisectError("--good " + o.good + " cannot be tested: " + g.skipped, 4);
   const BisectProbe b = record(prober.probe(bad), &g.hash);
   res.builds = prober.builds(), res.runs = prober.runs();
-  if (!b.tested) throw BisectError("--bad " + o.bad + " cannot be tested: " + b.skipped);
+  if (!b.tested) throw BisectError("--bad " + o.bad + " cannot be tested: " + b.skipped, 4);
   if (!b.differs) return res;  // the same log at both ends: nothing to find
   // The first differing commit is in [lo, hi]; commits[hi] is known to differ.
   std::size_t lo = 0, hi = commits.size() - 1;

@@ -52,8 +52,10 @@ struct BisectResult {
   std::size_t commits = 0;         // in GOOD..BAD
 };
 
+// exit_code: 2 bad revisions or scenario, 4 what the environment failed (fork, git, a GOOD or BAD that cannot be built or run).
 struct BisectError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit BisectError(const std::string& what, int code = 2) : std::runtime_error(what), exit_code(code) {}
+  int exit_code;
 };
 
 // Throws BisectError for bad revisions, a GOOD that cannot be tested, or git failing.

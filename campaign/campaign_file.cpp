@@ -165,6 +165,16 @@ std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f) {
 
 std::string displayPath(const fs::path& p) { return p.lexically_normal().string(); }
 
+// A requirements document (check/requirements.hpp): a top-level `requirements:` list.
+bool isRequirementsFile(const std::string& path) {
+  try {
+    const YAML::Node doc = YAML::LoadFile(path);
+    return doc.IsMap() && doc["requirements"] && !doc["name"];
+  } catch (const std::exception&) {
+    return false;  // not YAML: loadScenario names the problem
+  }
+}
+
 }  // namespace
 
 Campaign loadCampaign(const std::string& path, const std::string& only_case) {
@@ -216,8 +226,11 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
       throw ScenarioError(path, lineOf(list.IsSequence() ? list[i] : list), "scenarios[" + std::to_string(i) + "]",
                           "'" + patterns[i] + "' matches no file (looked for " + pattern + ")");
     }
+    const bool wildcard = patterns[i].find_first_of("*?[") != std::string::npos;
     for (std::size_t k = 0; k < g.gl_pathc; ++k) {
       const std::string p = displayPath(g.gl_pathv[k]);
+      // A wildcard beside the scenarios also matches their requirements file, never a scenario.
+      if (wildcard && isRequirementsFile(p)) continue;
       if (seen_files.insert(p).second) files.push_back(p);
     }
     globfree(&g);

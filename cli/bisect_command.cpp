@@ -16,13 +16,13 @@ int bisectCommand(const BisectCommandOptions& c) {
     r = bisect(o);
   } catch (const BisectError& e) {
     std::cerr << "terrace bisect: " << e.what() << "\n";
-    return kExitBadInput;
+    return e.exit_code;
   }
   const auto counts = " (" + std::to_string(r.builds) + " builds, " + std::to_string(r.runs) + " runs over " +
                       std::to_string(r.commits) + " commits)";
   if (!r.found) {
     std::cout << "bisect: good and bad give the same log: no behaviour change to find" << counts << "\n";
-    return kExitDiffers;
+    return kExitOk;
   }
   std::cout << "bisect: first commit whose log differs: " << r.first_bad << " \"" << r.subject << "\"" << counts << "\n";
   if (!r.ambiguous.empty()) {
@@ -34,7 +34,7 @@ int bisectCommand(const BisectCommandOptions& c) {
             << ": " << formatDivergence(r.divergence, "before", "after") << "\n";
   for (const auto& p : r.probes)
     if (p.commit == r.parent || p.commit == r.first_bad) std::cout << "bisect: log of " << p.commit.substr(0, 12) << ": " << p.log << "\n";
-  return kExitOk;
+  return kExitDiffers;  // the behaviour differs between good and bad: the commit is named above
 }
 
 }  // namespace terrace

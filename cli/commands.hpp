@@ -1,16 +1,14 @@
 #pragma once
-// The `terrace` subcommands. Each returns the process exit code:
-//   0 ok · 1 behaviour differs / check failed · 2 bad usage or bad input file ·
-//   3 corrupt, truncated or unreadable log.
+// The `terrace` subcommands. Each returns the process exit code
+// (engine/core/exit_code.hpp: 0 ok, 1 differs or failed, 2 bad input, 3 bad log, 4 internal).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/core/exit_code.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace terrace {
-
-enum ExitCode { kExitOk = 0, kExitDiffers = 1, kExitBadInput = 2, kExitBadLog = 3 };
 
 struct RunOptions {
   std::string scenario;

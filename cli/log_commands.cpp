@@ -1,6 +1,5 @@
 // terrace verify · diff · info · export · replay · golden update
 #include <google/protobuf/reflection.h>
-#include <google/protobuf/text_format.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include "logs/compare.hpp"
 #include "logs/log_file.hpp"
 #include "logs/log_seek.hpp"
+#include "report/png.hpp"
 #include "replay/replay.hpp"
 #include "replay/verify.hpp"
 #include "run/json.hpp"
@@ -46,42 +46,79 @@ bool reportProblem(const std::string& cmd, const LogFile& log) {
   return true;
 }
 
-// One message as (column, value) pairs: repeated fields as name[i], nested
-// messages as parent.child.
+// One field value as JSON text: numbers as numbers (NaN/inf as null), strings
+// quoted, enums by name, bytes in base64 (as protobuf's JSON mapping has them).
+std::string jsonScalar(const Message& m, const FieldDescriptor* f, int i) {
+  const auto* r = m.GetReflection();
+  const bool rep = f->is_repeated();
+  switch (f->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE: return jsonNumber(rep ? r->GetRepeatedDouble(m, f, i) : r->GetDouble(m, f));
+    case FieldDescriptor::CPPTYPE_FLOAT: return jsonNumber(rep ? r->GetRepeatedFloat(m, f, i) : r->GetFloat(m, f));
+    case FieldDescriptor::CPPTYPE_BOOL: return (rep ? r->GetRepeatedBool(m, f, i) : r->GetBool(m, f)) ? "true" : "false";
+    case FieldDescriptor::CPPTYPE_INT32: return std::to_string(rep ? r->GetRepeatedInt32(m, f, i) : r->GetInt32(m, f));
+    case FieldDescriptor::CPPTYPE_INT64: return std::to_string(rep ? r->GetRepeatedInt64(m, f, i) : r->GetInt64(m, f));
+    case FieldDescriptor::CPPTYPE_UINT32: return std::to_string(rep ? r->GetRepeatedUInt32(m, f, i) : r->GetUInt32(m, f));
+    case FieldDescriptor::CPPTYPE_UINT64: return std::to_string(rep ? r->GetRepeatedUInt64(m, f, i) : r->GetUInt64(m, f));
+    case FieldDescriptor::CPPTYPE_ENUM: {
+      const auto* e = rep ? r->GetRepeatedEnum(m, f, i) : r->GetEnum(m, f);
+      return jsonEscape(e->name());
+    }
+    case FieldDescriptor::CPPTYPE_STRING: {
+      const std::string v = rep ? r->GetRepeatedString(m, f, i) : r->GetString(m, f);
+      return jsonEscape(f->type() == FieldDescriptor::TYPE_BYTES ? base64(v) : v);
+    }
+    case FieldDescriptor::CPPTYPE_MESSAGE: break;
+  }
+  return "null";
+}
+
+// One message as (column, value) pairs for CSV: repeated fields as name[i],
+// nested messages as parent.child.
 void flatten(const Message& m, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
   const auto* d = m.GetDescriptor();
   const auto* r = m.GetReflection();
-  google::protobuf::TextFormat::Printer printer;
-  printer.SetSingleLineMode(true);
-  const auto scalar = [&](const FieldDescriptor* f, int i) -> std::string {
-    const bool rep = f->is_repeated();
-    switch (f->cpp_type()) {
-      case FieldDescriptor::CPPTYPE_DOUBLE: return jsonNumber(rep ? r->GetRepeatedDouble(m, f, i) : r->GetDouble(m, f));
-      case FieldDescriptor::CPPTYPE_FLOAT: return jsonNumber(rep ? r->GetRepeatedFloat(m, f, i) : r->GetFloat(m, f));
-      case FieldDescriptor::CPPTYPE_BOOL: return (rep ? r->GetRepeatedBool(m, f, i) : r->GetBool(m, f)) ? "true" : "false";
-      case FieldDescriptor::CPPTYPE_STRING: return jsonEscape(rep ? r->GetRepeatedString(m, f, i) : r->GetString(m, f));
-      default: {
-        std::string s;
-        printer.PrintFieldValueToString(m, f, rep ? i : -1, &s);
-        return s;
-      }
-    }
-  };
   for (int k = 0; k < d->field_count(); ++k) {
     const FieldDescriptor* f = d->field(k);
     const std::string name = prefix + f->name();
+    const bool nested = f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE;
     if (f->is_repeated()) {
       for (int i = 0; i < r->FieldSize(m, f); ++i) {
         const std::string n = name + "[" + std::to_string(i) + "]";
-        if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) flatten(r->GetRepeatedMessage(m, f, i), n + ".", out);
-        else out.emplace_back(n, scalar(f, i));
+        if (nested) flatten(r->GetRepeatedMessage(m, f, i), n + ".", out);
+        else out.emplace_back(n, jsonScalar(m, f, i));
       }
-    } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+    } else if (nested) {
       flatten(r->GetMessage(m, f), name + ".", out);
     } else {
-      out.emplace_back(name, scalar(f, 0));
+      out.emplace_back(name, jsonScalar(m, f, 0));
     }
   }
+}
+
+// One message as a JSON object: repeated fields as arrays, nested messages as
+// objects, every field present (defaults included), in declaration order.
+void writeJson(const Message& m, JsonWriter& j) {
+  const auto* d = m.GetDescriptor();
+  const auto* r = m.GetReflection();
+  j.begin();
+  for (int k = 0; k < d->field_count(); ++k) {
+    const FieldDescriptor* f = d->field(k);
+    const bool nested = f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE;
+    j.key(f->name());
+    if (f->is_repeated()) {
+      j.beginArray();
+      for (int i = 0; i < r->FieldSize(m, f); ++i) {
+        if (nested) writeJson(r->GetRepeatedMessage(m, f, i), j);
+        else j.raw(jsonScalar(m, f, i));
+      }
+      j.endArray();
+    } else if (nested) {
+      writeJson(r->GetMessage(m, f), j);
+    } else {
+      j.raw(jsonScalar(m, f, 0));
+    }
+  }
+  j.end();
 }
 
 std::string csvCell(const std::string& v) {
@@ -275,6 +312,9 @@ int exportCommand(const std::string& path, const ExportOptions& o) {
     }
   }
   std::ostream& os = output.empty() ? std::cout : file;
+  // JSON lines: one object per message, the log's own fields under log_*
+  // names (no terrace or Foxglove schema has a field starting with log_) and
+  // the message under "message", so nothing the message holds can collide.
   std::vector<std::string> columns;
   std::map<std::string, std::size_t> column_index;
   std::vector<std::vector<std::pair<std::string, std::string>>> rows;
@@ -286,6 +326,19 @@ int exportCommand(const std::string& path, const ExportOptions& o) {
       std::cerr << "terrace export: cannot decode message " << m.sequence << " of " << channel << "\n";
       return kExitBadLog;
     }
+    if (format == "jsonl") {
+      JsonWriter j;
+      j.begin();
+      j.field("log_time_ns", static_cast<std::int64_t>(m.log_time));
+      j.field("log_publish_time_ns", static_cast<std::int64_t>(m.publish_time));
+      j.field("log_sequence", static_cast<std::uint64_t>(m.sequence));
+      j.field("log_topic", channel);
+      j.key("message");
+      writeJson(*msg, j);
+      j.end();
+      os << j.str() << "\n";
+      continue;
+    }
     std::vector<std::pair<std::string, std::string>> cells;
     flatten(*msg, "", cells);
     for (const auto& [k, v] : cells)
@@ -294,23 +347,17 @@ int exportCommand(const std::string& path, const ExportOptions& o) {
     metas.push_back(&m);
   }
   if (format == "csv") {
-    os << "log_time_ns,publish_time_ns,sequence";
+    os << "log_time_ns,log_publish_time_ns,log_sequence";
     for (const auto& c : columns) os << "," << c;
     os << "\n";
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const LogMessage& m = *metas[r];
-    if (format == "csv") {
-      std::vector<std::string> line(columns.size());
-      for (const auto& [k, v] : rows[r]) line[column_index[k]] = csvCell(v);
-      os << m.log_time << "," << m.publish_time << "," << m.sequence;
-      for (const auto& v : line) os << "," << v;
-      os << "\n";
-    } else {
-      os << "{\"log_time_ns\":" << m.log_time << ",\"publish_time_ns\":" << m.publish_time << ",\"sequence\":" << m.sequence;
-      for (const auto& [k, v] : rows[r]) os << "," << jsonEscape(k) << ":" << v;
-      os << "}\n";
-    }
+    std::vector<std::string> line(columns.size());
+    for (const auto& [k, v] : rows[r]) line[column_index[k]] = csvCell(v);
+    os << m.log_time << "," << m.publish_time << "," << m.sequence;
+    for (const auto& v : line) os << "," << v;
+    os << "\n";
   }
   if (reportProblem("export", *log)) return kExitBadLog;
   return kExitOk;

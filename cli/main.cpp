@@ -7,6 +7,21 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "logs/fingerprint.hpp"
+#include "logs/mcap/mcap.hpp"
+
+namespace {
+
+std::string versionText() {
+  const terrace::Fingerprint fp = terrace::buildFingerprint();
+  const terrace::BuildIdentity id = terrace::buildIdentity(fp);
+  std::string out = "terrace " + id.version + "\ncommit " + id.commit + (id.dirty ? " (dirty: uncommitted changes)" : "") +
+                    "\nfingerprint " + id.fingerprint + " (XXH3-64 of the platform key; Mesa as before any rendering)";
+  for (const auto& [k, v] : fp.platform) out += "\n  " + k + ": " + v;
+  return out;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Keep large blocks (map layers, 380 kB grid messages, ~20 per perception
@@ -18,6 +33,8 @@ int main(int argc, char** argv) {
   using namespace terrace;
   CLI::App app{"terrace: deterministic record-and-replay verification harness"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText(), "print the version, the commit and the build fingerprint");
+  app.footer(kExitCodeTable);
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "run a scenario closed-loop on the logical clock");
@@ -25,10 +42,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(CLI::Range(0.0, 9007199254740992.0));
   run_cmd->add_option("--duration", run.duration_s, "override the duration [s]");
   run_cmd->add_option("--set", run.sets, "KEY=VALUE: set a scenario key (YAML value), e.g. controller.kp=25 or commands[1].vx=0.6")
-      ->take_all();
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--fault", run.faults,
                       "append a fault (YAML), e.g. '{type: push, start: 3, duration: 0.2, parameters: {force: [0, 100, 0]}}'")
-      ->take_all();
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--record", run.record, "write the MCAP log here");
   run_cmd->add_option("--summary-json", run.summary_json, "write the run summary as JSON here");
   run_cmd->add_option("--snapshot-at", run.snapshot_at_s, "save the full state at this logical time [s]");
@@ -38,7 +55,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--zstd-level", run.zstd_level, "zstd level")->check(CLI::Range(1, 22));
   run_cmd->add_option("--digest-only", run.digest_only,
                       "TOPIC pattern ('*' wildcard): hash the channel's messages but write only per-window digests (a thinned log)")
-      ->take_all();
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_flag("--quiet", run.quiet, "no summary line, no progress");
   run_cmd->add_option("--concurrency", run.concurrency,
                       "all: the MPC and perception compute beside the clock, their loops split over two threads; loops: only "
@@ -49,7 +66,7 @@ int main(int argc, char** argv) {
   std::string log, golden, manifest, other, record;
   bool json = false;
   auto* verify_cmd = app.add_subcommand("verify", "check a log against a golden log");
-  verify_cmd->add_option("log", log)->required();
+  verify_cmd->add_option("log", log, "the log to judge (.mcap)")->required();
   verify_cmd->add_option("--golden", golden, "golden log")->required();
   verify_cmd->add_option("--manifest", manifest, "golden manifest (default: MANIFEST.yaml beside the golden log)");
   std::string verify_mode = "auto";
@@ -59,19 +76,19 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "exact", "tolerance", "replay"}));
 
   auto* diff_cmd = app.add_subcommand("diff", "first tick, channel and field where two logs part");
-  diff_cmd->add_option("a", log)->required();
-  diff_cmd->add_option("b", other)->required();
+  diff_cmd->add_option("a", log, "first log (.mcap)")->required();
+  diff_cmd->add_option("b", other, "second log (.mcap)")->required();
   bool first_only = false;
   diff_cmd->add_flag("--first", first_only, "only the first divergence (no per-channel summary, which reads both logs whole)");
 
   auto* info_cmd = app.add_subcommand("info", "channels, counts, time span, fingerprint, hash, completeness");
-  info_cmd->add_option("log", log)->required();
+  info_cmd->add_option("log", log, "a log (.mcap)")->required();
   info_cmd->add_flag("--json", json, "machine-readable output");
 
   ExportOptions ex;
   double export_time = 0;
   auto* export_cmd = app.add_subcommand("export", "one channel as CSV or JSON lines, or one grid layer as CSV or PNG");
-  export_cmd->add_option("log", log)->required();
+  export_cmd->add_option("log", log, "a log (.mcap)")->required();
   export_cmd->add_option("--channel", ex.channel, "topic, e.g. /sim/ground_truth")->required();
   export_cmd->add_option("--format", ex.format, "csv or jsonl; with --layer csv or png")
       ->check(CLI::IsMember({"csv", "jsonl", "png"}));
@@ -81,12 +98,12 @@ int main(int argc, char** argv) {
       export_cmd->add_option("--time", export_time, "with --layer: the last grid at or before this log time [s] (default: the last)");
 
   auto* replay_cmd = app.add_subcommand("replay", "feed a log's recorded inputs and timing to the stack, check every output");
-  replay_cmd->add_option("log", log)->required();
+  replay_cmd->add_option("log", log, "a full (not thinned) log (.mcap)")->required();
   replay_cmd->add_option("--record", record, "write the replayed run as a new log");
 
   std::string requirements;
   auto* check_cmd = app.add_subcommand("check", "requirements (fault reactions with their bounds, latency budgets) against a log");
-  check_cmd->add_option("log", log)->required();
+  check_cmd->add_option("log", log, "a log (.mcap)")->required();
   check_cmd->add_option("--requirements", requirements, "the requirements YAML, e.g. scenarios/requirements.yaml")->required();
 
   ReportCommandOptions rep;
@@ -118,8 +135,8 @@ int main(int argc, char** argv) {
   minimize_cmd->add_option("--campaign", mini.campaign, "the campaign file CASE belongs to");
   auto* minimize_seed_opt = minimize_cmd->add_option("--seed", minimize_seed, "the run's seed (default: the scenario's)");
   auto* minimize_duration_opt = minimize_cmd->add_option("--duration", minimize_duration, "the run's length [s]");
-  minimize_cmd->add_option("--set", mini.sets, "KEY=VALUE scenario overrides, as for run")->take_all();
-  minimize_cmd->add_option("--fault", mini.faults, "faults appended to the plan, as for run")->take_all();
+  minimize_cmd->add_option("--set", mini.sets, "KEY=VALUE scenario overrides, as for run")->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  minimize_cmd->add_option("--fault", mini.faults, "faults appended to the plan, as for run")->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   minimize_cmd->add_option("--criterion", mini.criterion, "the criterion name or requirement id that must keep failing (default: the first that fails)");
   minimize_cmd->add_option("--requirements", mini.requirements, "requirements YAML (its ids become criteria)");
   minimize_cmd->add_option("-o,--output", mini.output, "write the scenario with the minimal plan here");
@@ -137,7 +154,7 @@ int main(int argc, char** argv) {
                          "record only the first S seconds (kept in the manifest; default: the manifest's, else the scenario's)");
   update_cmd->add_option("--digest-only", gu.digest_only,
                          "TOPIC patterns the golden keeps as window digests, not bytes (kept in the manifest; default: the manifest's)")
-      ->take_all();
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
   CampaignCommandOptions camp;
   auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");
@@ -160,6 +177,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
@@ -196,9 +215,15 @@ int main(int argc, char** argv) {
     }
     if (*update_cmd) return goldenUpdateCommand(gu);
     if (*campaign_cmd) return campaignCommand(camp);
-  } catch (const std::exception& e) {
+  } catch (const ScenarioError& e) {
     std::cerr << "terrace: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const mcap::Error& e) {
+    std::cerr << "terrace: " << e.what() << "\n";
+    return kExitBadLog;
+  } catch (const std::exception& e) {
+    std::cerr << "terrace: internal error: " << e.what() << "\n";
+    return kExitInternal;
   }
   return kExitBadInput;
 }

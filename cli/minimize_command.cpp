@@ -67,7 +67,7 @@ int minimizeCommand(const MinimizeCommandOptions& c) {
                                         std::to_string(r.runs) + " runs)\n" + e.c_str() + "\n");
       std::cout << "minimize: wrote " << c.output << "\n";
     }
-    return r.fails_without_faults ? kExitDiffers : kExitOk;
+    return kExitDiffers;  // the case fails (with its minimal plan, or without any fault)
   } catch (const MinimizeError& e) {
     std::cerr << "terrace minimize: " << e.what() << "\n";
     return e.exit_code;

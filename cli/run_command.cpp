@@ -66,7 +66,8 @@ int runCommand(const RunOptions& o) {
       return kExitBadInput;
     }
   }
-  return kExitOk;
+  // A run that falls or fails a criterion fails the job that ran it (a CI step, a script).
+  return r.passed ? kExitOk : kExitDiffers;
 }
 
 }  // namespace terrace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <ceres/version.h>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #pragma GCC diagnostic push
@@ -115,6 +116,35 @@ Fingerprint buildFingerprint() {
       {"cpu_model", cpuModel()},
   };
   return f;
+}
+
+std::string fingerprintHash(const KeyValues& platform) {
+  // In key order, so the hash does not depend on the order a log lists them in.
+  const std::map<std::string, std::string> sorted(platform.begin(), platform.end());
+  std::string text;
+  for (const auto& [k, v] : sorted) text += k + '=' + v + '\n';
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
+  return buf;
+}
+
+BuildIdentity buildIdentity(const Fingerprint& f) {
+  BuildIdentity id;
+  for (const auto& [k, v] : f.info) {
+    if (k == "terrace_version") id.version = v;
+    if (k == "git_commit") id.commit = v;
+  }
+  const std::string suffix = "-dirty";
+  if (id.commit.size() > suffix.size() && id.commit.compare(id.commit.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    id.dirty = true;
+    id.commit.resize(id.commit.size() - suffix.size());
+  }
+  id.fingerprint = fingerprintHash(f.platform);
+  return id;
+}
+
+std::string BuildIdentity::text() const {
+  return version + " " + commit + (dirty ? "-dirty" : "") + " fingerprint " + fingerprint;
 }
 
 std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b) {

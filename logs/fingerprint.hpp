@@ -23,6 +23,18 @@ struct Fingerprint {
 // "mesa" reads "not loaded": a run with cameras sets it to the library it
 // rendered with (engine/camera loadedMesaVersion()).
 Fingerprint buildFingerprint();
+// Who built a run or a result, named in every result line, JUnit file, report
+// and summary: the version, the commit (dirty when the tree had uncommitted
+// changes) and the fingerprint, the XXH3-64 of the platform key (16 hex digits).
+struct BuildIdentity {
+  std::string version, commit;  // commit without the "-dirty" suffix
+  bool dirty = false;
+  std::string fingerprint;
+  std::string text() const;     // "0.1.0 abc123…-dirty fingerprint 0123456789abcdef"
+};
+std::string fingerprintHash(const KeyValues& platform);
+BuildIdentity buildIdentity(const Fingerprint& f);
+
 // Keys whose values differ between two platform keys ("key: a != b").
 std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b);
 

@@ -229,9 +229,9 @@ MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
   m.loadRequirementsFile();
   MinimizeResult res;
   res.original = m.fullPlan();
-  if (res.original.empty()) throw MinimizeError(o.scenario_path + ": the case has no fault plan to minimize");
+  if (res.original.empty()) throw MinimizeError(o.scenario_path + ": the case has no fault plan to minimize", 2);
   const std::vector<std::string> failed = m.failures(res.original);
-  if (failed.empty()) throw MinimizeError("the case passes with its whole fault plan: nothing fails to minimize for");
+  if (failed.empty()) throw MinimizeError("the case passes with its whole fault plan: nothing fails to minimize for", 0);
   res.criterion = o.criterion.empty() ? failed.front() : o.criterion;
   if (std::find(failed.begin(), failed.end(), res.criterion) == failed.end()) {
     std::string list;
@@ -246,7 +246,7 @@ MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
     std::vector<FaultSpec> plan = m.ddmin(res.original);
     for (std::size_t i = 0; i < plan.size(); ++i) m.narrowWindow(plan, i);
     for (std::size_t i = 0; i < plan.size(); ++i) m.shrinkMagnitudes(plan, i);
-    if (!m.fails(plan)) throw MinimizeError("internal: the minimal plan does not fail (non-monotone behaviour?)");
+    if (!m.fails(plan)) throw MinimizeError("internal: the minimal plan does not fail (non-monotone behaviour?)", 4);
     res.minimal = plan;
   }
   res.runs = m.runs();

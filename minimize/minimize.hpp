@@ -38,8 +38,8 @@ struct MinimizeResult {
 };
 
 struct MinimizeError : std::runtime_error {
-  explicit MinimizeError(const std::string& what, int code = 1) : std::runtime_error(what), exit_code(code) {}
-  int exit_code;  // 1: nothing to minimize (the case passes); 2: bad input (a criterion that does not fail)
+  MinimizeError(const std::string& what, int code) : std::runtime_error(what), exit_code(code) {}
+  int exit_code;  // 0: nothing to minimize (the case passes); 2: bad input; 4: internal
 };
 
 // The plan as YAML flow entries, one per fault: {type: push, target: base, start: 1, ...}.

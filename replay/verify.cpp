@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "engine/core/exit_code.hpp"
 #include "logs/fingerprint.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "replay/replay.hpp"
@@ -9,7 +10,6 @@
 namespace terrace {
 namespace {
 
-constexpr int kExitOk = 0, kExitDiffers = 1, kExitBadLog = 3;  // cli/commands.hpp
 
 // Closed-loop comparison of two logs: bit for bit (`exact`, by hash checkpoints
 // first) or every message within its channel's tolerance.

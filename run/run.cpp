@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "engine/core/exit_code.hpp"
 #include "engine/core/profiler.hpp"
 #include "engine/harness/simulation.hpp"
 #include "replay/snapshot.hpp"
@@ -18,7 +19,6 @@
 namespace terrace {
 namespace {
 
-constexpr int kBadInput = 2;  // commands.hpp's kExitBadInput
 
 void writeCriteria(JsonWriter& j, const std::vector<CriterionResult>& criteria) {
   j.beginArray();
@@ -39,6 +39,21 @@ void writeCriteria(JsonWriter& j, const std::vector<CriterionResult>& criteria) 
   }
   j.endArray();
 }
+
+}  // namespace
+
+std::string buildJson(const BuildIdentity& b) {
+  JsonWriter j;
+  j.begin();
+  j.field("version", b.version);
+  j.field("commit", b.commit);
+  j.field("dirty", b.dirty);
+  j.field("fingerprint", b.fingerprint);
+  j.end();
+  return j.str();
+}
+
+namespace {
 
 std::string summaryJson(const RunResult& r, const Simulation& sim, const Profiler& prof) {
   const Scenario& s = r.scenario;
@@ -90,6 +105,8 @@ std::string summaryJson(const RunResult& r, const Simulation& sim, const Profile
     }
   j.field("log_hash", r.hash);
   j.field("message_count", r.messages);
+  j.key("build");
+  j.raw(buildJson(r.build));
   j.key("timing");
   j.begin();
   // Task names, plus the names the locomotion benchmarks use for the same tasks.
@@ -205,10 +222,10 @@ RunResult runScenario(const RunRequest& rq) {
       model = loadRobotModel(scenario.robot);
     }
   } catch (const std::exception& e) {
-    throw RunError(kBadInput, e.what());
+    throw RunError(kExitBadInput, e.what());
   }
   if (rq.duration_s) {
-    if (!(*rq.duration_s > 0) || *rq.duration_s > 3600) throw RunError(kBadInput, "--duration must be in (0, 3600] s");
+    if (!(*rq.duration_s > 0) || *rq.duration_s > 3600) throw RunError(kExitBadInput, "--duration must be in (0, 3600] s");
     scenario.duration = fromSeconds(*rq.duration_s);
   }
   const Time end = scenario.duration;
@@ -216,7 +233,7 @@ RunResult runScenario(const RunRequest& rq) {
   if (rq.snapshot_at_s) {
     snap_at = fromSeconds(*rq.snapshot_at_s);
     if (rq.snapshot.empty() || *snap_at < 0 || *snap_at > end)
-      throw RunError(kBadInput, "--snapshot-at needs --snapshot FILE and a time within the run");
+      throw RunError(kExitBadInput, "--snapshot-at needs --snapshot FILE and a time within the run");
   }
 
   Profiler prof;
@@ -232,11 +249,12 @@ RunResult runScenario(const RunRequest& rq) {
   Fingerprint fp = buildFingerprint();
   if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
   out.platform = fp.platform;
+  out.build = buildIdentity(fp);
   std::unique_ptr<Recorder> rec;
   try {
     rec = std::make_unique<Recorder>(rq.record, rq.recorder, info, fp);
   } catch (const std::exception& e) {
-    throw RunError(kBadInput, e.what());
+    throw RunError(kExitBadInput, e.what());
   }
   sim.bus().setSink(rec.get());
   sim.engine().setObserver(rec.get());
@@ -244,7 +262,7 @@ RunResult runScenario(const RunRequest& rq) {
     try {
       snapshot->restore(sim, *rec);
     } catch (const std::exception& e) {
-      throw RunError(kBadInput, e.what());
+      throw RunError(kExitBadInput, e.what());
     }
   }
 

@@ -47,6 +47,7 @@ struct RunResult {
   Time simulated = 0;
   std::vector<double> final_base_position;
   std::vector<std::pair<std::string, std::string>> platform;  // the log's build fingerprint (platform key)
+  BuildIdentity build;                   // version, commit, dirty, fingerprint hash of that key
   std::string summary_json;              // the --summary-json document
 };
 
@@ -63,6 +64,8 @@ std::string runCommandLine(const std::string& scenario_path, std::uint64_t seed,
 // A shell word: the string itself when it is safe, else single-quoted.
 std::string shellQuote(const std::string& s);
 
+// The build as a JSON object {version, commit, dirty, fingerprint}.
+std::string buildJson(const BuildIdentity& build);
 // The criteria as a JSON array [{name, type, passed, value, limit, detail}].
 std::string criteriaJson(const std::vector<CriterionResult>& criteria);
 // The drawn variations as a JSON object {key: value}.

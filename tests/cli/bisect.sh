@@ -33,7 +33,7 @@ section "bisect base..HEAD on the blind trot (2 s)"
 "$T" bisect --good main~5 --bad main scenarios/trot_flat.yaml --duration 2 --work "$WORK/bisect" >"$WORK/out.txt" 2>&1
 rc=$?
 cat "$WORK/out.txt" | sed 's/^/      /'
-[ "$rc" -eq 0 ] && pass "exit 0" || fail "exit $rc" "cd $R && $T bisect --good main~5 --bad main scenarios/trot_flat.yaml --duration 2"
+[ "$rc" -eq 1 ] && pass "exit 1 (the behaviour differs: the commit is named)" || fail "exit $rc" "cd $R && $T bisect --good main~5 --bad main scenarios/trot_flat.yaml --duration 2"
 grep -q "^bisect: first commit whose log differs: $GAIN \"wbc: swing kp + 1e-9 (and the build fixed)\"" "$WORK/out.txt" &&
   pass "names the gain's commit" || fail "did not name $GAIN"
 grep -q "^bisect: or one of these commits before it, which could not be tested: ${BROKEN:0:12}$" "$WORK/out.txt" &&

@@ -9,7 +9,7 @@ REQ=$SRC/scenarios/requirements.yaml
 
 section "camera loss on the perceptive flat course"
 "$T" run "$SRC/scenarios/courses/flat.yaml" --duration 6 --quiet --record "$WORK/cam.mcap" \
-  --fault '{type: camera_dropout, target: all, start: 3, duration: 2}' >/dev/null || fail "run with camera_dropout"
+  --fault '{type: camera_dropout, target: all, start: 3, duration: 2}' >/dev/null; [ $? -le 1 ] || fail "run with camera_dropout"
 "$T" check "$WORK/cam.mcap" --requirements "$REQ" >"$WORK/cam.out" 2>&1
 rc=$?
 [ "$rc" -eq 0 ] && pass "exit 0 (all exercised requirements pass)" || fail "exit $rc" "$T check $WORK/cam.mcap --requirements $REQ"
@@ -20,7 +20,7 @@ grep -q '^REQ-MPC-LATE  not exercised' "$WORK/cam.out" && pass "an MPC requireme
 
 section "MPC overrun on the blind trot: detected in time; the budget not judged under the fault"
 "$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/mpc.mcap" \
-  --fault '{type: mpc_overrun, start: 3, duration: 1.5, parameters: {latency_ms: 30}}' >/dev/null || fail "run with mpc_overrun"
+  --fault '{type: mpc_overrun, start: 3, duration: 1.5, parameters: {latency_ms: 30}}' >/dev/null; [ $? -le 1 ] || fail "run with mpc_overrun"
 "$T" check "$WORK/mpc.mcap" --requirements "$REQ" >"$WORK/mpc.out" 2>&1
 rc=$?
 [ "$rc" -eq 0 ] && pass "exit 0" || fail "exit $rc, expected 0: $(cat "$WORK/mpc.out")"
@@ -29,7 +29,7 @@ grep -qE '^REQ-LAT-MPC  pass  [0-9]+ releases \(150 under a timing fault not jud
   pass "REQ-LAT-MPC: the 150 overrun releases (1.5 s at 100 Hz) are the fault's, not the budget's" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
 
 section "a budget the configuration breaks: exit 1"
-"$T" run "$SRC/scenarios/trot_flat.yaml" --duration 2 --quiet --record "$WORK/slow.mcap" --set timing.mpc.latency_ms=12 >/dev/null || fail "run with a 12 ms MPC"
+"$T" run "$SRC/scenarios/trot_flat.yaml" --duration 2 --quiet --record "$WORK/slow.mcap" --set timing.mpc.latency_ms=12 >/dev/null; [ $? -le 1 ] || fail "run with a 12 ms MPC"
 "$T" check "$WORK/slow.mcap" --requirements "$REQ" >"$WORK/slow.out" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] && pass "exit 1 (a violation)" || fail "exit $rc, expected 1"
@@ -37,8 +37,8 @@ grep -q '^REQ-LAT-MPC  fail  mpc at 0 s: modelled latency 12' "$WORK/slow.out" &
 
 section "a stuck contact switch on the blind trot: a condition, not a state; the no-fall clause of a fault list"
 "$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/contact.mcap" \
-  --fault '{type: contact_false, target: LF, start: 3, duration: 2}' '{type: imu_noise, target: accel, start: 3, duration: 2, parameters: {stddev: 0.2}}' >/dev/null ||
-  fail "run with contact_false"
+  --fault '{type: contact_false, target: LF, start: 3, duration: 2}' --fault '{type: imu_noise, target: accel, start: 3, duration: 2, parameters: {stddev: 0.2}}' >/dev/null
+[ $? -le 1 ] || fail "run with contact_false"
 "$T" check "$WORK/contact.mcap" --requirements "$REQ" >"$WORK/contact.out" 2>&1
 grep -qE '^REQ-CONTACT-STUCK-ON  pass  1 fault window\(s\), worst detection 0\.[0-5][0-9]* s \(bound 0\.6 s\)' "$WORK/contact.out" &&
   pass "REQ-CONTACT-STUCK-ON: contact_implausible within 0.6 s, slowed, no fall" || fail "REQ-CONTACT-STUCK-ON: $(grep CONTACT-STUCK-ON "$WORK/contact.out")"

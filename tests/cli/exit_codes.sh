@@ -157,6 +157,27 @@ bad_scenario urdf_missing_joint "^terrace run: sc/no_joint\.urdf: missing joint 
 bad_scenario urdf_missing_joint_abs "^terrace run: $WORK/sc/no_joint\.urdf: missing joint 'RH_KFE'" \
   "robot: quadruped.urdf" "robot: $WORK/sc/no_joint.urdf"
 
+section "conventions: --version, list options that take one value, a run that fails -> 1"
+expect_exit 0 "--version" --version
+grep -qE "^terrace [0-9]+\.[0-9]+\.[0-9]+" out.txt && grep -qE "^commit [0-9a-f]{40}|^commit unknown" out.txt &&
+  grep -qE "^fingerprint [0-9a-f]{16} " out.txt && pass "--version names the version, the commit and the fingerprint" ||
+  fail "--version output: $(head -c 300 out.txt)" "terrace --version"
+# --set and --fault take one value each: the scenario after them is the positional argument.
+expect_exit 0 "run --set KEY=VALUE SCENARIO (the scenario is not swallowed)" \
+  run --set controller.kp=300 --fault '{type: push, start: 0.02, duration: 0.01, parameters: {force: [0, 1, 0]}}' \
+  "$SRC/scenarios/drop_settle.yaml" --duration 0.05 --quiet
+expect_exit 2 "run --fault with two values for one flag" run --fault '{type: push, start: 0.02, duration: 0.01}' \
+  '{type: push, start: 0.03, duration: 0.01}' "$SRC/scenarios/drop_settle.yaml" --duration 0.05 --quiet
+# A criterion the run cannot meet (a 1 µm height bound): the run completes, writes its log, and exits 1.
+expect_exit 1 "run that fails a criterion" run "$SRC/scenarios/drop_settle.yaml" --duration 1.5 --set "criteria[1].limit=1e-6" \
+  --record failing.mcap
+grep -q "passed=no failed=max_base_height_error" out.txt && pass "its summary line names the failed criterion" ||
+  fail "summary line: $(cat out.txt)" "terrace run scenarios/drop_settle.yaml --duration 1.5 --set 'criteria[1].limit=1e-6'"
+[ -s failing.mcap ] && pass "the failing run kept its log" || fail "no failing.mcap"
+"$T" --help >help.txt 2>&1
+grep -q "^Exit codes" help.txt && grep -q "^  4  an environment or internal failure" help.txt && pass "--help lists the exit codes" ||
+  fail "--help lacks the exit-code table" "terrace --help"
+
 section "verify / diff: same log -> 0, another seed -> 1 with the first divergence"
 expect_exit 0 "verify a log against itself" verify a.mcap --golden a.mcap
 expect_exit 0 "verify a log against a second identical run" verify a2.mcap --golden a.mcap

@@ -16,9 +16,11 @@ FAULTS=(
 )
 
 section "six faults, one of which fells the robot"
-"$T" minimize "$SRC/scenarios/stand.yaml" --duration 4 --fault "${FAULTS[@]}" -o "$WORK/minimal.yaml" >"$WORK/out.txt" 2>&1
+FAULT_ARGS=()
+for f in "${FAULTS[@]}"; do FAULT_ARGS+=(--fault "$f"); done
+"$T" minimize "$SRC/scenarios/stand.yaml" --duration 4 "${FAULT_ARGS[@]}" -o "$WORK/minimal.yaml" >"$WORK/out.txt" 2>&1
 rc=$?
-[ "$rc" -eq 0 ] && pass "exit 0" || fail "exit $rc: $(tail -5 "$WORK/out.txt")" "$T minimize scenarios/stand.yaml --duration 4 --fault ..."
+[ "$rc" -eq 1 ] && pass "exit 1 (the case fails; its minimal plan printed)" || fail "exit $rc: $(tail -5 "$WORK/out.txt")" "$T minimize scenarios/stand.yaml --duration 4 --fault ..."
 grep -q "^minimize: 6 fault(s) -> 1; the minimal plan" "$WORK/out.txt" && pass "6 faults -> 1" || fail "not reduced to one: $(grep -- '->' "$WORK/out.txt")"
 grep -q "what keeps failing: no_fall" "$WORK/out.txt" && pass "the same criterion: no_fall" || fail "criterion"
 line=$(grep '^  - {type: ' "$WORK/out.txt")
@@ -56,12 +58,12 @@ fault_plans:
 YAML
 "$T" minimize --campaign c.yaml stand.default.two.s1 --quiet >"$WORK/camp.txt" 2>&1
 rc=$?
-[ "$rc" -eq 0 ] && grep -q "2 fault(s) -> 1" "$WORK/camp.txt" && grep -q "type: push" "$WORK/camp.txt" && pass "case stand.default.two.s1: 2 faults -> the push" ||
+[ "$rc" -eq 1 ] && grep -q "2 fault(s) -> 1" "$WORK/camp.txt" && grep -q "type: push" "$WORK/camp.txt" && pass "case stand.default.two.s1: 2 faults -> the push" ||
   fail "campaign case: exit $rc: $(cat "$WORK/camp.txt")"
 
 section "bad input"
 "$T" minimize "$SRC/scenarios/stand.yaml" --duration 3 --fault '{type: imu_noise, target: gyro, start: 2.5, duration: 0.3, parameters: {stddev: 0.001}}' --quiet >"$WORK/e.txt" 2>&1; rc=$?
-[ "$rc" -eq 1 ] && grep -q "the case passes" "$WORK/e.txt" && pass "a case that passes: exit 1, nothing to minimize" || fail "passing case: exit $rc: $(cat "$WORK/e.txt")"
+[ "$rc" -eq 0 ] && grep -q "the case passes" "$WORK/e.txt" && pass "a case that passes: exit 0, nothing to minimize" || fail "passing case: exit $rc: $(cat "$WORK/e.txt")"
 "$T" minimize "$SRC/scenarios/stand.yaml" --duration 4 --fault "${FAULTS[3]}" --criterion no_such --quiet >"$WORK/e.txt" 2>&1; rc=$?
 [ "$rc" -eq 2 ] && grep -q "'no_such' does not fail" "$WORK/e.txt" && pass "a criterion that does not fail: exit 2" || fail "unknown criterion: exit $rc: $(cat "$WORK/e.txt")"
 "$T" minimize --campaign c.yaml no.such.case >"$WORK/e.txt" 2>&1; rc=$?

@@ -116,15 +116,15 @@ TEST_F(Cli, ReplayReproducesAFaultedMpcRun) {
   // them, the task events with the MPC's late and skipped releases.
   expectReplayReproduces(
       "trot_in_place.yaml --duration 1 --fault '{type: mpc_overrun, start: 0.3, duration: 0.2, parameters: {latency_ms: 25}}' "
-      "'{type: imu_bias, start: 0.2, duration: 0.5, parameters: {bias: [0.02, 0, 0]}}' '{type: mpc_skip, start: 0.6, duration: 0.05}' "
-      "'{type: encoder_noise, start: 0.1, duration: 0.5}' '{type: cpu_load, target: all, start: 0.7, duration: 0.1, parameters: {factor: 1.5}}'");
+      "--fault '{type: imu_bias, start: 0.2, duration: 0.5, parameters: {bias: [0.02, 0, 0]}}' --fault '{type: mpc_skip, start: 0.6, duration: 0.05}' "
+      "--fault '{type: encoder_noise, start: 0.1, duration: 0.5}' --fault '{type: cpu_load, target: all, start: 0.7, duration: 0.1, parameters: {factor: 1.5}}'");
 }
 
 TEST_F(Cli, ResumedRunInsideCameraFaultsContinuesBitExactly) {
   // The snapshot carries each fault's random stream and the frame a stale-image fault repeats.
   expectResumeIsBitExact(
       "perceive_step.yaml --duration 1.0 --fault '{type: stale_image, target: front, start: 0.4, duration: 0.5}' "
-      "'{type: sunlight_holes, target: rear, start: 0.3, duration: 0.6}' '{type: sensor_delay, target: encoders, start: 0.5, duration: 0.3}'",
+      "--fault '{type: sunlight_holes, target: rear, start: 0.3, duration: 0.6}' --fault '{type: sensor_delay, target: encoders, start: 0.5, duration: 0.3}'",
       "0.6013");
 }
 
@@ -193,7 +193,7 @@ TEST_F(Cli, InfeasibleCommandIsReportedNotACrash) {
   const std::string scen = tmp("fast.yaml"), log = tmp("fast.mcap"), summary = tmp("fast.json");
   std::ofstream(scen) << text;
   const Result r = sh(kTerrace + " run " + scen + " --duration 3 --quiet --record " + log + " --summary-json " + summary);
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 1) << r.out;  // it completes, and fails its tracking criteria (exit 1, not a crash)
   std::ifstream js(summary);
   std::stringstream j;
   j << js.rdbuf();
@@ -281,7 +281,7 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
 TEST_F(Cli, ThinnedLogComparesBitForBitByWindowDigests) {
   const std::string full = tmp("full.mcap"), thin = tmp("thin.mcap"), noisier = tmp("noisier.mcap");
   const std::string scenario = kSource + "/scenarios/perceive_step.yaml --duration 1 --quiet";
-  const std::string digest_only = " --digest-only '/sensors/depth/*' '/perception/*'";
+  const std::string digest_only = " --digest-only '/sensors/depth/*' --digest-only '/perception/*'";
   ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + full).code, 0);
   ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + thin + digest_only).code, 0);
   const auto a = LogFile::load(full);
