@@ -3,14 +3,10 @@
 // whose log of SCENARIO differs from GOOD's, and where it parts from its
 // parent's log (tick, channel, field).
 //
-// Each probed commit is built in its own git worktree under the work folder
-// (outside the user's tree, whose checkout and uncommitted changes are never
-// touched) with the project's own CMake build (Release, target terrace; the
-// build dir at the depth of build/release, so ccache's relative paths hit the
-// user's cache). Commits whose build inputs are the same tree (everything but
-// scenarios/, golden/, docs/, tests/, bench/ and *.md) share one binary. A
-// commit that does not build, or lacks the scenario, is skipped, like `git
-// bisect run`'s exit 125. The scenario and its robot are the probed commit's
+// Each probed commit is built in its own git worktree (bisect/commit_build.hpp),
+// each build and each run under a deadline. A commit that does not build (in
+// time), lacks the scenario or whose run fails is skipped, like `git bisect
+// run`'s exit 125. The scenario and its robot are the probed commit's
 // own. Behaviour is compared by log hash, then located with
 // seekFirstDivergence (logs/log_seek.hpp).
 #include <functional>
@@ -18,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bisect/commit_build.hpp"
 #include "logs/compare.hpp"
 
 namespace terrace {
@@ -29,7 +26,9 @@ struct BisectOptions {
   std::optional<double> duration_s;
   std::string repo = ".";          // any path inside the repository
   std::string work_dir;            // default: $XDG_CACHE_HOME (or ~/.cache)/terrace/bisect
-  int jobs = 2;
+  int jobs = 2;                    // build processes at once
+  double build_timeout_s = 1800;   // per probed commit's build
+  double run_timeout_s = 600;      // per probed commit's run
   std::function<void(const std::string&)> say;  // progress lines
 };
 
@@ -53,10 +52,7 @@ struct BisectResult {
 };
 
 // exit_code: 2 bad revisions or scenario, 4 what the environment failed (fork, git, a GOOD or BAD that cannot be built or run).
-struct BisectError : std::runtime_error {
-  explicit BisectError(const std::string& what, int code = 2) : std::runtime_error(what), exit_code(code) {}
-  int exit_code;
-};
+using BisectError = BuildError;
 
 // Throws BisectError for bad revisions, a GOOD that cannot be tested, or git failing.
 BisectResult bisect(const BisectOptions& options);

@@ -58,6 +58,8 @@ struct CampaignOptions {
   int jobs = 1;
   std::string keep_logs = "failed";  // failed | all | none
   bool restart = false;
+  bool allow_mixed_builds = false;  // resume with another binary: both recorded in campaign.json and the results
+  std::string retry;                // "errors": rerun the cases whose result is an error or a timeout
   bool slurm = false, collect = false;
   std::string partition;
   std::string self;  // this terrace binary (children run `self campaign ... --case ID`)

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "campaign/campaign.hpp"
-
 #include "check/requirements.hpp"
+#include "engine/robot/robot_model.hpp"
 #include "engine/scenario/yaml_fields.hpp"
 #include "logs/manifest.hpp"
 
@@ -165,6 +165,16 @@ std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f) {
 
 std::string displayPath(const fs::path& p) { return p.lexically_normal().string(); }
 
+// A scenario's robot description for the inputs hash; one that cannot be read
+// is its case's error (the case says why), not the campaign file's.
+std::string robotText(const std::string& path) {
+  try {
+    return readRobotDescription(path);
+  } catch (const std::exception& e) {
+    return std::string("(unreadable: ") + e.what() + ")";
+  }
+}
+
 // A requirements document (check/requirements.hpp): a top-level `requirements:` list.
 bool isRequirementsFile(const std::string& path) {
   try {
@@ -248,6 +258,7 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   for (const std::string& file : files) {
     const Scenario plain = loadScenario(file);
     h.add(file, plain.text);
+    h.add(plain.robot, robotText(plain.robot));  // a changed URDF is changed inputs too
     if (names.count(plain.name))
       throw ScenarioError(path, lineOf(list), "scenarios",
                           "two scenario files are named '" + plain.name + "': " + names[plain.name] + " and " + file);
@@ -301,6 +312,7 @@ Campaign goldenCampaign(const std::string& manifest_path) {
     cc.scenario_path = displayPath(dir / ".." / e.scenario);
     const Scenario s = loadScenario(cc.scenario_path);
     h.add(cc.scenario_path, s.text);
+    h.add(s.robot, robotText(s.robot));
     cc.scenario_name = s.name;
     cc.seed = e.seed;
     cc.variant = "default";

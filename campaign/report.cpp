@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "run/json.hpp"
@@ -43,7 +44,21 @@ std::string failedCriteria(const JsonValue& r, std::string* names) {
       text += c.str("name") + ": value " + value + ", limit " + limit + " — " + c.str("detail") + "\n";
       if (names) *names += (names->empty() ? "" : ", ") + c.str("name");
     }
+  // The requirements the case failed, beside its criteria.
+  if (const JsonValue* rs = r.get("requirements"))
+    for (const JsonValue& q : rs->items) {
+      if (q.str("verdict") != "fail") continue;
+      text += q.str("id") + ": " + q.str("detail") + "\n";
+      if (names) *names += (names->empty() ? "" : ", ") + q.str("id");
+    }
   return text;
+}
+
+// "0.1.0 abc123…-dirty fingerprint 0123… binary 4567…" of a result's build (or of the campaign's).
+std::string buildText(const JsonValue* b) {
+  if (!b) return "unknown";
+  return b->str("version") + " " + b->str("commit") + (b->flag("dirty") ? "-dirty" : "") + " fingerprint " + b->str("fingerprint") +
+         (b->get("binary") ? " binary " + b->str("binary") : "");
 }
 
 }  // namespace
@@ -77,6 +92,12 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
     << errors << "\" skipped=\"0\" time=\"" << seconds(time) << "\" timestamp=\"" << stamp << "\" hostname=\"" << xmlEscape(host)
     << "\">\n";
   x << "    <properties>\n      <property name=\"inputs_hash\" value=\"" << c.inputs_hash << "\"/>\n";
+  // Which builds ran the cases (more than one only with --allow-mixed-builds).
+  std::set<std::string> builds;
+  for (const JsonValue& r : rs) builds.insert(buildText(r.get("build")));
+  std::size_t b = 0;
+  for (const std::string& text : builds)
+    x << "      <property name=\"build" << (builds.size() > 1 ? "." + std::to_string(++b) : "") << "\" value=\"" << xmlEscape(text) << "\"/>\n";
   if (!c.path.empty()) x << "      <property name=\"campaign_file\" value=\"" << xmlEscape(c.path) << "\"/>\n";
   x << "    </properties>\n";
   for (const JsonValue& r : rs) {
@@ -84,7 +105,8 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
     x << "    <testcase name=\"" << xmlEscape(r.str("id")) << "\" classname=\""
       << xmlEscape("terrace." + r.str("scenario") + "." + r.str("variant") + "." + r.str("fault_plan")) << "\" time=\""
       << seconds(r.num("wall_time_s")) << "\"";
-    const std::string repro = "reproduce: " + r.str("reproduce") + "\nlog_hash: " + r.str("log_hash", "none") + "\n";
+    const std::string repro = "reproduce: " + r.str("reproduce") + "\nlog_hash: " + r.str("log_hash", "none") + "\nbuild: " +
+                              buildText(r.get("build")) + "\n";
     if (st == "passed") {
       x << ">\n      <system-out>" << xmlEscape(repro) << "</system-out>\n    </testcase>\n";
       continue;

@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,6 +23,7 @@
 #include <thread>
 
 #include "campaign/campaign.hpp"
+#include "engine/core/exit_code.hpp"
 #include "check/requirements.hpp"
 #include "campaign/report.hpp"
 #include "engine/core/profiler.hpp"
@@ -36,7 +38,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kBadResults = 3;  // cli/commands.hpp
+constexpr int kOk = kExitOk, kFailed = kExitDiffers, kBadInput = kExitBadInput, kBadResults = kExitBadLog;
+
+// This campaign's build (each case's result names the build that ran it; this one stands in for a case that crashed).
+const std::string& campaignBuild() {
+  static const std::string b = buildJson(thisBuild(buildFingerprint()));
+  return b;
+}
+
 
 std::string casePath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "cases" / (id + ".json")).string(); }
 std::string logPath(const std::string& dir, const std::string& id) { return (fs::path(dir) / "logs" / (id + ".mcap")).string(); }
@@ -85,6 +94,8 @@ std::string brokenResult(const CampaignCase& c, const std::string& status, const
   j.raw("null");
   j.field("reproduce", reproduceCommand(c));
   j.field("wall_time_s", wall_s);
+  j.key("build");
+  j.raw(campaignBuild());
   j.end();
   return j.str();
 }
@@ -98,6 +109,8 @@ std::string tail(const std::string& text, std::size_t max_bytes = 2000) {
 
 // --- the results folder ------------------------------------------------------
 
+std::string idOf(const std::string& line, std::string* why = nullptr);
+
 struct Results {
   std::vector<std::string> lines;         // in completion order
   std::map<std::string, std::size_t> by_id;
@@ -109,13 +122,20 @@ struct Results {
     by_id[id] = lines.size();
     lines.push_back(line);
   }
+  void remove(const std::string& id) {
+    const auto it = by_id.find(id);
+    if (it == by_id.end()) return;
+    lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(it->second));
+    by_id.clear();
+    for (std::size_t i = 0; i < lines.size(); ++i) by_id[idOf(lines[i])] = i;
+  }
 };
 
 struct ResultsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::string idOf(const std::string& line, std::string* why = nullptr) {
+std::string idOf(const std::string& line, std::string* why) {
   const auto v = parseJson(line, why);
   if (!v || v->type != JsonValue::Type::Object) return "";
   const std::string id = v->str("id");
@@ -168,16 +188,36 @@ void writeResults(const std::string& dir, const Results& r) {
   writeFileAtomically((fs::path(dir) / "results.jsonl").string(), text);
 }
 
-// DIR/campaign.json: which inputs the results belong to.
-std::string stateJson(const Campaign& c) {
+// DIR/campaign.json: which inputs the results belong to, and which builds made them.
+std::string stateJson(const Campaign& c, const std::vector<std::string>& builds) {
   JsonWriter j;
   j.begin();
   j.field("name", c.name);
   j.field("campaign_file", c.path);
   j.field("inputs_hash", c.inputs_hash);
   j.field("cases", static_cast<std::uint64_t>(c.cases.size()));
+  j.key("builds");
+  j.beginArray();
+  for (const std::string& b : builds) j.raw(b);
+  j.endArray();
   j.end();
   return j.str() + "\n";
+}
+
+// One campaign at a time in a folder: an exclusive lock on DIR/.lock, held until exit.
+bool lockFolder(const std::string& dir, std::string* holder) {
+  const std::string path = (fs::path(dir) / ".lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char buf[64] = {};
+    if (::read(fd, buf, sizeof buf - 1) > 0) *holder = buf;
+    ::close(fd);
+    return false;
+  }
+  const std::string pid = "pid " + std::to_string(getpid()) + "\n";
+  if (ftruncate(fd, 0) == 0 && ::write(fd, pid.data(), pid.size()) < 0) *holder = "";
+  return true;  // fd stays open: the lock lives as long as this process
 }
 
 // --- one case, in its own process -------------------------------------------
@@ -412,6 +452,8 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   j.field("log_hash", r.hash);
   j.field("run_wall_time_s", run_wall_s);  // wall_time_s (the process) minus this is the campaign's overhead
   j.field("reproduce", reproduceCommand(*k));
+  j.key("build");
+  j.raw(buildJson(r.build));
   j.end();
   writeFileAtomically(casePath(o.dir, k->id), j.str() + "\n");
   return kOk;
@@ -439,18 +481,46 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
     std::cerr << "terrace campaign: cannot create " << o.dir << ": " << ec.message() << "\n";
     return kBadInput;
   }
-  // The results belong to one set of inputs.
+  std::string holder;
+  if (!lockFolder(o.dir, &holder)) {
+    while (!holder.empty() && holder.back() == '\n') holder.pop_back();
+    std::cerr << "terrace campaign: another campaign is running in " << o.dir << (holder.empty() ? "" : " (" + holder + ")")
+              << "; wait for it, or use another -o folder\n";
+    return kBadInput;
+  }
+  // The results belong to one set of inputs and one build.
   const std::string state_path = (fs::path(o.dir) / "campaign.json").string();
-  if (fs::exists(state_path)) {
+  std::vector<std::string> builds;
+  if (fs::exists(state_path) && !o.restart) {
     const auto state = parseJson(readFile(state_path));
     if (!state) {
       std::cerr << "terrace campaign: " << state_path << ": unreadable\n";
       return kBadResults;
     }
-    if (state->str("inputs_hash") != c.inputs_hash && !o.restart) {
-      std::cerr << "terrace campaign: " << o.dir << " holds results of other inputs (campaign file or scenario files changed since: "
-                << "inputs hash " << state->str("inputs_hash") << ", now " << c.inputs_hash
+    if (state->str("inputs_hash") != c.inputs_hash) {
+      std::cerr << "terrace campaign: " << o.dir << " holds results of other inputs (the campaign, scenario, requirements or robot "
+                << "files changed since: inputs hash " << state->str("inputs_hash") << ", now " << c.inputs_hash
                 << "); rerun with --restart to discard them, or use another -o folder\n";
+      return kBadInput;
+    }
+    bool known = false;
+    std::string before;
+    if (const JsonValue* bs = state->get("builds"))
+      for (const JsonValue& b : bs->items) {
+        JsonWriter w;
+        w.begin();
+        for (const char* k : {"version", "commit"}) w.field(k, b.str(k));
+        w.field("dirty", b.flag("dirty"));
+        for (const char* k : {"fingerprint", "binary"}) w.field(k, b.str(k));
+        w.end();
+        builds.push_back(w.str());
+        known = known || w.str() == campaignBuild();
+        before = b.str("commit") + (b.flag("dirty") ? "-dirty" : "") + " binary " + b.str("binary");
+      }
+    if (!builds.empty() && !known && !o.allow_mixed_builds) {
+      std::cerr << "terrace campaign: " << o.dir << " holds results of another build (" << before << "; this one is "
+                << thisBuild(buildFingerprint()).text() << "): rerun with --restart to discard them, or --allow-mixed-builds "
+                << "to add this build's results beside them (both are recorded)\n";
       return kBadInput;
     }
   }
@@ -462,7 +532,8 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
     fs::create_directories(fs::path(o.dir) / "cases", ec);
     fs::create_directories(fs::path(o.dir) / "logs", ec);
   }
-  writeFileAtomically(state_path, stateJson(c));
+  if (std::find(builds.begin(), builds.end(), campaignBuild()) == builds.end()) builds.push_back(campaignBuild());
+  writeFileAtomically(state_path, stateJson(c, builds));
 
   Results results;
   try {
@@ -470,6 +541,21 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
   } catch (const ResultsError& e) {
     std::cerr << "terrace campaign: " << e.what() << "\n";
     return kBadResults;
+  }
+  if (o.retry == "errors") {
+    // The cases that did not give a verdict (an error, a timeout) run again; verdicts stand.
+    std::size_t dropped = 0;
+    for (const CampaignCase& k : c.cases) {
+      const auto it = results.by_id.find(k.id);
+      if (it == results.by_id.end()) continue;
+      const auto v = parseJson(results.lines[it->second]);
+      const std::string st = v ? v->str("status") : "error";
+      if (st != "error" && st != "timeout") continue;
+      results.remove(k.id);
+      fs::remove(casePath(o.dir, k.id), ec);
+      ++dropped;
+    }
+    std::cout << "campaign: --retry errors: " << dropped << " case(s) without a verdict run again\n";
   }
   std::vector<const CampaignCase*> todo;
   for (const CampaignCase& k : c.cases)

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "campaign/report.hpp"
+#include "engine/core/exit_code.hpp"
 #include "run/run.hpp"
 
 namespace terrace {
@@ -64,13 +65,13 @@ int submitSlurm(const Campaign& c, const CampaignOptions& o, const std::vector<c
   if (rc != 0) {
     std::cerr << "terrace campaign: sbatch failed (" << (out.empty() ? "is Slurm's client installed? apt-get install slurm-client" : out)
               << "); the job script is " << script << "\n";
-    return 2;
+    return kExitInternal;
   }
   writeFileAtomically((dir / "slurm" / "job_id").string(), out + "\n");
   std::cout << "campaign: submitted " << todo.size() << " cases as Slurm job " << out << " (" << script << ")\n"
             << "campaign: collect the results with: terrace campaign " << (o.goldens ? "--goldens" : shellQuote(o.campaign_arg))
             << " -o " << shellQuote(o.dir) << " --collect\n";
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace terrace

@@ -9,7 +9,8 @@ namespace terrace {
 int bisectCommand(const BisectCommandOptions& c) {
   BisectOptions o;
   o.good = c.good, o.bad = c.bad, o.scenario = c.scenario, o.seed = c.seed, o.duration_s = c.duration_s;
-  o.work_dir = c.work_dir, o.jobs = c.jobs;
+  o.work_dir = c.work_dir, o.jobs = c.jobs, o.build_timeout_s = c.build_timeout_s, o.run_timeout_s = c.run_timeout_s;
+  catchInterrupts();  // Ctrl-C stops the build or run and removes its worktree before exiting
   o.say = [](const std::string& s) { std::cout << "bisect: " << s << std::endl; };
   BisectResult r;
   try {

@@ -15,6 +15,8 @@ int campaignCommand(const CampaignCommandOptions& a) {
   o.jobs = a.jobs;
   o.keep_logs = a.keep_logs;
   o.restart = a.restart;
+  o.allow_mixed_builds = a.allow_mixed_builds;
+  o.retry = a.retry;
   o.slurm = a.slurm;
   o.collect = a.collect;
   o.partition = a.partition;
@@ -24,7 +26,7 @@ int campaignCommand(const CampaignCommandOptions& a) {
   o.self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
   if (ec) {
     std::cerr << "terrace campaign: cannot find this executable: " << ec.message() << "\n";
-    return kExitBadInput;
+    return kExitInternal;
   }
   if (a.goldens == !a.file.empty()) {
     std::cerr << "terrace campaign: give a CAMPAIGN.yaml file or --goldens (one of them)\n";

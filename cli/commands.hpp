@@ -27,6 +27,7 @@ struct RunOptions {
   bool quiet = false;
   bool serial = false;  // = concurrency "none"
   std::string concurrency = "all";
+  std::string sign;     // a key file: the recorded log is signed when the run ends
 };
 
 int runCommand(const RunOptions& o);
@@ -55,27 +56,48 @@ struct GoldenUpdateOptions {
   std::string reason, dir = "golden";
   std::optional<double> duration_s;    // the golden's length; default: the manifest's, else the scenario's
   std::optional<std::vector<std::string>> digest_only;  // thinned golden's digest-only topics; default: the manifest's
+  bool full = false;         // no digest-only channel (clears the manifest's list)
+  bool allow_dirty = false;  // from uncommitted sources: the manifest records the diff's hash
 };
 int goldenUpdateCommand(const GoldenUpdateOptions& o);
+struct GoldenMaterializeOptions {
+  std::string name;            // the golden's log (NAME or NAME.mcap)
+  std::string dir = "golden";  // its folder (MANIFEST.yaml)
+  std::string output;          // default: out/materialized/NAME.mcap
+  std::string work_dir;        // worktrees and binaries (default: ~/.cache/terrace/materialize/REPO)
+  int jobs = 2;
+  double build_timeout_s = 1800;
+};
+// 0 the full log re-recorded with the golden's hash (by this build, or by its
+// recorded commit built in a worktree); 1 neither reproduces it; 2 bad input; 4 the build failed.
+int goldenMaterializeCommand(const GoldenMaterializeOptions& o);
+// Each PATH a log or a golden folder: every chain recomputed, every manifest
+// entry against its file (hash, case, fingerprint), every file in the manifest.
+// 0 all sound, 2 a bad manifest or a missing path, 3 a corrupt log or golden.
+int fsckCommand(const std::vector<std::string>& paths);
 struct CampaignCommandOptions {
   std::string file, dir, manifest = "golden/MANIFEST.yaml", keep_logs = "failed", partition;
   int jobs = 1;
-  bool restart = false, slurm = false, collect = false, goldens = false;
+  bool restart = false, slurm = false, collect = false, goldens = false, allow_mixed_builds = false;
+  std::string retry;
   std::string one_case, run_case;  // --case ID (supervised), --run-case ID (in this process)
 };
 struct ReportCommandOptions {
   std::string input, output, requirements;
   bool pdf = false, images = true;
 };
-// 0 report written (whatever its verdict), 2 bad input or no Chromium for --pdf, 3 unreadable log.
+// 0 report written (whatever its verdict), 2 bad input, 3 a corrupt or unreadable log (not written) or a
+// truncated one (written), 4 no Chromium for --pdf.
 int reportCommand(const ReportCommandOptions& o);
 struct BisectCommandOptions {
   std::string good, bad, scenario, work_dir;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
   int jobs = 2;
+  double build_timeout_s = 1800, run_timeout_s = 600;
 };
-// 0 the first differing commit named, 1 good and bad give the same log, 2 bad input (revisions, scenario).
+// 1 good and bad differ (the first differing commit named), 0 they give the same log, 2 bad input
+// (revisions, scenario), 4 the environment (git, a GOOD or BAD that does not build or run).
 int bisectCommand(const BisectCommandOptions& o);
 struct MinimizeCommandOptions {
   std::string case_name;  // a scenario file, or with `campaign` a case id
@@ -84,10 +106,19 @@ struct MinimizeCommandOptions {
   std::optional<double> duration_s;
   std::vector<std::string> sets, faults;
   bool quiet = false;
+  double run_timeout_s = 600;
 };
-// 0 a minimal plan printed, 1 nothing to minimize (the case passes, or fails without faults), 2 bad input.
+// 1 the case fails (its minimal plan printed, or it fails without any fault), 0 it passes (nothing to
+// minimize), 2 bad input, 4 internal (a trial that cannot run).
 int minimizeCommand(const MinimizeCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
+// KEYFILE (secret, 0600) and KEYFILE.pub; 2 when either exists.
+int keygenCommand(const std::string& path, const std::string& name);
+// LOG signed in place (or to `output`); 2 bad key file, 3 a log that cannot be signed (corrupt, truncated).
+int signCommand(const std::string& log, const std::string& key_path, const std::string& output);
+class LogFile;
+// "signed by 'NAME' (ed25519:…): holds", or "not signed".
+std::string signatureLine(const LogFile& log);
 
 }  // namespace terrace

@@ -16,6 +16,7 @@
 #include "logs/compare.hpp"
 #include "logs/log_file.hpp"
 #include "logs/log_seek.hpp"
+#include "logs/signature.hpp"
 #include "report/png.hpp"
 #include "replay/replay.hpp"
 #include "replay/verify.hpp"
@@ -31,9 +32,9 @@ using google::protobuf::Message;
 
 // Loads a log for a command; prints why and returns null when it cannot be
 // used at all. A truncated log loads (its complete chunks are usable).
-std::unique_ptr<LogFile> openLog(const std::string& cmd, const std::string& path) {
+std::unique_ptr<LogFile> openLog(const std::string& cmd, const std::string& path, bool keep_messages = true) {
   try {
-    return LogFile::load(path);
+    return LogFile::load(path, keep_messages);
   } catch (const std::exception& e) {
     std::cerr << "terrace " << cmd << ": " << e.what() << "\n";
     return nullptr;
@@ -141,6 +142,8 @@ int verifyCommand(const std::string& log_path, const std::string& golden_path, c
   // Both reported, then refused.
   const bool bad_log = reportProblem("verify", *log), bad_golden = reportProblem("verify", *golden);
   if (bad_log || bad_golden) return kExitBadLog;
+  for (const auto* l : {log.get(), golden.get()})
+    if (l->metadata("terrace.signature")) std::cout << "verify: " << l->path() << ": " << signatureLine(*l) << "\n";
   Tolerances tol = defaultTolerances(), replay_tol = defaultReplayTolerances();
   const std::string mpath = manifest_path.empty() ? (fs::path(golden_path).parent_path() / "MANIFEST.yaml").string() : manifest_path;
   try {
@@ -185,6 +188,11 @@ void printChannelDivergences(const LogFile& a, const LogFile& b, std::ostream& o
 int diffCommand(const std::string& a_path, const std::string& b_path, bool first_only) {
   // Same build: find the first divergent window by seeking through the hash
   // checkpoints; the full logs are read only for the per-channel summary.
+  // Both chains recomputed first: a stored hash that disagrees with the bytes is a corrupt log, not a verdict.
+  for (const std::string& path : {a_path, b_path}) {
+    const auto audited = openLog("diff", path, false);
+    if (!audited || reportProblem("diff", *audited)) return kExitBadLog;
+  }
   std::optional<Divergence> seek;
   SeekStats stats;
   try {
@@ -235,6 +243,20 @@ int infoCommand(const std::string& path, bool json) {
     j.field("start_s", t0);
     j.field("end_s", t1);
     j.field("hash", log->hash());
+    {
+      const SignatureCheck sig = checkSignature(*log);
+      j.key("signature");
+      j.begin();
+      j.field("present", sig.present);
+      j.field("valid", sig.valid);
+      if (sig.present) {
+        j.field("signer", sig.signer);
+        j.field("key_id", sig.key_id);
+        j.field("public_key", sig.public_key);
+      }
+      j.field("what", sig.what);
+      j.end();
+    }
     j.key("channels");
     j.begin();
     for (const LogChannel& c : log->channels()) j.field(c.topic, log->digestOnly(c.topic) ? log->digestedCount(c.topic) : c.count);
@@ -258,7 +280,8 @@ int infoCommand(const std::string& path, bool json) {
                 log->metadataValue("terrace.run", "origin").c_str());
     std::printf("time span:  %.6f s .. %.6f s (%.3f s)\n", t0, t1, t1 - t0);
     std::printf("messages:   %zu (%zu hash checkpoints)\n", log->messages().size(), log->checkpoints().size());
-    std::printf("hash:       %s%s\n", log->hash().c_str(), log->complete() ? "" : " (last complete checkpoint)");
+    std::printf("hash:       %s%s\n", log->hash().c_str(), log->complete() ? " (recomputed)" : " (last complete checkpoint)");
+    std::printf("signature:  %s\n", signatureLine(*log).c_str());
     std::printf("channels:\n");
     for (const LogChannel& c : log->channels()) {
       const bool digest = log->digestOnly(c.topic);
@@ -410,115 +433,6 @@ int checkCommand(const std::string& path, const std::string& requirements) {
   std::cout << "check: " << passed << " passed, " << failed << " failed, " << results.size() - passed - failed
             << " not exercised (" << requirements << ")\n";
   return failed ? kExitDiffers : kExitOk;
-}
-
-int goldenUpdateCommand(const GoldenUpdateOptions& o) {
-  if (o.reason.empty()) {
-    std::cerr << "terrace golden update: --reason is required (say why behaviour changed)\n";
-    return kExitBadInput;
-  }
-  if (o.duration_s && (!(*o.duration_s > 0) || *o.duration_s > 3600)) {
-    std::cerr << "terrace golden update: --duration must be in (0, 3600] s\n";
-    return kExitBadInput;
-  }
-  Manifest manifest;
-  try {
-    manifest = loadManifest((fs::path(o.dir) / "MANIFEST.yaml").string());
-  } catch (const std::exception& e) {
-    std::cerr << "terrace golden update: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  std::vector<std::string> scenarios = o.scenarios;
-  if (scenarios.empty())
-    for (const auto& e : manifest.entries) scenarios.push_back(e.scenario);
-  if (scenarios.empty()) {
-    std::cerr << "terrace golden update: no scenarios given and " << manifest.path << " lists none\n";
-    return kExitBadInput;
-  }
-  // Validate every scenario before touching any golden file.
-  std::vector<Scenario> parsed;
-  for (const auto& s : scenarios) {
-    try {
-      parsed.push_back(loadScenario(s));
-    } catch (const std::exception& e) {
-      std::cerr << "terrace golden update: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-  }
-  const Fingerprint fp = buildFingerprint();
-  std::string commit;
-  for (const auto& [k, v] : fp.info)
-    if (k == "git_commit") commit = v;
-  bool manifest_changed = false;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const std::string name = parsed[i].name + ".mcap";
-    const std::string final_path = (fs::path(o.dir) / name).string();
-    const std::string tmp = final_path + ".tmp";
-    const GoldenEntry* old = manifest.find(name);
-    const double duration = o.duration_s ? *o.duration_s : old && old->duration_s > 0 ? old->duration_s : 0.0;
-    RunRequest rq;
-    rq.scenario_path = scenarios[i];
-    rq.record = tmp;
-    rq.recorder.zstd_level = 19;
-    const std::vector<std::string> digest_only = o.digest_only ? *o.digest_only : old ? old->digest_only : std::vector<std::string>{};
-    rq.recorder.digest_only = digest_only;
-    if (duration > 0) rq.duration_s = duration;
-    RunResult r;
-    int exit_code = kExitOk;
-    try {
-      r = runScenario(rq);
-    } catch (const RunError& e) {
-      std::cerr << "terrace golden update: " << scenarios[i] << ": " << e.what() << "\n";
-      exit_code = e.exit_code;
-    }
-    const auto check = exit_code == kExitOk ? LogFile::load(tmp) : nullptr;
-    if (!check || !check->complete()) {
-      std::remove(tmp.c_str());
-      std::cerr << "terrace golden update: " << scenarios[i] << ": run failed; " << final_path << " left as it was\n";
-      return exit_code == kExitOk ? kExitBadLog : exit_code;
-    }
-    // The same behaviour keeps its file, its reason and its history: a golden
-    // is rewritten only when its log hash changed (or its file is missing).
-    const bool same = old && old->hash == r.hash && old->seed == r.scenario.seed && old->duration_s == duration &&
-                      old->scenario == scenarios[i] && old->digest_only == digest_only && fs::exists(final_path);
-    if (same) {
-      std::remove(tmp.c_str());
-      std::cout << "golden update: " << final_path << " unchanged (hash " << r.hash << ")\n";
-      continue;
-    }
-    if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {
-      std::cerr << "terrace golden update: cannot move " << tmp << " to " << final_path << "\n";
-      return kExitBadInput;
-    }
-    GoldenEntry* e = manifest.find(name);
-    if (!e) {
-      manifest.entries.push_back(GoldenEntry{});
-      e = &manifest.entries.back();
-      e->tolerances = defaultTolerances();
-      e->replay_tolerances = defaultReplayTolerances();
-    }
-    e->scenario = scenarios[i];
-    e->log = name;
-    e->seed = r.scenario.seed;
-    e->duration_s = duration;
-    e->hash = r.hash;
-    e->messages = r.messages;
-    e->commit = commit;
-    e->platform = r.platform;
-    e->reason = o.reason;
-    e->digest_only = digest_only;
-    manifest_changed = true;
-    std::cout << "golden update: " << final_path << " rewritten (hash " << r.hash << ", " << r.messages << " messages, "
-              << fs::file_size(final_path) << " bytes)\n";
-  }
-  if (!manifest_changed) return kExitOk;
-  try {
-    saveManifest(manifest);
-  } catch (const std::exception& e) {
-    std::cerr << "terrace golden update: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  return kExitOk;
 }
 
 }  // namespace terrace

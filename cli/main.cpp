@@ -14,9 +14,10 @@ namespace {
 
 std::string versionText() {
   const terrace::Fingerprint fp = terrace::buildFingerprint();
-  const terrace::BuildIdentity id = terrace::buildIdentity(fp);
+  const terrace::BuildIdentity id = terrace::thisBuild(fp);
   std::string out = "terrace " + id.version + "\ncommit " + id.commit + (id.dirty ? " (dirty: uncommitted changes)" : "") +
-                    "\nfingerprint " + id.fingerprint + " (XXH3-64 of the platform key; Mesa as before any rendering)";
+                    "\nfingerprint " + id.fingerprint + " (XXH3-64 of the platform key; Mesa as before any rendering)" +
+                    "\nbinary " + id.binary + " (XXH3-64 of this executable)";
   for (const auto& [k, v] : fp.platform) out += "\n  " + k + ": " + v;
   return out;
 }
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
                       "the split loops; none: one thread. The same log at every level")
       ->check(CLI::IsMember({"all", "loops", "none"}));
   run_cmd->add_flag("--serial", run.serial, "= --concurrency none");
+  run_cmd->add_option("--sign", run.sign, "KEYFILE (terrace keygen): sign the recorded log when the run ends")->needs("--record");
 
   std::string log, golden, manifest, other, record;
   bool json = false;
@@ -125,7 +127,11 @@ int main(int argc, char** argv) {
   auto* bisect_seed_opt = bisect_cmd->add_option("--seed", bisect_seed, "the run's seed (default: the scenario's)");
   auto* bisect_duration_opt = bisect_cmd->add_option("--duration", bisect_duration, "run only the first S seconds");
   bisect_cmd->add_option("--work", bis.work_dir, "worktrees, binaries and logs (default: ~/.cache/terrace/bisect/REPO)");
-  bisect_cmd->add_option("-j,--jobs", bis.jobs, "build jobs")->check(CLI::Range(1, 256));
+  bisect_cmd->add_option("-j,--jobs", bis.jobs, "processes at once (each build's jobs)")->check(CLI::Range(1, 256));
+  bisect_cmd->add_option("--build-timeout", bis.build_timeout_s, "seconds a probed commit's build may take (then it is skipped)")
+      ->check(CLI::PositiveNumber);
+  bisect_cmd->add_option("--run-timeout", bis.run_timeout_s, "seconds a probed commit's run may take (then it is skipped)")
+      ->check(CLI::PositiveNumber);
 
   MinimizeCommandOptions mini;
   std::uint64_t minimize_seed = 0;
@@ -141,6 +147,8 @@ int main(int argc, char** argv) {
   minimize_cmd->add_option("--requirements", mini.requirements, "requirements YAML (its ids become criteria)");
   minimize_cmd->add_option("-o,--output", mini.output, "write the scenario with the minimal plan here");
   minimize_cmd->add_flag("--quiet", mini.quiet, "no line per run");
+  minimize_cmd->add_option("--run-timeout", mini.run_timeout_s, "seconds a trial may take (then it counts as failing with 'timeout')")
+      ->check(CLI::PositiveNumber);
 
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
@@ -156,13 +164,44 @@ int main(int argc, char** argv) {
                          "TOPIC patterns the golden keeps as window digests, not bytes (kept in the manifest; default: the manifest's)")
       ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
+  update_cmd->add_flag("--full", gu.full, "write every channel's messages (clears the manifest's digest_only)")
+      ->excludes("--digest-only");
+  update_cmd->add_flag("--allow-dirty", gu.allow_dirty,
+                       "allow uncommitted changes outside golden/ (the manifest records the commit as dirty and the diff's hash)");
+  GoldenMaterializeOptions gm;
+  auto* materialize_cmd = golden_cmd->add_subcommand(
+      "materialize", "re-record a golden's full log (every channel) from its scenario, seed and commit; checked by its hash");
+  materialize_cmd->add_option("name", gm.name, "the golden (NAME or NAME.mcap, as in MANIFEST.yaml)")->required();
+  materialize_cmd->add_option("--dir", gm.dir, "golden folder");
+  materialize_cmd->add_option("-o,--output", gm.output, "where to write it (default: out/materialized/NAME.mcap)");
+  materialize_cmd->add_option("--work", gm.work_dir, "worktrees and binaries (default: ~/.cache/terrace/materialize/REPO)");
+  materialize_cmd->add_option("-j,--jobs", gm.jobs, "processes at once (the build's jobs)")->check(CLI::Range(1, 256));
+  materialize_cmd->add_option("--build-timeout", gm.build_timeout_s, "seconds the commit's build may take")->check(CLI::PositiveNumber);
+
+  std::vector<std::string> fsck_paths;
+  auto* fsck_cmd = app.add_subcommand("fsck", "recompute the hash chains of logs and check golden folders against their manifests");
+  fsck_cmd->add_option("paths", fsck_paths, "logs (.mcap) and golden folders (with MANIFEST.yaml)")->required();
+
+  std::string key_path, signer, sign_output;
+  auto* keygen_cmd = app.add_subcommand("keygen", "make an Ed25519 key pair for signing logs");
+  keygen_cmd->add_option("-o,--output", key_path, "the secret key file (KEYFILE.pub beside it)")->required();
+  keygen_cmd->add_option("--name", signer, "who signs, as verify and reports will show it")->required();
+  auto* sign_cmd = app.add_subcommand("sign", "sign a log: its chain, fingerprint, run and result metadata and attachments");
+  sign_cmd->add_option("log", log, "a complete log (.mcap)")->required();
+  sign_cmd->add_option("--key", key_path, "the secret key file (terrace keygen)")->required();
+  sign_cmd->add_option("-o,--output", sign_output, "write the signed log here (default: in place)");
+
   CampaignCommandOptions camp;
   auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");
   campaign_cmd->add_option("campaign", camp.file, "campaign YAML file (docs/CAMPAIGNS.md)");
   campaign_cmd->add_option("-o,--output", camp.dir, "results folder (resumable)")->required();
   campaign_cmd->add_option("-j,--jobs", camp.jobs, "cases run at once")->check(CLI::Range(1, 256));
   campaign_cmd->add_option("--keep-logs", camp.keep_logs, "which case logs to keep")->check(CLI::IsMember({"failed", "all", "none"}));
-  campaign_cmd->add_flag("--restart", camp.restart, "discard the folder's results (needed when the inputs changed)");
+  campaign_cmd->add_flag("--restart", camp.restart, "discard the folder's results (needed when the inputs or the build changed)");
+  campaign_cmd->add_flag("--allow-mixed-builds", camp.allow_mixed_builds,
+                         "resume with another build: keep the earlier results, record both builds (each result names its own)");
+  campaign_cmd->add_option("--retry", camp.retry, "errors: run again the cases whose result is an error or a timeout")
+      ->check(CLI::IsMember({"errors"}));
   campaign_cmd->add_flag("--goldens", camp.goldens, "every golden of the manifest, each log verified against its golden");
   campaign_cmd->add_option("--manifest", camp.manifest, "golden manifest for --goldens");
   campaign_cmd->add_flag("--slurm", camp.slurm, "submit the cases as a Slurm job array (DIR on a shared file system)");
@@ -214,6 +253,10 @@ int main(int argc, char** argv) {
       return bisectCommand(bis);
     }
     if (*update_cmd) return goldenUpdateCommand(gu);
+    if (*materialize_cmd) return goldenMaterializeCommand(gm);
+    if (*fsck_cmd) return fsckCommand(fsck_paths);
+    if (*keygen_cmd) return keygenCommand(key_path, signer);
+    if (*sign_cmd) return signCommand(log, key_path, sign_output);
     if (*campaign_cmd) return campaignCommand(camp);
   } catch (const ScenarioError& e) {
     std::cerr << "terrace: " << e.what() << "\n";

@@ -8,13 +8,16 @@
 #include "campaign/campaign.hpp"
 #include "cli/commands.hpp"
 #include "minimize/minimize.hpp"
+#include "process/child_process.hpp"
 #include "run/run.hpp"
 
 namespace terrace {
 namespace fs = std::filesystem;
 
 int minimizeCommand(const MinimizeCommandOptions& c) {
+  catchInterrupts();  // Ctrl-C stops the trial and removes the trials' folder before exiting
   MinimizeOptions o;
+  o.run_timeout_s = c.run_timeout_s;
   o.criterion = c.criterion;
   o.requirements = c.requirements;
   o.say = [&](const std::string& s) {

@@ -42,13 +42,13 @@ std::string findChromium() {
 // Headless Chromium prints the page (its own process; no network: the page fetches nothing).
 int printPdf(const std::string& html, const std::string& pdf) {
   const std::string chromium = findChromium();
-  if (chromium.empty()) return fail("--pdf needs headless Chromium (apt-get install chromium, or set TERRACE_CHROMIUM)", kExitBadInput);
+  if (chromium.empty()) return fail("--pdf needs headless Chromium (apt-get install chromium, or set TERRACE_CHROMIUM)", kExitInternal);
   const std::string url = "file://" + fs::absolute(html).string();
   const std::string profile = (fs::temp_directory_path() / ("terrace-chromium-" + std::to_string(getpid()))).string();
   const std::vector<std::string> args = {chromium, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
                                          "--user-data-dir=" + profile, "--no-pdf-header-footer", "--print-to-pdf=" + pdf, url};
   const pid_t pid = fork();
-  if (pid < 0) return fail("fork failed", kExitBadInput);
+  if (pid < 0) return fail("fork failed", kExitInternal);
   if (pid == 0) {
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -63,7 +63,7 @@ int printPdf(const std::string& html, const std::string& pdf) {
   std::error_code ec;
   fs::remove_all(profile, ec);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(pdf) || fs::file_size(pdf) == 0)
-    return fail(chromium + " could not print " + html + " to " + pdf, kExitBadInput);
+    return fail(chromium + " could not print " + html + " to " + pdf, kExitInternal);
   return kExitOk;
 }
 
@@ -77,6 +77,7 @@ int reportCommand(const ReportCommandOptions& o) {
   std::string html;
   std::vector<std::string> notes;
   std::string summary;
+  int rc = kExitOk;
   try {
     if (fs::is_directory(o.input)) {
       CampaignReportOptions co;
@@ -99,6 +100,11 @@ int reportCommand(const ReportCommandOptions& o) {
       } catch (const std::exception& e) {
         return fail(e.what(), kExitBadLog);
       }
+      // A log whose bytes disagree with its hash chain is not evidence: no report. A truncated
+      // one (a killed run) is still worth looking at: its report is written, and the exit says so.
+      const LogStatus st = log->problem().status;
+      if (st == LogStatus::Corrupt || st == LogStatus::UnsupportedVersion) return fail(log->problem().describe(o.input), kExitBadLog);
+      if (st == LogStatus::Truncated) rc = kExitBadLog;
       LogReportOptions lo;
       lo.requirements = requirements;
       lo.images = o.images;
@@ -122,10 +128,10 @@ int reportCommand(const ReportCommandOptions& o) {
   if (o.pdf) {
     fs::path pdf = o.output;
     pdf.replace_extension(".pdf");
-    if (const int rc = printPdf(o.output, pdf.string()); rc != kExitOk) return rc;
+    if (const int pdf_rc = printPdf(o.output, pdf.string()); pdf_rc != kExitOk) return pdf_rc;
     std::cout << "pdf: " << pdf.string() << "\n";
   }
-  return kExitOk;
+  return rc;
 }
 
 }  // namespace terrace

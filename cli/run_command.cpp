@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "logs/signature.hpp"
 #include "run/run.hpp"
 
 namespace terrace {
@@ -39,6 +40,14 @@ int runCommand(const RunOptions& o) {
     rq.progress = [](const Scenario& s, Time now, Time end) {
       std::fprintf(stderr, "\r[terrace run] %s  %.1f / %.1f s", s.name.c_str(), toSeconds(now), toSeconds(end));
     };
+  if (!o.sign.empty()) {
+    try {
+      loadKey(o.sign);  // a bad key file fails before the run, not after it
+    } catch (const SignatureError& e) {
+      std::cerr << "terrace run: --sign: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   RunResult r;
   try {
     rq.load.overrides = parseSetOptions(o.sets, o.faults);
@@ -65,6 +74,9 @@ int runCommand(const RunOptions& o) {
       std::cerr << "terrace run: " << e.what() << "\n";
       return kExitBadInput;
     }
+  }
+  if (!o.sign.empty()) {
+    if (const int rc = signCommand(o.record, o.sign, ""); rc != kExitOk) return rc;
   }
   // A run that falls or fails a criterion fails the job that ran it (a CI step, a script).
   return r.passed ? kExitOk : kExitDiffers;

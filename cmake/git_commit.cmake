@@ -2,7 +2,8 @@
 # to OUT, touching it only when it changed, so the fingerprint stays true
 # without rebuilding everything.
 execute_process(COMMAND git -C ${SRC} rev-parse HEAD OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git -C ${SRC} status --porcelain --untracked-files=no OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# golden/ is output, not a build input: regenerating goldens leaves the build clean.
+execute_process(COMMAND git -C ${SRC} status --porcelain --untracked-files=no -- . :!golden OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT commit)
   set(commit "unknown")
 endif()

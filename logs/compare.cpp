@@ -200,7 +200,14 @@ Divergence firstDigestDifference(const LogFile& a, const LogFile& b, std::size_t
   for (; k < ca.size() && k < cb.size(); ++k) {
     const auto da = a.windowDigests(k, topics), db = b.windowDigests(k, topics);
     if (da == db) continue;
-    for (const auto& t : topics) {
+    // In channel order (declaration order: sensors before what is computed from them).
+    std::vector<std::string> ordered = topics;
+    const auto id = [&](const std::string& t) {
+      const LogChannel* c = a.channelByTopic(t);
+      return c ? c->id : std::uint16_t{0xFFFF};
+    };
+    std::sort(ordered.begin(), ordered.end(), [&](const std::string& x, const std::string& y) { return id(x) < id(y); });
+    for (const auto& t : ordered) {
       const auto ia = da.find(t), ib = db.find(t);
       const WindowDigest wa = ia == da.end() ? WindowDigest{} : ia->second, wb = ib == db.end() ? WindowDigest{} : ib->second;
       if (wa == wb) continue;
@@ -231,7 +238,7 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
   for (const auto& t : b.digestOnlyTopics())
     if (!a.digestOnly(t)) digest_only.push_back(t);
   const auto skipped = [&](const LogFile& log, const LogMessage& m) {
-    if (m.channel == kHashChannelId || m.channel == kDigestChannelId) return true;
+    if (m.channel == kHashChannelId) return true;
     if (digest_only.empty()) return false;
     const LogChannel* c = channelOf(log, m);
     return c && std::find(digest_only.begin(), digest_only.end(), c->topic) != digest_only.end();
@@ -255,7 +262,7 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
   // that window (or before) is the more precise answer.
   const auto earliest = [&](const Divergence& content) {
     if (!by_digest.found) return content;
-    const Time window_end = by_digest.log_time + kCheckpointPeriod;
+    const Time window_end = by_digest.log_time + a.checkpointPeriod();
     return content.found && content.log_time < window_end ? content : by_digest;
   };
   const auto& ma = a.messages();
@@ -267,7 +274,7 @@ Divergence compareLogs(const LogFile& a, const LogFile& b, bool exact, const Tol
     const double t = exact ? 0.0 : tol.forTopic(topicOf(a, ma[ia]));
     Divergence d = compareMessages(a, ma[ia], b, mb[ib], t);
     if (d.found) return earliest(d);
-    if (by_digest.found && ma[ia].log_time >= by_digest.log_time + kCheckpointPeriod) return by_digest;
+    if (by_digest.found && ma[ia].log_time >= by_digest.log_time + a.checkpointPeriod()) return by_digest;
     ++ia, ++ib;
   }
   Divergence d;
@@ -338,7 +345,7 @@ std::vector<ChannelDivergence> channelDivergences(const LogFile& a, const LogFil
   std::vector<std::string> order;
   const auto collect = [&](const LogFile& log, bool first) {
     for (const LogMessage& m : log.messages()) {
-      if (m.channel == kHashChannelId || m.channel == kDigestChannelId) continue;
+      if (m.channel == kHashChannelId) continue;
       const std::string t = topicOf(log, m);
       auto [it, fresh] = by_topic.try_emplace(t);
       if (fresh) order.push_back(t);

@@ -144,7 +144,25 @@ BuildIdentity buildIdentity(const Fingerprint& f) {
 }
 
 std::string BuildIdentity::text() const {
-  return version + " " + commit + (dirty ? "-dirty" : "") + " fingerprint " + fingerprint;
+  return version + " " + commit + (dirty ? "-dirty" : "") + " fingerprint " + fingerprint + (binary.empty() ? "" : " binary " + binary);
+}
+
+BuildIdentity thisBuild(const Fingerprint& f) {
+  BuildIdentity id = buildIdentity(f);
+  // Two binaries of one commit (a rebuild with other flags, a dirty tree) differ here.
+  static const std::string exe = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    XXH3_state_t* st = XXH3_createState();
+    XXH3_64bits_reset(st);
+    char buf[1 << 16];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) XXH3_64bits_update(st, buf, static_cast<std::size_t>(in.gcount()));
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(XXH3_64bits_digest(st)));
+    XXH3_freeState(st);
+    return std::string(hex);
+  }();
+  id.binary = exe;
+  return id;
 }
 
 std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b) {

@@ -30,10 +30,14 @@ struct BuildIdentity {
   std::string version, commit;  // commit without the "-dirty" suffix
   bool dirty = false;
   std::string fingerprint;
-  std::string text() const;     // "0.1.0 abc123…-dirty fingerprint 0123456789abcdef"
+  std::string binary;           // XXH3-64 of the executable itself (this process's build only)
+  std::string text() const;     // "0.1.0 abc123…-dirty fingerprint 0123456789abcdef binary …"
 };
 std::string fingerprintHash(const KeyValues& platform);
+// Who made a log, from its fingerprint (no binary: the log cannot say).
 BuildIdentity buildIdentity(const Fingerprint& f);
+// This process's build: the fingerprint's identity and the executable's hash.
+BuildIdentity thisBuild(const Fingerprint& f);
 
 // Keys whose values differ between two platform keys ("key: a != b").
 std::vector<std::string> platformDifferences(const KeyValues& a, const KeyValues& b);

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <set>
+#include <cstdio>
 #include <sstream>
 
 #include "engine/msgs/terrace_msgs.pb.h"
+#include "logs/signature.hpp"
 
 namespace terrace {
 namespace {
@@ -36,6 +38,18 @@ const char* toString(LogStatus s) {
 
 std::string LogProblem::describe(const std::string& path) const {
   if (status == LogStatus::Complete) return path + ": complete";
+  if (chain.found) {
+    char window[96];
+    std::snprintf(window, sizeof window, "window %.6f-%.6f s", toSeconds(chain.window_start), toSeconds(chain.window_end));
+    std::string where = window;
+    if (!chain.channel.empty()) where += ", channel " + chain.channel;
+    if (chain.message_time >= 0) {
+      char t[48];
+      std::snprintf(t, sizeof t, " (first message at %.6f s)", toSeconds(chain.message_time));
+      where += t;
+    }
+    return path + ": corrupt: its hash chain does not recompute: " + where + ": " + chain.what;
+  }
   return path + ": " + toString(status) + " at byte " + std::to_string(offset) + " (" + record + "): " + what;
 }
 
@@ -54,58 +68,84 @@ void LogFile::addChannel(const mcap::Channel& c, const mcap::Schema* schema) {
         ch.type = pool_.FindMessageTypeByName(schema->name);
       }
     }
+  } else {
+    // A digest-only channel carries no messages and so no schema; its type is named.
+    for (const auto& [k, v] : c.metadata)
+      if (k == "terrace.schema") ch.schema_name = v;
   }
   channels_.push_back(ch);
 }
 
-void LogFile::addMessage(const mcap::Message& m, LogChannel* channel) {
+void LogFile::addMessage(const mcap::Message& m, LogChannel* channel, bool keep) {
   if (channel) ++channel->count;
   if (m.channel_id == kHashChannelId) {
     HashCheckpoint cp;
-    if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size())))
-      checkpoints_.push_back({cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), messages_.size()});
-  } else if (m.channel_id == kDigestChannelId) {
-    ChannelDigests d;
-    if (d.ParseFromArray(m.data.data(), static_cast<int>(m.data.size()))) {
-      DigestWindow w{d.end_ns(), {}};
-      for (const auto& e : d.channels()) w.channels[e.topic()] = {e.digest(), e.count()};
-      digests_.push_back(std::move(w));
+    if (cp.ParseFromArray(m.data.data(), static_cast<int>(m.data.size()))) {
+      Checkpoint k{cp.end_ns(), {cp.chain_high(), cp.chain_low()}, cp.message_count(), messages_.size(), {}};
+      for (const auto& e : cp.channels()) {
+        const auto id = static_cast<std::uint16_t>(e.channel());
+        k.channels.push_back({id, {e.digest(), e.count()}});
+        if (std::binary_search(digest_only_ids_.begin(), digest_only_ids_.end(), id)) {
+          if (digested_count_.size() <= id) digested_count_.resize(id + 1u, 0);
+          digested_count_[id] += e.count();
+        }
+      }
+      checkpoints_.push_back(std::move(k));
     }
   }
-  messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time), std::string(m.data)});
+  if (keep || m.channel_id == kHashChannelId)
+    messages_.push_back({m.channel_id, m.sequence, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time), std::string(m.data)});
 }
 
 bool LogFile::addMetadata(const mcap::MetadataRecord& r) {
   metadata_.emplace_back(r.name, r.entries);
   if (r.name == "terrace.format")
     for (const auto& [k, val] : r.entries)
-      if (k == "format_version" && val != std::to_string(kLogFormatVersion)) {
+      if (k == "format_version") {
+        if (val == "1" || val == std::to_string(kLogFormatVersion)) {
+          format_version_ = val == "1" ? 1 : kLogFormatVersion;
+          continue;
+        }
         problem_ = {LogStatus::UnsupportedVersion, 0, "Metadata terrace.format",
-                    "format_version " + val + " is not supported by this build (it reads version " + std::to_string(kLogFormatVersion) + ")"};
+                    "format_version " + val + " is not supported by this build (it reads versions 1 and " +
+                        std::to_string(kLogFormatVersion) + ")", {}};
         return false;
       }
+  if (r.name == "terrace.digest_only") {
+    if (format_version_ == 1) {
+      problem_ = {LogStatus::UnsupportedVersion, 0, "Metadata terrace.digest_only",
+                  "a thinned log of format 1, whose hash chain cannot be recomputed from what it holds; re-record it with "
+                  "this terrace (terrace golden update)", {}};
+      return false;
+    }
+    for (const auto& [k, v] : r.entries)
+      if (k == "ids") {
+        std::stringstream ids(v);
+        for (std::string id; std::getline(ids, id, ',');)
+          if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos && id.size() <= 5 && std::stoul(id) <= 0xFFFF)
+            digest_only_ids_.push_back(static_cast<std::uint16_t>(std::stoul(id)));
+      }
+    std::sort(digest_only_ids_.begin(), digest_only_ids_.end());
+  }
   return true;
 }
 
 void LogFile::finishLoad() {
   std::sort(channels_.begin(), channels_.end(), [](const LogChannel& a, const LogChannel& b) { return a.id < b.id; });
-  // The digest-only channels: as the result lists them, or (cut short) as the digests name them.
   std::set<std::string> digest_only;
-  std::stringstream topics(metadataValue("terrace.digest_only", "topics"));
-  for (std::string t; std::getline(topics, t, ',');)
-    if (!t.empty()) digest_only.insert(t);
-  for (const auto& w : digests_)
-    for (const auto& [t, d] : w.channels) digest_only.insert(t);
+  for (const std::uint16_t id : digest_only_ids_)
+    if (const LogChannel* c = channel(id)) digest_only.insert(c->topic);
   digest_only_.assign(digest_only.begin(), digest_only.end());
 }
 
-std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
+std::unique_ptr<LogFile> LogFile::load(const std::string& path, bool keep_messages) {
   std::unique_ptr<LogFile> log(new LogFile());
   log->path_ = path;
   mcap::Reader reader(path);
   std::map<std::uint16_t, mcap::Schema> schemas;
   std::map<std::uint16_t, std::size_t> channel_index;
   bool version_ok = true;
+  ChainAudit audit;
 
   mcap::Reader::Visitor v;
   v.schema = [&](const mcap::Schema& s) { schemas[s.id] = s; };
@@ -113,33 +153,56 @@ std::unique_ptr<LogFile> LogFile::load(const std::string& path) {
     const auto it = schemas.find(c.schema_id);
     channel_index[c.id] = log->channels_.size();
     log->addChannel(c, it == schemas.end() ? nullptr : &it->second);
+    audit.channel(c.id, c.topic);
+    if (c.id == kFormat1DigestChannelId && log->format_version_ == 1 && version_ok) {
+      log->problem_ = {LogStatus::UnsupportedVersion, 0, "Channel /terrace/digest",
+                       "a thinned log of format 1, whose hash chain cannot be recomputed from what it holds; re-record it "
+                       "with this terrace (terrace golden update)", {}};
+      version_ok = false;
+    }
   };
   v.message = [&](const mcap::Message& m) {
     if (!version_ok) return;
     const auto it = channel_index.find(m.channel_id);
-    log->addMessage(m, it == channel_index.end() ? nullptr : &log->channels_[it->second]);
+    log->addMessage(m, it == channel_index.end() ? nullptr : &log->channels_[it->second], keep_messages);
+    if (m.channel_id == kHashChannelId) audit.checkpoint(static_cast<Time>(m.log_time), m.data);
+    else audit.message(m.channel_id, static_cast<Time>(m.log_time), static_cast<Time>(m.publish_time), m.data);
   };
-  v.metadata = [&](const mcap::MetadataRecord& r) { version_ok = log->addMetadata(r) && version_ok; };
+  v.metadata = [&](const mcap::MetadataRecord& r) {
+    version_ok = log->addMetadata(r) && version_ok;
+    if (r.name == "terrace.format") audit.format(log->format_version_);
+    if (r.name == "terrace.result") audit.result(r.entries);
+    else audit.metadata(r.name, r.entries);
+  };
   v.attachment = [&](const mcap::Attachment& a) { log->attachments_.emplace_back(a.name, a.data); };
 
   const mcap::ReadError err = reader.scan(v);
   log->chunk_count_ = reader.chunksRead();
-  // A channel that never carried a message appears only in the summary.
+  // A channel that never carried a message (a digest-only one) appears only in the summary.
   for (const auto& [id, c] : reader.summary().channels)
     if (!channel_index.count(id)) {
       for (const auto& [sid, schema] : reader.summary().schemas)
         if (!schemas.count(sid)) schemas[sid] = schema;
       v.channel(c);
     }
-  if (version_ok && !err.ok()) {
+  if (version_ok && audit.finding().found) {
+    log->problem_ = {LogStatus::Corrupt, 0, "/terrace/hash", audit.finding().what, audit.finding()};
+  } else if (version_ok && !err.ok()) {
     log->problem_ = {err.status == mcap::ReadStatus::Truncated ? LogStatus::Truncated : LogStatus::Corrupt, err.offset,
-                     err.record, err.what};
+                     err.record, err.what, {}};
   }
-  if (version_ok && err.ok() && !log->metadata("terrace.result"))
-    log->problem_ = {LogStatus::Truncated, 0, "Metadata terrace.result", "the run did not finish (no result record)"};
+  if (version_ok && err.ok() && !log->problem_.chain.found && !log->metadata("terrace.result"))
+    log->problem_ = {LogStatus::Truncated, 0, "Metadata terrace.result", "the run did not finish (no result record)", {}};
   if (version_ok && err.ok() && !log->metadata("terrace.format"))
-    log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.format", "not a terrace log (no terrace.format record)"};
+    log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.format", "not a terrace log (no terrace.format record)", {}};
   log->finishLoad();
+  // A signed log changed after signing is as corrupt as one whose chain does not recompute.
+  if (log->complete() && log->metadata("terrace.signature")) {
+    const SignatureCheck sig = checkSignature(*log);
+    if (!sig.valid)
+      log->problem_ = {LogStatus::Corrupt, 0, "Metadata terrace.signature",
+                       "its signature (" + sig.signer + ", " + sig.key_id + ") does not hold: " + sig.what, {}};
+  }
   return log;
 }
 
@@ -154,7 +217,7 @@ std::unique_ptr<LogFile> LogFile::loadWindow(mcap::Reader& reader, const std::st
   for (const mcap::MetadataIndexInfo& mi : sum.metadata) {
     mcap::MetadataRecord r;
     if (const mcap::ReadError e = reader.metadataAt(mi, r); !e.ok()) {
-      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what};
+      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what, {}};
       return log;
     }
     if (!log->addMetadata(r)) return log;
@@ -180,7 +243,7 @@ std::unique_ptr<LogFile> LogFile::loadWindow(mcap::Reader& reader, const std::st
     });
     ++log->chunk_count_;
     if (!e.ok()) {
-      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what};
+      log->problem_ = {LogStatus::Corrupt, e.offset, e.record, e.what, {}};
       return log;
     }
     if (done) break;
@@ -194,31 +257,16 @@ bool LogFile::digestOnly(const std::string& topic) const {
 }
 
 std::uint64_t LogFile::digestedCount(const std::string& topic) const {
-  std::uint64_t n = 0;
-  for (const auto& w : digests_)
-    if (const auto it = w.channels.find(topic); it != w.channels.end()) n += it->second.count;
-  return n;
+  const LogChannel* c = channelByTopic(topic);
+  return c && c->id < digested_count_.size() ? digested_count_[c->id] : 0;
 }
 
 std::map<std::string, WindowDigest> LogFile::windowDigests(std::size_t k, const std::vector<std::string>& topics) const {
   std::map<std::string, WindowDigest> out;
   if (k >= checkpoints_.size()) return out;
-  const Time end = checkpoints_[k].end;
-  const auto w = std::lower_bound(digests_.begin(), digests_.end(), end, [](const DigestWindow& d, Time t) { return d.end < t; });
-  std::vector<std::uint16_t> folded;
-  for (const auto& t : topics) {
-    if (digestOnly(t)) {
-      if (w != digests_.end() && w->end == end && w->channels.count(t)) out[t] = w->channels.at(t);
-    } else if (const LogChannel* c = channelByTopic(t)) {
-      folded.push_back(c->id);
-    }
-  }
-  const std::size_t from = k == 0 ? 0 : checkpoints_[k - 1].message_index;
-  for (std::size_t i = from; i < checkpoints_[k].message_index; ++i) {
-    const LogMessage& m = messages_[i];
-    if (std::find(folded.begin(), folded.end(), m.channel) != folded.end())
-      out[channel(m.channel)->topic].add(m.log_time, m.publish_time, m.data);
-  }
+  for (const ChannelWindow& e : checkpoints_[k].channels)
+    if (const LogChannel* c = channel(e.channel); c && std::find(topics.begin(), topics.end(), c->topic) != topics.end())
+      out[c->topic] = e.digest;
   return out;
 }
 

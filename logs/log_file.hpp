@@ -12,11 +12,15 @@
 #include <vector>
 
 #include "engine/core/time.hpp"
+#include "logs/chain_audit.hpp"
 #include "logs/fingerprint.hpp"
 #include "logs/mcap/mcap.hpp"
 #include "logs/recorder.hpp"
 
 namespace terrace {
+
+// Format 1's /terrace/digest channel (thinned logs of format 1 are refused: their chain cannot be recomputed).
+constexpr std::uint16_t kFormat1DigestChannelId = 0xFFFE;
 
 struct LogChannel {
   std::uint16_t id = 0;
@@ -37,13 +41,7 @@ struct Checkpoint {
   HashChain chain;
   std::uint64_t message_count = 0;
   std::size_t message_index = 0;  // index into messages() of the first message after it
-};
-
-// A thinned log's /terrace/digest record: the digest-only channels' messages in
-// the checkpoint window ending at `end`.
-struct DigestWindow {
-  Time end = 0;
-  std::map<std::string, WindowDigest> channels;  // by topic
+  std::vector<ChannelWindow> channels;  // format 2: every channel's (count, digest) in the window, by id
 };
 
 enum class LogStatus { Complete, Truncated, Corrupt, UnsupportedVersion };
@@ -53,13 +51,20 @@ struct LogProblem {
   LogStatus status = LogStatus::Complete;
   std::uint64_t offset = 0;
   std::string record, what;
-  std::string describe(const std::string& path) const;  // "LOG: truncated at byte N (Chunk): ..."
+  ChainFinding chain;  // a hash chain that does not recompute (status Corrupt)
+  // "LOG: truncated at byte N (Chunk): ...", or for the chain
+  // "LOG: corrupt: hash chain, window 1.2-1.3 s, channel /x (first message at 1.2015 s): ..."
+  std::string describe(const std::string& path) const;
 };
 
 class LogFile {
  public:
-  // Throws mcap::Error when the file cannot be opened or read at all.
-  static std::unique_ptr<LogFile> load(const std::string& path);
+  // Throws mcap::Error when the file cannot be opened or read at all. Every
+  // load recomputes the hash chain (logs/chain_audit.hpp); a disagreement is
+  // problem() Corrupt. With keep_messages false, only channels, metadata and
+  // checkpoints are kept: the integrity check of a log that is then sought
+  // through its index (logs/log_seek.hpp) rather than held in memory.
+  static std::unique_ptr<LogFile> load(const std::string& path, bool keep_messages = true);
   // Only the messages after the checkpoint at `after` (< 0: from the start) up
   // to and with the checkpoint at `until`, decoded from the chunks whose time
   // range overlaps them; channels and metadata from the index (`reader` has
@@ -77,13 +82,15 @@ class LogFile {
   const std::vector<LogMessage>& messages() const { return messages_; }
   const std::vector<Checkpoint>& checkpoints() const { return checkpoints_; }
 
+  int formatVersion() const { return format_version_; }
+  Time checkpointPeriod() const { return format_version_ == 1 ? kCheckpointPeriodV1 : kCheckpointPeriod; }
   // Channels recorded as window digests only (a thinned golden); empty for a full log.
   const std::vector<std::string>& digestOnlyTopics() const { return digest_only_; }
   bool digestOnly(const std::string& topic) const;
   std::uint64_t digestedCount(const std::string& topic) const;  // messages of a digest-only channel
-  // The digests of `topics` in checkpoint window k (the messages before
-  // checkpoint k and after checkpoint k-1): from /terrace/digest for a
-  // digest-only topic, else folded from the messages themselves.
+  // The (count, digest) of `topics` in checkpoint window k (the messages before
+  // checkpoint k and after checkpoint k-1), as the checkpoint holds them
+  // (recomputed and checked at load for every written channel).
   std::map<std::string, WindowDigest> windowDigests(std::size_t k, const std::vector<std::string>& topics) const;
 
   // Metadata records by name ("terrace.run", "terrace.fingerprint", ...).
@@ -104,16 +111,18 @@ class LogFile {
  private:
   LogFile() = default;
   void addChannel(const mcap::Channel& c, const mcap::Schema* schema);
-  void addMessage(const mcap::Message& m, LogChannel* channel);
+  void addMessage(const mcap::Message& m, LogChannel* channel, bool keep = true);
   bool addMetadata(const mcap::MetadataRecord& r);  // false: an unsupported format version (problem_ says so)
   void finishLoad();
   std::string path_;
   LogProblem problem_;
+  int format_version_ = kLogFormatVersion;
   std::vector<LogChannel> channels_;
   std::vector<LogMessage> messages_;
   std::vector<Checkpoint> checkpoints_;
-  std::vector<DigestWindow> digests_;  // by end time
+  std::vector<std::uint64_t> digested_count_;  // by channel id: a digest-only channel's messages, from the checkpoints
   std::vector<std::string> digest_only_;
+  std::vector<std::uint16_t> digest_only_ids_;
   std::vector<std::pair<std::string, KeyValues>> metadata_;
   std::vector<std::pair<std::string, std::string>> attachments_;
   std::uint64_t chunk_count_ = 0;

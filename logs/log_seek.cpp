@@ -78,10 +78,12 @@ std::optional<Divergence> seekFirstDivergence(const std::string& path_a, const s
   if (!a.open() || !b.open() || a.start() != b.start()) return std::nullopt;
   // Bit for bit is promised on one build only; across builds the caller compares within tolerances.
   if (!platformDifferences(a.metadata().platformKey(), b.metadata().platformKey()).empty()) return std::nullopt;
-  // The checkpoint grid: every 10 ms of logical time after the start, then the end.
+  // The checkpoint grid: every checkpoint period of logical time after the start, then the end.
+  const Time period = a.metadata().checkpointPeriod();
+  if (period != b.metadata().checkpointPeriod()) return std::nullopt;
   std::vector<Time> grid;
   const Time last = std::min(a.end(), b.end());
-  for (Time t = (a.start() / kCheckpointPeriod + 1) * kCheckpointPeriod; t <= last; t += kCheckpointPeriod) grid.push_back(t);
+  for (Time t = (a.start() / period + 1) * period; t <= last; t += period) grid.push_back(t);
   if (grid.empty() || grid.back() != last) grid.push_back(last);
   int probes = 0;
   // Is checkpoint k the same in both? (nullopt: not found where expected.)

@@ -1,7 +1,7 @@
 #pragma once
 // The first divergence of two logs of one build by seeking, not scanning: the
 // hash chain is cumulative, so "checkpoint k agrees" is monotone in k and a
-// binary search over the 10 ms checkpoints finds the first window that differs
+// binary search over the checkpoints (every 100 ms) finds the first window that differs
 // after decoding O(log n) chunks of each log (through the MCAP summary's chunk
 // index); only that window's messages are then decoded and compared.
 #include <optional>

@@ -78,6 +78,7 @@ Manifest loadManifest(const std::string& path) {
       e.messages = g["messages"] ? g["messages"].as<std::uint64_t>() : 0;
       e.reason = g["reason"] ? g["reason"].as<std::string>() : "";
       e.commit = g["commit"] ? g["commit"].as<std::string>() : "";
+      e.dirty_diff = g["dirty_diff"] ? g["dirty_diff"].as<std::string>() : "";
       if (const YAML::Node d = g["digest_only"]) {
         if (!d.IsSequence()) fail(d, key + ".digest_only", "expected a list of topic patterns");
         for (const auto& t : d) e.digest_only.push_back(t.as<std::string>());
@@ -115,7 +116,9 @@ void saveManifest(const Manifest& m) {
                        "fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` "
                        "replays the golden through the other build within replay_tolerances; tolerances are for "
                        "`verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first "
-                       "duration seconds. digest_only: channels the golden keeps as per-window digests, not bytes (a thinned golden: compared bit for bit, not replayable).");
+                       "duration seconds. digest_only: channels the golden keeps as the checkpoints' per-window digests, not bytes (compared bit for bit, "
+                       "not replayable: `terrace golden materialize NAME` re-records the full log from the scenario, seed and commit). "
+                       "commit: the build that made the golden (dirty_diff: the hash of its uncommitted diff).");
   out << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1 << YAML::Key << "goldens" << YAML::Value << YAML::BeginSeq;
   for (const GoldenEntry& e : m.entries) {
     out << YAML::BeginMap;
@@ -127,6 +130,7 @@ void saveManifest(const Manifest& m) {
     out << YAML::Key << "messages" << YAML::Value << e.messages;
     out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << e.reason;
     out << YAML::Key << "commit" << YAML::Value << e.commit;
+    if (!e.dirty_diff.empty()) out << YAML::Key << "dirty_diff" << YAML::Value << YAML::DoubleQuoted << e.dirty_diff;
     if (!e.digest_only.empty()) out << YAML::Key << "digest_only" << YAML::Value << YAML::Flow << e.digest_only;
     out << YAML::Key << "platform" << YAML::Value << YAML::BeginMap;
     for (const auto& [k, v] : e.platform) out << YAML::Key << k << YAML::Value << YAML::DoubleQuoted << v;

@@ -18,7 +18,8 @@ struct GoldenEntry {
   std::string hash;
   std::uint64_t messages = 0;
   std::string reason;
-  std::string commit;
+  std::string commit;      // the build that made it ("-dirty": from uncommitted sources, see dirty_diff)
+  std::string dirty_diff;  // with a dirty commit: XXH3-64 of `git diff HEAD` outside golden/ (golden update --allow-dirty)
   std::vector<std::string> digest_only;  // topic patterns the golden keeps as window digests (a thinned golden)
   KeyValues platform;
   Tolerances tolerances;         // closed-loop logs compared across builds (verify --mode tolerance)

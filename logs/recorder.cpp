@@ -1,6 +1,5 @@
 #include "logs/recorder.hpp"
 
-#include <fnmatch.h>
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/descriptor.pb.h>
 
@@ -14,25 +13,6 @@
 namespace terrace {
 
 const char* const kHashTopic = "/terrace/hash";
-const char* const kDigestTopic = "/terrace/digest";
-
-void WindowDigest::add(Time log_time, Time publish_time, const std::string& bytes) {
-  const std::uint64_t head[3] = {static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes.size()};
-  digest = XXH3_64bits_withSeed(bytes.data(), bytes.size(), XXH3_64bits_withSeed(head, sizeof head, digest));
-  ++count;
-}
-
-bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic) {
-  for (const auto& p : patterns)
-    if (fnmatch(p.c_str(), topic.c_str(), 0) == 0) return true;
-  return false;
-}
-
-std::string HashChain::hex() const {
-  char buf[33];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(high), static_cast<unsigned long long>(low));
-  return buf;
-}
 
 std::string fileDescriptorSet(const google::protobuf::Descriptor* d) {
   google::protobuf::FileDescriptorSet set;
@@ -54,12 +34,14 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
   wo.compression = options.compression;
   wo.zstd_level = options.zstd_level;
   wo.chunk_size = options.chunk_size;
-  tick_state_.reset(XXH3_createState());
   writing_ = !path.empty();
   if (!writing_) return;
   writer_.open(path, wo);
 
-  writer_.writeMetadata({"terrace.format", {{"format_version", std::to_string(kLogFormatVersion)}, {"hash", "xxh3-128 tick chain"}}});
+  writer_.writeMetadata({"terrace.format",
+                         {{"format_version", std::to_string(kLogFormatVersion)},
+                          {"hash", "xxh3-128 window chain"},
+                          {"checkpoint_period_ns", std::to_string(kCheckpointPeriod)}}});
   writer_.writeMetadata({"terrace.fingerprint", fp.all()});
   writer_.writeMetadata({"terrace.run",
                          {{"scenario_name", run.scenario_name},
@@ -78,11 +60,6 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
                      fileDescriptorSet(HashCheckpoint::descriptor())});
   writer_.addChannel({kHashChannelId, kHashChannelId, kHashTopic, "protobuf", {}});
   digest_patterns_ = options.digest_only;
-  if (!digest_patterns_.empty()) {
-    writer_.addSchema({kDigestChannelId, ChannelDigests::descriptor()->full_name(), "protobuf",
-                       fileDescriptorSet(ChannelDigests::descriptor())});
-    writer_.addChannel({kDigestChannelId, kDigestChannelId, kDigestTopic, "protobuf", {}});
-  }
 }
 
 Recorder::~Recorder() {
@@ -93,11 +70,19 @@ Recorder::~Recorder() {
 void Recorder::declare(TopicId id, const Topic& topic) {
   if (sequence_.size() <= id) {
     sequence_.resize(id + 1, 0);
-    digest_topics_.resize(id + 1);
-    window_.resize(id + 1);
+    digest_only_.resize(id + 1, false);
   }
   if (!writing_) return;
-  if (topicMatchesAny(digest_patterns_, topic.name)) digest_topics_[id] = topic.name;
+  if (topicMatchesAny(digest_patterns_, topic.name)) {
+    // No messages on it, so no schema: the type is named for people (terrace info).
+    digest_only_[id] = true;
+    digest_only_unlisted_.push_back(id);
+    if (digest_topic_names_.size() <= id) digest_topic_names_.resize(id + 1u);
+    digest_topic_names_[id] = topic.name;
+    writer_.addChannel({id, 0, topic.name, "protobuf",
+                        {{"terrace.digest_only", "true"}, {"terrace.schema", topic.type ? topic.type->full_name() : ""}}});
+    return;
+  }
   if (!topic.type) {
     writer_.addChannel({id, 0, topic.name, "protobuf", {}});
     return;
@@ -114,69 +99,52 @@ void Recorder::declare(TopicId id, const Topic& topic) {
   writer_.addChannel({id, schema, topic.name, "protobuf", {}});
 }
 
-void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) {
-  if (!tick_open_ || log_time != tick_time_) {
-    closeTick();
-    XXH3_128bits_reset(tick_state_.get());
-    tick_open_ = true;
-    tick_time_ = log_time;
+// Readers must know a channel is digest-only before the first checkpoint names
+// it, and such a channel's record is only in the summary (it carries no message).
+void Recorder::writeDigestOnlyList() {
+  if (digest_only_unlisted_.empty() || !writing_ || finished_) return;
+  std::string ids, topics;
+  for (const TopicId id : digest_only_unlisted_) {
+    ids += (ids.empty() ? "" : ",") + std::to_string(id);
+    topics += (topics.empty() ? "" : ",") + digest_topic_names_[id];
   }
-  struct {
-    std::uint16_t id;
-    std::uint16_t pad;
-    std::uint32_t size;
-    std::int64_t log_time, publish_time;
-  } head{id, 0, static_cast<std::uint32_t>(bytes.size()), log_time, publish_time};
-  XXH3_128bits_update(tick_state_.get(), &head, sizeof head);
-  XXH3_128bits_update(tick_state_.get(), bytes.data(), bytes.size());
-  const std::uint32_t seq = sequence_[id]++;
-  ++count_;
-  if (!writing_) return;
-  if (!digest_topics_[id].empty())
-    window_[id].add(log_time, publish_time, bytes);
-  else
-    writer_.write({id, seq, static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes});
+  writer_.writeMetadata({"terrace.digest_only", {{"ids", ids}, {"topics", topics}}});
+  digest_only_unlisted_.clear();
 }
 
-void Recorder::closeTick() {
-  if (!tick_open_) return;
-  const XXH128_hash_t d = XXH3_128bits_digest(tick_state_.get());
-  const std::uint64_t buf[5] = {chain_.high, chain_.low, static_cast<std::uint64_t>(tick_time_), d.high64, d.low64};
-  const XXH128_hash_t c = XXH3_128bits(buf, sizeof buf);
-  chain_ = {c.high64, c.low64};
-  tick_open_ = false;
+void Recorder::record(TopicId id, Time log_time, Time publish_time, const std::string& bytes) {
+  writeDigestOnlyList();
+  window_.add(id, log_time, publish_time, bytes);
+  const std::uint32_t seq = sequence_[id]++;
+  ++count_;
+  if (!writing_ || digest_only_[id]) return;
+  writer_.write({id, seq, static_cast<std::uint64_t>(log_time), static_cast<std::uint64_t>(publish_time), bytes});
 }
 
 void Recorder::writeCheckpoint(Time end) {
-  if (!writing_) return;
-  HashCheckpoint cp;
-  cp.set_end_ns(end);
-  cp.set_chain_high(chain_.high);
-  cp.set_chain_low(chain_.low);
-  cp.set_message_count(count_);
-  const std::string bytes = serializeDeterministic(cp);
-  writer_.write({kHashChannelId, hash_sequence_++, static_cast<std::uint64_t>(end), static_cast<std::uint64_t>(end), bytes});
-  writeDigests(end);
-}
-
-void Recorder::writeDigests(Time end) {
-  ChannelDigests msg;
-  msg.set_end_ns(end);
-  for (std::size_t id = 0; id < window_.size(); ++id) {
-    if (window_[id].count == 0) continue;
-    auto* e = msg.add_channels();
-    e->set_topic(digest_topics_[id]);
-    e->set_count(window_[id].count);
-    e->set_digest(window_[id].digest);
-    window_[id] = {};
+  const std::vector<ChannelWindow> entries = window_.entries();
+  chain_ = nextChain(chain_, end, window_.order(), entries);
+  if (writing_) {
+    HashCheckpoint cp;
+    cp.set_end_ns(end);
+    cp.set_chain_high(chain_.high);
+    cp.set_chain_low(chain_.low);
+    cp.set_message_count(count_);
+    cp.set_order(window_.order());
+    for (const ChannelWindow& e : entries) {
+      auto* c = cp.add_channels();
+      c->set_channel(e.channel);
+      c->set_count(e.digest.count);
+      c->set_digest(e.digest.digest);
+    }
+    const std::string bytes = serializeDeterministic(cp);
+    writer_.write({kHashChannelId, hash_sequence_++, static_cast<std::uint64_t>(end), static_cast<std::uint64_t>(end), bytes});
   }
-  if (msg.channels().empty()) return;
-  const std::string bytes = serializeDeterministic(msg);
-  writer_.write({kDigestChannelId, digest_sequence_++, static_cast<std::uint64_t>(end), static_cast<std::uint64_t>(end), bytes});
+  window_.clear();
 }
 
 void Recorder::beginInstant(Time t) {
-  closeTick();
+  writeDigestOnlyList();
   while (t >= next_checkpoint_) {
     writeCheckpoint(next_checkpoint_);
     next_checkpoint_ += kCheckpointPeriod;
@@ -195,14 +163,9 @@ void Recorder::finish(Time end, const KeyValues& verdict) {
   if (finished_) return;
   beginInstant(end);
   finished_ = true;
-  if (!writing_) return;
+  // The last window ends at the run's end (on the grid it is already closed).
   if (next_checkpoint_ - kCheckpointPeriod != end) writeCheckpoint(end);
-  if (!digest_patterns_.empty()) {
-    std::string topics;
-    for (const auto& t : digest_topics_)
-      if (!t.empty()) topics += (topics.empty() ? "" : ",") + t;
-    writer_.writeMetadata({"terrace.digest_only", {{"topics", topics}}});
-  }
+  if (!writing_) return;
   KeyValues result = {{"hash", chain_.hex()}, {"message_count", std::to_string(count_)}, {"end_ns", std::to_string(end)}};
   result.insert(result.end(), verdict.begin(), verdict.end());
   writer_.writeMetadata({"terrace.result", result});
@@ -212,20 +175,36 @@ void Recorder::finish(Time end, const KeyValues& verdict) {
 template <class A, class S>
 void Recorder::fields(A& a, S& r) {
   a.tag("recorder");
-  a(r.chain_, r.count_, r.sequence_, r.hash_sequence_, r.digest_sequence_, r.window_, r.next_checkpoint_, r.next_flush_);
+  a(r.chain_, r.count_, r.sequence_, r.hash_sequence_, r.window_, r.next_checkpoint_, r.next_flush_);
   if constexpr (A::kLoading) {
-    if (r.sequence_.size() > 0x10000 || r.window_.size() != r.sequence_.size()) throw ArchiveError("snapshot: bad channel count");
-    r.digest_topics_.resize(r.sequence_.size());
+    if (r.sequence_.size() > 0x10000) throw ArchiveError("snapshot: bad channel count");
+    r.digest_only_.resize(r.sequence_.size(), false);
   }
 }
 template void Recorder::fields(ArchiveWriter&, const Recorder&);
 template void Recorder::fields(ArchiveReader&, Recorder&);
 
-void Recorder::save(ArchiveWriter& out) {
-  closeTick();
-  out(*this);
-}
+void Recorder::save(ArchiveWriter& out) { out(*this); }
 
-void Recorder::load(ArchiveReader& in) { in(*this); }
+void Recorder::load(ArchiveReader& in) {
+  in(*this);
+  if (!writing_) return;
+  writeDigestOnlyList();
+  std::string open;
+  for (const ChannelWindow& e : window_.entries()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%u:%u:%016llx", open.empty() ? "" : ";", e.channel, e.digest.count,
+                  static_cast<unsigned long long>(e.digest.digest));
+    open += buf;
+  }
+  char order[17];
+  std::snprintf(order, sizeof order, "%016llx", static_cast<unsigned long long>(window_.order()));
+  writer_.writeMetadata({"terrace.resume",
+                         {{"chain", chain_.hex()},
+                          {"message_count", std::to_string(count_)},
+                          {"window_start_ns", std::to_string(next_checkpoint_ - kCheckpointPeriod)},
+                          {"window_order", order},
+                          {"window_channels", open}}});
+}
 
 }  // namespace terrace

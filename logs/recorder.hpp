@@ -1,22 +1,18 @@
 #pragma once
 // Records every delivered bus message into an MCAP file, with protobuf schemas
-// Foxglove decodes, and keeps the running hash chain:
-//
-//   tick digest  d_t = XXH3-128(messages delivered at instant t, in order:
-//                               channel id, log time, publish time, length, bytes)
-//   chain        c_t = XXH3-128(c_prev || t || d_t)            (c_0 = 0)
-//
-// At every checkpoint period boundary (10 ms logical) the chain so far goes on
-// /terrace/hash, so two logs compare by hash first and by content only inside
-// the first window whose checkpoints differ. Chunks are flushed to disk at least
+// Foxglove decodes, and keeps the log's hash chain (logs/hash_chain.hpp): at
+// every checkpoint window's end (100 ms logical, and the run's end) one record
+// on /terrace/hash holds the chain so far, the cumulative message count, the
+// window's order fold and every channel's (count, digest) — what a reader
+// recomputes, so a log whose stored values disagree with its messages is
+// corrupt, and two logs compare by hash first and by content only inside the
+// first window whose checkpoints differ. Chunks are flushed to disk at least
 // every logical second, so a killed run keeps all but its last second.
 //
 // Digest-only channels (RecorderOptions::digest_only; thinned goldens) enter the
-// chain like every other but are not written: per checkpoint window, their
-// message count and WindowDigest go on /terrace/digest instead, so a comparison
-// still names the first window and channel where they differ.
-#include <xxhash.h>
-
+// chain like every other but their messages are not written: the channel is
+// declared without a schema, with metadata terrace.digest_only = "true" and
+// terrace.schema = its type, and its entries in the checkpoints stand for it.
 #include <map>
 #include <memory>
 #include <string>
@@ -25,44 +21,14 @@
 #include "engine/core/bus.hpp"
 #include "engine/core/engine.hpp"
 #include "logs/fingerprint.hpp"
+#include "logs/hash_chain.hpp"
 #include "logs/mcap/mcap.hpp"
 
 namespace terrace {
 
 constexpr std::uint16_t kHashChannelId = 0xFFFF;
-constexpr std::uint16_t kDigestChannelId = 0xFFFE;
-constexpr Time kCheckpointPeriod = 10 * kMillisecond;
 constexpr Time kFlushPeriod = kSecond;
-constexpr int kLogFormatVersion = 1;
-extern const char* const kHashTopic;    // "/terrace/hash"
-extern const char* const kDigestTopic;  // "/terrace/digest"
-
-// One channel's messages in one checkpoint window, folded message by message
-// (d <- XXH3-64(bytes, seed XXH3-64(log time, publish time, length, seed d))),
-// so the state is two numbers (snapshots) and a reader recomputes it from a full log.
-struct WindowDigest {
-  std::uint64_t digest = 0;
-  std::uint32_t count = 0;
-  void add(Time log_time, Time publish_time, const std::string& bytes);
-  bool operator==(const WindowDigest&) const = default;
-  template <class A, class S>
-  static void fields(A& a, S& s) {
-    a(s.digest, s.count);
-  }
-};
-
-// Topic patterns are shell globs (fnmatch, '*' also across '/': "/sensors/depth/*").
-bool topicMatchesAny(const std::vector<std::string>& patterns, const std::string& topic);
-
-struct HashChain {
-  std::uint64_t high = 0, low = 0;
-  bool operator==(const HashChain&) const = default;
-  std::string hex() const;  // 32 hex digits
-  template <class A, class S>
-  static void fields(A& a, S& s) {
-    a(s.high, s.low);
-  }
-};
+extern const char* const kHashTopic;  // "/terrace/hash"
 
 struct RecorderOptions {
   mcap::Compression compression = mcap::Compression::Zstd;
@@ -104,34 +70,29 @@ class Recorder : public RecordSink, public ClockObserver {
   std::uint64_t messageCount() const { return count_; }
 
   // Snapshot state (engine/core/archive.hpp): the chain, counters, per-channel
-  // sequence numbers and open digest windows. Defined in recorder.cpp: a load
-  // checks the channel count. Write it through save(), which first closes the
-  // open tick (its digest is in the chain, not in the snapshot).
+  // sequence numbers and the open window. Defined in recorder.cpp: a load
+  // checks the channel count.
   template <class A, class S>
   static void fields(A& a, S& recorder);
   void save(ArchiveWriter& out);
+  // Restores the state and writes it as terrace.resume, so a reader of the
+  // resumed log recomputes its chain from where the snapshot left it.
   void load(ArchiveReader& in);
 
  private:
-  void closeTick();
   void writeCheckpoint(Time end);
-  void writeDigests(Time end);
+  void writeDigestOnlyList();
 
   bool writing_ = false;
   mcap::Writer writer_;
   std::map<const google::protobuf::Descriptor*, std::uint16_t> schema_ids_;  // keyed by pointer, never iterated
   std::vector<std::uint32_t> sequence_;  // by channel id
   std::vector<std::string> digest_patterns_;
-  std::vector<std::string> digest_topics_;   // by channel id; empty: the channel is written
-  std::vector<WindowDigest> window_;         // by channel id: the open window of a digest-only channel
-  std::uint32_t digest_sequence_ = 0;
+  std::vector<bool> digest_only_;        // by channel id: hashed, not written
+  std::vector<std::string> digest_topic_names_;  // by channel id, for the list
+  std::vector<TopicId> digest_only_unlisted_;  // declared, not yet in a terrace.digest_only record
+  OpenWindow window_;
   std::uint32_t hash_sequence_ = 0;
-  struct FreeXxh3 {
-    void operator()(XXH3_state_t* s) const { XXH3_freeState(s); }
-  };
-  std::unique_ptr<XXH3_state_t, FreeXxh3> tick_state_;  // owned before the file opens (which may throw)
-  bool tick_open_ = false;
-  Time tick_time_ = 0;
   HashChain chain_;
   std::uint64_t count_ = 0;
   Time next_checkpoint_ = kCheckpointPeriod;

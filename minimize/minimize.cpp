@@ -6,11 +6,16 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 
 #include "check/requirements.hpp"
+#include "engine/core/exit_code.hpp"
 #include "fault_injection/fault_types.hpp"
 #include "logs/log_file.hpp"
+#include "process/child_process.hpp"
+#include "run/json.hpp"
 #include "run/run.hpp"
 
 namespace terrace {
@@ -49,9 +54,10 @@ Time toMs(Time t) { return (t + kMillisecond / 2) / kMillisecond * kMillisecond;
 
 class Minimizer {
  public:
-  explicit Minimizer(const MinimizeOptions& o) : o_(o) {
+  Minimizer(const MinimizeOptions& o, std::string work) : o_(o), work_(std::move(work)) {
     for (const ScenarioOverride& ov : o.load.overrides)
       if (!(ov.append && ov.key == "faults")) base_.push_back(ov);  // the plan is replaced whole
+    seed_ = loadScenario(o.scenario_path, o.load).seed;
   }
 
   std::vector<FaultSpec> fullPlan() {
@@ -59,29 +65,50 @@ class Minimizer {
     return s.faults;
   }
 
-  // Runs the case with `plan`; the names of what failed: criteria by name, requirements by id.
+  // Runs the case with `plan` in a child process (a crash or a hang of one
+  // trial is its verdict, "crash" or "timeout", not the end of minimize); the
+  // names of what failed: criteria by name, requirements by id.
   std::vector<std::string> failures(const std::vector<FaultSpec>& plan) {
     const std::string key = planYaml(plan);
     if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
-    RunRequest rq;
-    rq.scenario_path = o_.scenario_path;
-    rq.load.seed = o_.load.seed;
-    rq.load.overrides = base_;
-    rq.load.overrides.push_back({"faults", key, false, "", 0});
-    rq.duration_s = o_.duration_s;
-    const std::string log = (fs::temp_directory_path() / ("terrace-minimize-" + std::to_string(getpid()) + ".mcap")).string();
-    if (!o_.requirements.empty()) rq.record = log;
-    const RunResult r = runScenario(rq);
+    std::vector<ScenarioOverride> overrides = base_;
+    overrides.push_back({"faults", key, false, "", 0});
+    const std::string command = runCommandLine(o_.scenario_path, seed_, o_.duration_s, overrides);
+    const std::string summary = (fs::path(work_) / "trial.json").string(), log = (fs::path(work_) / "trial.mcap").string();
+    std::remove(summary.c_str());
+    std::remove(log.c_str());
+    // The same binary as this one ("terrace" in the reproducible command line).
+    const std::string self = shellQuote(fs::read_symlink("/proc/self/exe").string());
+    const std::string cmd = self + command.substr(std::string("terrace").size()) + " --quiet --concurrency none --summary-json " +
+                            shellQuote(summary) + (o_.requirements.empty() ? "" : " --record " + shellQuote(log));
+    RunChildOptions ro;
+    ro.timeout_s = o_.run_timeout_s;
+    const ChildResult r = runChild({"/bin/sh", "-c", cmd}, ro);
     ++runs_;
+    if (r.interrupted) throw MinimizeError("interrupted", kExitInternal);
     std::vector<std::string> failed;
-    for (const CriterionResult& c : r.criteria)
-      if (!c.passed) failed.push_back(c.name);
-    if (!o_.requirements.empty()) {
-      const auto l = LogFile::load(log);
-      for (const RequirementResult& q : checkRequirements(*l, requirements_))
-        if (q.verdict == Verdict::kFail) failed.push_back(q.id);
-      std::remove(log.c_str());
+    if (r.timed_out) {
+      failed.push_back("timeout");
+    } else if (r.code >= 128) {
+      failed.push_back("crash");
+    } else if (r.code != 0 && r.code != 1) {
+      throw MinimizeError("a trial could not run (" + r.describe() + "): " + r.out.substr(0, 400), r.code);
+    } else {
+      std::ifstream in(summary);
+      std::stringstream text;
+      text << in.rdbuf();
+      const auto doc = parseJson(text.str());
+      if (!doc) throw MinimizeError("a trial wrote no summary (" + summary + ")", kExitInternal);
+      if (const JsonValue* cs = doc->get("criteria"))
+        for (const JsonValue& c : cs->items)
+          if (!c.flag("passed")) failed.push_back(c.str("name"));
+      if (!o_.requirements.empty()) {
+        const auto l = LogFile::load(log);
+        for (const RequirementResult& q : checkRequirements(*l, requirements_))
+          if (q.verdict == Verdict::kFail) failed.push_back(q.id);
+      }
     }
+    std::remove(log.c_str());
     cache_[key] = failed;
     return failed;
   }
@@ -194,7 +221,9 @@ class Minimizer {
 
  private:
   const MinimizeOptions& o_;
+  std::string work_;  // the trials' summary and log
   std::vector<ScenarioOverride> base_;
+  std::uint64_t seed_ = 0;
   std::vector<Requirement> requirements_;
   std::map<std::string, std::vector<std::string>> cache_;
   std::string criterion_;
@@ -225,7 +254,17 @@ std::string faultYaml(const FaultSpec& f) {
 }
 
 MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
-  Minimizer m(o);
+  // A folder of its own for the trials, removed on every exit path.
+  std::string work = (fs::temp_directory_path() / "terrace-minimize.XXXXXX").string();
+  if (!mkdtemp(work.data())) throw MinimizeError("cannot make a temporary folder", kExitInternal);
+  struct Cleanup {
+    std::string dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{work};
+  Minimizer m(o, work);
   m.loadRequirementsFile();
   MinimizeResult res;
   res.original = m.fullPlan();

@@ -25,6 +25,7 @@ struct MinimizeOptions {
   std::string criterion;              // a criterion's name or a requirement's id; empty: the first that fails
   std::string requirements;           // requirements YAML (needed for a requirement as the criterion)
   int window_steps = 6, magnitude_steps = 6;  // bisection steps per window end and per parameter
+  double run_timeout_s = 600;         // per trial (a child process); one that takes longer fails as "timeout"
   std::function<void(const std::string&)> say;
 };
 

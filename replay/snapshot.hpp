@@ -14,7 +14,7 @@ struct SnapshotError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr int kSnapshotFormatVersion = 7;
+constexpr int kSnapshotFormatVersion = 8;
 
 struct SnapshotHeader {
   std::string scenario_path, scenario_text, robot_path, robot_text;

@@ -18,6 +18,7 @@
 #include "engine/sim/terrain.hpp"
 #include "logs/grid_layer.hpp"
 #include "logs/log_file.hpp"
+#include "logs/signature.hpp"
 #include "report/page.hpp"
 #include "report/png.hpp"
 #include "report/svg.hpp"
@@ -278,14 +279,17 @@ std::string headerSection(const LogFile& log, const Data& d, const std::string& 
   row("seed", htmlEscape(log.metadataValue("terrace.run", "seed")));
   const std::string variations = log.metadataValue("terrace.run", "variations");
   if (!variations.empty() && variations != "{}") row("variations", "<code>" + htmlEscape(variations) + "</code>");
-  row("log hash", "<code>" + htmlEscape(log.hash()) + "</code>");
+  row("log hash", "<code>" + htmlEscape(log.hash()) + "</code> (recomputed from the log's messages and checkpoints)");
+  const SignatureCheck sig = checkSignature(log);
+  row("signature", sig.present ? htmlEscape((sig.valid ? "signed by " : "signature of ") + sig.signer + " (" + sig.key_id + "): " + sig.what)
+                               : "<span class='na'>not signed (terrace sign LOG --key KEYFILE)</span>");
   std::string reproduce = log.metadataValue("terrace.run", "reproduce");
   if (reproduce.empty())
     reproduce = "terrace run " + log.metadataValue("terrace.run", "scenario_path") + " --seed " + log.metadataValue("terrace.run", "seed");
   row("reproduce", "<code>" + htmlEscape(reproduce + " --record run.mcap") + "</code>");
   row("requirements", requirements.empty() ? "<span class='na'>none given (--requirements FILE)</span>" : "<code>" + htmlEscape(requirements) + "</code>");
   if (const KeyValues* fp = log.metadata("terrace.fingerprint")) {
-    std::string build;
+    std::string build = "<b>fingerprint</b> " + htmlEscape(fingerprintHash(log.platformKey())) + "<br>";
     for (const auto& [k, v] : *fp)
       if (k == "git_commit" || k == "compiler" || k == "build_type" || k == "cpu_model" || k == "mesa" || k == "build_variant")
         build += "<b>" + htmlEscape(k) + "</b> " + htmlEscape(v) + "<br>";

@@ -1,6 +1,11 @@
 #include "run/run.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
@@ -49,6 +54,7 @@ std::string buildJson(const BuildIdentity& b) {
   j.field("commit", b.commit);
   j.field("dirty", b.dirty);
   j.field("fingerprint", b.fingerprint);
+  if (!b.binary.empty()) j.field("binary", b.binary);
   j.end();
   return j.str();
 }
@@ -193,13 +199,29 @@ std::string criteriaJson(const std::vector<CriterionResult>& criteria) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
+  // Written, flushed to the disk, then renamed: after a crash or a power loss
+  // readers find the old file or the new one, never a part of it.
   const std::string tmp = path + ".tmp";
-  std::ofstream f(tmp, std::ios::trunc | std::ios::binary);
-  f << text;
-  f.close();
-  if (!f || std::rename(tmp.c_str(), path.c_str()) != 0) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  bool ok = fd >= 0;
+  for (std::size_t done = 0; ok && done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  ok = ok && ::fsync(fd) == 0;
+  if (fd >= 0) ok = ::close(fd) == 0 && ok;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write");
+  }
+  // The rename itself reaches the disk with the folder's entry.
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
   }
 }
 
@@ -249,7 +271,7 @@ RunResult runScenario(const RunRequest& rq) {
   Fingerprint fp = buildFingerprint();
   if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
   out.platform = fp.platform;
-  out.build = buildIdentity(fp);
+  out.build = thisBuild(fp);
   std::unique_ptr<Recorder> rec;
   try {
     rec = std::make_unique<Recorder>(rq.record, rq.recorder, info, fp);

@@ -29,6 +29,8 @@ terrace_cli_test(cli_exit_codes exit_codes.sh 60)
 terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
+# Logs rewritten by @mcap/core with one byte flipped, a message dropped, two swapped: every judging command exits 3.
+terrace_cli_test(cli_integrity integrity.sh 300)
 terrace_cli_test(cli_report report.sh 240)
 # Builds the probed commits of a throw-away repository (Release, from ccache: ~1 min warm).
 terrace_cli_test(cli_bisect bisect.sh 900)

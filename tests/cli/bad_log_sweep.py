@@ -97,8 +97,12 @@ class Results:
 
 
 def problem_re(cmd, path, statuses):
-    return re.compile(rb"^terrace " + cmd.encode() + rb": " + re.escape(path.encode()) + rb": (" +
-                      "|".join(statuses).encode() + rb") at byte \d+ \((?:[^()]|\([^()]*\))+\): ", re.M)
+    """'PATH: STATUS at byte N (RECORD): ...', or for a corrupt log whose records
+    are well formed but whose bytes disagree with its hash chain,
+    'PATH: corrupt: its hash chain does not recompute: window A-B s...: ...'."""
+    chain = rb"|corrupt: its hash chain does not recompute: window [0-9.]+-[0-9.]+ s" if "corrupt" in statuses else b""
+    return re.compile(rb"^terrace " + cmd.encode() + rb": " + re.escape(path.encode()) + rb": (?:(?:" +
+                      "|".join(statuses).encode() + rb") at byte \d+ \((?:[^()]|\([^()]*\))+\): " + chain + rb")", re.M)
 
 
 def check_bad(res, label, cmd_word, path, statuses, cmd, repro):

@@ -16,7 +16,7 @@
 #      counts; on 3 it says "PATH: STATUS at byte N (RECORD)"; verify against the
 #      intact log exits 0 only when info vouched for the content, and 3 whenever info
 #      exits 3; plus: info --json output stays valid UTF-8 JSON on a corrupt log;
-#   3. format_version "1" -> "2" (as is, and with DataEnd/Footer CRCs made
+#   3. format_version "2" -> "3" (as is, and with DataEnd/Footer CRCs made
 #      consistent): info, verify and export exit 3 and say "unsupported format
 #      version" naming terrace.format;
 #   4. not MCAP logs (random bytes with and without the magic, an empty file, a
@@ -115,25 +115,25 @@ else
   fail "info --json output is not valid JSON when the log holds a non-UTF-8 byte: $why" "$repro"
 fi
 
-section "format_version 2: info / verify / export exit 3 and say 'unsupported format version'"
+section "format_version 3: info / verify / export exit 3 and say 'unsupported format version'"
 for variant in plain crc-fixed; do
   opt=""
   [ $variant = crc-fixed ] && opt=--fix-crc
   v2="$WORK/v2-$variant.mcap"
-  if ! $TOOL set-version "$WORK/none.mcap" "$v2" 2 $opt >/dev/null; then
+  if ! $TOOL set-version "$WORK/none.mcap" "$v2" 3 $opt >/dev/null; then
     fail "could not rewrite format_version in the uncompressed log"
     continue
   fi
-  repro="${MAKE[none]}; python3 tests/cli/mcap_tool.py set-version none.mcap v2.mcap 2 $opt; $T CMD"
+  repro="${MAKE[none]}; python3 tests/cli/mcap_tool.py set-version none.mcap v3.mcap 3 $opt; $T CMD"
   if [ $variant = crc-fixed ]; then
     # With consistent CRCs the file is a well-formed MCAP whose only problem is the version:
     # prove that by putting "1" back with the same patcher and expecting a complete log.
-    $TOOL set-version "$v2" "$WORK/v1-again.mcap" 1 --fix-crc >/dev/null
+    $TOOL set-version "$v2" "$WORK/v1-again.mcap" 2 --fix-crc >/dev/null
     run_cmd "$WORK/v1.out" "$WORK/v1.err" "$T" info --json "$WORK/v1-again.mcap"
     if [ "$RC" -eq 0 ] && grep -q '"status":"complete"' "$WORK/v1.out"; then
-      pass "the CRC patcher is sound: version 1 with recomputed CRCs reads as complete"
+      pass "the CRC patcher is sound: version 2 again with recomputed CRCs reads as complete"
     else
-      fail "the CRC patcher is wrong: version 1 with recomputed CRCs is not complete (exit $RC: $(head -c 200 "$WORK/v1.err"))"
+      fail "the CRC patcher is wrong: version 2 again with recomputed CRCs is not complete (exit $RC: $(head -c 200 "$WORK/v1.err"))"
     fi
   fi
   for cmd in "info --json" "verify" "export"; do

@@ -26,7 +26,13 @@
 #      every case with the binary it started with;
 #  11. `requirements:` checks each case's log: the verdicts are in the results,
 #      a failed requirement fails the case, `judge: requirements` leaves the
-#      scenario's own criteria out; a bad requirements file exits 2.
+#      scenario's own criteria out; a bad requirements file exits 2; its JUnit
+#      failure message names the failed requirement;
+#  12. every result line and junit.xml name the build (commit, dirty, fingerprint,
+#      binary); resuming with another binary is refused unless --restart or
+#      --allow-mixed-builds (which records both builds); a second campaign in the
+#      same folder is refused while the first runs; --retry errors reruns only
+#      the error and timeout cases.
 # Set KEEP_WORK=1 to keep the scratch folder.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
@@ -276,6 +282,47 @@ case "$line" in
   *) fail "requirements in the results: exit $rc, '$line'" ;;
 esac
 [ $rc -eq 1 ] && pass "a failed requirement fails the campaign (exit 1)" || fail "exit $rc, expected 1"
+grep -q 'message="failed: REQ-TIGHT"' rout/junit.xml && pass "its JUnit failure names the failed requirement" ||
+  fail "junit.xml's failure message: $(grep -o 'message="[^"]*"' rout/junit.xml | head -2)"
+
+section "build identity: every result and junit.xml name the build"
+python3 - out/results.jsonl <<'PY' && pass "every result names its build (version, commit, dirty, fingerprint, binary)" || fail "a result without its build"
+import json, sys
+for line in open(sys.argv[1]):
+    b = json.loads(line)["build"]
+    assert set(b) == {"version", "commit", "dirty", "fingerprint", "binary"}, b
+    assert len(b["fingerprint"]) == 16 and len(b["binary"]) == 16, b
+PY
+grep -qE '<property name="build" value="[0-9.]+ [0-9a-f]{40}(-dirty)? fingerprint [0-9a-f]{16} binary [0-9a-f]{16}"/>' out/junit.xml &&
+  pass "junit.xml's properties name the build" || fail "junit.xml properties: $(grep property out/junit.xml)"
+
+section "another binary resuming a folder: refused unless --restart or --allow-mixed-builds"
+cp "$T" ./terrace_other && printf 'x' >>./terrace_other  # another binary: its bytes differ, it runs the same
+cp "$(dirname "$T")"/terrace_png.so . 2>/dev/null
+./terrace_other campaign small.yaml -o out -j 2 >mixed.out 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "holds results of another build" mixed.out && grep -q -- "--allow-mixed-builds" mixed.out &&
+  pass "refused (exit 2), naming --restart and --allow-mixed-builds" || fail "another binary resumed: exit $rc, $(tail -2 mixed.out)"
+./terrace_other campaign small.yaml -o out -j 2 --allow-mixed-builds >mixed.out 2>&1
+rc=$?
+n=$(python3 -c "import json; print(len(json.load(open('out/campaign.json'))['builds']))")
+[ $rc -le 1 ] && [ "$n" -eq 2 ] && pass "--allow-mixed-builds: resumed, campaign.json lists both builds" || fail "mixed: exit $rc, $n builds"
+
+section "one campaign per folder at a time"
+"$T" campaign small.yaml -o locked -j 1 --restart >lock1.out 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -f locked/.lock ] && break; sleep 0.05; done
+"$T" campaign small.yaml -o locked -j 1 >lock2.out 2>&1
+rc=$?
+wait $pid
+[ $rc -eq 2 ] && grep -q "another campaign is running in locked (pid $pid)" lock2.out && pass "the second is refused (exit 2), naming the first's pid" ||
+  fail "a second campaign in the same folder: exit $rc, $(cat lock2.out)"
+
+section "--retry errors: only the cases without a verdict run again"
+"$T" campaign edge.yaml -o edge --retry errors >retry.out 2>&1
+rc=$?
+grep -q -- "--retry errors: 2 case(s) without a verdict run again" retry.out && grep -q "(2 run now" retry.out &&
+  pass "the timeout and the error case run again, nothing else" || fail "--retry errors: exit $rc, $(tail -3 retry.out)"
 
 section "the binary deleted while the campaign runs: every case still runs with it"
 cp "$T" ./terrace_copy

@@ -63,3 +63,30 @@ finish() {
   [ "$FAILED" -eq 0 ]
   exit $?
 }
+
+# need_js_packages: node and npm, and tests/js's locked packages (@mcap/core, fzstd,
+# protobufjs) installed with `npm ci` when node_modules is missing or stale. Sets JS.
+# Returns 1 (after a fail) when they cannot be had.
+need_js_packages() {
+  JS="$SRC/tests/js"
+  if ! command -v node >/dev/null 2>&1; then
+    fail "node is not installed: this test needs Node.js >= 18 and npm (scripts/install-deps.sh installs them)"
+    return 1
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    fail "npm is not installed (node $(node --version) is): on Debian 12, Debian's nodejs package does not ship npm; install it: apt-get install npm (scripts/install-deps.sh should)"
+    return 1
+  fi
+  # `npm ls` fails when node_modules is missing or does not match the lock file.
+  if (cd "$JS" && npm ls --depth=0 >/dev/null 2>&1); then
+    return 0
+  fi
+  echo "   npm ci in $JS"
+  if (cd "$JS" && timeout 300 npm ci --no-audit --no-fund >"$WORK/npm.log" 2>&1); then
+    pass "npm ci installed $(cd "$JS" && npm ls --depth=0 2>/dev/null | tail -n +2 | tr -d '\n' | tr -s ' ')"
+    return 0
+  fi
+  cat "$WORK/npm.log" >&2
+  fail "npm ci failed in tests/js (log above)" "cd tests/js && npm ci --no-audit --no-fund"
+  return 1
+}

@@ -15,31 +15,7 @@ T=${1:-} SRC=${2:-}
 source "$(dirname "$0")/lib.sh"
 JS="$SRC/tests/js"
 
-section "node and npm"
-if ! command -v node >/dev/null 2>&1; then
-  fail "node is not installed: this test needs Node.js >= 18 and npm (scripts/install-deps.sh installs them)"
-  finish
-fi
-if ! command -v npm >/dev/null 2>&1; then
-  fail "npm is not installed (node $(node --version) is): on Debian 12, Debian's nodejs package does not ship npm; install it: apt-get install npm (scripts/install-deps.sh should)"
-  finish
-fi
-pass "node $(node --version), npm $(npm --version)"
-
-section "tests/js dependencies (package-lock.json: @mcap/core, fzstd)"
-# `npm ls` fails when node_modules is missing or does not match the lock file.
-if (cd "$JS" && npm ls --depth=0 >/dev/null 2>&1); then
-  pass "tests/js/node_modules is up to date"
-else
-  echo "   npm ci in $JS"
-  if (cd "$JS" && timeout 300 npm ci --no-audit --no-fund >"$WORK/npm.log" 2>&1); then
-    pass "npm ci installed $(cd "$JS" && npm ls --depth=0 2>/dev/null | tail -n +2 | tr -d '\n' | tr -s ' ')"
-  else
-    cat "$WORK/npm.log" >&2
-    fail "npm ci failed in tests/js (log above)" "cd tests/js && npm ci --no-audit --no-fund"
-    finish
-  fi
-fi
+need_js_packages || finish
 
 for c in zstd none; do
   section "$c log: @mcap/core counts == terrace info --json counts"

@@ -100,7 +100,12 @@ TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopCompa
 #ifndef TERRACE_HAVE_X87_VARIANT
   GTEST_SKIP() << "terrace_x87 is built by gcc only (the gcc build of make test runs this)";
 #endif
-  const std::string golden = kSource + "/golden/trot_flat.mcap", log = tmp("x87.mcap");
+  // The golden keeps its inputs as digests only: materialized (re-recorded by this build, checked
+  // against the golden's hash), it is the golden's full log bit for bit, inputs and all.
+  const std::string golden = tmp("trot_flat.mcap"), log = tmp("x87.mcap"), manifest = " --manifest " + kSource + "/golden/MANIFEST.yaml";
+  const auto [mcode, mout] = sh("cd " + kSource + " && " + kTerrace + " golden materialize trot_flat -o " + golden);
+  ASSERT_EQ(mcode, 0) << mout;
+  ASSERT_EQ(LogFile::load(golden)->hash(), LogFile::load(kSource + "/golden/trot_flat.mcap")->hash());
   const auto g = LogFile::load(golden);
   const double duration = toSeconds(std::stoll(g->metadataValue("terrace.run", "duration_ns")));
   ASSERT_EQ(sh(kVariant + " run " + kSource + "/scenarios/trot_flat.yaml --quiet --duration " + std::to_string(duration) +
@@ -108,11 +113,11 @@ TEST_F(CrossBuild, AGenuinelyDifferentBuildPassesByReplayWhereTheClosedLoopCompa
   // Genuinely different numbers: the log hash is not the golden's (this build's is, tests/golden).
   ASSERT_NE(hashOf(log), g->hash());
 
-  auto [code, out] = sh(kVariant + " verify " + log + " --golden " + golden + " --mode tolerance");
+  auto [code, out] = sh(kVariant + " verify " + log + " --golden " + golden + manifest + " --mode tolerance");
   EXPECT_EQ(code, 1) << "the closed loop should have amplified the x87 rounding past the tolerances:\n" << out;
   EXPECT_NE(out.find("first divergence at t="), std::string::npos) << out;
 
-  std::tie(code, out) = sh(kVariant + " verify " + log + " --golden " + golden);
+  std::tie(code, out) = sh(kVariant + " verify " + log + " --golden " + golden + manifest);
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("build_variant: 'engine/mpc/kinodynamic_model.cpp with -mfpmath=387"), std::string::npos) << out;
   EXPECT_NE(out.find("replay mode — the hashes differ"), std::string::npos) << out;

@@ -56,10 +56,10 @@ TEST_F(LogSeek, FindsTheSameDivergenceAsTheFullScanFromAFewChunks) {
   EXPECT_EQ(seek->a, scan.a);
   EXPECT_EQ(seek->b, scan.b);
   EXPECT_EQ(seek->log_time, 2'345'000'000) << "the push starts at 2.345 s";
-  // 400 checkpoints: a binary search compares ~log2(400) of them.
-  EXPECT_LE(stats.probes, 10);
+  // 40 checkpoints (every 100 ms): a binary search compares ~log2(40) of them.
+  EXPECT_LE(stats.probes, 7);
   EXPECT_LT(stats.chunks_decoded, stats.chunks_total) << stats.chunks_decoded << " of " << stats.chunks_total;
-  EXPECT_EQ(stats.window_end, 2'350'000'000) << "the window of the checkpoint after the push's first tick";
+  EXPECT_EQ(stats.window_end, 2'400'000'000) << "the window of the checkpoint after the push's first tick";
 }
 
 TEST_F(LogSeek, IdenticalLogsAgreeAndALongerLogHasMoreMessages) {

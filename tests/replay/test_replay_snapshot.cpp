@@ -266,10 +266,19 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
   text = std::regex_replace(text, std::regex("robots/quadruped.urdf"), kSource + "/scenarios/robots/quadruped.urdf");
   std::ofstream(scen) << text;
   ASSERT_EQ(sh(kTerrace + " run " + scen + " --duration 1 --quiet --record " + log).code, 0);
-  // Bit for bit in the gcc and the clang build alike (their goldens' hashes are identical).
-  const Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap --mode exact");
+  // Bit for bit in the gcc and the clang build alike (their goldens' hashes are identical). The golden
+  // keeps the joint commands as checkpoint digests: it names the channel and the first window.
+  Result v = sh(kTerrace + " verify " + log + " --golden " + kSource + "/golden/stand.mcap --mode exact");
   EXPECT_EQ(v.code, 1) << v.out;
-  // The controller's first command becomes visible at 0.5 ms (its modelled latency).
+  EXPECT_NE(v.out.find("first divergence at t=0 ns (0 s), channel /control/joint_command, field (window digest)"), std::string::npos)
+      << v.out;
+  // Its materialized full log (re-recorded and checked by the golden's hash) names the tick and the field.
+  const std::string full = tmp("stand_full.mcap");
+  const Result m = sh("cd " + kSource + " && " + kTerrace + " golden materialize stand -o " + full);
+  ASSERT_EQ(m.code, 0) << m.out;
+  v = sh(kTerrace + " verify " + log + " --golden " + full + " --manifest " + kSource + "/golden/MANIFEST.yaml --mode exact");
+  EXPECT_EQ(v.code, 1) << v.out;
+  // The controller's first command becomes visible at 1.5 ms (its modelled latency).
   EXPECT_NE(v.out.find("first divergence at t=1500000 ns"), std::string::npos) << v.out;
   EXPECT_NE(v.out.find("channel /control/joint_command, field kp[0]"), std::string::npos) << v.out;
 }
@@ -316,7 +325,7 @@ TEST_F(Cli, ThinnedLogComparesBitForBitByWindowDigests) {
   EXPECT_NE(ex.out.find("window digests only"), std::string::npos) << ex.out;
 
   // Snapshot 0.3 ms after the 0.5 s images: the resumed thinned log's first
-  // window (ending 0.51 s) still digests them, as the full log's does.
+  // window (ending 0.6 s) still digests them, as the full log's does.
   const std::string snap = tmp("state.snap"), first = tmp("first.mcap"), resumed = tmp("resumed.mcap");
   ASSERT_EQ(sh(kTerrace + " run " + scenario + " --record " + first + digest_only + " --snapshot-at 0.5003 --snapshot " + snap).code, 0);
   const Result r = sh(kTerrace + " run --resume " + snap + " --quiet --record " + resumed + digest_only);
@@ -325,12 +334,12 @@ TEST_F(Cli, ThinnedLogComparesBitForBitByWindowDigests) {
   ASSERT_TRUE(c->complete());
   EXPECT_EQ(c->hash(), a->hash());
   ASSERT_FALSE(c->checkpoints().empty());
-  ASSERT_EQ(c->checkpoints()[0].end, 510 * kMillisecond);
+  ASSERT_EQ(c->checkpoints()[0].end, 600 * kMillisecond);
   std::size_t k = 0;
-  while (k < a->checkpoints().size() && a->checkpoints()[k].end != 510 * kMillisecond) ++k;
+  while (k < a->checkpoints().size() && a->checkpoints()[k].end != 600 * kMillisecond) ++k;
   ASSERT_LT(k, a->checkpoints().size());
   const auto want = a->windowDigests(k, c->digestOnlyTopics()), got = c->windowDigests(0, c->digestOnlyTopics());
   ASSERT_TRUE(want.count("/sensors/depth/front"));
-  EXPECT_EQ(want.at("/sensors/depth/front").count, 1u);
+  EXPECT_EQ(want.at("/sensors/depth/front").count, 2u);  // the images at 0.5 and 0.55 s
   EXPECT_TRUE(want == got);
 }
