@@ -1,13 +1,14 @@
-# Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` replays the golden through the other build within replay_tolerances; tolerances are for `verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first duration seconds. digest_only: channels the golden keeps as per-window digests, not bytes (a thinned golden: compared bit for bit, not replayable).
+# Golden logs: written by `terrace golden update` (only those whose log hash changed). The same build fingerprint, or an identical hash, is compared bit for bit; across fingerprints `terrace verify` replays the golden through the other build within replay_tolerances; tolerances are for `verify --mode tolerance` on closed-loop logs. duration: the golden covers the scenario's first duration seconds. digest_only: channels the golden keeps as the checkpoints' per-window digests, not bytes (compared bit for bit, not replayable: `terrace golden materialize NAME` re-records the full log from the scenario, seed and commit). commit: the build that made the golden (dirty_diff: the hash of its uncommitted diff).
 format: 1
 goldens:
   - scenario: scenarios/stand.yaml
     log: stand.mcap
     seed: 1
-    hash: "75efa1ce8527ce42483d62296758ab0f"
+    hash: "905a263d04ad16eb54385a7eecfb4e9b"
     messages: 24601
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -23,8 +24,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -43,10 +44,11 @@ goldens:
   - scenario: scenarios/stand_slope15.yaml
     log: stand_slope15.mcap
     seed: 2
-    hash: "54ec90af5470b87eee6abe3d0601ac6f"
+    hash: "77af3f3709345621472d94a24b81366a"
     messages: 21001
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -62,8 +64,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -82,10 +84,11 @@ goldens:
   - scenario: scenarios/drop_settle.yaml
     log: drop_settle.mcap
     seed: 3
-    hash: "9aca906f4ca8c40d2e4df499053ebd05"
+    hash: "e27759117ebeef2f6352c9f3249506de"
     messages: 8415
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -101,8 +104,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -122,10 +125,11 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "43aaf197d13d969ba061ad94aae97600"
+    hash: "6f807c3f75be1c4ba5a8fa2f287b09e2"
     messages: 20062
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -141,8 +145,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -162,10 +166,11 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "55e49276058aba4cdbab90e1da8cd8c3"
+    hash: "73ec4f3694b51d767b795d3366a6483a"
     messages: 20064
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -181,8 +186,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -202,10 +207,11 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "bbe84b852e4767524f028323dfdaf149"
+    hash: "a8f5781b934d6ba45311bb14af276140"
     messages: 20063
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -221,8 +227,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -241,10 +247,11 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "3f5d8a0218ad43abb89ecb5866d97924"
+    hash: "f3c2d77288cd5f8c9bdc67da554f9789"
     messages: 20065
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -260,8 +267,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -281,10 +288,11 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "23e0eb91cece33087ebdcdebaaebdffe"
+    hash: "6bdb02123f9fe78133156bf7898e3772"
     messages: 20064
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -300,8 +308,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -321,10 +329,11 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "4b5452d52f816a0b40eeb9923863c28d"
+    hash: "2b7452f44ef1499c804d525daeec1a51"
     messages: 4087
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -340,8 +349,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -361,10 +370,11 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "6911b84c80285a1ab2e801ceaff1eedf"
+    hash: "ae62192311ac65dcbf41c323505bd978"
     messages: 4087
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -380,8 +390,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -401,10 +411,11 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "517e5b139442745aff966acadc22ce41"
+    hash: "c709cc825d014523492ff046891c3a38"
     messages: 4087
-    reason: "issue 11: the estimator gates a stance leg's odometry velocity on its innovation (a moving foot whose switch still reads contact no longer drags the base velocity; a stuck switch is distrusted) and every log has the safety layer's /control/safety channel (the feed-forward cut where the drive would saturate)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -420,8 +431,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -440,11 +451,11 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "025eb734a7fc7b9d43f647b6e65691dc"
+    hash: "b4d6f9a5bceb8422fdfeb1fd94e7d616"
     messages: 65907
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -480,11 +491,11 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "de0f8a8297a750726bb633f5311d9021"
+    hash: "dc1a4dd77b6549182ff23c2a0bc31a5d"
     messages: 49415
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -520,11 +531,11 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "0589698040a2720e79d156cb9ac54953"
+    hash: "cd5f7d02dcc4b52a6c2c88756ff86dae"
     messages: 57658
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/depth/*, /perception/*, /control/*, /estimation/*, /mpc/policy, /sensors/joint_state, /sensors/imu, /engine/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -561,11 +572,11 @@ goldens:
     log: fault_camera_dropout.mcap
     seed: 301
     duration: 3.5
-    hash: "d8cccddce0c9d8c3750407ba84bd8996"
+    hash: "811ebc7e44f361a2369bc1cec7a19ba3"
     messages: 14343
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -602,11 +613,11 @@ goldens:
     log: fault_contact_false.mcap
     seed: 313
     duration: 3.5
-    hash: "08392c1da10d2cf97b27197db9babb0a"
+    hash: "eab7e33842b923c3af7de8aa6b134fd7"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -622,8 +633,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -643,11 +654,11 @@ goldens:
     log: fault_contact_missing.mcap
     seed: 314
     duration: 3.5
-    hash: "d60e0cc84d5c35418dbab3e84948b690"
+    hash: "c5fcb2ec2316bd42a6ab08243408bd97"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -663,8 +674,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -684,11 +695,11 @@ goldens:
     log: fault_cpu_load.mcap
     seed: 319
     duration: 3.5
-    hash: "9733b240defb20eabe2d6bbaec91c3ee"
+    hash: "c8b61f86dbcc63d5e2aafbee2f897720"
     messages: 12955
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -704,8 +715,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -725,11 +736,11 @@ goldens:
     log: fault_dead_joint.mcap
     seed: 323
     duration: 3.5
-    hash: "11ec7e4820ee2ba0f9aaf4e881fb453a"
+    hash: "ae9aeabf3e071d628175f5f099ca9c2c"
     messages: 14292
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -745,8 +756,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -766,11 +777,11 @@ goldens:
     log: fault_depth_noise.mcap
     seed: 302
     duration: 3.5
-    hash: "fc54b4d3d5089e7de59fb484402452af"
+    hash: "5957f109722f5c8495d5ca5a42548992"
     messages: 14389
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -807,11 +818,11 @@ goldens:
     log: fault_encoder_noise.mcap
     seed: 311
     duration: 3.5
-    hash: "57fc48fc702f2b15ef4cd2cba95ef400"
+    hash: "3add7b5f7f1f492e2af5ebc765ba63e9"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -827,8 +838,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -848,11 +859,11 @@ goldens:
     log: fault_encoder_stuck.mcap
     seed: 312
     duration: 3.5
-    hash: "c78e489e812408e4417f83e06bd3eee9"
+    hash: "f48c842575401b2e3b857263ab00acd8"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -868,8 +879,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -889,11 +900,11 @@ goldens:
     log: fault_estimator_drift.mcap
     seed: 315
     duration: 3.5
-    hash: "ea2054490b1a3d02f35045c037cb5db5"
+    hash: "b88166e3fd63a6d9b9bc75a57cb52629"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -909,8 +920,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -930,11 +941,11 @@ goldens:
     log: fault_friction_change.mcap
     seed: 324
     duration: 3.5
-    hash: "5361c26e1924bef45f0d7d2312be8a44"
+    hash: "9da9977903a86a30b660eafd608177eb"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -950,8 +961,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -971,11 +982,11 @@ goldens:
     log: fault_imu_bias.mcap
     seed: 308
     duration: 3.5
-    hash: "8cded8c8cc8237e6b795f2505dcc0329"
+    hash: "a4d0932afd5fe5d150b3986fb8b66567"
     messages: 14037
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -991,8 +1002,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1012,11 +1023,11 @@ goldens:
     log: fault_imu_drift.mcap
     seed: 309
     duration: 3.5
-    hash: "85f1fccffe45b043dd025458695462e5"
+    hash: "6383ebe2dbc87c03a8ffb87ead8d8eb8"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1032,8 +1043,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1053,11 +1064,11 @@ goldens:
     log: fault_imu_noise.mcap
     seed: 310
     duration: 3.5
-    hash: "2680091c616a414f761ab5c988f473db"
+    hash: "956a34b2b33678f988170cb5b1ac48c8"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1073,8 +1084,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1094,11 +1105,11 @@ goldens:
     log: fault_motion_blur.mcap
     seed: 304
     duration: 3.5
-    hash: "2244a79c8e0d014e8c480ebc777b7c55"
+    hash: "116d41ccc5feee312e5e1310b0e97255"
     messages: 14389
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1135,11 +1146,11 @@ goldens:
     log: fault_mpc_nonconvergence.mcap
     seed: 318
     duration: 3.5
-    hash: "ab92aed3108d4cb6110bd3d67198949f"
+    hash: "3a2f92407340c5d568ffe075b72fd86d"
     messages: 14039
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1155,8 +1166,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1176,11 +1187,11 @@ goldens:
     log: fault_mpc_overrun.mcap
     seed: 316
     duration: 3.5
-    hash: "3e11c04913c058f4535ca62ce6a48a06"
+    hash: "154f942f9a64e877db95dae288d9cadf"
     messages: 14038
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1196,8 +1207,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1217,11 +1228,11 @@ goldens:
     log: fault_mpc_skip.mcap
     seed: 317
     duration: 3.5
-    hash: "a1aa69a66edcdc88e73dc46028ee27ba"
+    hash: "648b21a2550b95b8c3160fc3aeb42d5d"
     messages: 13947
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1237,8 +1248,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1258,11 +1269,11 @@ goldens:
     log: fault_payload.mcap
     seed: 325
     duration: 3.5
-    hash: "f37c76ca3d1f9231a6b1bdf28c187be1"
+    hash: "f7f88f7d19a0c46329b15e77e04f86db"
     messages: 14037
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1278,8 +1289,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1299,11 +1310,11 @@ goldens:
     log: fault_perception_overrun.mcap
     seed: 307
     duration: 3.5
-    hash: "6f1e2e970e6b4104a095e796efda276a"
+    hash: "3f64f310c271532ffec1f8fb80622c85"
     messages: 14390
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1340,11 +1351,11 @@ goldens:
     log: fault_push.mcap
     seed: 300
     duration: 3.5
-    hash: "63f22fcdfae3d04d5240986e62c990bc"
+    hash: "362b9b17541e49ac4a7740464bcf1184"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1360,8 +1371,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1381,11 +1392,11 @@ goldens:
     log: fault_release_jitter.mcap
     seed: 320
     duration: 3.5
-    hash: "4c2b5274a5cf4f24301a8aa1865bdb55"
+    hash: "cf708cc3405901e176d09dc5de525bef"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1401,8 +1412,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1422,11 +1433,11 @@ goldens:
     log: fault_sensor_delay.mcap
     seed: 306
     duration: 3.5
-    hash: "89c5e43c12487de6a19651e892fd12f6"
+    hash: "2eaac05753b5112e90826a68e538d484"
     messages: 14389
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1463,11 +1474,11 @@ goldens:
     log: fault_stale_image.mcap
     seed: 305
     duration: 3.5
-    hash: "7d5b196f23458cfb2131258eb9f5d717"
+    hash: "879fe19abb88b29335badc294dea6eb0"
     messages: 14391
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1504,11 +1515,11 @@ goldens:
     log: fault_sunlight_holes.mcap
     seed: 303
     duration: 3.5
-    hash: "20335ff08bdc48550e632e2e33b2bb38"
+    hash: "7f9363ba88ff705103f31ce5c0ff700a"
     messages: 14389
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1545,11 +1556,11 @@ goldens:
     log: fault_torque_limit.mcap
     seed: 321
     duration: 3.5
-    hash: "5741b6bcdd82a73dff4931cb3ec607c5"
+    hash: "a4b756d71a4cb3038d7bbef3e51c5dc0"
     messages: 14036
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1565,8 +1576,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1586,11 +1597,11 @@ goldens:
     log: fault_weak_joint.mcap
     seed: 322
     duration: 3.5
-    hash: "671ecd572602d4458ac524fcac19b094"
+    hash: "547e6a119ff55a6bcb063bc088b2b8a1"
     messages: 14090
-    reason: "issue 11: one short golden per fault type (the supervisor state, fault events and safety layer in full; the rest as digests)"
-    commit: c8efe1ec47324152e1fce4e369c669d891f4eb6c-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
@@ -1606,8 +1617,8 @@ goldens:
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
       xxhash: "801"
-      cpu_vector_features: "sse4.2 avx avx2 fma"
-      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2"
+      cpu_vector_features: "sse4.2 avx avx2 fma avx512f"
+      opencv_dispatch: "sse4.1 sse4.2 avx fma3 avx2 avx512f"
     tolerances:
       default: 1e-06
       /control/joint_command: 0.01
@@ -1627,11 +1638,11 @@ goldens:
     log: fault_map_frame_jump.mcap
     seed: 326
     duration: 3.5
-    hash: "a40c98fb9a560d9ad84a76978ad7a907"
+    hash: "d561a051693234e3c8a1b6aaae210fe9"
     messages: 14424
-    reason: "issue 10: climbing an edge the swing's x-y path waits until the height profile is over it (stairs_18's front feet caught on risers close ahead), and stepping down the trunk pitches by 1.3 x the slope, not 1.0 (the hind shanks crossed the edge they had left)"
-    commit: 7ce1777db646c513e6c54e971ea3a88f1b0f623e-dirty
-    digest_only: [/sensors/*, /perception/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /engine/*, /sim/*]
+    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
+    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
       build_type: "Release"
