@@ -138,9 +138,17 @@ add_test(NAME golden_update COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/gold
 add_test(NAME golden_cpu_levels COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/cpu_levels.sh $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR} perceive_step)
 add_executable(bench_mcap_writer bench/bench_mcap_writer.cpp)
 target_link_libraries(bench_mcap_writer PRIVATE terrace_mcap)
+add_executable(bench_audit bench/bench_audit.cpp)
+target_link_libraries(bench_audit PRIVATE terrace_logs)
+add_test(NAME doc_commands COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs/doc_commands.py $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
+set_tests_properties(doc_commands PROPERTIES PROCESSORS 2 TIMEOUT 900)
+if(TERRACE_SANITIZE)
+  # The README's tour runs (a campaign, a minimize) in the gcc build; here every command is checked, not run.
+  set_tests_properties(doc_commands PROPERTIES ENVIRONMENT TERRACE_DOC_TOUR=0)
+endif()
 add_test(NAME determinism_scan COMMAND bash ${PROJECT_SOURCE_DIR}/tests/determinism_scan.sh ${PROJECT_SOURCE_DIR})
 # Benchmarks are not tests: built by `make bench` (target `benches`), not by default.
-set(TERRACE_BENCHES bench_camera bench_dynamics bench_estimation bench_mcap_writer bench_perception bench_qp bench_wbc)
+set(TERRACE_BENCHES bench_audit bench_camera bench_dynamics bench_estimation bench_mcap_writer bench_perception bench_qp bench_wbc)
 set_target_properties(${TERRACE_BENCHES} PROPERTIES EXCLUDE_FROM_ALL TRUE)
 add_custom_target(benches DEPENDS ${TERRACE_BENCHES} terrace)
 if(TERRACE_SANITIZE)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 12 bench: locate the first divergence of two 60 s perceptive logs
+# Bench: locate the first divergence of two 60 s perceptive logs
 # (the flat course; b has a 40 N push from 45 s) — `terrace diff --first`, by
 # seeking through the hash checkpoints — and, for comparison, the full diff
 # with its per-channel summary (which reads both logs whole). Medians of RUNS.
@@ -11,9 +11,10 @@ dir=$build/bench_diff
 mkdir -p "$dir"
 if [ ! -s "$dir/b.mcap" ]; then
   echo "recording two 60 s perceptive runs (once) ..."
-  "$build/terrace" run scenarios/courses/flat.yaml --duration 60 --quiet --record "$dir/a.mcap"
+  # 60 s of a 20 s course: past its goal's deadline the run fails its criteria (exit 1); the log is what counts.
+  "$build/terrace" run scenarios/courses/flat.yaml --duration 60 --quiet --record "$dir/a.mcap" || [ $? -eq 1 ]
   "$build/terrace" run scenarios/courses/flat.yaml --duration 60 --quiet --record "$dir/b.mcap" \
-    --fault '{type: push, start: 45, duration: 0.1, parameters: {force: [0, 40, 0]}}'
+    --fault '{type: push, start: 45, duration: 0.1, parameters: {force: [0, 40, 0]}}' || [ $? -eq 1 ]
 fi
 echo "logs: $(stat -c %s "$dir/a.mcap" | awk '{printf "%.1f MB", $1/1e6}') and $(stat -c %s "$dir/b.mcap" | awk '{printf "%.1f MB", $1/1e6}')"
 "$build/terrace" diff "$dir/a.mcap" "$dir/b.mcap" --first || true

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "check/requirements.hpp"
@@ -188,11 +189,14 @@ void printChannelDivergences(const LogFile& a, const LogFile& b, std::ostream& o
 int diffCommand(const std::string& a_path, const std::string& b_path, bool first_only) {
   // Same build: find the first divergent window by seeking through the hash
   // checkpoints; the full logs are read only for the per-channel summary.
-  // Both chains recomputed first: a stored hash that disagrees with the bytes is a corrupt log, not a verdict.
-  for (const std::string& path : {a_path, b_path}) {
-    const auto audited = openLog("diff", path, false);
+  // Both chains recomputed first (a stored hash that disagrees with the bytes is a corrupt log, not a
+  // verdict), side by side: reading a log is decompressing it, and there are two cores.
+  std::unique_ptr<LogFile> audited_b;
+  std::thread other([&] { audited_b = openLog("diff", b_path, false); });
+  const auto audited_a = openLog("diff", a_path, false);
+  other.join();
+  for (const auto* audited : {audited_a.get(), audited_b.get()})
     if (!audited || reportProblem("diff", *audited)) return kExitBadLog;
-  }
   std::optional<Divergence> seek;
   SeekStats stats;
   try {

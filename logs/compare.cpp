@@ -221,7 +221,7 @@ Divergence firstDigestDifference(const LogFile& a, const LogFile& b, std::size_t
       d.channel = t;
       d.field = "(window digest)";
       d.a = text(wa), d.b = text(wb);
-      d.what = "its messages differ in the window up to t=" + num(toSeconds(ca[k].end)) +
+      d.what = "its messages differ in the window up to t=" + secondsText(ca[k].end) +
                " s (a digest-only channel: the thinned log keeps its digests, not its bytes)";
       return d;
     }
@@ -389,7 +389,7 @@ std::vector<ChannelDivergence> channelDivergences(const LogFile& a, const LogFil
 
 std::string formatDivergence(const Divergence& d, const std::string& name_a, const std::string& name_b) {
   std::ostringstream os;
-  os << "first divergence at t=" << d.log_time << " ns (" << num(toSeconds(d.log_time)) << " s), channel " << d.channel
+  os << "first divergence at t=" << d.log_time << " ns (" << secondsText(d.log_time) << " s), channel " << d.channel
      << ", field " << d.field << ": " << name_a << "=" << d.a << " " << name_b << "=" << d.b << " (" << d.what << ")";
   return os.str();
 }

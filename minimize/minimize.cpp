@@ -28,21 +28,6 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
-// Logical time as exact decimal seconds ("2.803", not 2.8030000000000004).
-std::string seconds(Time t) {
-  const bool neg = t < 0;
-  const unsigned long long a = static_cast<unsigned long long>(neg ? -t : t);
-  std::string s = std::to_string(a / 1000000000ULL);
-  unsigned long long frac = a % 1000000000ULL;
-  if (frac) {
-    std::string f = std::to_string(frac);
-    f = std::string(9 - f.size(), '0') + f;
-    while (f.back() == '0') f.pop_back();
-    s += "." + f;
-  }
-  return (neg ? "-" : "") + s;
-}
-
 std::string planYaml(const std::vector<FaultSpec>& plan) {
   std::string s = "[";
   for (std::size_t i = 0; i < plan.size(); ++i) s += (i ? ", " : "") + faultYaml(plan[i]);
@@ -233,8 +218,8 @@ class Minimizer {
 }  // namespace
 
 std::string faultYaml(const FaultSpec& f) {
-  std::string s = "{type: " + f.type + ", target: " + f.target + ", start: " + seconds(f.start) +
-                  ", duration: " + seconds(f.duration);
+  std::string s = "{type: " + f.type + ", target: " + f.target + ", start: " + secondsText(f.start) +
+                  ", duration: " + secondsText(f.duration);
   if (!f.params.empty()) {
     s += ", parameters: {";
     for (std::size_t i = 0; i < f.params.size(); ++i) {

@@ -90,7 +90,7 @@ int stopChildGroup(pid_t pid, double grace_s) {
 
 std::string ChildResult::describe() const {
   char buf[96];
-  if (timed_out) std::snprintf(buf, sizeof buf, "timed out after %.0f s", timeout_s);
+  if (timed_out) std::snprintf(buf, sizeof buf, "timed out after %g s", timeout_s);
   else if (interrupted) std::snprintf(buf, sizeof buf, "interrupted");
   else if (code > 128) std::snprintf(buf, sizeof buf, "killed by signal %d (%s)", code - 128, strsignal(code - 128));
   else std::snprintf(buf, sizeof buf, "exit %d", code);

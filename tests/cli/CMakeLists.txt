@@ -26,12 +26,14 @@ terrace_cli_test(cli_campaign campaign.sh 240 PROCESSORS 2)
 terrace_cli_test(cli_slurm slurm.sh 300)
 set_tests_properties(cli_slurm PROPERTIES SKIP_RETURN_CODE 77)
 terrace_cli_test(cli_exit_codes exit_codes.sh 60)
+# Every subcommand through every exit code it can give (the README's table).
+terrace_cli_test(cli_exit_table exit_table.sh 240)
 terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
 # Logs rewritten by @mcap/core with one byte flipped, a message dropped, two swapped: every judging command exits 3.
 terrace_cli_test(cli_integrity integrity.sh 300)
 terrace_cli_test(cli_report report.sh 240)
-# Builds the probed commits of a throw-away repository (Release, from ccache: ~1 min warm).
-terrace_cli_test(cli_bisect bisect.sh 900)
+# Builds the probed commits of a throw-away repository whose stand-in project builds in seconds.
+terrace_cli_test(cli_bisect bisect.sh 180)
 terrace_cli_test(cli_minimize minimize.sh 240)

@@ -39,17 +39,17 @@ fail() {
 }
 section() { echo "== $*"; }
 
-# run_cmd OUT ERR CMD...: runs CMD under `timeout 10`, stdout to OUT, stderr to ERR.
+# run_cmd OUT ERR CMD...: runs CMD under `timeout ${RUN_TIMEOUT:-10}`, stdout to OUT, stderr to ERR.
 # Sets RC to the exit code and CRASH to a reason when the command hung, died from
 # a signal or printed a crash message (empty otherwise).
 run_cmd() {
   local out=$1 err=$2
   shift 2
-  timeout 10 "$@" >"$out" 2>"$err"
+  timeout "${RUN_TIMEOUT:-10}" "$@" >"$out" 2>"$err"
   RC=$?
   CRASH=""
   if [ "$RC" -eq 124 ]; then
-    CRASH="timed out after 10 s"
+    CRASH="timed out after ${RUN_TIMEOUT:-10} s"
   elif [ "$RC" -ge 125 ]; then
     CRASH="exit code $RC (killed by a signal or could not run)"
   elif grep -aqE 'Segmentation fault|Aborted|terminate called|core dumped|AddressSanitizer|runtime error:' "$out" "$err" 2>/dev/null; then
