@@ -54,11 +54,11 @@ std::string failedCriteria(const JsonValue& r, std::string* names) {
   return text;
 }
 
-// "0.1.0 abc123…-dirty fingerprint 0123… binary 4567…" of a result's build (or of the campaign's).
+// "0.1.0 abc123…-dirty binary 4567…": the build of a result (its fingerprint apart: a case with
+// cameras has the Mesa it rendered with in its own).
 std::string buildText(const JsonValue* b) {
   if (!b) return "unknown";
-  return b->str("version") + " " + b->str("commit") + (b->flag("dirty") ? "-dirty" : "") + " fingerprint " + b->str("fingerprint") +
-         (b->get("binary") ? " binary " + b->str("binary") : "");
+  return b->str("version") + " " + b->str("commit") + (b->flag("dirty") ? "-dirty" : "") + " binary " + b->str("binary");
 }
 
 }  // namespace
@@ -92,12 +92,18 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
     << errors << "\" skipped=\"0\" time=\"" << seconds(time) << "\" timestamp=\"" << stamp << "\" hostname=\"" << xmlEscape(host)
     << "\">\n";
   x << "    <properties>\n      <property name=\"inputs_hash\" value=\"" << c.inputs_hash << "\"/>\n";
-  // Which builds ran the cases (more than one only with --allow-mixed-builds).
-  std::set<std::string> builds;
-  for (const JsonValue& r : rs) builds.insert(buildText(r.get("build")));
+  // Which builds ran the cases (more than one only with --allow-mixed-builds), and their fingerprints.
+  std::set<std::string> builds, fingerprints;
+  for (const JsonValue& r : rs) {
+    builds.insert(buildText(r.get("build")));
+    if (const JsonValue* b = r.get("build")) fingerprints.insert(b->str("fingerprint"));
+  }
   std::size_t b = 0;
   for (const std::string& text : builds)
     x << "      <property name=\"build" << (builds.size() > 1 ? "." + std::to_string(++b) : "") << "\" value=\"" << xmlEscape(text) << "\"/>\n";
+  std::string fps;
+  for (const std::string& f : fingerprints) fps += (fps.empty() ? "" : " ") + f;
+  x << "      <property name=\"fingerprints\" value=\"" << xmlEscape(fps) << "\"/>\n";
   if (!c.path.empty()) x << "      <property name=\"campaign_file\" value=\"" << xmlEscape(c.path) << "\"/>\n";
   x << "    </properties>\n";
   for (const JsonValue& r : rs) {
@@ -106,7 +112,8 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
       << xmlEscape("terrace." + r.str("scenario") + "." + r.str("variant") + "." + r.str("fault_plan")) << "\" time=\""
       << seconds(r.num("wall_time_s")) << "\"";
     const std::string repro = "reproduce: " + r.str("reproduce") + "\nlog_hash: " + r.str("log_hash", "none") + "\nbuild: " +
-                              buildText(r.get("build")) + "\n";
+                              buildText(r.get("build")) + " fingerprint " + (r.get("build") ? r.get("build")->str("fingerprint") : "") +
+                              "\n";
     if (st == "passed") {
       x << ">\n      <system-out>" << xmlEscape(repro) << "</system-out>\n    </testcase>\n";
       continue;

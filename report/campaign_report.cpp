@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "logs/log_file.hpp"
@@ -108,6 +109,26 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
   std::ostringstream o;
   o << "<h1>terrace campaign report: " << htmlEscape(name) << "</h1><p class='sub'>" << htmlEscape(dir) << " — " << out.passed << " of "
     << out.cases << " cases pass" << (out.cases ? " (" + fixed(100.0 * out.passed / out.cases, 1) + " %)" : "") << "</p>";
+  // The builds that ran the cases (more than one only when resumed with --allow-mixed-builds), and
+  // their fingerprints (a case with cameras has the Mesa it rendered with in its own).
+  std::map<std::string, std::set<std::string>> builds;
+  for (const JsonValue& r : results) {
+    const JsonValue* b = r.get("build");
+    const std::string build = b ? b->str("version") + " " + b->str("commit") + (b->flag("dirty") ? "-dirty" : "") + ", binary " +
+                                      b->str("binary")
+                                : "(not recorded)";
+    if (b) builds[build].insert(b->str("fingerprint"));
+    else builds[build];
+  }
+  o << "<p class='sub'>" << (builds.size() > 1 ? "builds (mixed): " : "build: ");
+  bool first = true;
+  for (const auto& [text, fingerprints] : builds) {
+    std::string fps;
+    for (const std::string& f : fingerprints) fps += (fps.empty() ? "" : ", ") + f;
+    o << (first ? "" : "; ") << "<code>" << htmlEscape(text) << "</code>" << (fps.empty() ? "" : " (fingerprints " + htmlEscape(fps) + ")");
+    first = false;
+  }
+  o << "</p>";
   o << "<h2>Pass rates</h2><table><tr><th>fault plan</th>";
   for (const auto& c : cols) o << "<th>" << htmlEscape(c) << "</th>";
   o << "</tr>";

@@ -293,7 +293,8 @@ for line in open(sys.argv[1]):
     assert set(b) == {"version", "commit", "dirty", "fingerprint", "binary"}, b
     assert len(b["fingerprint"]) == 16 and len(b["binary"]) == 16, b
 PY
-grep -qE '<property name="build" value="[0-9.]+ [0-9a-f]{40}(-dirty)? fingerprint [0-9a-f]{16} binary [0-9a-f]{16}"/>' out/junit.xml &&
+grep -qE '<property name="build" value="[0-9.]+ [0-9a-f]{40}(-dirty)? binary [0-9a-f]{16}"/>' out/junit.xml &&
+  grep -qE '<property name="fingerprints" value="[0-9a-f]{16}( [0-9a-f]{16})*"/>' out/junit.xml &&
   pass "junit.xml's properties name the build" || fail "junit.xml properties: $(grep property out/junit.xml)"
 
 section "another binary resuming a folder: refused unless --restart or --allow-mixed-builds"
