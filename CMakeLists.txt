@@ -47,9 +47,15 @@ find_package(yaml-cpp REQUIRED)
 enable_testing()
 find_package(GTest REQUIRED)
 
-# terrace_test(NAME SOURCES... LIBS ...): one gtest binary registered with ctest.
+# terrace_test(NAME [ARITHMETIC] SOURCES... LIBS ...): one gtest binary registered with ctest.
+# ARITHMETIC: what it judges is numbers (dynamics, model derivatives, locomotion
+# figures), which the gcc build judges; the sanitizer build does not build it
+# (its code runs under the sanitizers in every golden scenario there).
 function(terrace_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "ARITHMETIC" "" "SOURCES;LIBS" ${ARGN})
+  if(T_ARITHMETIC AND TERRACE_SANITIZE)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -108,13 +114,10 @@ add_subdirectory(engine/scenario)
 add_subdirectory(tests/cli)
 terrace_test(test_simulation SOURCES tests/harness/test_simulation.cpp LIBS terrace_harness PkgConfig::XXHASH)
 terrace_test(test_criteria SOURCES tests/harness/test_criteria.cpp LIBS terrace_harness)
-terrace_test(test_locomotion SOURCES tests/harness/test_locomotion.cpp LIBS terrace_harness)
-terrace_test(test_courses SOURCES tests/harness/test_courses.cpp LIBS terrace_harness)
-if(TERRACE_SANITIZE)
-  # The flat course's 20 s of tracking is arithmetic the gcc build judges; the
-  # sanitizers get the stairs (every perceptive term, up and down, and the blind fall).
-  set_tests_properties(test_courses PROPERTIES ENVIRONMENT GTEST_FILTER=Courses.PerceptiveStairs*)
-endif()
+terrace_test(test_locomotion ARITHMETIC SOURCES tests/harness/test_locomotion.cpp LIBS terrace_harness)
+# The courses' tracking and stairs are judged in the gcc build; the sanitizers run
+# every perceptive term up and down the stairs in the stairs_10 golden.
+terrace_test(test_courses ARITHMETIC SOURCES tests/harness/test_courses.cpp LIBS terrace_harness)
 terrace_test(test_perception_run SOURCES tests/harness/test_perception_run.cpp LIBS terrace_harness PkgConfig::XXHASH)
 terrace_test(test_core SOURCES tests/core/test_core.cpp LIBS terrace_core)
 terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)

@@ -4,13 +4,20 @@
 #   cd build/release && ctest -R cli_ --output-on-failure
 find_program(TERRACE_BASH bash REQUIRED)
 
+# terrace_cli_test(NAME SCRIPT TIMEOUT [GCC_ONLY] [PROCESSORS N]): GCC_ONLY tests judge what
+# no sanitizer would change (git worktrees, Slurm, Chromium, the exit-code table, ddmin's
+# search), and run in the gcc build only.
 function(terrace_cli_test name script timeout)
+  cmake_parse_arguments(C "GCC_ONLY" "" "" ${ARGN})
+  if(C_GCC_ONLY AND TERRACE_SANITIZE)
+    return()
+  endif()
   add_test(NAME ${name}
            COMMAND ${TERRACE_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:terrace> ${PROJECT_SOURCE_DIR})
   if(TERRACE_SANITIZE)
     math(EXPR timeout "${timeout} * 4")  # every terrace process starts and runs under ASan + UBSan
   endif()
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS cli ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS cli ${C_UNPARSED_ARGUMENTS})
 endfunction()
 
 # Truncation, bit-flip, format-version and not-a-log sweeps (~30 s on 2 cores; runs its
@@ -23,17 +30,19 @@ terrace_cli_test(cli_sigkill sigkill.sh 90)
 # Runs its cases two at a time.
 terrace_cli_test(cli_campaign campaign.sh 240 PROCESSORS 2)
 # Starts a one-node Slurm (munged, slurmctld, slurmd) and stops it; 77 = skipped where it cannot.
-terrace_cli_test(cli_slurm slurm.sh 300)
-set_tests_properties(cli_slurm PROPERTIES SKIP_RETURN_CODE 77)
+terrace_cli_test(cli_slurm slurm.sh 300 GCC_ONLY)
+if(TEST cli_slurm)
+  set_tests_properties(cli_slurm PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 terrace_cli_test(cli_exit_codes exit_codes.sh 60)
 # Every subcommand through every exit code it can give (the README's table).
-terrace_cli_test(cli_exit_table exit_table.sh 240)
+terrace_cli_test(cli_exit_table exit_table.sh 240 GCC_ONLY)
 terrace_cli_test(cli_check check.sh 180)
 # Needs node + npm; installs tests/js's locked packages (npm ci) when they are missing.
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
 # Logs rewritten by @mcap/core with one byte flipped, a message dropped, two swapped: every judging command exits 3.
 terrace_cli_test(cli_integrity integrity.sh 300)
-terrace_cli_test(cli_report report.sh 240)
+terrace_cli_test(cli_report report.sh 240 GCC_ONLY)
 # Builds the probed commits of a throw-away repository whose stand-in project builds in seconds.
-terrace_cli_test(cli_bisect bisect.sh 180)
-terrace_cli_test(cli_minimize minimize.sh 240)
+terrace_cli_test(cli_bisect bisect.sh 180 GCC_ONLY)
+terrace_cli_test(cli_minimize minimize.sh 240 GCC_ONLY)
