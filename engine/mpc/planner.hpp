@@ -15,7 +15,7 @@ namespace terrace {
 class ArchiveWriter;
 class ArchiveReader;
 
-constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. + one period (4..14 ms); the rest covers missed cycles
+constexpr int kPolicyNodes = 4;  // 45 ms of plan: the MRT uses t0 + latency .. + one period (7.5..17.5 ms); the rest covers missed cycles
 
 Gait gaitOf(const ControllerConfig& c);
 TouchDownSettings touchDownOf(const ControllerConfig& c);

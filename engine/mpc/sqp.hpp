@@ -93,7 +93,7 @@ struct PerceptiveSettings {
   // under the front feet lies below that under the hind feet the trunk
   // pitches by descent_pitch_from_slope of the slope (1.0: the hind shanks
   // touched the edges; 1.4: the front hips so low that the front shanks
-  // touched the last nosing; docs/BENCHMARKS.md).
+  // touched the last nosing; docs/history/BENCHMARKS-journal-2026.md).
   double descent_pitch_from_slope = 1.3;
   std::array<double, 3> body_points_x{-0.25, 0.0, 0.25};   // [m]
   double body_points_z = -0.1;                             // [m]

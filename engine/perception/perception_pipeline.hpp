@@ -11,7 +11,8 @@
 //   5. counters and status flags -> a new snapshot.
 // The pipeline's only state is the elevation map (the rest is recomputed from
 // it every update), so a snapshot of the map makes a resumed run bit-identical.
-// Deterministic: no clock, no randomness, no threads (see the stages' headers).
+// Deterministic: no clock, no randomness; the loops split over two threads
+// (SplitLoop) give the same snapshot as one thread (see the stages' headers).
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
@@ -53,7 +54,7 @@ struct CloudView {
   const std::vector<Eigen::Vector3f>* points_camera = nullptr;
 };
 
-// Status bits of a snapshot (a later degradation state machine reads them); 0 = all well.
+// Status bits of a snapshot (recorded as /perception/snapshot's flags); 0 = all well.
 struct PerceptionStatus {
   static constexpr std::uint32_t NO_POINTS = 1u << 0;           // no finite point in any cloud (empty, or only sky)
   static constexpr std::uint32_t INVALID_POINTS = 1u << 1;      // some points NaN/inf (or made so by the pose)

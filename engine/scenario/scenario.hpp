@@ -90,8 +90,8 @@ struct ControllerConfig {
   double friction = 0.7;        // μ the MPC and WBC assume
   // mpc: "scheduled": stance exactly as the gait says. "measured": touch-down
   // from measurement (an early contact ends the swing, a late foot keeps
-  // reaching down; ContactSchedule) — measured on the courses as worse for
-  // now (docs/BENCHMARKS.md), so not the default.
+  // reaching down; ContactSchedule) — measured on the courses as worse
+  // (docs/history/BENCHMARKS-journal-2026.md), so not the default.
   std::string touch_down = "scheduled";
   // mpc: gain of the integral action on the commanded twist [1/s] (the
   // planner's TrackingIntegral); 0: none.
@@ -99,7 +99,7 @@ struct ControllerConfig {
   // mpc: how far the reference heading (the command's yaw rate integrated
   // since motion began; HeadingHold) may lead the measured yaw [rad]; 0: the
   // reference starts at the measured yaw. Off by default: measured as worse on
-  // the stairs (docs/BENCHMARKS.md).
+  // the stairs (docs/history/BENCHMARKS-journal-2026.md).
   double heading_hold = 0.0;
   // mpc: what /estimation/state carries. "estimate": the Kalman filter on the
   // sensors; "ground_truth": the simulator's state (debugging only; the
