@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,6 +17,7 @@
 #include "engine/robot/kinematics.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/sim/terrain.hpp"
+#include "engine/supervisor/vocabulary.hpp"
 #include "logs/grid_layer.hpp"
 #include "logs/log_file.hpp"
 #include "logs/signature.hpp"
@@ -33,13 +35,12 @@ using Eigen::Vector3f;
 
 double sec(Time t) { return toSeconds(t); }
 
+// One colour per supervisor state, mildest to most severe (engine/supervisor/vocabulary.hpp's order).
 const char* stateColour(const std::string& s) {
-  if (s == "NOMINAL") return "#3a9d5d";
-  if (s == "SDF_STALE") return "#9bbf3a";
-  if (s == "MAP_FROZEN") return "#e0b02a";
-  if (s == "BLIND") return "#e07b2a";
-  if (s == "MPC_FALLBACK") return "#c2452d";
-  if (s == "SAFE_STOP") return "#7a1f1f";
+  static constexpr std::array<const char*, kDegradedNames.size()> kColour = {"#3a9d5d", "#9bbf3a", "#e0b02a",
+                                                                            "#e07b2a", "#c2452d", "#7a1f1f"};
+  for (std::size_t i = 0; i < kDegradedNames.size(); ++i)
+    if (s == kDegradedNames[i]) return kColour[i];
   return "#888";
 }
 
