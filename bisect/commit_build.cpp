@@ -141,6 +141,7 @@ std::string CommitBuilds::binary(const std::string& commit, const Worktree& wt, 
   fs::create_directories(bin_dir);
   std::error_code ec;
   fs::copy_file(build / "terrace", bin.string() + ".tmp", fs::copy_options::overwrite_existing, ec);
+  // Commits before the PNG writer moved into the binary keep it beside it, as a module.
   if (!ec && fs::exists(build / "terrace_png.so"))
     fs::copy_file(build / "terrace_png.so", bin_dir / "terrace_png.so", fs::copy_options::overwrite_existing, ec);
   if (!ec) fs::rename(bin.string() + ".tmp", bin, ec);  // a binary appears whole or not at all

@@ -1,16 +1,9 @@
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-# PNG output: a module beside the terrace binary, dlopen()ed by export (grid_export.cpp).
-add_library(terrace_png MODULE png_writer.cpp)
-target_include_directories(terrace_png PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(terrace_png PRIVATE opencv_imgcodecs opencv_core)
-set_target_properties(terrace_png PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} PREFIX "")
+find_package(OpenCV REQUIRED COMPONENTS core)
 add_library(terrace_cli STATIC run_command.cpp log_commands.cpp golden_commands.cpp sign_commands.cpp grid_export.cpp campaign_command.cpp report_command.cpp bisect_command.cpp minimize_command.cpp)
 target_include_directories(terrace_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(terrace_cli PUBLIC terrace_campaign terrace_check terrace_report terrace_bisect terrace_minimize yaml-cpp PRIVATE opencv_imgproc opencv_core ${CMAKE_DL_LIBS})
-target_include_directories(terrace_cli PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(terrace_cli PUBLIC terrace_campaign terrace_check terrace_report terrace_bisect terrace_minimize yaml-cpp)
 add_executable(terrace main.cpp)
 target_link_libraries(terrace PRIVATE terrace_cli)
-add_dependencies(terrace terrace_png)
 set_target_properties(terrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # A genuinely different build, for the cross-build verification test

@@ -1,10 +1,5 @@
 #include "cli/grid_export.hpp"
 
-#include <opencv2/imgproc.hpp>
-
-#include <dlfcn.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
@@ -17,25 +12,11 @@
 #include "cli/commands.hpp"
 #include "engine/msgs/foxglove/Grid.pb.h"
 #include "logs/grid_layer.hpp"
+#include "report/png.hpp"
+#include "run/run.hpp"
 
 namespace terrace {
 namespace {
-
-// cli/png_writer.cpp's entry point, from terrace_png.so beside the executable.
-using WritePng = int (*)(const char*, const std::uint8_t*, int, int, char*, int);
-WritePng loadPngWriter(std::string& why) {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string module = (exe.parent_path() / "terrace_png.so").string();
-  void* lib = ec ? nullptr : dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!lib) {
-    why = "cannot load the PNG writer " + module + ": " + (ec ? ec.message() : std::string(dlerror()));
-    return nullptr;
-  }
-  auto fn = reinterpret_cast<WritePng>(dlsym(lib, "terrace_write_png"));
-  if (!fn) why = module + " lacks terrace_write_png";
-  return fn;
-}
 
 int fail(const std::string& what, int code) {
   std::cerr << "terrace export: " << what << "\n";
@@ -99,26 +80,22 @@ int exportGridLayer(const LogFile& log, const LogChannel& ch, const GridExportOp
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (double x : v)
     if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
-  cv::Mat gray(static_cast<int>(rows), static_cast<int>(cols), CV_8UC1), mask(gray.size(), CV_8UC1);
+  // Viridis, NaN black, +y up, 4 × 4 pixels a cell; PNG by report/png (zlib, no image library to load).
+  constexpr int kScale = 4;
+  RgbImage image(static_cast<int>(cols) * kScale, static_cast<int>(rows) * kScale);
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < cols; ++c) {
       const double x = v[r * cols + c];
-      const int img_row = static_cast<int>(rows - 1 - r);  // +y up
-      const bool ok = std::isfinite(x);
-      mask.at<std::uint8_t>(img_row, static_cast<int>(c)) = ok ? 255 : 0;
-      gray.at<std::uint8_t>(img_row, static_cast<int>(c)) =
-          !ok || hi <= lo ? 0 : static_cast<std::uint8_t>(std::lround(255.0 * (x - lo) / (hi - lo)));
+      const Rgb colour = !std::isfinite(x) ? Rgb{} : viridis(hi <= lo ? 0.0 : (x - lo) / (hi - lo));
+      const int top = static_cast<int>(rows - 1 - r) * kScale;
+      for (int dy = 0; dy < kScale; ++dy)
+        for (int dx = 0; dx < kScale; ++dx) image.at(static_cast<int>(c) * kScale + dx, top + dy) = colour;
     }
-  cv::Mat colour;
-  cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
-  colour.setTo(cv::Scalar(0, 0, 0), mask == 0);
-  cv::Mat big;
-  cv::resize(colour, big, cv::Size(), 4, 4, cv::INTER_NEAREST);
-  const WritePng write = loadPngWriter(why);
-  if (!write) return fail(why, kExitBadInput);
-  char error[512] = "";
-  if (write(o.output.c_str(), big.ptr<std::uint8_t>(), big.cols, big.rows, error, sizeof error) != 0)
-    return fail("cannot write " + o.output + ": " + error, kExitBadInput);
+  try {
+    writeFileAtomically(o.output, encodePng(image));
+  } catch (const std::exception& e) {
+    return fail("cannot write " + o.output + ": " + e.what(), kExitBadInput);
+  }
   if (std::isfinite(lo))
     std::printf("%s: layer %s at %.3f s, %llu x %llu cells, colour range %.6g .. %.6g (NaN black)\n", o.output.c_str(),
                 o.layer.c_str(), static_cast<double>(pick->log_time) * 1e-9, static_cast<unsigned long long>(cols),

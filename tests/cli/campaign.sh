@@ -299,7 +299,6 @@ grep -qE '<property name="build" value="[0-9.]+ [0-9a-f]{40}(-dirty)? binary [0-
 
 section "another binary resuming a folder: refused unless --restart or --allow-mixed-builds"
 cp "$T" ./terrace_other && printf 'x' >>./terrace_other  # another binary: its bytes differ, it runs the same
-cp "$(dirname "$T")"/terrace_png.so . 2>/dev/null
 ./terrace_other campaign small.yaml -o out -j 2 >mixed.out 2>&1
 rc=$?
 [ $rc -eq 2 ] && grep -q "holds results of another build" mixed.out && grep -q -- "--allow-mixed-builds" mixed.out &&
@@ -327,7 +326,6 @@ grep -q -- "--retry errors: 2 case(s) without a verdict run again" retry.out && 
 
 section "the binary deleted while the campaign runs: every case still runs with it"
 cp "$T" ./terrace_copy
-cp "$(dirname "$T")"/terrace_png.so . 2>/dev/null
 ./terrace_copy campaign small.yaml -o moved -j 1 >moved.out 2>&1 &
 pid=$!
 for _ in $(seq 100); do [ -s moved/results.jsonl ] && break; sleep 0.1; done
