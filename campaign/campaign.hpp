@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/scenario/scenario.hpp"
+#include "run/json.hpp"
 
 namespace terrace {
 
@@ -76,5 +77,19 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
 // `terrace campaign ... --case ID` (a Slurm array task): runs the case in a
 // child process under its timeout and writes its result, whatever happens.
 int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id);
+
+// DIR/results.jsonl read back, for the campaign that resumes and for its report:
+// one case result (a JSON object with "id" and "status") per line. A last line
+// without its newline is a write that was interrupted and is dropped; any other
+// line that is not a result throws ResultsError naming PATH:LINE. A missing
+// file is no results.
+struct ResultsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct ResultLine {
+  std::string text;
+  JsonValue value;
+};
+std::vector<ResultLine> readResultsFile(const std::string& path);
 
 }  // namespace terrace

@@ -131,10 +131,6 @@ struct Results {
   }
 };
 
-struct ResultsError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 std::string idOf(const std::string& line, std::string* why) {
   const auto v = parseJson(line, why);
   if (!v || v->type != JsonValue::Type::Object) return "";
@@ -149,22 +145,8 @@ Results readResults(const Campaign& c, const std::string& dir) {
   Results r;
   std::set<std::string> known;
   for (const CampaignCase& k : c.cases) known.insert(k.id);
-  const std::string path = (fs::path(dir) / "results.jsonl").string();
-  if (fs::exists(path)) {
-    const std::string text = readFile(path);
-    std::size_t start = 0, line_no = 0;
-    while (start < text.size()) {
-      const std::size_t nl = text.find('\n', start);
-      ++line_no;
-      if (nl == std::string::npos) break;  // torn tail
-      const std::string line = text.substr(start, nl - start);
-      std::string why;
-      const std::string id = idOf(line, &why);
-      if (id.empty()) throw ResultsError(path + ":" + std::to_string(line_no) + ": not a case result (" + (why.empty() ? "no status" : why) + ")");
-      if (known.count(id)) r.add(id, line);
-      start = nl + 1;
-    }
-  }
+  for (const ResultLine& line : readResultsFile((fs::path(dir) / "results.jsonl").string()))
+    if (known.count(line.value.str("id"))) r.add(line.value.str("id"), line.text);
   for (const CampaignCase& k : c.cases) {
     if (r.by_id.count(k.id)) continue;
     const std::string file = casePath(dir, k.id);
@@ -352,6 +334,28 @@ std::string clock(double s) {
 }
 
 }  // namespace
+
+std::vector<ResultLine> readResultsFile(const std::string& path) {
+  std::vector<ResultLine> out;
+  if (!fs::exists(path)) return out;
+  const std::string text = readFile(path);
+  std::size_t start = 0, line_no = 0;
+  while (start < text.size()) {
+    const std::size_t nl = text.find('\n', start);
+    ++line_no;
+    if (nl == std::string::npos) break;  // torn tail
+    std::string line = text.substr(start, nl - start);
+    start = nl + 1;
+    std::string why;
+    auto v = parseJson(line, &why);
+    if (v && v->type == JsonValue::Type::Object && (v->str("id").empty() || !v->get("status")))
+      why = v->str("id").empty() ? "no \"id\"" : "no status";
+    if (!v || v->type != JsonValue::Type::Object || !why.empty())
+      throw ResultsError(path + ":" + std::to_string(line_no) + ": not a case result (" + (why.empty() ? "not an object" : why) + ")");
+    out.push_back({std::move(line), std::move(*v)});
+  }
+  return out;
+}
 
 int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id) {
   const CampaignCase* k = nullptr;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "campaign/campaign.hpp"
 #include "cli/commands.hpp"
 #include "logs/log_file.hpp"
 #include "report/campaign_report.hpp"
@@ -115,6 +116,8 @@ int reportCommand(const ReportCommandOptions& o) {
     }
   } catch (const ScenarioError& e) {
     return fail(e.what(), kExitBadInput);
+  } catch (const ResultsError& e) {
+    return fail(e.what(), kExitBadLog);  // the campaign's own output is broken, as `terrace campaign` says too
   } catch (const std::exception& e) {
     return fail(e.what(), kExitBadInput);
   }

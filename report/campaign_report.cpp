@@ -1,5 +1,7 @@
 #include "report/campaign_report.hpp"
 
+#include "campaign/campaign.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "campaign/campaign.hpp"
 #include "logs/log_file.hpp"
 #include "report/page.hpp"
 #include "report/svg.hpp"
@@ -57,17 +60,9 @@ struct ReqStats {
 CampaignReport campaignReport(const std::string& dir, const CampaignReportOptions& opt) {
   CampaignReport out;
   const std::string results_path = (fs::path(dir) / "results.jsonl").string();
-  std::ifstream in(results_path);
-  if (!in) throw std::runtime_error(results_path + ": cannot read (not a campaign results folder?)");
+  if (!std::ifstream(results_path)) throw std::runtime_error(results_path + ": cannot read (not a campaign results folder?)");
   std::vector<JsonValue> results;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    std::string why;
-    auto v = parseJson(line, &why);
-    if (!v || v->type != JsonValue::Type::Object) throw std::runtime_error(results_path + ":" + std::to_string(n) + ": " + why);
-    results.push_back(std::move(*v));
-  }
+  for (ResultLine& line : readResultsFile(results_path)) results.push_back(std::move(line.value));
   std::string name = fs::path(dir).filename().string();
   if (std::ifstream cj((fs::path(dir) / "campaign.json").string()); cj) {
     std::stringstream ss;

@@ -93,8 +93,8 @@ printf 'requirements:\n  - {id: REQ-X, when: {fault: no_such_fault}, states: [BL
 "$T" report "$WORK/cam.mcap" --requirements "$WORK/bad_req.yaml" -o "$WORK/x.html" 2>"$WORK/e.txt"; rc=$?
 [ "$rc" -eq 2 ] && [ ! -e "$WORK/x.html" ] && grep -q "bad_req.yaml:2" "$WORK/e.txt" && pass "a bad requirements file: exit 2 naming file:line, no page" ||
   fail "bad requirements: exit $rc: $(cat "$WORK/e.txt")"
-mkdir -p "$WORK/badcamp" && printf '{"id": "a", "passed": true}\n{"id": \n' >"$WORK/badcamp/results.jsonl"
+mkdir -p "$WORK/badcamp" && printf '{"id": "a", "status": "passed", "passed": true}\n{"id": \n' >"$WORK/badcamp/results.jsonl"
 "$T" report "$WORK/badcamp" -o "$WORK/x.html" 2>"$WORK/e.txt"; rc=$?
-[ "$rc" -eq 2 ] && grep -q "results.jsonl:2" "$WORK/e.txt" && [ ! -e "$WORK/x.html" ] && pass "a broken results line: exit 2 naming results.jsonl:2" ||
+[ "$rc" -eq 3 ] && grep -q "results.jsonl:2" "$WORK/e.txt" && [ ! -e "$WORK/x.html" ] && pass "a broken results line: exit 3 naming results.jsonl:2, as terrace campaign says" ||
   fail "broken results: exit $rc: $(cat "$WORK/e.txt")"
 finish
