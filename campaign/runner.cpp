@@ -29,6 +29,7 @@
 #include "engine/core/profiler.hpp"
 #include "logs/log_file.hpp"
 #include "logs/manifest.hpp"
+#include "process/child_process.hpp"
 #include "replay/verify.hpp"
 #include "run/json.hpp"
 #include "run/run.hpp"
@@ -217,10 +218,10 @@ std::vector<std::string> childArgs(const CampaignOptions& o, const std::string& 
 
 // Child processes running cases: started, watched against their deadline,
 // and turned into result lines (their own, or timeout / error).
-class Supervisor {
+class CaseProcesses {
  public:
-  explicit Supervisor(const CampaignOptions& o) : o_(o) {}
-  ~Supervisor() {
+  explicit CaseProcesses(const CampaignOptions& o) : o_(o) {}
+  ~CaseProcesses() {
     for (const auto& [pid, r] : running_) {
       kill(-pid, SIGKILL);
       waitpid(pid, nullptr, 0);
@@ -228,33 +229,14 @@ class Supervisor {
   }
 
   void start(const CampaignCase& k) {
-    const std::vector<std::string> args = childArgs(o_, "--run-case", k.id);
     const std::string err = stderrPath(o_.dir, k.id);
     std::remove(casePath(o_.dir, k.id).c_str());
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-      setpgid(0, 0);  // its own group: a timeout kills the case and anything it started
-      prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (getppid() != parent) _exit(127);
-      const int devnull = open("/dev/null", O_RDWR);
-      const int errfd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(devnull, STDIN_FILENO);
-      dup2(devnull, STDOUT_FILENO);
-      dup2(errfd >= 0 ? errfd : devnull, STDERR_FILENO);
-      std::vector<char*> argv;
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      // This very binary (a fork's /proc/self/exe is its parent's), not what
-      // the path holds now: a rebuild during a campaign must not split its
-      // cases between two builds, nor catch the linker writing the file.
-      execv("/proc/self/exe", argv.data());
-      execv(args[0].c_str(), argv.data());
-      std::fprintf(stderr, "cannot execute %s\n", args[0].c_str());
-      _exit(127);
-    }
-    setpgid(pid, pid);
+    SpawnOptions so;
+    so.error = err;
+    // This very binary, not what the path holds now: a rebuild during a campaign
+    // must not split its cases between two builds, nor catch the linker writing the file.
+    so.self = true;
+    const pid_t pid = spawnChild(childArgs(o_, "--run-case", k.id), so);
     const double now = Profiler::nowMs();
     running_[pid] = {&k, now, now + k.timeout_s * 1e3};
   }
@@ -468,7 +450,7 @@ int superviseCampaignCase(const Campaign& c, const CampaignOptions& o, const std
     if (k.id != id) continue;
     fs::create_directories(fs::path(o.dir) / "cases");
     fs::create_directories(fs::path(o.dir) / "logs");
-    Supervisor sup(o);
+    CaseProcesses sup(o);
     sup.start(k);
     while (sup.running() > 0) sup.reap(1e9);
     return kOk;
@@ -587,7 +569,7 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
 
   if (skipped > 0) std::cout << "campaign: " << skipped << " of " << total << " cases already have results in " << o.dir << "\n";
   const bool tty = isatty(STDOUT_FILENO);
-  Supervisor sup(o);
+  CaseProcesses sup(o);
   std::size_t next = 0, finished = 0, n_pass = 0, n_fail = 0, n_err = 0;
   const auto count = [&](const std::optional<JsonValue>& v) {
     const std::string st = v ? v->str("status") : "error";
