@@ -1,7 +1,6 @@
 // Running a campaign: one child process per case, results merged, JUnit, table.
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
