@@ -1,6 +1,5 @@
 // `terrace report LOG|CAMPAIGN_DIR -o report.html [--pdf]`: flags, files and
 // the PDF printer only; the pages are built by report/.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -10,6 +9,7 @@
 #include "campaign/campaign.hpp"
 #include "cli/commands.hpp"
 #include "logs/log_file.hpp"
+#include "process/child_process.hpp"
 #include "report/campaign_report.hpp"
 #include "report/log_report.hpp"
 #include "run/run.hpp"
@@ -48,23 +48,14 @@ int printPdf(const std::string& html, const std::string& pdf) {
   const std::string profile = (fs::temp_directory_path() / ("terrace-chromium-" + std::to_string(getpid()))).string();
   const std::vector<std::string> args = {chromium, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
                                          "--user-data-dir=" + profile, "--no-pdf-header-footer", "--print-to-pdf=" + pdf, url};
-  const pid_t pid = fork();
-  if (pid < 0) return fail("fork failed", kExitInternal);
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    if (FILE* f = std::freopen("/dev/null", "w", stdout)) (void)f;
-    if (FILE* f = std::freopen("/dev/null", "w", stderr)) (void)f;
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
+  RunChildOptions ro;
+  ro.output = "/dev/null";
+  ro.timeout_s = 300;  // a Chromium that hangs is an environment failure, not a hung report
+  const ChildResult r = runChild(args, ro);
   std::error_code ec;
   fs::remove_all(profile, ec);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(pdf) || fs::file_size(pdf) == 0)
-    return fail(chromium + " could not print " + html + " to " + pdf, kExitInternal);
+  if (r.code != 0 || !fs::exists(pdf) || fs::file_size(pdf) == 0)
+    return fail(chromium + " could not print " + html + " to " + pdf + " (" + r.describe() + ")", kExitInternal);
   return kExitOk;
 }
 
