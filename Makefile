@@ -17,8 +17,9 @@ build: deps
 demo: build
 	@bash scripts/demo.sh $(BUILD) $(SCENARIO)
 
-# clang 14 with AddressSanitizer + UndefinedBehaviorSanitizer: the whole suite
-# again, the gcc goldens' hashes bit for bit, and the libFuzzer targets.
+# clang 14 with AddressSanitizer + UndefinedBehaviorSanitizer: the suite again
+# (without the ARITHMETIC and GCC_ONLY tests, which judge what no sanitizer
+# changes), the gcc goldens' hashes bit for bit, and the libFuzzer targets.
 clang-build: deps
 	@cmake -S . -B $(CLANG_BUILD) -G Ninja -DTERRACE_SANITIZE=ON \
 	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
@@ -29,7 +30,7 @@ test-gcc: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-clang: clang-build
-	@echo "== clang ASan+UBSan build: the whole suite, goldens bit for bit"
+	@echo "== clang ASan+UBSan build: the suite (less the arithmetic and tool tests), goldens bit for bit"
 	@. tests/sanitizer/env.sh && cd $(CLANG_BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test: test-gcc test-clang

@@ -86,7 +86,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×", 1.0}},
        "the task's period and latency stretched by the factor"},
       {"release_jitter", "timing", FaultTarget::kTask, "all", {{"max_ms", 1, 5.0, 0.0, 1000.0, "ms", 0.0}},
-       "each release's output delayed by a seeded uniform [0, max_ms] beyond its modelled latency"},
+       "each release's output delayed by a seeded uniform [0, max_ms) beyond its modelled latency"},
       {"torque_limit", "actuator", FaultTarget::kJoint, "all", {{"limit", 1, 20.0, 0.0, 1e4, "N m", 10000.0}},
        "the drive's torque limit lowered"},
       {"weak_joint", "actuator", FaultTarget::kJoint, "LF_KFE", {{"gain", 1, 0.5, 0.0, 1.0, "×", 1.0}},

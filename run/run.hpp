@@ -38,7 +38,7 @@ struct RunRequest {
 
 struct RunResult {
   Scenario scenario;                     // as run: seed, duration, drawn variations
-  std::string hash;                      // the log hash (XXH3-128 tick chain)
+  std::string hash;                      // the log hash (the XXH3-128 window chain, logs/hash_chain.hpp)
   std::uint64_t messages = 0;
   bool fell = false;
   std::vector<CriterionResult> criteria;
