@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "campaign/statistics.hpp"
 #include "run/json.hpp"
 #include "run/run.hpp"
 
@@ -104,6 +105,23 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
   std::string fps;
   for (const std::string& f : fingerprints) fps += (fps.empty() ? "" : " ") + f;
   x << "      <property name=\"fingerprints\" value=\"" << xmlEscape(fps) << "\"/>\n";
+  // Every pass rate with its exact 95 % interval: the whole suite, and each scenario × variant × fault plan.
+  std::map<std::string, std::pair<std::size_t, std::size_t>> cells;  // passed, cases
+  std::size_t all_passed = 0;
+  for (const JsonValue& r : rs) {
+    auto& c = cells[r.str("scenario") + "." + r.str("variant") + "." + r.str("fault_plan")];
+    c.first += r.flag("passed");
+    ++c.second;
+    all_passed += r.flag("passed");
+  }
+  const auto rateProperty = [&](const std::string& name, std::size_t passed, std::size_t cases) {
+    const Interval i = clopperPearson(passed, cases);
+    char v[96];
+    std::snprintf(v, sizeof v, "%zu/%zu %.4f [%.4f, %.4f]", passed, cases, cases ? static_cast<double>(passed) / cases : 0.0, i.lo, i.hi);
+    x << "      <property name=\"" << xmlEscape(name) << "\" value=\"" << v << "\"/>\n";
+  };
+  rateProperty("pass_rate", all_passed, rs.size());
+  for (const auto& [key, c] : cells) rateProperty("pass_rate." + key, c.first, c.second);
   if (!c.path.empty()) x << "      <property name=\"campaign_file\" value=\"" << xmlEscape(c.path) << "\"/>\n";
   x << "    </properties>\n";
   for (const JsonValue& r : rs) {
@@ -168,8 +186,8 @@ void printTable(const Campaign& c, const std::vector<std::string>& results, std:
     w2 = std::max(w2, p.size());
   }
   char line[512];
-  std::snprintf(line, sizeof line, "%-*s  %-*s  %-*s  %5s  %6s  %6s  %5s  %9s\n", static_cast<int>(w0), "scenario", static_cast<int>(w1),
-                "variant", static_cast<int>(w2), "fault_plan", "cases", "passed", "failed", "error", "pass rate");
+  std::snprintf(line, sizeof line, "%-*s  %-*s  %-*s  %5s  %6s  %6s  %5s  %9s  %s\n", static_cast<int>(w0), "scenario", static_cast<int>(w1),
+                "variant", static_cast<int>(w2), "fault_plan", "cases", "passed", "failed", "error", "pass rate", "95 % interval");
   out << line;
   std::size_t all = 0, all_passed = 0;
   for (const std::string& k : order) {
@@ -179,16 +197,23 @@ void printTable(const Campaign& c, const std::vector<std::string>& results, std:
     std::getline(in, s, '\t');
     std::getline(in, v, '\t');
     std::getline(in, p, '\t');
-    char rate[32];
-    if (r.results == 0) std::snprintf(rate, sizeof rate, "-");
-    else std::snprintf(rate, sizeof rate, "%.0f %%", 100.0 * r.passed / r.results);
-    std::snprintf(line, sizeof line, "%-*s  %-*s  %-*s  %5zu  %6zu  %6zu  %5zu  %9s\n", static_cast<int>(w0), s.c_str(), static_cast<int>(w1),
-                  v.c_str(), static_cast<int>(w2), p.c_str(), r.cases, r.passed, r.failed, r.broken, rate);
+    char rate[32], ci[32] = "-";
+    if (r.results == 0) {
+      std::snprintf(rate, sizeof rate, "-");
+    } else {
+      std::snprintf(rate, sizeof rate, "%.0f %%", 100.0 * r.passed / r.results);
+      const Interval i = clopperPearson(r.passed, r.results);
+      std::snprintf(ci, sizeof ci, "%.0f-%.0f %%", 100.0 * i.lo, 100.0 * i.hi);
+    }
+    std::snprintf(line, sizeof line, "%-*s  %-*s  %-*s  %5zu  %6zu  %6zu  %5zu  %9s  %s\n", static_cast<int>(w0), s.c_str(), static_cast<int>(w1),
+                  v.c_str(), static_cast<int>(w2), p.c_str(), r.cases, r.passed, r.failed, r.broken, rate, ci);
     out << line;
     all += r.results;
     all_passed += r.passed;
   }
-  std::snprintf(line, sizeof line, "all: %zu of %zu cases passed (%.0f %%)\n", all_passed, all, all ? 100.0 * all_passed / all : 0.0);
+  const Interval i = clopperPearson(all_passed, all);
+  std::snprintf(line, sizeof line, "all: %zu of %zu cases passed (%.0f %%; 95 %% interval %.1f-%.1f %%, Clopper-Pearson)\n", all_passed, all,
+                all ? 100.0 * all_passed / all : 0.0, 100.0 * i.lo, 100.0 * i.hi);
   out << line;
 }
 

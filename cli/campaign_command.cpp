@@ -1,10 +1,12 @@
 // terrace campaign: many runs at once (campaign/campaign.hpp).
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "campaign/campaign.hpp"
+#include "campaign/statistics.hpp"
 #include "cli/commands.hpp"
 
 namespace terrace {
@@ -42,6 +44,22 @@ int campaignCommand(const CampaignCommandOptions& a) {
   if (!a.run_case.empty()) return runCampaignCase(c, o, a.run_case);
   if (!a.one_case.empty()) return superviseCampaignCase(c, o, a.one_case);
   return runCampaign(c, o);
+}
+
+int campaignPlanCommand(double target, double confidence, std::size_t failures) {
+  const std::size_t n = casesNeeded(target, confidence, failures);
+  if (n == 0) {
+    std::cerr << "terrace campaign plan: no finite campaign shows a pass rate of " << target << " (give --target-rate in (0, 1))\n";
+    return kExitBadInput;
+  }
+  std::printf("campaign plan: %zu cases with at most %zu failing show a pass rate of at least %g at %g confidence "
+              "(one-sided exact binomial bound)\n",
+              n, failures, target, confidence);
+  // Beside it, what the project's usual cell sizes show.
+  for (const std::size_t cases : {10u, 30u, 100u})
+    std::printf("  %3zu cases, none failing: the pass rate is at least %.1f %% at %g confidence\n", cases,
+                100.0 * lowerBound(cases, cases, confidence), confidence);
+  return kExitOk;
 }
 
 }  // namespace terrace

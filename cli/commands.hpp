@@ -113,6 +113,8 @@ struct MinimizeCommandOptions {
 int minimizeCommand(const MinimizeCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
+// `terrace campaign plan`: the cases a claim "pass rate >= target at confidence" needs; 2 for a target of 0 or 1.
+int campaignPlanCommand(double target, double confidence, std::size_t failures);
 // KEYFILE (secret, 0600) and KEYFILE.pub; 2 when either exists.
 int keygenCommand(const std::string& path, const std::string& name);
 // LOG signed in place (or to `output`); 2 bad key file, 3 a log that cannot be signed (corrupt, truncated).

@@ -194,7 +194,13 @@ int main(int argc, char** argv) {
   CampaignCommandOptions camp;
   auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");
   campaign_cmd->add_option("campaign", camp.file, "campaign YAML file (docs/CAMPAIGNS.md)");
-  campaign_cmd->add_option("-o,--output", camp.dir, "results folder (resumable)")->required();
+  campaign_cmd->add_option("-o,--output", camp.dir, "results folder (resumable; required but for `campaign plan`)");
+  double plan_target = 0.99, plan_confidence = 0.95;
+  std::size_t plan_failures = 0;
+  auto* plan_cmd = campaign_cmd->add_subcommand("plan", "how many cases a pass-rate claim needs (exact binomial bound)");
+  plan_cmd->add_option("--target-rate", plan_target, "the pass rate to show, e.g. 0.99")->check(CLI::Range(0.0, 1.0))->required();
+  plan_cmd->add_option("--confidence", plan_confidence, "one-sided confidence, e.g. 0.95")->check(CLI::Range(0.0, 1.0));
+  plan_cmd->add_option("--failures", plan_failures, "failures the campaign may have and still show it (default 0)");
   campaign_cmd->add_option("-j,--jobs", camp.jobs, "cases run at once")->check(CLI::Range(1, 256));
   campaign_cmd->add_option("--keep-logs", camp.keep_logs, "which case logs to keep")->check(CLI::IsMember({"failed", "all", "none"}));
   campaign_cmd->add_flag("--restart", camp.restart, "discard the folder's results (needed when the inputs or the build changed)");
@@ -257,7 +263,14 @@ int main(int argc, char** argv) {
     if (*fsck_cmd) return fsckCommand(fsck_paths);
     if (*keygen_cmd) return keygenCommand(key_path, signer);
     if (*sign_cmd) return signCommand(log, key_path, sign_output);
-    if (*campaign_cmd) return campaignCommand(camp);
+    if (*plan_cmd) return campaignPlanCommand(plan_target, plan_confidence, plan_failures);
+    if (*campaign_cmd) {
+      if (camp.dir.empty()) {
+        std::cerr << "terrace campaign: --output DIR is required\n";
+        return kExitBadInput;
+      }
+      return campaignCommand(camp);
+    }
   } catch (const ScenarioError& e) {
     std::cerr << "terrace: " << e.what() << "\n";
     return kExitBadInput;

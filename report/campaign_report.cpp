@@ -1,6 +1,7 @@
 #include "report/campaign_report.hpp"
 
 #include "campaign/campaign.hpp"
+#include "campaign/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -124,7 +125,8 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
     first = false;
   }
   o << "</p>";
-  o << "<h2>Pass rates</h2><table><tr><th>fault plan</th>";
+  o << "<h2>Pass rates</h2><p class='sub'>passed/cases, and below it the pass rate's exact 95 % interval (Clopper–Pearson): "
+    << out.passed << "/" << out.cases << " in all, " << rateWithInterval(out.passed, out.cases) << "</p><table><tr><th>fault plan</th>";
   for (const auto& c : cols) o << "<th>" << htmlEscape(c) << "</th>";
   o << "</tr>";
   for (const auto& r : rows) {
@@ -136,7 +138,11 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
         continue;
       }
       const double rate = static_cast<double>(it->second.first) / it->second.second;
-      o << "<td class='num' style='background:" << rateColour(rate) << "'>" << it->second.first << "/" << it->second.second << "</td>";
+      // The count, and what it says: the exact 95 % interval of the pass rate.
+      const Interval ci = clopperPearson(it->second.first, it->second.second);
+      o << "<td class='num' style='background:" << rateColour(rate) << "' title='pass rate " << fixed(100 * rate, 0)
+        << " %, 95 % interval " << fixed(100 * ci.lo, 0) << "–" << fixed(100 * ci.hi, 0) << " % (Clopper–Pearson)'>" << it->second.first
+        << "/" << it->second.second << "<br><small>" << fixed(100 * ci.lo, 0) << "–" << fixed(100 * ci.hi, 0) << " %</small></td>";
     }
     o << "</tr>";
   }

@@ -285,6 +285,14 @@ esac
 grep -q 'message="failed: REQ-TIGHT"' rout/junit.xml && pass "its JUnit failure names the failed requirement" ||
   fail "junit.xml's failure message: $(grep -o 'message="[^"]*"' rout/junit.xml | head -2)"
 
+section "every pass rate with its exact 95 % interval"
+grep -qE '^trot_in_place +soft +push +2 +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ % +[0-9]+-[0-9]+ %$' run1.out &&
+  grep -qE '^all: [0-9]+ of 12 cases passed \([0-9]+ %; 95 % interval [0-9.]+-[0-9.]+ %, Clopper-Pearson\)' run1.out &&
+  pass "the table's rows and its total carry their intervals" || fail "table: $(tail -4 run1.out)"
+grep -qE '<property name="pass_rate" value="[0-9]+/12 [0-9.]+ \[[0-9.]+, [0-9.]+\]"/>' out/junit.xml &&
+  grep -qE '<property name="pass_rate.trot_in_place.soft.push" value="[0-9]+/2 ' out/junit.xml &&
+  pass "junit.xml's properties carry every pass rate with its interval" || fail "junit pass_rate properties: $(grep pass_rate out/junit.xml | head -3)"
+
 section "build identity: every result and junit.xml name the build"
 python3 - out/results.jsonl <<'PY' && pass "every result names its build (version, commit, dirty, fingerprint, binary)" || fail "a result without its build"
 import json, sys

@@ -112,6 +112,10 @@ row 2 "a campaign file that does not exist" campaign nope.yaml -o x
 mkdir -p torn && cp camp/campaign.json torn/ && { head -1 camp/results.jsonl; echo '{"id": "x", "sta'; head -1 camp/results.jsonl; } >torn/results.jsonl
 row 3 "a torn line in the middle of results.jsonl" campaign c.yaml -o torn
 row_env PATH=/nonexistent 4 "--slurm where sbatch cannot run" campaign c.yaml -o slurm --slurm
+row 0 "the cases a 99 % claim at 95 % needs" campaign plan --target-rate 0.99 --confidence 0.95
+grep -q "^campaign plan: 299 cases with at most 0 failing" out.txt && pass "campaign plan: 299 cases (the reliability tables' figure)" ||
+  fail "campaign plan: $(cat out.txt)" "terrace campaign plan --target-rate 0.99 --confidence 0.95"
+row 2 "a target no finite campaign shows" campaign plan --target-rate 1
 RUN_TIMEOUT=60 row 0 "a case that passes: nothing to minimize" minimize "$SRC/scenarios/stand.yaml" --duration 3 --quiet \
   --fault '{type: imu_noise, target: gyro, start: 2.5, duration: 0.3, parameters: {stddev: 0.001}}'
 RUN_TIMEOUT=300 row 1 "a push that fells the robot: its minimal plan" minimize "$SRC/scenarios/stand.yaml" --duration 4 --quiet \

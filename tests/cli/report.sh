@@ -73,9 +73,9 @@ YAML
 "$T" report camp/out -o camp/report.html >"$WORK/camp.txt" 2>&1
 rc=$?
 [ "$rc" -eq 0 ] && pass "exit 0: $(cat "$WORK/camp.txt")" || fail "exit $rc: $(cat "$WORK/camp.txt")" "$T report camp/out -o camp/report.html"
-grep -q "<td><code>none</code></td><td class='num' style='background:#cfeedd'>1/1</td>" camp/report.html &&
-  grep -q "<td><code>dead_knee</code></td><td class='num' style='background:#f1c6c2'>0/1</td>" camp/report.html &&
-  pass "pass-rate matrix: none 1/1, dead_knee 0/1" || fail "pass-rate matrix"
+grep -q "<td><code>none</code></td><td class='num' style='background:#cfeedd' title='pass rate 100 %, 95 % interval 3–100 % (Clopper–Pearson)'>1/1<br><small>3–100 %</small></td>" camp/report.html &&
+  grep -q "<td><code>dead_knee</code></td><td class='num' style='background:#f1c6c2' title='pass rate 0 %, 95 % interval 0–97 % (Clopper–Pearson)'>0/1<br><small>0–97 %</small></td>" camp/report.html &&
+  pass "pass-rate matrix: none 1/1 (3-100 %), dead_knee 0/1 (0-97 %)" || fail "pass-rate matrix: $(grep -o "<td><code>none</code></td>[^/]*/[^<]*<[^<]*<[^<]*" camp/report.html)"
 link=$(grep -o "<a href='report_cases/[^']*\.html'>" camp/report.html | head -1 | sed "s/<a href='//; s/'>//")
 [ -n "$link" ] && [ -s "camp/$link" ] && grep -q "the robot fell at" "camp/$link" && pass "the failed case's own report ($link): it fell" ||
   fail "no per-case report of the failure: '$link'"

@@ -28,6 +28,7 @@ import tempfile
 terrace, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 passed, failed = 0, 0
 help_cache = {}
+subs_cache = {}
 
 
 def fail(where, what):
@@ -50,6 +51,23 @@ def options_of(sub):
         r = subprocess.run([terrace, *sub, "--help"], capture_output=True, text=True, timeout=30)
         help_cache[key] = None if r.returncode != 0 else set(re.findall(r"(--[a-z][a-z0-9-]*)", r.stdout)) | {"--help"}
     return help_cache[key]
+
+
+def subcommands_of(sub):
+    """The subcommands `terrace SUB --help` lists (its "Subcommands:" section)."""
+    key = tuple(sub)
+    if key not in subs_cache:
+        r = subprocess.run([terrace, *sub, "--help"], capture_output=True, text=True, timeout=30)
+        names, inside = set(), False
+        for line in r.stdout.splitlines():
+            if line.startswith("Subcommands:"):
+                inside = True
+            elif inside and re.match(r"^  ([a-z][a-z-]*) ", line):
+                names.add(line.split()[0])
+            elif inside and line.strip() == "":
+                inside = False
+        subs_cache[key] = names
+    return subs_cache[key]
 
 
 def commands(path):
@@ -105,7 +123,7 @@ def check_command(where, cmd, written):
     if not toks or toks[0].startswith("-"):
         return  # `terrace --version`, `terrace --help`
     sub = [toks[0]]
-    if toks[0] == "golden" and len(toks) > 1 and not toks[1].startswith("-"):
+    if len(toks) > 1 and toks[1] in subcommands_of(sub):
         sub.append(toks[1])
     opts = options_of(sub)
     if opts is None:
