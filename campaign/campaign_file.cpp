@@ -15,7 +15,9 @@
 #include "campaign/campaign.hpp"
 #include "check/requirements.hpp"
 #include "engine/robot/robot_model.hpp"
+#include "engine/core/rng.hpp"
 #include "engine/scenario/yaml_fields.hpp"
+#include "fault_injection/fault_types.hpp"
 #include "logs/manifest.hpp"
 
 namespace terrace {
@@ -59,11 +61,21 @@ struct Axis {
   std::string name;
   std::vector<ScenarioOverride> overrides;
   std::vector<std::string> only;
+  // A combined plan applies where each of its plans does (their `only` lists).
+  std::vector<std::vector<std::string>> only_each;
+  YAML::Node combine;  // a `combine:` entry of fault_plans (a mapping), expanded into its combinations
+  bool isCombination() const { return combine.IsMap(); }
   bool appliesTo(const std::string& scenario) const {
-    if (only.empty()) return true;
-    for (const std::string& g : only)
-      if (fnmatch(g.c_str(), scenario.c_str(), 0) == 0) return true;
-    return false;
+    const auto matches = [&](const std::vector<std::string>& globs) {
+      if (globs.empty()) return true;
+      for (const std::string& g : globs)
+        if (fnmatch(g.c_str(), scenario.c_str(), 0) == 0) return true;
+      return false;
+    };
+    if (!matches(only)) return false;
+    for (const std::vector<std::string>& globs : only_each)
+      if (!matches(globs)) return false;
+    return true;
   }
 };
 
@@ -130,7 +142,7 @@ std::vector<Axis> parseAxes(const std::string& file, YamlFields& f, const std::s
     // reset(), not '=': assigning to a Node handle overwrites the document node.
     YAML::Node body;
     body.reset(it->second);
-    if (body.IsMap() && (body["scenarios"] || body[body_key])) {
+    if (body.IsMap() && !body["combine"] && (body["scenarios"] || body[body_key])) {
       YamlFields longForm(file, body, path);
       if (longForm.has("scenarios")) a.only = stringList(longForm, "scenarios");
       body.reset(longForm.has(body_key) ? longForm.node(body_key) : YAML::Node());
@@ -152,15 +164,142 @@ std::vector<Axis> parseVariants(const std::string& file, YamlFields& f) {
   });
 }
 
-// fault_plans: {NAME: [FAULT, ...]} or {NAME: {scenarios: [...], faults: [...]}}; none = no faults.
-std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f) {
-  return parseAxes(file, f, "fault_plans", "faults",
+// fault_plans: {NAME: [FAULT, ...]} or {NAME: {scenarios: [...], faults: [...]}}; none = no faults;
+// {NAME: {combine: K, from: [...], ...}}: combined plans (expandCombined).
+// `section` fault_library takes the same plans, run only inside combinations.
+std::vector<Axis> parseFaultPlans(const std::string& file, YamlFields& f, const std::string& section = "fault_plans") {
+  return parseAxes(file, f, section, "faults",
                    [&](Axis& a, YamlFields& all, const YAML::Node& faults, const YAML::Node& entry, const std::string& path) {
+                     if (faults && faults.IsMap() && faults["combine"]) {
+                       if (section != "fault_plans") all.fail(faults, path, "a combination belongs in fault_plans");
+                       a.combine.reset(faults);
+                       return;
+                     }
                      if (!faults || faults.IsNull()) return;
                      if (!faults.IsSequence()) all.fail(faults, path, "expected a list of faults in the scenario's fault syntax");
                      if (a.name == "none" && faults.size() > 0) all.fail(faults, path, "the plan 'none' means no faults");
                      if (faults.size() > 0) a.overrides.push_back({"faults", YAML::Dump(faults), true, file, lineOf(entry)});
                    });
+}
+
+// The faults a plan appends (its overrides' `faults` lists, in order).
+YAML::Node planFaults(const Axis& a) {
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (const ScenarioOverride& o : a.overrides) {
+    const YAML::Node list = YAML::Load(o.value);
+    for (std::size_t i = 0; i < list.size(); ++i) out.push_back(list[i]);
+  }
+  return out;
+}
+
+// {combine: K, from: [PLAN or TYPE, ...], overlap: F, start: S, duration: D,
+//  sample: N, sample_seed: X, scenarios: [...]}: every K of `from` (or N of
+// them, chosen by sample_seed), one plan each, named NAME-A+B. Each plan's
+// first fault starts while the previous plan's first fault is in force, F of
+// its window still ahead (start: {overlap: F, with: -n}, the scenario's
+// overlapping start; F a number or a distribution, default uniform [0, 1]).
+// A fault TYPE stands for that type with its defaults over the window S, D.
+std::vector<Axis> expandCombined(const std::string& file, const Axis& combined, const std::vector<Axis>& plans) {
+  const std::string path = "fault_plans." + combined.name;
+  YamlFields f(file, combined.combine, path);
+  const double k_value = f.requiredNumber("combine", 2, 4);
+  if (k_value != std::floor(k_value)) f.fail(f.node("combine"), path + ".combine", "expected 2, 3 or 4 plans per combination");
+  const std::size_t k = static_cast<std::size_t>(k_value);
+  if (!f.has("from")) f.fail(combined.combine, path + ".from", "required key is missing");
+  const std::vector<std::string> from = stringList(f, "from");
+  const YAML::Node overlap = f.has("overlap") ? f.node("overlap") : YAML::Load("{uniform: [0, 1]}");
+  const YAML::Node start = f.node("start"), duration = f.node("duration");
+  const std::optional<double> sample = f.has("sample") ? std::optional(f.number("sample", 0, 1, 1e6)) : std::nullopt;
+  const std::uint64_t sample_seed = static_cast<std::uint64_t>(f.number("sample_seed", 1, 0, 9007199254740992.0));
+  const std::vector<std::string> only = f.has("scenarios") ? stringList(f, "scenarios") : std::vector<std::string>{};
+  f.finish();
+  const int line = lineOf(combined.combine);
+  // Each `from` entry as a plan: its faults and where it applies.
+  std::vector<Axis> parts;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const std::string key = path + ".from[" + std::to_string(i) + "]";
+    const YAML::Node at = f.node("from").IsSequence() ? f.node("from")[i] : f.node("from");
+    if (!seen.insert(from[i]).second) f.fail(at, key, "'" + from[i] + "' is listed twice");
+    const auto plan = std::find_if(plans.begin(), plans.end(), [&](const Axis& a) { return a.name == from[i] && !a.isCombination(); });
+    Axis part;
+    part.name = from[i];
+    if (plan != plans.end()) {
+      part.overrides = plan->overrides;
+      part.only = plan->only;
+      if (planFaults(part).size() == 0) f.fail(at, key, "plan '" + from[i] + "' has no faults");
+    } else if (const FaultTypeSpec* type = findFaultType(from[i])) {
+      if (!start || !duration) f.fail(at, key, "the fault type " + from[i] + " needs the combination's start and duration");
+      for (const FaultParamSpec& p : type->params)
+        if (p.fallback == p.neutral)
+          f.fail(at, key, "the fault type " + from[i] + " does nothing at its defaults (" + p.name + " = " +
+                              YAML::Dump(YAML::Node(p.fallback)) + "): name a plan that sets it");
+      YAML::Node fault(YAML::NodeType::Map);
+      fault["type"] = from[i];
+      fault["start"] = start;
+      fault["duration"] = duration;
+      YAML::Node list(YAML::NodeType::Sequence);
+      list.push_back(fault);
+      part.overrides.push_back({"faults", YAML::Dump(list), true, file, line});
+    } else {
+      f.fail(at, key, "'" + from[i] + "' is neither a plan of fault_plans or fault_library nor a fault type");
+    }
+    parts.push_back(part);
+  }
+  if (parts.size() < k) f.fail(f.node("from"), path + ".from", "combine: " + std::to_string(k) + " needs at least " + std::to_string(k) + " plans");
+  // Every K-subset, in lexicographic order of `from`.
+  std::vector<std::vector<std::size_t>> subsets;
+  std::vector<std::size_t> idx(k);
+  for (std::size_t i = 0; i < k; ++i) idx[i] = i;
+  while (true) {
+    subsets.push_back(idx);
+    std::size_t i = k;
+    while (i > 0 && idx[i - 1] == parts.size() - k + i - 1) --i;
+    if (i == 0) break;
+    ++idx[i - 1];
+    for (std::size_t j = i; j < k; ++j) idx[j] = idx[j - 1] + 1;
+  }
+  if (sample && *sample < static_cast<double>(subsets.size())) {
+    // A partial Fisher-Yates shuffle, kept in the combinations' order.
+    Rng rng(deriveSeed(sample_seed, "combine/" + combined.name));
+    std::vector<std::size_t> order(subsets.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const std::size_t n = static_cast<std::size_t>(*sample);
+    for (std::size_t i = 0; i < n; ++i) std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
+    order.resize(n);
+    std::sort(order.begin(), order.end());
+    std::vector<std::vector<std::size_t>> chosen;
+    for (std::size_t i : order) chosen.push_back(subsets[i]);
+    subsets = chosen;
+  }
+  std::vector<Axis> out;
+  for (const std::vector<std::size_t>& subset : subsets) {
+    Axis a;
+    a.name = combined.name + "-";
+    a.only = only;
+    YAML::Node faults(YAML::NodeType::Sequence);
+    std::size_t previous = 0;  // the previous plan's fault count
+    for (std::size_t j = 0; j < subset.size(); ++j) {
+      const Axis& part = parts[subset[j]];
+      a.name += (j ? "+" : "") + part.name;
+      a.only_each.push_back(part.only);
+      const YAML::Node list = planFaults(part);
+      for (std::size_t n = 0; n < list.size(); ++n) {
+        YAML::Node fault = YAML::Clone(list[n]);
+        if (j > 0 && n == 0) {
+          YAML::Node overlapping(YAML::NodeType::Map);
+          overlapping["overlap"] = YAML::Clone(overlap);
+          overlapping["with"] = -static_cast<int>(previous);
+          fault["start"] = overlapping;
+        }
+        faults.push_back(fault);
+      }
+      previous = list.size();
+    }
+    a.overrides.push_back({"faults", YAML::Dump(faults), true, file, line});
+    out.push_back(a);
+  }
+  return out;
 }
 
 std::string displayPath(const fs::path& p) { return p.lexically_normal().string(); }
@@ -209,9 +348,20 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   std::optional<double> timeout;
   if (f.has("timeout")) timeout = f.number("timeout", 0, 0.1, 86400 * 7);
   std::vector<Axis> variants = f.has("variants") ? parseVariants(path, f) : std::vector<Axis>{};
-  if (variants.empty()) variants.push_back({"default", {}, {}});
-  std::vector<Axis> plans = f.has("fault_plans") ? parseFaultPlans(path, f) : std::vector<Axis>{};
-  if (plans.empty()) plans.push_back({"none", {}, {}});
+  if (variants.empty()) variants.push_back({"default", {}, {}, {}, {}});
+  const std::vector<Axis> declared = f.has("fault_plans") ? parseFaultPlans(path, f) : std::vector<Axis>{};
+  std::vector<Axis> library = f.has("fault_library") ? parseFaultPlans(path, f, "fault_library") : std::vector<Axis>{};
+  std::vector<Axis> plans;
+  for (const Axis& a : declared) {
+    if (!a.isCombination()) {
+      plans.push_back(a);
+      continue;
+    }
+    std::vector<Axis> known = declared;
+    known.insert(known.end(), library.begin(), library.end());
+    for (Axis& c : expandCombined(path, a, known)) plans.push_back(std::move(c));
+  }
+  if (plans.empty()) plans.push_back({"none", {}, {}, {}, {}});
   if (f.has("requirements")) {
     c.requirements = displayPath((fs::path(path).parent_path() / f.requiredText("requirements")).string());
     loadRequirements(c.requirements);  // a bad file fails here, naming its own file, line and key

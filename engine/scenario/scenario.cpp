@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -26,6 +27,12 @@ ScenarioError::ScenarioError(const std::string& f, int l, const std::string& k, 
       problem(what) {}
 
 namespace {
+
+std::string shortestDouble(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 TerrainFeature parseFeature(const std::string& file, const YAML::Node& n, const std::string& path) {
   YamlFields f(file, n, path);
@@ -146,6 +153,21 @@ std::vector<FaultSpec> parseFaults(YamlFields& f, const PerceptionSpec& percepti
     }
     spec.start = fromSeconds(c.requiredNumber("start", 0.0, 3600.0));
     spec.duration = fromSeconds(c.requiredNumber("duration", 0.0, 3600.0));
+    // repeat: {every: S, count: N}: N windows, one every S seconds (an
+    // intermittent fault), each its own fault with its own random stream.
+    int repeats = 1;
+    Time every = 0;
+    if (c.has("repeat")) {
+      YamlFields r(path, c.node("repeat"), key + ".repeat");
+      every = fromSeconds(r.requiredNumber("every", 0.001, 3600.0));
+      const double count = r.requiredNumber("count", 1.0, 1000.0);
+      if (count != std::floor(count)) r.fail(r.node("count"), key + ".repeat.count", "expected a whole number of windows");
+      if (every <= spec.duration)
+        r.fail(r.node("every"), key + ".repeat.every",
+               "the fault repeats before it ends (every " + secondsText(every) + " s, duration " + secondsText(spec.duration) + " s)");
+      r.finish();
+      repeats = static_cast<int>(count);
+    }
     YamlFields p(path, c.has("parameters") ? c.node("parameters") : YAML::Node(YAML::NodeType::Map), key + ".parameters");
     for (const FaultParamSpec& ps : type->params) {
       std::vector<double> v(static_cast<std::size_t>(ps.size), ps.fallback);
@@ -160,7 +182,10 @@ std::vector<FaultSpec> parseFaults(YamlFields& f, const PerceptionSpec& percepti
     }
     p.finish();
     c.finish();
-    out.push_back(std::move(spec));
+    for (int k = 0; k < repeats; ++k) {
+      out.push_back(spec);
+      out.back().start = spec.start + k * every;
+    }
   }
   return out;
 }
@@ -248,20 +273,17 @@ CriterionSpec parseCriterion(const std::string& file, const YAML::Node& n, const
   return c;
 }
 
-VariationSpec parseVariation(const std::string& file, const YAML::Node& n, const std::string& path) {
-  YamlFields f(file, n, path);
-  VariationSpec v;
-  v.line = lineOf(n);
-  v.key = f.requiredText("key");
-  const std::vector<KeyStep> steps = splitKeyPath(v.key);
-  if (steps.empty()) f.fail(f.node("key"), f.keyPath("key"), "malformed key '" + v.key + "' (expected a.b[1].c)");
-  if (steps.front().name == "variations" || steps.front().name == "seed" || steps.front().name == "name")
-    f.fail(f.node("key"), f.keyPath("key"), "'" + steps.front().name + "' cannot vary");
-  const bool uniform = f.has("uniform"), choice = f.has("choice");
-  if (uniform == choice) f.fail(n, path, "give exactly one of uniform: [lo, hi] and choice: [...]");
-  if (uniform) {
-    const std::array<double, 2> r = f.vec<2>("uniform", {0, 0}, -1e9, 1e9);
-    if (r[0] > r[1]) f.fail(f.node("uniform"), f.keyPath("uniform"), "expected [lo, hi] with lo <= hi");
+// The distribution's keys of `f` (uniform, log_uniform or choice) into `v`.
+void parseDistribution(YamlFields& f, const YAML::Node& n, const std::string& path, VariationSpec& v) {
+  const bool uniform = f.has("uniform"), log_uniform = f.has("log_uniform"), choice = f.has("choice");
+  if (int(uniform) + int(log_uniform) + int(choice) != 1)
+    f.fail(n, path, "give exactly one of uniform: [lo, hi], log_uniform: [lo, hi] and choice: [...]");
+  if (uniform || log_uniform) {
+    const std::string k = uniform ? "uniform" : "log_uniform";
+    const std::array<double, 2> r = f.vec<2>(k, {0, 0}, -1e9, 1e9);
+    if (r[0] > r[1]) f.fail(f.node(k), f.keyPath(k), "expected [lo, hi] with lo <= hi, found [" + shortestDouble(r[0]) + ", " + shortestDouble(r[1]) + "]");
+    if (log_uniform && r[0] <= 0.0) f.fail(f.node(k), f.keyPath(k), "a log-uniform range must be positive, found lo = " + shortestDouble(r[0]));
+    v.log_uniform = log_uniform;
     v.lo = r[0];
     v.hi = r[1];
   } else {
@@ -273,6 +295,18 @@ VariationSpec parseVariation(const std::string& file, const YAML::Node& n, const
       v.choice.push_back(c[i].Scalar());
     }
   }
+}
+
+VariationSpec parseVariation(const std::string& file, const YAML::Node& n, const std::string& path) {
+  YamlFields f(file, n, path);
+  VariationSpec v;
+  v.line = lineOf(n);
+  v.key = f.requiredText("key");
+  const std::vector<KeyStep> steps = splitKeyPath(v.key);
+  if (steps.empty()) f.fail(f.node("key"), f.keyPath("key"), "malformed key '" + v.key + "' (expected a.b[1].c)");
+  if (steps.front().name == "variations" || steps.front().name == "seed" || steps.front().name == "name")
+    f.fail(f.node("key"), f.keyPath("key"), "'" + steps.front().name + "' cannot vary");
+  parseDistribution(f, n, path, v);
   f.finish();
   return v;
 }
@@ -506,7 +540,14 @@ YAML::Node nodeAt(YAML::Node root, const std::vector<KeyStep>& steps, const std:
 
 std::string joinKeyPath(const std::vector<KeyStep>& steps) {
   std::string k;
-  for (const KeyStep& st : steps) k += st.index < 0 ? (k.empty() ? "" : ".") + st.name : "[" + std::to_string(st.index) + "]";
+  for (const KeyStep& st : steps) {
+    if (st.index >= 0) {
+      k += "[" + std::to_string(st.index) + "]";
+      continue;
+    }
+    if (!k.empty()) k += '.';
+    k += st.name;
+  }
   return k;
 }
 
@@ -559,10 +600,130 @@ bool writtenBy(const ScenarioError& e, const std::string& key) {
   return e.line == 0 && (e.key == key || e.key.rfind(key + ".", 0) == 0 || e.key.rfind(key + "[", 0) == 0);
 }
 
-std::string shortestDouble(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
+// --- fault fields drawn per run (VariationSpec::in_fault_plan) --------------
+
+bool isDistribution(const YAML::Node& n) {
+  if (!n.IsMap() || n.size() != 1) return false;
+  const std::string k = n.begin()->first.Scalar();
+  return k == "uniform" || k == "log_uniform" || k == "choice";
+}
+
+// Where a node of the document was written: its line in the scenario or, for
+// a node an override wrote (it has no line), the override's file and line.
+std::pair<std::string, int> originOf(const std::string& path, const YAML::Node& n, const std::string& key,
+                                     const std::vector<ScenarioOverride>& overrides) {
+  if (lineOf(n) > 0) return {path, lineOf(n)};
+  for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+    const std::string k = joinKeyPath(splitKeyPath(it->key));
+    if (key == k || key.rfind(k + ".", 0) == 0 || key.rfind(k + "[", 0) == 0)
+      return {it->origin_file.empty() ? path : it->origin_file, it->origin_line};
+  }
+  return {path, 0};
+}
+
+// Runs `read` and gives its errors the origin's line (a node an override wrote has none).
+template <class F>
+void atOrigin(const std::string& file, int line, F read) {
+  try {
+    read();
+  } catch (const ScenarioError& e) {
+    if (e.line != 0) throw;
+    throw ScenarioError(file, line, e.key, e.problem);
+  }
+}
+
+// Every distribution written in the fault plan, in document order. Only a
+// fault's start (or the overlap of a start written {overlap, with}), duration,
+// target (a choice) and parameters (a number, or one element of a list) can
+// take one.
+std::vector<VariationSpec> faultDistributions(const std::string& path, const YAML::Node& root,
+                                              const std::vector<ScenarioOverride>& overrides) {
+  std::vector<VariationSpec> out;
+  const YAML::Node faults = root.IsMap() ? root["faults"] : YAML::Node();
+  if (!faults || !faults.IsSequence()) return out;
+  const auto add = [&](const YAML::Node& n, const std::string& key, bool numeric) {
+    const auto [file, line] = originOf(path, n, key, overrides);
+    VariationSpec v;
+    v.key = key;
+    v.in_fault_plan = true;
+    v.origin_file = file;
+    v.line = line;
+    atOrigin(file, line, [&] {
+      YamlFields f(file, n, key);
+      parseDistribution(f, n, key, v);
+      f.finish();
+    });
+    if (!numeric && v.uniform) throw ScenarioError(file, line, key, "a target is drawn with choice: [...], not from a range");
+    out.push_back(std::move(v));
+  };
+  const auto notDrawn = [&](const YAML::Node& n, const std::string& key) {
+    const auto [file, line] = originOf(path, n, key, overrides);
+    throw ScenarioError(file, line, key, "cannot be drawn (a fault's start, duration, target and parameters can)");
+  };
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const YAML::Node fault = faults[i];
+    if (!fault.IsMap()) continue;  // parseFaults names it
+    for (auto it = fault.begin(); it != fault.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const YAML::Node value = it->second;
+      const std::string key = "faults[" + std::to_string(i) + "]." + name;
+      if (name == "start" && value.IsMap() && value["overlap"]) {
+        if (isDistribution(value["overlap"])) add(value["overlap"], key + ".overlap", true);
+      } else if ((name == "parameters" || name == "repeat") && value.IsMap()) {
+        for (auto p = value.begin(); p != value.end(); ++p) {
+          const std::string pk = key + "." + p->first.Scalar();
+          if (isDistribution(p->second)) {
+            if (name == "repeat") notDrawn(p->second, pk);
+            add(p->second, pk, true);
+          } else if (p->second.IsSequence() && name == "parameters") {
+            for (std::size_t j = 0; j < p->second.size(); ++j)
+              if (isDistribution(p->second[j])) add(p->second[j], pk + "[" + std::to_string(j) + "]", true);
+          }
+        }
+      } else if (isDistribution(value)) {
+        if (name != "start" && name != "duration" && name != "target") notDrawn(value, key);
+        add(value, key, name != "target");
+      }
+    }
+  }
+  return out;
+}
+
+// A start written {overlap: F, with: J} begins while the earlier fault J (an
+// index, or counted back: -1 the fault before) is in force, with F of J's window still ahead: start = start_J + (1 - F)·duration_J
+// (F = 1: together; F = 0: as J ends). Written into `doc` once every drawn
+// value is; returns the starts it wrote.
+std::vector<DrawnVariation> resolveOverlaps(const std::string& path, const YAML::Node& doc,
+                                            const std::vector<ScenarioOverride>& overrides) {
+  std::vector<DrawnVariation> out;
+  const YAML::Node faults = doc.IsMap() ? doc["faults"] : YAML::Node();
+  if (!faults || !faults.IsSequence()) return out;
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    YAML::Node fault = faults[i];
+    const YAML::Node start = fault.IsMap() ? static_cast<const YAML::Node&>(fault)["start"] : YAML::Node();
+    if (!start || !start.IsMap() || !start["overlap"]) continue;
+    const std::string key = "faults[" + std::to_string(i) + "].start";
+    const auto [file, line] = originOf(path, start, key, overrides);
+    atOrigin(file, line, [&] {
+      YamlFields f(file, start, key);
+      const double overlap = f.requiredNumber("overlap", 0.0, 1.0);
+      if (i == 0) f.fail(start, key + ".with", "the first fault has no earlier fault to overlap");
+      // An index, or counted back from this fault (-1: the one before).
+      const double with = f.requiredNumber("with", -static_cast<double>(i), static_cast<double>(i - 1));
+      f.finish();
+      if (with != std::floor(with)) f.fail(start, key + ".with", "expected the index of an earlier fault");
+      const std::size_t j = with < 0 ? i - static_cast<std::size_t>(-with) : static_cast<std::size_t>(with);
+      const YAML::Node other = faults[j];
+      double other_start = 0.0, other_duration = 0.0;
+      if (!other.IsMap() || !other["start"] || !YAML::convert<double>::decode(other["start"], other_start) ||
+          !other["duration"] || !YAML::convert<double>::decode(other["duration"], other_duration))
+        f.fail(start, key + ".with", "faults[" + std::to_string(j) + "] needs a start and a duration");
+      DrawnVariation d{key, shortestDouble(other_start + (1.0 - overlap) * other_duration), true};
+      fault["start"] = YAML::Node(d.value);
+      out.push_back(d);
+    });
+  }
+  return out;
 }
 
 }  // namespace
@@ -669,16 +830,40 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
   if (!root || root.IsNull()) throw ScenarioError(path, 0, "", "empty scenario file");
   if (!root.IsMap()) throw ScenarioError(path, lineOf(root), "", "expected a mapping");
   for (const ScenarioOverride& o : options.overrides) applyOverride(path, root, o);
-  // A copy that keeps the file's line numbers (YAML::Clone drops them).
-  const auto copyOfRoot = [&] {
+  const std::vector<VariationSpec> fault_draws = faultDistributions(path, root, options.overrides);
+  // A copy of the document that keeps the file's line numbers (YAML::Clone
+  // drops them) with values[k], where given, written at specs[k].key and the
+  // overlapping starts resolved (into `starts`).
+  using Values = std::vector<std::optional<std::string>>;
+  const auto document = [&](const std::vector<VariationSpec>& specs, const Values& values,
+                            std::vector<DrawnVariation>* starts = nullptr) {
     YAML::Node doc = YAML::Load(text);
     for (const ScenarioOverride& o : options.overrides) applyOverride(path, doc, o);
+    for (std::size_t k = 0; k < specs.size(); ++k)
+      if (values[k])
+        nodeAt(doc, splitKeyPath(specs[k].key), specs[k].in_fault_plan ? specs[k].key : "variations[" + std::to_string(k) + "].key",
+               specs[k].origin_file.empty() ? path : specs[k].origin_file, specs[k].line) = YAML::Node(*values[k]);
+    std::vector<DrawnVariation> resolved = resolveOverlaps(path, doc, options.overrides);
+    if (starts) *starts = std::move(resolved);
     return doc;
   };
+  // A drawn fault field's error, named where the distribution was written.
+  const auto drawError = [&](const VariationSpec& v, const std::string& value, const ScenarioError& e) {
+    const std::string range = v.uniform ? std::string(v.log_uniform ? "log_uniform" : "uniform") + ": [" +
+                                              shortestDouble(v.lo) + ", " + shortestDouble(v.hi) + "]"
+                                        : "choice";
+    return ScenarioError(v.origin_file.empty() ? path : v.origin_file, v.line, v.key,
+                         "value " + value + " of {" + range + "}: " + (e.key == v.key ? "" : e.key + ": ") + e.problem);
+  };
+  const auto firstValue = [](const VariationSpec& v) { return v.uniform ? shortestDouble(v.lo) : v.choice.front(); };
+  // Errors in a value a distribution or an override wrote (it has no line in
+  // the scenario file) are reported where that value came from.
   const auto parse = [&](const YAML::Node& doc) {
     try {
       return parseDocument(path, doc);
     } catch (const ScenarioError& e) {
+      for (const VariationSpec& v : fault_draws)
+        if (writtenBy(e, v.key)) throw drawError(v, firstValue(v), e);
       for (auto it = options.overrides.rbegin(); it != options.overrides.rend(); ++it)
         if (writtenBy(e, joinKeyPath(splitKeyPath(it->key))))
           throw ScenarioError(it->origin_file.empty() ? path : it->origin_file, it->origin_line, e.key,
@@ -687,34 +872,45 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
       throw;
     }
   };
-  Scenario s = parse(root);
+  Values placeholders;
+  for (const VariationSpec& v : fault_draws) placeholders.push_back(firstValue(v));
+  Scenario s = parse(document(fault_draws, placeholders));
   if (options.seed) s.seed = *options.seed;
-  if (!s.variation_specs.empty()) {
-    // Every value a variation can take must give a valid scenario (not only
+  // The `variations:` list, then the fault plan's distributions.
+  std::vector<VariationSpec> specs = s.variation_specs;
+  specs.insert(specs.end(), fault_draws.begin(), fault_draws.end());
+  if (!specs.empty()) {
+    const std::vector<VariationSpec> own = s.variation_specs;
+    Values base(own.size());
+    base.insert(base.end(), placeholders.begin(), placeholders.end());
+    // Every value a distribution can take must give a valid scenario (not only
     // the one this seed draws), so a bad range fails on every seed.
-    const auto parseWith = [&](const VariationSpec& v, std::size_t i, const std::string& value, YAML::Node doc) {
-      const std::string key = "variations[" + std::to_string(i) + "].key";
-      nodeAt(doc, splitKeyPath(v.key), key, path, v.line) = YAML::Node(value);
-      try {
-        return parseDocument(path, doc);
-      } catch (const ScenarioError& e) {
-        if (!writtenBy(e, joinKeyPath(splitKeyPath(v.key)))) throw;
-        throw ScenarioError(path, v.line, key, v.key + " = " + value + ": " + e.problem);
-      }
-    };
-    for (std::size_t i = 0; i < s.variation_specs.size(); ++i) {
-      const VariationSpec& v = s.variation_specs[i];
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const VariationSpec& v = specs[i];
       const std::vector<std::string> values = v.uniform ? std::vector<std::string>{shortestDouble(v.lo), shortestDouble(v.hi)} : v.choice;
-      for (const std::string& value : values) parseWith(v, i, value, copyOfRoot());
+      for (const std::string& value : values) {
+        Values with = base;
+        with[i] = value;
+        try {
+          parseDocument(path, document(specs, with));
+        } catch (const ScenarioError& e) {
+          if (v.in_fault_plan) throw drawError(v, value, e);
+          if (!writtenBy(e, joinKeyPath(splitKeyPath(v.key)))) throw;
+          throw ScenarioError(path, v.line, "variations[" + std::to_string(i) + "].key", v.key + " = " + value + ": " + e.problem);
+        }
+      }
     }
     Rng rng(deriveSeed(s.seed, "variations"));
-    YAML::Node varied = copyOfRoot();
+    Values drawn_values;
     std::vector<DrawnVariation> drawn;
-    for (const VariationSpec& v : s.variation_specs) {
+    for (const VariationSpec& v : specs) {
       DrawnVariation d;
       d.key = v.key;
-      const double u = rng.uniform();  // one draw per variation, in file order
-      if (v.uniform) {
+      const double u = rng.uniform();  // one draw per distribution, in order
+      if (v.log_uniform) {
+        d.value = shortestDouble(v.lo == v.hi ? v.lo : std::exp(std::log(v.lo) + (std::log(v.hi) - std::log(v.lo)) * u));
+        d.numeric = true;
+      } else if (v.uniform) {
         d.value = shortestDouble(v.lo + (v.hi - v.lo) * u);
         d.numeric = true;
       } else {
@@ -722,14 +918,24 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
         double ignored = 0.0;
         d.numeric = YAML::convert<double>::decode(YAML::Node(d.value), ignored);
       }
-      nodeAt(varied, splitKeyPath(v.key), v.key, path, v.line) = YAML::Node(d.value);
+      drawn_values.push_back(d.value);
       drawn.push_back(d);
     }
-    const std::vector<VariationSpec> specs = s.variation_specs;
+    std::vector<DrawnVariation> starts;
+    const YAML::Node varied = document(specs, drawn_values, &starts);
     const std::uint64_t seed = s.seed;
-    s = parseDocument(path, varied);
+    try {
+      s = parseDocument(path, varied);
+    } catch (const ScenarioError& e) {
+      // Each value alone is valid; these together are not (a drawn duration
+      // against a repeat, say): the message names them all.
+      std::string all;
+      for (const DrawnVariation& d : drawn) all += (all.empty() ? "" : ", ") + d.key + " = " + d.value;
+      throw ScenarioError(e.file, e.line, e.key, e.problem + " (with the values seed " + std::to_string(seed) + " draws: " + all + ")");
+    }
+    drawn.insert(drawn.end(), starts.begin(), starts.end());
     s.seed = seed;
-    s.variation_specs = specs;
+    s.variation_specs = own;
     s.variations = drawn;
   }
   if (options.overrides.empty()) {

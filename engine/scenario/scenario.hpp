@@ -218,13 +218,20 @@ struct CriterionType {
 };
 extern const std::vector<CriterionType> kCriterionTypes;
 
-// A parameter drawn from the run's seed (`variations:`): uniform in
-// [lo, hi] or one of `choice`, written into the scenario at `key`.
+// A value drawn from the run's seed: a `variations:` entry (uniform in
+// [lo, hi], log-uniform in [lo, hi] or one of `choice`, written into the
+// scenario at `key`), or a distribution written in place of a fault's start,
+// duration, target or parameter (`start: {uniform: [3, 6]}`; `in_fault_plan`).
+// One stream (deriveSeed(seed, "variations")), one draw each: the
+// `variations:` list first, then the fault plan's, in document order.
 struct VariationSpec {
   std::string key;
   bool uniform = true;
+  bool log_uniform = false;  // with uniform: exp of a uniform draw in [ln lo, ln hi]
   double lo = 0.0, hi = 0.0;
   std::vector<std::string> choice;  // YAML scalars
+  bool in_fault_plan = false;
+  std::string origin_file;  // where it was written, for messages ("": the scenario)
   int line = 0;
 };
 struct DrawnVariation {

@@ -28,6 +28,10 @@
 #      a failed requirement fails the case, `judge: requirements` leaves the
 #      scenario's own criteria out; a bad requirements file exits 2; its JUnit
 #      failure message names the failed requirement;
+#  13. fault plans drawn per case (onsets and magnitudes from the seed, in the
+#      results and the log, reproduced by the reproduce command), repeats and
+#      `combine:` pairs with overlapping windows; bad ranges, fields, repeats
+#      and combinations exit 2 naming file, line and key;
 #  12. every result line and junit.xml name the build (commit, dirty, fingerprint,
 #      binary); resuming with another binary is refused unless --restart or
 #      --allow-mixed-builds (which records both builds); a second campaign in the
@@ -230,6 +234,58 @@ grep -aq '"initial.base_position\[1\]"' v5.mcap && pass "the log header carries 
 "$T" run scen/varied.yaml --seed 5 --duration 0.3 --record v5b.mcap --quiet
 [ "$("$T" info --json v5.mcap | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')" = "$("$T" info --json v5b.mcap | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')" ] &&
   pass "scenario + seed reproduce the case bit for bit" || fail "the same seed gave another log"
+
+section "fault plans drawn per case, intermittent and combined faults"
+cat >drawn.yaml <<'EOF'
+name: drawn
+scenarios: [scen/trot_in_place.yaml]
+seeds: [1, 2]
+duration: 0.6
+fault_library:
+  skip: [{type: mpc_skip, start: 0.2, duration: 0.05, repeat: {every: 0.1, count: 2}}]
+  slow: [{type: mpc_overrun, start: 0.2, duration: 0.2, parameters: {latency_ms: {log_uniform: [5, 40]}}}]
+fault_plans:
+  shove: [{type: push, start: {uniform: [0.1, 0.3]}, duration: 0.1, parameters: {force: [0, {uniform: [20, 60]}, 0]}}]
+  pairs: {combine: 2, from: [shove, skip, slow], overlap: {uniform: [0, 1]}}
+EOF
+"$T" campaign drawn.yaml -o dout -j 2 --keep-logs all >dout.out 2>&1
+rc=$?
+ids=$(python3 -c "import json; print(' '.join(sorted(json.loads(l)['id'] for l in open('dout/results.jsonl'))))")
+want="trot_in_place.default.pairs-shove+skip.s1 trot_in_place.default.pairs-shove+skip.s2 trot_in_place.default.pairs-shove+slow.s1 trot_in_place.default.pairs-shove+slow.s2 trot_in_place.default.pairs-skip+slow.s1 trot_in_place.default.pairs-skip+slow.s2 trot_in_place.default.shove.s1 trot_in_place.default.shove.s2"
+[ "$ids" = "$want" ] && pass "combine: 2 builds every pair of three plans, the library's only inside pairs (exit $rc)" || fail "combined cases: $ids"
+onsets=$(python3 -c "
+import json
+r = {json.loads(l)['id']: json.loads(l) for l in open('dout/results.jsonl')}
+a, b = (r['trot_in_place.default.shove.s%d' % s]['variations'] for s in (1, 2))
+assert set(a) == {'faults[0].start', 'faults[0].parameters.force[1]'}, a
+assert a['faults[0].start'] != b['faults[0].start'], (a, b)
+assert 0.1 <= a['faults[0].start'] < 0.3 and 20 <= a['faults[0].parameters.force[1]'] < 60, a
+p = r['trot_in_place.default.pairs-skip+slow.s1']['variations']
+# skip is one entry (a repeat: two windows); slow's start overlaps its first window
+assert set(p) == {'faults[1].start.overlap', 'faults[1].parameters.latency_ms', 'faults[1].start'}, p
+assert abs(p['faults[1].start'] - (0.2 + (1 - p['faults[1].start.overlap']) * 0.05)) < 1e-12, p
+print(a['faults[0].start'], b['faults[0].start'])
+" 2>&1) && pass "each case draws its onset and force from its seed ($onsets), recorded in its result; overlaps resolved" || fail "drawn values: $onsets"
+grep -aq '"faults\[0\].start"' dout/logs/trot_in_place.default.shove.s1.mcap && pass "the log header carries the drawn values" || fail "the drawn values are not in the log"
+for id in trot_in_place.default.shove.s2 trot_in_place.default.pairs-shove+slow.s1; do
+  line=$(grep -F "\"id\":\"$id\"" dout/results.jsonl)
+  repro=$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['reproduce'])" "$line")
+  want_hash=$(python3 -c "import json, sys; print(json.loads(sys.argv[1])['log_hash'])" "$line")
+  (terrace() { "$T" "$@"; }; eval "$repro" >/dev/null 2>&1)
+  got=$("$T" info --json "$id.mcap" 2>/dev/null | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
+  [ -n "$got" ] && [ "$got" = "$want_hash" ] && pass "$id: its reproduce command draws the same plan (log hash $got)" || fail "$id reproduced '$got', recorded $want_hash" "$repro"
+done
+bad() {  # bad NAME PLANS_YAML EXPECTED_MESSAGE
+  printf 'name: bad\nscenarios: [scen/trot_in_place.yaml]\nfault_plans:\n%s\n' "$2" >"bad_$1.yaml"
+  "$T" campaign "bad_$1.yaml" -o "bad_$1" >/dev/null 2>"bad_$1.err"
+  local rc=$?
+  [ $rc -eq 2 ] && grep -qF "$3" "bad_$1.err" && pass "exit 2: $(head -1 "bad_$1.err")" || fail "bad $1: exit $rc, $(cat "bad_$1.err")"
+}
+bad range '  a: [{type: push, start: {uniform: [3, 1]}, duration: 0.1}]' "bad_range.yaml:4: faults[0].start.uniform: expected [lo, hi] with lo <= hi"
+bad field '  a: [{type: {choice: [push, mpc_skip]}, start: 1, duration: 0.1}]' "bad_field.yaml:4: faults[0].type: cannot be drawn"
+bad repeat '  a: [{type: mpc_skip, start: 0.1, duration: 0.2, repeat: {every: 0.1, count: 2}}]' "bad_repeat.yaml:4: faults[0].repeat.every: the fault repeats before it ends"
+bad from '  a: {combine: 2, from: [nothing, mpc_skip]}' "bad_from.yaml:4: fault_plans.a.from[0]: 'nothing' is neither a plan"
+bad neutral '  a: {combine: 2, from: [push, mpc_skip], start: 0.1, duration: 0.1}' "the fault type push does nothing at its defaults"
 
 section "--goldens: a case whose log differs from its golden fails, with verify's verdict"
 mkdir -p g/golden g/scenarios

@@ -235,6 +235,133 @@ TEST(Scenario, BadVariationsNameFileLineAndKey) {
   EXPECT_NE(errorOf(head + "  - {key: duration, uniform: [1, 2], choice: [1]}\n").find("exactly one of"), std::string::npos);
 }
 
+// --- fault plans drawn per run, intermittent and overlapping faults --------
+
+namespace {
+const std::string kDrawn = kGood + R"(  - type: imu_bias
+    target: {choice: [gyro, accel]}
+    start: {uniform: [0.5, 1.5]}
+    duration: {log_uniform: [0.1, 0.4]}
+    parameters: {bias: [0, 0, {uniform: [-0.2, 0.2]}]}
+)";
+Scenario drawnWith(const std::string& text, std::uint64_t seed) {
+  LoadOptions o;
+  o.seed = seed;
+  return parseScenario("dir/s.yaml", text, o);
+}
+}  // namespace
+
+TEST(Scenario, FaultFieldsAreDrawnFromTheSeedInDocumentOrder) {
+  const Scenario s = drawnWith(kDrawn, 11);
+  ASSERT_EQ(s.faults.size(), 2u);
+  ASSERT_EQ(s.variations.size(), 4u);  // target, start, duration, bias[2]: in the order written
+  EXPECT_EQ(s.variations[0].key, "faults[1].target");
+  EXPECT_EQ(s.variations[1].key, "faults[1].start");
+  EXPECT_EQ(s.variations[2].key, "faults[1].duration");
+  EXPECT_EQ(s.variations[3].key, "faults[1].parameters.bias[2]");
+  const FaultSpec& f = s.faults[1];
+  EXPECT_EQ(f.target, s.variations[0].value);
+  EXPECT_EQ(f.start, fromSeconds(std::stod(s.variations[1].value)));  // the run uses the value recorded
+  EXPECT_GE(toSeconds(f.start), 0.5);
+  EXPECT_LT(toSeconds(f.start), 1.5);
+  EXPECT_GE(toSeconds(f.duration), 0.1 - 1e-9);
+  EXPECT_LE(toSeconds(f.duration), 0.4 + 1e-9);
+  EXPECT_EQ(f.param("bias", 2), std::stod(s.variations[3].value));
+  EXPECT_EQ(f.param("bias", 0), 0.0);
+  EXPECT_EQ(s.text, kDrawn);  // stored undrawn: the seed draws the same plan on replay
+  // The same seed draws the same plan; two seeds draw different onsets.
+  const Scenario again = drawnWith(kDrawn, 11);
+  EXPECT_EQ(again.faults[1].start, f.start);
+  EXPECT_EQ(again.faults[1].param("bias", 2), f.param("bias", 2));
+  std::set<Time> onsets;
+  std::set<std::string> targets;
+  for (std::uint64_t seed = 101; seed <= 110; ++seed) {
+    const Scenario d = drawnWith(kDrawn, seed);
+    onsets.insert(d.faults[1].start);
+    targets.insert(d.faults[1].target);
+  }
+  EXPECT_EQ(onsets.size(), 10u);
+  EXPECT_EQ(targets, (std::set<std::string>{"gyro", "accel"}));
+}
+
+TEST(Scenario, DrawnFaultFieldsFollowTheVariationsOnOneStream) {
+  // The `variations:` list draws first, so adding a fault distribution leaves its values as they were.
+  const std::string varied = kVaried;
+  const std::string both = kDrawn + varied.substr(kGood.size());
+  const Scenario a = drawnWith(varied, 5), b = drawnWith(both, 5);
+  ASSERT_EQ(b.variations.size(), 6u);
+  EXPECT_EQ(b.variations[0].value, a.variations[0].value);
+  EXPECT_EQ(b.variations[1].value, a.variations[1].value);
+  EXPECT_EQ(b.variations[2].key, "faults[1].target");
+  EXPECT_TRUE(b.variation_specs.size() == 2u);  // the scenario's own list, not the fault plan's
+}
+
+TEST(Scenario, RepeatMakesOneFaultPerWindow) {
+  const Scenario s = parseScenario("dir/s.yaml", kGood + "  - {type: mpc_skip, start: 0.5, duration: 0.1, repeat: {every: 0.4, count: 3}}\n");
+  ASSERT_EQ(s.faults.size(), 4u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(s.faults[1 + k].type, "mpc_skip");
+    EXPECT_EQ(s.faults[1 + k].start, fromSeconds(0.5) + k * fromSeconds(0.4));
+    EXPECT_EQ(s.faults[1 + k].duration, fromSeconds(0.1));
+  }
+}
+
+TEST(Scenario, OverlappingStartsFollowTheEarlierFault) {
+  const std::string text = kGood + "  - {type: mpc_skip, start: {overlap: 0.25, with: 0}, duration: 0.1}\n";
+  const Scenario s = parseScenario("dir/s.yaml", text);
+  // faults[0] is the push at 1.0 s for 0.2 s: a quarter of its window still ahead.
+  EXPECT_EQ(s.faults[1].start, fromSeconds(1.15));
+  EXPECT_EQ(parseScenario("dir/s.yaml", kGood + "  - {type: mpc_skip, start: {overlap: 0.25, with: -1}, duration: 0.1}\n").faults[1].start,
+            fromSeconds(1.15));  // counted back: the fault before
+  const Scenario d = drawnWith(kGood + "  - {type: mpc_skip, start: {overlap: {uniform: [0, 1]}, with: 0}, duration: 0.1}\n", 3);
+  ASSERT_EQ(d.variations.size(), 2u);
+  EXPECT_EQ(d.variations[0].key, "faults[1].start.overlap");
+  EXPECT_EQ(d.variations[1].key, "faults[1].start");
+  EXPECT_GE(d.faults[1].start, fromSeconds(1.0));
+  EXPECT_LE(d.faults[1].start, fromSeconds(1.2));
+  EXPECT_EQ(d.faults[1].start, fromSeconds(1.0 + (1.0 - std::stod(d.variations[0].value)) * 0.2));
+}
+
+TEST(Scenario, BadFaultDistributionsNameFileLineAndKey) {
+  const auto fault = [](const std::string& line) { return errorOf(kGood + "  - " + line + "\n"); };
+  EXPECT_NE(fault("{type: mpc_skip, start: {uniform: [3, 1]}, duration: 0.1}").find("dir/s.yaml:14: faults[1].start.uniform: expected [lo, hi] with lo <= hi, found [3, 1]"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: {log_uniform: [0, 1]}, duration: 0.1}").find("log-uniform range must be positive"), std::string::npos);
+  EXPECT_NE(fault("{type: {choice: [mpc_skip, push]}, start: 1, duration: 0.1}").find("dir/s.yaml:14: faults[1].type: cannot be drawn"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: imu_bias, target: {uniform: [0, 1]}, start: 1, duration: 0.1}").find("faults[1].target: a target is drawn with choice"),
+            std::string::npos);
+  // Every value a distribution can take must be valid, whichever the seed draws.
+  EXPECT_NE(fault("{type: mpc_overrun, start: 1, duration: 0.1, parameters: {latency_ms: {uniform: [10, 9000]}}}")
+                .find("dir/s.yaml:14: faults[1].parameters.latency_ms: value 9000 of {uniform: [10, 9000]}: value 9000 out of range [0, 5000]"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: imu_bias, target: {choice: [gyro, wheel]}, start: 1, duration: 0.1}")
+                .find("faults[1].target: value wheel of {choice}: fault imu_bias cannot target 'wheel'"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: 1, duration: 0.1, repeat: {every: 0.05, count: 3}}")
+                .find("dir/s.yaml:14: faults[1].repeat.every: the fault repeats before it ends (every 0.05 s, duration 0.1 s)"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: 1, duration: {uniform: [0.1, 0.6]}, repeat: {every: 0.5, count: 3}}")
+                .find("faults[1].duration: value 0.6 of {uniform: [0.1, 0.6]}: faults[1].repeat.every: the fault repeats before it ends"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: 1, duration: 0.1, repeat: {every: {uniform: [1, 2]}, count: 3}}").find("faults[1].repeat.every: cannot be drawn"),
+            std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: 1, duration: 0.1, repeat: {every: 1, count: 2.5}}").find("whole number"), std::string::npos);
+  EXPECT_NE(fault("{type: mpc_skip, start: {overlap: 0.5, with: 1}, duration: 0.1}").find("faults[1].start.with: value 1 out of range [-1, 0]"),
+            std::string::npos);
+  EXPECT_NE(errorOf(std::string(kGood).replace(kGood.find("start: 1.0"), 10, "start: {overlap: 1, with: 0}")).find("the first fault has no earlier fault"),
+            std::string::npos);
+  // A distribution a campaign's fault plan wrote is named at the campaign's line.
+  LoadOptions o;
+  o.overrides = {{"faults", "[{type: mpc_skip, start: {uniform: [2, 1]}, duration: 0.1}]", true, "c.yaml", 9}};
+  try {
+    parseScenario("dir/s.yaml", kGood, o);
+    ADD_FAILURE() << "accepted a range with lo > hi";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.yaml:9: faults[1].start.uniform: expected [lo, hi]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenario, OverridesSetKeysAppendFaultsAndNameTheirOrigin) {
   LoadOptions o;
   o.overrides = {{"controller.kp", "25", false, "", 0},
