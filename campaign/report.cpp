@@ -55,6 +55,21 @@ std::string failedCriteria(const JsonValue& r, std::string* names) {
   return text;
 }
 
+// A case's requirement verdicts as testcase properties: robustness.ID = "VALUE UNIT CLAUSE" (the
+// signed margin of the deciding clause: positive holds, negative is violated).
+std::string robustnessProperties(const JsonValue& r) {
+  const JsonValue* rs = r.get("requirements");
+  std::string out;
+  if (rs)
+    for (const JsonValue& q : rs->items) {
+      const JsonValue* v = q.get("robustness");
+      if (!v || v->type != JsonValue::Type::Number) continue;
+      out += "        <property name=\"" + xmlEscape("robustness." + q.str("id")) + "\" value=\"" +
+             xmlEscape(v->text + " " + q.str("unit") + " " + q.str("clause") + " " + q.str("verdict")) + "\"/>\n";
+    }
+  return out.empty() ? "" : "      <properties>\n" + out + "      </properties>\n";
+}
+
 // "0.1.0 abc123…-dirty binary 4567…": the build of a result (its fingerprint apart: a case with
 // cameras has the Mesa it rendered with in its own).
 std::string buildText(const JsonValue* b) {
@@ -100,8 +115,11 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
     if (const JsonValue* b = r.get("build")) fingerprints.insert(b->str("fingerprint"));
   }
   std::size_t b = 0;
-  for (const std::string& text : builds)
-    x << "      <property name=\"build" << (builds.size() > 1 ? "." + std::to_string(++b) : "") << "\" value=\"" << xmlEscape(text) << "\"/>\n";
+  for (const std::string& text : builds) {
+    x << "      <property name=\"build";
+    if (builds.size() > 1) x << "." << ++b;
+    x << "\" value=\"" << xmlEscape(text) << "\"/>\n";
+  }
   std::string fps;
   for (const std::string& f : fingerprints) fps += (fps.empty() ? "" : " ") + f;
   x << "      <property name=\"fingerprints\" value=\"" << xmlEscape(fps) << "\"/>\n";
@@ -132,11 +150,11 @@ void writeJunit(const Campaign& c, const std::string& dir, const std::vector<std
     const std::string repro = "reproduce: " + r.str("reproduce") + "\nlog_hash: " + r.str("log_hash", "none") + "\nbuild: " +
                               buildText(r.get("build")) + " fingerprint " + (r.get("build") ? r.get("build")->str("fingerprint") : "") +
                               "\n";
+    x << ">\n" << robustnessProperties(r);
     if (st == "passed") {
-      x << ">\n      <system-out>" << xmlEscape(repro) << "</system-out>\n    </testcase>\n";
+      x << "      <system-out>" << xmlEscape(repro) << "</system-out>\n    </testcase>\n";
       continue;
     }
-    x << ">\n";
     if (st == "failed") {
       std::string names;
       std::string body = failedCriteria(r, &names);

@@ -389,27 +389,16 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   if (!c.judge_criteria) passed = true;
   std::string requirements;
   if (!c.requirements.empty()) {
-    JsonWriter rj;
-    rj.beginArray();
     try {
       const auto log = LogFile::load(rq.record);
-      for (const RequirementResult& v : checkRequirements(*log, loadRequirements(c.requirements))) {
-        rj.begin();
-        rj.field("id", v.id);
-        rj.field("verdict", verdictName(v.verdict));
-        rj.key("measured");
-        v.measured >= 0 ? rj.value(v.measured) : rj.raw("null");
-        rj.field("bound", v.bound);
-        rj.field("detail", v.detail);
-        rj.end();
-        passed = passed && v.verdict != Verdict::kFail;
-      }
+      const std::vector<RequirementResult> results = checkRequirements(*log, loadRequirements(c.requirements));
+      for (const RequirementResult& v : results) passed = passed && v.verdict != Verdict::kFail;
+      requirements = requirementsJson(results);
     } catch (const std::exception& e) {
       std::cerr << "terrace campaign: " << k->id << ": requirements: " << e.what() << "\n";
       passed = false;
+      requirements = "[]";
     }
-    rj.endArray();
-    requirements = rj.str();
   }
   const bool keep = o.keep_logs == "all" || (o.keep_logs == "failed" && !passed);
   if (!keep) std::remove(rq.record.c_str());

@@ -5,15 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "engine/core/time.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/scenario/scenario.hpp"
 #include "engine/scenario/yaml_fields.hpp"
 #include "engine/supervisor/vocabulary.hpp"
 #include "fault_injection/fault_types.hpp"
 #include "logs/log_file.hpp"
+#include "run/json.hpp"
 
 namespace terrace {
 
@@ -54,9 +57,27 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
     r.id = f.requiredText("id");
     if (!ids.insert(r.id).second) f.fail(f.node("id"), key + ".id", "duplicate id " + r.id);
     r.text = f.text("text", "");
-    const bool reaction = f.has("when"), budget = f.has("latency");
-    if (reaction == budget) f.fail(list[i], key, "expected exactly one of `when` (a fault reaction) or `latency` (a budget)");
-    if (reaction) {
+    const bool reaction = f.has("when"), budget = f.has("latency"), quiet = f.has("no_false_alarm");
+    if (int(reaction) + int(budget) + int(quiet) != 1)
+      f.fail(list[i], key, "expected exactly one of `when` (a fault reaction), `latency` (a budget) or `no_false_alarm`");
+    if (quiet) {
+      r.kind = RequirementKind::kNoFalseAlarm;
+      const YAML::Node q = f.node("no_false_alarm");
+      if (!(q.IsScalar() && q.Scalar() == "true")) {
+        YamlFields n(path, q, key + ".no_false_alarm");
+        r.after = n.number("after", 0.0, 0.0, 3600.0);
+        if (n.has("ignore")) {
+          const YAML::Node ig = n.node("ignore");
+          if (!ig.IsSequence()) n.fail(ig, key + ".no_false_alarm.ignore", "expected a list of conditions");
+          for (std::size_t k = 0; k < ig.size(); ++k) {
+            const std::string v = ig[k].IsScalar() ? ig[k].Scalar() : "";
+            if (!kConditions.count(v)) n.fail(ig[k], key + ".no_false_alarm.ignore[" + std::to_string(k) + "]", "unknown condition '" + v + "'");
+            r.ignore.push_back(v);
+          }
+        }
+        n.finish();
+      }
+    } else if (reaction) {
       YamlFields w(path, f.node("when"), key + ".when");
       const YAML::Node fault = w.node("fault");
       if (!fault || (!fault.IsScalar() && !fault.IsSequence()) || (fault.IsSequence() && fault.size() == 0))
@@ -87,17 +108,34 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
       };
       names("states", kStates, r.states);
       names("conditions", kConditions, r.conditions);
+      names("trigger", kConditions, r.triggers);
       if (!r.states.empty() || !r.conditions.empty()) r.within = f.requiredNumber("within", 0.0, 3600.0);
+      if (!r.states.empty() && r.triggers.empty()) {
+        // A state answers the fault only with the condition that detects it.
+        for (const std::string& type : r.faults)
+          for (const char* c : findFaultType(type)->detected_by)
+            if (std::find(r.triggers.begin(), r.triggers.end(), c) == r.triggers.end()) r.triggers.push_back(c);
+        if (r.triggers.empty())
+          f.fail(f.node("states"), key + ".states",
+                 "no supervisor condition detects " + r.faults.front() + " (fault_types.hpp detected_by): name the one that answers it with `trigger: [...]`");
+      }
       if (f.has("speed")) {
         YamlFields v(path, f.node("speed"), key + ".speed");
         r.max_speed = v.requiredNumber("max", 0.0, 10.0);
         r.speed_within = v.requiredNumber("within", 0.0, 3600.0);
+        r.speed_average = v.number("average", r.speed_average, 0.0, 60.0);
         v.finish();
       }
       r.no_fall = f.flag("no_fall", false);
-      if (r.states.empty() && r.conditions.empty() && r.max_speed < 0 && !r.no_fall)
-        f.fail(list[i], key, "a fault reaction needs `states`, `conditions`, `speed` or `no_fall`");
+      if (f.has("recovery")) {
+        YamlFields v(path, f.node("recovery"), key + ".recovery");
+        r.recovery_within = v.requiredNumber("within", 0.0, 3600.0);
+        v.finish();
+      }
+      if (r.states.empty() && r.conditions.empty() && r.max_speed < 0 && !r.no_fall && r.recovery_within < 0)
+        f.fail(list[i], key, "a fault reaction needs `states`, `conditions`, `speed`, `no_fall` or `recovery`");
     } else {
+      r.kind = RequirementKind::kBudget;
       YamlFields l(path, f.node("latency"), key + ".latency");
       r.task = l.requiredText("task");
       r.max_latency_ms = l.requiredNumber("max_ms", 0.0, 1e6);
@@ -109,11 +147,13 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
   return out;
 }
 
+
 namespace {
 
 struct Window {
   std::string type, target;
   Time start = 0, end = -1;  // end < 0: still active at the log's end
+  Time endOr(Time log_end) const { return end < 0 ? log_end : end; }
 };
 
 template <class T>
@@ -131,121 +171,353 @@ std::string seconds(double s) {
   return o.str();
 }
 
+std::string number(double v) {
+  std::ostringstream o;
+  o.precision(4);
+  o << v;
+  return o.str();
+}
+
+// What the checks read from a log, decoded once.
+struct Signals {
+  std::vector<Window> windows;
+  std::vector<std::pair<Time, SupervisorState>> states;
+  std::vector<std::pair<Time, TaskEvent>> tasks;
+  std::vector<std::pair<Time, GroundTruth>> truth;  // empty in a thinned log
+  Time end = 0;
+  bool fell = false;
+  Time fell_at = -1;
+  Limits limits;  // the stored scenario's fall thresholds
+};
+
+Signals readSignals(const LogFile& log) {
+  Signals s;
+  for (const auto& [t, ev] : messagesOf<FaultEvent>(log, "/faults/events")) {
+    if (ev.phase() == "start") s.windows.push_back({ev.type(), ev.target(), ev.time_ns(), -1});
+    if (ev.phase() == "end")
+      for (Window& w : s.windows)
+        if (w.type == ev.type() && w.target == ev.target() && w.end < 0) w.end = ev.time_ns();
+  }
+  s.states = messagesOf<SupervisorState>(log, "/supervisor/state");
+  s.tasks = messagesOf<TaskEvent>(log, "/engine/task_events");
+  s.truth = messagesOf<GroundTruth>(log, "/sim/ground_truth");
+  s.end = log.endTime();
+  s.fell = log.metadataValue("terrace.result", "fell") == "true";
+  const std::string fell_at = log.metadataValue("terrace.result", "fell_at_ns");
+  if (!fell_at.empty()) s.fell_at = std::stoll(fell_at);
+  if (const std::string* text = log.attachment("scenario.yaml")) {
+    try {
+      s.limits = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *text).limits;
+    } catch (const std::exception&) {
+      // A scenario this build cannot parse keeps the default thresholds.
+    }
+  }
+  return s;
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& v) {
+  return std::find(list.begin(), list.end(), v) != list.end();
+}
+
+// Each clause's worst robustness, and the clause that decides the verdict:
+// the least robustness relative to the clause's scale (its bound).
+class Clauses {
+ public:
+  void add(const std::string& clause, double robustness, const std::string& unit, double scale) {
+    for (Entry& e : entries_)
+      if (e.result.clause == clause) {
+        e.result.robustness = std::min(e.result.robustness, robustness);
+        return;
+      }
+    entries_.push_back({{clause, robustness, unit}, scale > 0 ? scale : 1.0});
+  }
+  void into(RequirementResult& r) const {
+    const Entry* decisive = nullptr;
+    for (const Entry& e : entries_) {
+      r.clauses.push_back(e.result);
+      if (!decisive || e.result.robustness / e.scale < decisive->result.robustness / decisive->scale) decisive = &e;
+    }
+    if (!decisive) return;
+    r.has_robustness = true;
+    r.robustness = decisive->result.robustness;
+    r.unit = decisive->result.unit;
+    r.clause = decisive->result.clause;
+  }
+
+ private:
+  struct Entry {
+    ClauseResult result;
+    double scale;
+  };
+  std::vector<Entry> entries_;
+};
+
+// The least no-fall margin over the run [m]: the trunk's height above the
+// terrain less min_base_height, or its tilt margin below max_tilt_deg as an
+// arc at 1 m, whichever is smaller (the simulation's fall test, per sample).
+double noFallMargin(const Signals& s) {
+  double margin = std::numeric_limits<double>::infinity();
+  for (const auto& [t, g] : s.truth) {
+    if (g.base_orientation_size() != 4) continue;
+    const double x = g.base_orientation(1), y = g.base_orientation(2);
+    const double tilt = std::acos(std::clamp(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0));
+    margin = std::min({margin, g.base_height_above_terrain() - s.limits.min_base_height, s.limits.max_tilt_deg * M_PI / 180.0 - tilt});
+  }
+  return margin;
+}
+
+// The trunk's horizontal speed, the mean velocity over the `average` s up to
+// each sample, at its highest in [from, to] [m/s]; -1: no sample there.
+double peakSpeed(const Signals& s, Time from, Time to, double average) {
+  double peak = -1.0;
+  std::size_t first = 0;
+  double sx = 0, sy = 0;
+  const Time span = fromSeconds(average);
+  for (std::size_t i = 0; i < s.truth.size(); ++i) {
+    const GroundTruth& g = s.truth[i].second;
+    sx += g.base_linear_velocity_size() == 3 ? g.base_linear_velocity(0) : 0.0;
+    sy += g.base_linear_velocity_size() == 3 ? g.base_linear_velocity(1) : 0.0;
+    const Time t = s.truth[i].first;
+    while (first < i && s.truth[first].first <= t - span) {
+      const GroundTruth& o = s.truth[first].second;
+      sx -= o.base_linear_velocity_size() == 3 ? o.base_linear_velocity(0) : 0.0;
+      sy -= o.base_linear_velocity_size() == 3 ? o.base_linear_velocity(1) : 0.0;
+      ++first;
+    }
+    if (t < from || t > to) continue;
+    const double n = static_cast<double>(i - first + 1);
+    peak = std::max(peak, std::hypot(sx / n, sy / n));
+  }
+  return peak;
+}
+
+RequirementResult checkBudget(const Requirement& r, const Signals& s) {
+  RequirementResult res;
+  res.id = r.id;
+  res.bound = r.max_latency_ms;
+  // A timing fault on this task (or on every task) excuses its releases; one on another task does not.
+  const auto excusedAt = [&](Time t) {
+    for (const Window& w : s.windows) {
+      const FaultTypeSpec* spec = findFaultType(w.type);
+      if (spec && std::string(spec->kind) == "timing" && (w.target == r.task || w.target == "all") && t >= w.start && t < w.endOr(s.end + 1))
+        return true;
+    }
+    return false;
+  };
+  int n = 0, excused = 0;
+  for (const auto& [t, ev] : s.tasks) {
+    if (ev.task() != r.task) continue;
+    if (excusedAt(ev.start_ns())) {
+      ++excused;
+      continue;
+    }
+    ++n;
+    const double ms = ev.latency_ns() * 1e-6;
+    if (ms > res.measured) res.measured = ms;
+    if (ms > r.max_latency_ms && res.verdict != Verdict::kFail) {
+      res.verdict = Verdict::kFail;
+      res.detail = r.task + " at " + seconds(toSeconds(ev.start_ns())) + ": modelled latency " + std::to_string(ms) + " ms";
+    }
+  }
+  const std::string also = excused ? " (" + std::to_string(excused) + " under a timing fault on " + r.task + " not judged)" : "";
+  if (n > 0 && res.verdict != Verdict::kFail) res.verdict = Verdict::kPass, res.detail = std::to_string(n) + " releases" + also;
+  if (n == 0) res.detail = "no release of task " + r.task + " outside timing faults on it" + also;
+  if (n > 0) {
+    Clauses c;
+    c.add("budget", r.max_latency_ms - res.measured, "ms", r.max_latency_ms);
+    c.into(res);
+  }
+  return res;
+}
+
+RequirementResult checkNoFalseAlarm(const Requirement& r, const Signals& s) {
+  RequirementResult res;
+  res.id = r.id;
+  Time until = s.end;
+  for (const Window& w : s.windows) until = std::min(until, w.start);
+  const Time from = fromSeconds(r.after);
+  if (until <= from) {
+    res.detail = "nothing to judge: a fault starts at " + seconds(toSeconds(until)) + ", before " + seconds(r.after);
+    return res;
+  }
+  Time alarmed = 0, first = -1;
+  std::string what;
+  for (std::size_t i = 0; i < s.states.size(); ++i) {
+    const SupervisorState& st = s.states[i].second;
+    if (st.stamp_ns() < from || st.stamp_ns() >= until) continue;
+    std::string why = st.state() != "NOMINAL" ? st.state() : "";
+    for (const std::string& c : st.conditions())
+      if (!contains(r.ignore, c)) why += (why.empty() ? "" : " + ") + c;
+    if (why.empty()) continue;
+    const Time next = i + 1 < s.states.size() ? std::min(until, s.states[i + 1].second.stamp_ns()) : until;
+    alarmed += std::max<Time>(next - st.stamp_ns(), 1);
+    if (first < 0) first = st.stamp_ns(), what = why;
+  }
+  Clauses c;
+  if (first < 0) {
+    res.verdict = Verdict::kPass;
+    res.detail = "NOMINAL with no condition from " + seconds(r.after) + " to " + seconds(toSeconds(until)) +
+                 (until < s.end ? " (the first fault's onset)" : " (the end)");
+    c.add("no_false_alarm", toSeconds(until - from), "s", toSeconds(until - from));
+  } else {
+    res.verdict = Verdict::kFail;
+    res.detail = "false alarm at " + seconds(toSeconds(first)) + ": " + what + ", " + seconds(toSeconds(alarmed)) + " in all before " +
+                 (until < s.end ? "the first fault" : "the end");
+    c.add("no_false_alarm", -toSeconds(alarmed), "s", toSeconds(until - from));
+  }
+  c.into(res);
+  return res;
+}
+
+RequirementResult checkReaction(const Requirement& r, const Signals& s, const std::string& log_path) {
+  RequirementResult res;
+  res.id = r.id;
+  res.bound = r.within;
+  const auto matches = [&](const Window& w) { return contains(r.faults, w.type) && (r.target.empty() || w.target == r.target); };
+  const bool detects = !r.states.empty() || !r.conditions.empty();
+  if ((detects || r.recovery_within >= 0) && s.states.empty() && std::any_of(s.windows.begin(), s.windows.end(), matches))
+    throw RequirementError(log_path + ": no /supervisor/state channel (a run of the mpc stack is needed for " + r.id + ")");
+  if (r.max_speed >= 0 && s.truth.empty() && std::any_of(s.windows.begin(), s.windows.end(), matches))
+    throw RequirementError(log_path + ": no /sim/ground_truth channel (" + r.id + "'s speed clause judges the trunk's measured speed: a full log is needed)");
+  // A report answers the fault: in one of the states with a trigger active
+  // (or as its trigger), or with one of the listed conditions active.
+  const auto answers = [&](const SupervisorState& st) {
+    for (const std::string& c : st.conditions())
+      if (contains(r.conditions, c) || (contains(r.states, st.state()) && contains(r.triggers, c))) return true;
+    return contains(r.states, st.state()) && contains(r.triggers, st.trigger());
+  };
+  const auto firstReport = [&](Time from, const auto& pred) -> Time {
+    for (const auto& [t, st] : s.states)
+      if (st.stamp_ns() >= from && pred(st)) return st.stamp_ns();
+    return -1;
+  };
+  Clauses clauses;
+  int episodes = 0, inconclusive = 0;
+  std::string fails;
+  for (const Window& w : s.windows) {
+    if (!matches(w)) continue;
+    const Time end = w.endOr(s.end);
+    if (toSeconds(end - w.start) < r.min_duration) continue;
+    std::string why;
+    bool judged = false;
+    if (detects) {
+      const Time t_s = firstReport(w.start, answers);
+      if (t_s < 0 && toSeconds(s.end - w.start) < r.within) {
+        ++inconclusive;  // the log ends before the bound: neither met nor missed
+        continue;
+      }
+      const double latency = toSeconds((t_s < 0 ? s.end : t_s) - w.start);
+      clauses.add("detection", r.within - latency, "s", r.within);
+      res.measured = std::max(res.measured, t_s >= 0 ? latency : 1e9);
+      if (latency > r.within) why = t_s < 0 ? "never detected (by its trigger)" : "detected only after " + seconds(latency);
+      judged = true;
+    }
+    if (r.max_speed >= 0) {
+      // Held for the whole window: from `within` after the onset to its end.
+      const Time from = w.start + fromSeconds(r.speed_within);
+      const double peak = from < end ? peakSpeed(s, from, end, r.speed_average) : -1.0;
+      if (peak >= 0) {
+        clauses.add("speed", r.max_speed - peak, "m/s", r.max_speed);
+        if (peak > r.max_speed && why.empty())
+          why = "the trunk's speed reached " + number(peak) + " m/s (bound " + number(r.max_speed) + " m/s from " + seconds(r.speed_within) + " on)";
+        judged = true;
+      }
+    }
+    if (r.recovery_within >= 0 && w.end >= 0) {
+      const Time bound_end = w.end + fromSeconds(r.recovery_within);
+      bool other_active = false, safe_stop = false;
+      for (const Window& o : s.windows)
+        other_active = other_active || (&o != &w && o.start < bound_end && o.endOr(s.end + 1) > w.end);
+      for (const auto& [t, st] : s.states)
+        safe_stop = safe_stop || (st.stamp_ns() >= w.start && st.stamp_ns() <= bound_end && st.state() == "SAFE_STOP");
+      const Time t_n = firstReport(w.end, [](const SupervisorState& st) { return st.state() == "NOMINAL"; });
+      if (!other_active && !safe_stop && !(t_n < 0 && s.end < bound_end)) {
+        const double took = toSeconds((t_n < 0 ? s.end : t_n) - w.end);
+        clauses.add("recovery", r.recovery_within - took, "s", r.recovery_within);
+        if (took > r.recovery_within && why.empty())
+          why = t_n < 0 ? "never back to NOMINAL" : "back to NOMINAL only " + seconds(took) + " after the fault";
+        judged = true;
+      }
+    }
+    if (r.no_fall) {
+      judged = true;
+      if (s.fell && why.empty()) why = "the robot fell at " + seconds(toSeconds(s.fell_at < 0 ? 0 : s.fell_at));
+    }
+    if (!judged) {
+      ++inconclusive;
+      continue;
+    }
+    ++episodes;
+    if (!why.empty()) fails += (fails.empty() ? "" : "; ") + std::string("fault at ") + seconds(toSeconds(w.start)) + ": " + why;
+  }
+  if (r.no_fall && episodes > 0 && !s.truth.empty()) {
+    double margin = noFallMargin(s);
+    if (s.fell) margin = std::min(margin, -0.0);
+    clauses.add("no_fall", margin, "m", s.limits.min_base_height);
+  }
+  const std::string open = inconclusive ? " (" + std::to_string(inconclusive) + " window(s) the log ends before judging)" : "";
+  if (episodes == 0) {
+    std::string types;
+    for (const std::string& f : r.faults) types += (types.empty() ? "" : "/") + f;
+    res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + " in the log" + open;
+    return res;
+  }
+  clauses.into(res);
+  if (fails.empty()) {
+    res.verdict = Verdict::kPass;
+    res.detail = std::to_string(episodes) + " fault window(s)" +
+                 (detects ? ", worst detection " + seconds(res.measured) + " (bound " + seconds(r.within) + ")" : "") + open;
+  } else {
+    res.verdict = Verdict::kFail;
+    res.detail = fails + open;
+  }
+  return res;
+}
+
 }  // namespace
 
 std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::vector<Requirement>& reqs) {
-  std::vector<Window> windows;
-  for (const auto& [t, ev] : messagesOf<FaultEvent>(log, "/faults/events")) {
-    if (ev.phase() == "start") windows.push_back({ev.type(), ev.target(), ev.time_ns(), -1});
-    if (ev.phase() == "end")
-      for (Window& w : windows)
-        if (w.type == ev.type() && w.target == ev.target() && w.end < 0) w.end = ev.time_ns();
-  }
-  const auto states = messagesOf<SupervisorState>(log, "/supervisor/state");
-  const auto tasks = messagesOf<TaskEvent>(log, "/engine/task_events");
-  const Time log_end = log.endTime();
-  const bool fell = log.metadataValue("terrace.result", "fell") == "true";
-  const std::string fell_at = log.metadataValue("terrace.result", "fell_at_ns");
-
+  const Signals s = readSignals(log);
   std::vector<RequirementResult> out;
   for (const Requirement& r : reqs) {
-    RequirementResult res;
-    res.id = r.id;
-    if (r.max_latency_ms >= 0) {
-      res.bound = r.max_latency_ms;
-      int n = 0, excused = 0;
-      const auto underTimingFault = [&](Time t) {
-        for (const Window& w : windows) {
-          const FaultTypeSpec* spec = findFaultType(w.type);
-          if (spec && std::string(spec->kind) == "timing" && t >= w.start && (w.end < 0 || t < w.end)) return true;
-        }
-        return false;
-      };
-      for (const auto& [t, ev] : tasks)
-        if (ev.task() == r.task) {
-          if (underTimingFault(ev.start_ns())) {
-            ++excused;
-            continue;
-          }
-          ++n;
-          const double ms = ev.latency_ns() * 1e-6;
-          if (ms > res.measured) res.measured = ms;
-          if (ms > r.max_latency_ms && res.verdict != Verdict::kFail) {
-            res.verdict = Verdict::kFail;
-            res.detail = r.task + " at " + seconds(toSeconds(ev.start_ns())) + ": modelled latency " + std::to_string(ms) + " ms";
-          }
-        }
-      const std::string also = excused ? " (" + std::to_string(excused) + " under a timing fault not judged)" : "";
-      if (n > 0 && res.verdict != Verdict::kFail) res.verdict = Verdict::kPass, res.detail = std::to_string(n) + " releases" + also;
-      if (n == 0) res.detail = "no release of task " + r.task + " outside timing faults" + also;
-      out.push_back(res);
-      continue;
+    switch (r.kind) {
+      case RequirementKind::kBudget: out.push_back(checkBudget(r, s)); break;
+      case RequirementKind::kNoFalseAlarm: out.push_back(checkNoFalseAlarm(r, s)); break;
+      case RequirementKind::kReaction: out.push_back(checkReaction(r, s, log.path())); break;
     }
-    res.bound = r.within;
-    const auto matches = [&](const Window& w) { return std::find(r.faults.begin(), r.faults.end(), w.type) != r.faults.end(); };
-    const bool detects = !r.states.empty() || !r.conditions.empty();
-    if (states.empty() && std::any_of(windows.begin(), windows.end(), matches))
-      throw RequirementError(log.path() + ": no /supervisor/state channel (a run of the mpc stack is needed for " + r.id + ")");
-    int episodes = 0;
-    std::string fails;
-    for (const Window& w : windows) {
-      if (!matches(w) || (!r.target.empty() && w.target != r.target)) continue;
-      const Time end = w.end < 0 ? log_end : w.end;
-      if (toSeconds(end - w.start) < r.min_duration) continue;
-      ++episodes;
-      std::string why;
-      // Detection: the first report in one of the states or with one of the conditions.
-      const auto detected = [&](const SupervisorState& s) {
-        if (std::find(r.states.begin(), r.states.end(), s.state()) != r.states.end()) return true;
-        for (const std::string& c : s.conditions())
-          if (std::find(r.conditions.begin(), r.conditions.end(), c) != r.conditions.end()) return true;
-        return false;
-      };
-      Time t_s = -1;
-      for (const auto& [t, s] : states)
-        if (s.stamp_ns() >= w.start && detected(s)) {
-          t_s = s.stamp_ns();
-          break;
-        }
-      const double latency = t_s >= 0 ? toSeconds(t_s - w.start) : -1.0;
-      if (detects && (t_s < 0 || latency > r.within)) {
-        if (t_s < 0 && toSeconds(log_end - w.start) < r.within) why = "the log ends before the bound";
-        else why = t_s < 0 ? "never detected" : "detected only after " + seconds(latency);
-      }
-      if (detects) res.measured = std::max(res.measured, t_s >= 0 ? latency : 1e9);
-      if (why.empty() && r.max_speed >= 0) {
-        Time t_v = -1;
-        for (const auto& [t, s] : states)
-          if (s.stamp_ns() >= w.start && s.speed_limit() >= 0 && s.speed_limit() <= r.max_speed + 1e-9) {
-            t_v = s.stamp_ns();
-            break;
-          }
-        // WHILE the fault lasts: a fault over before the bound need not have brought the limit down.
-        const bool lasted = toSeconds(end - w.start) >= r.speed_within;
-        if ((t_v < 0 && lasted) || (t_v >= 0 && toSeconds(t_v - w.start) > r.speed_within && lasted)) {
-          std::ostringstream o;
-          o << "the speed limit ≤ " << r.max_speed << " m/s " << (t_v < 0 ? "never" : "only after " + seconds(toSeconds(t_v - w.start)));
-          why = o.str();
-        }
-      }
-      if (why.empty() && r.no_fall && fell) why = "the robot fell at " + seconds(std::stod(fell_at.empty() ? "0" : fell_at) * 1e-9);
-      if (!why.empty()) fails += (fails.empty() ? "" : "; ") + std::string("fault at ") + seconds(toSeconds(w.start)) + ": " + why;
-    }
-    if (episodes == 0) {
-      std::string types;
-      for (const std::string& f : r.faults) types += (types.empty() ? "" : "/") + f;
-      res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + " in the log";
-    } else if (fails.empty()) {
-      res.verdict = Verdict::kPass;
-      res.detail = std::to_string(episodes) + " fault window(s)" +
-                   (detects ? ", worst detection " + seconds(res.measured) + " (bound " + seconds(r.within) + ")" : "");
-    } else {
-      res.verdict = Verdict::kFail;
-      res.detail = fails;
-    }
-    out.push_back(res);
   }
   return out;
+}
+
+std::string requirementsJson(const std::vector<RequirementResult>& results) {
+  JsonWriter j;
+  j.beginArray();
+  for (const RequirementResult& v : results) {
+    j.begin();
+    j.field("id", v.id);
+    j.field("verdict", verdictName(v.verdict));
+    j.key("measured");
+    v.measured >= 0 ? j.value(v.measured) : j.raw("null");
+    j.field("bound", v.bound);
+    j.key("robustness");
+    v.has_robustness ? j.value(v.robustness) : j.raw("null");
+    j.field("unit", v.unit);
+    j.field("clause", v.clause);
+    j.key("clauses");
+    j.beginArray();
+    for (const ClauseResult& c : v.clauses) {
+      j.begin();
+      j.field("clause", c.clause);
+      j.field("robustness", c.robustness);
+      j.field("unit", c.unit);
+      j.end();
+    }
+    j.endArray();
+    j.field("detail", v.detail);
+    j.end();
+  }
+  j.endArray();
+  return j.str();
 }
 
 }  // namespace terrace

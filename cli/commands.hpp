@@ -50,7 +50,7 @@ struct ExportOptions {
 int exportCommand(const std::string& log, const ExportOptions& o);
 int replayCommand(const std::string& log, const std::string& record);
 // Exit 0: every requirement passes or is not exercised; 1: a violation; 2: bad requirements file; 3: bad log.
-int checkCommand(const std::string& log, const std::string& requirements);
+int checkCommand(const std::string& log, const std::string& requirements, bool json = false);
 struct GoldenUpdateOptions {
   std::vector<std::string> scenarios;  // default: every one in the manifest
   std::string reason, dir = "golden";
@@ -111,6 +111,20 @@ struct MinimizeCommandOptions {
 // 1 the case fails (its minimal plan printed, or it fails without any fault), 0 it passes (nothing to
 // minimize), 2 bad input, 4 internal (a trial that cannot run).
 int minimizeCommand(const MinimizeCommandOptions& o);
+struct MarginCommandOptions {
+  std::string scenario, fault, field, requirement, requirements;
+  std::vector<double> range;  // pass end, fail end
+  double tolerance = 0;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;
+  std::vector<std::string> sets;
+  int jobs = 1;
+  double run_timeout_s = 600;
+  bool json = false, quiet = false;
+};
+// 0 a boundary found (or no failure in the range: the output says which), 1 the case fails already at the
+// passing end, 2 bad input, 4 internal (a trial that cannot run).
+int marginCommand(const MarginCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
 // `terrace campaign plan`: the cases a claim "pass rate >= target at confidence" needs; 2 for a target of 0 or 1.

@@ -410,7 +410,7 @@ int replayCommand(const std::string& path, const std::string& record) {
   }
 }
 
-int checkCommand(const std::string& path, const std::string& requirements) {
+int checkCommand(const std::string& path, const std::string& requirements, bool json) {
   std::vector<Requirement> reqs;
   try {
     reqs = loadRequirements(requirements);
@@ -430,9 +430,20 @@ int checkCommand(const std::string& path, const std::string& requirements) {
   }
   int failed = 0, passed = 0;
   for (const RequirementResult& r : results) {
-    std::cout << r.id << "  " << verdictName(r.verdict) << "  " << r.detail << "\n";
     failed += r.verdict == Verdict::kFail;
     passed += r.verdict == Verdict::kPass;
+    if (json) continue;
+    std::cout << r.id << "  " << verdictName(r.verdict) << "  " << r.detail;
+    if (r.has_robustness) {
+      char margin[64];
+      std::snprintf(margin, sizeof margin, "%+.4g", r.robustness);
+      std::cout << "  [robustness " << margin << " " << r.unit << ", " << r.clause << "]";
+    }
+    std::cout << "\n";
+  }
+  if (json) {
+    std::cout << requirementsJson(results) << "\n";
+    return failed ? kExitDiffers : kExitOk;
   }
   std::cout << "check: " << passed << " passed, " << failed << " failed, " << results.size() - passed - failed
             << " not exercised (" << requirements << ")\n";

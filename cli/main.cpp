@@ -107,6 +107,8 @@ int main(int argc, char** argv) {
   auto* check_cmd = app.add_subcommand("check", "requirements (fault reactions with their bounds, latency budgets) against a log");
   check_cmd->add_option("log", log, "a log (.mcap)")->required();
   check_cmd->add_option("--requirements", requirements, "the requirements YAML, e.g. scenarios/requirements.yaml")->required();
+  bool check_json = false;
+  check_cmd->add_flag("--json", check_json, "print the verdicts as JSON (id, verdict, measured, bound, robustness, unit, clause, clauses, detail)");
 
   ReportCommandOptions rep;
   auto* report_cmd = app.add_subcommand("report", "one self-contained HTML report of a log or of a campaign folder");
@@ -149,6 +151,25 @@ int main(int argc, char** argv) {
   minimize_cmd->add_flag("--quiet", mini.quiet, "no line per run");
   minimize_cmd->add_option("--run-timeout", mini.run_timeout_s, "seconds a trial may take (then it counts as failing with 'timeout')")
       ->check(CLI::PositiveNumber);
+
+  MarginCommandOptions mar;
+  std::uint64_t margin_seed = 0;
+  double margin_duration = 0;
+  auto* margin_cmd = app.add_subcommand("margin", "the boundary value of one fault field where a case starts to fail (bisection)");
+  margin_cmd->add_option("scenario", mar.scenario, "the scenario")->required();
+  margin_cmd->add_option("--fault", mar.fault, "a fault type of the scenario's plan, or a fault as YAML (appended)")->required();
+  margin_cmd->add_option("--param", mar.field, "the field to move: a parameter (NAME[i] for one element of a list), start or duration")->required();
+  margin_cmd->add_option("--range", mar.range, "PASS FAIL: the end expected to pass, then the one expected to fail")->expected(2)->required();
+  margin_cmd->add_option("--requirement", mar.requirement, "judge by this requirement (id) or criterion (name) failing (default: any criterion)");
+  margin_cmd->add_option("--requirements", mar.requirements, "the requirements YAML (default with --requirement: the scenario folder's or its parent's requirements.yaml)");
+  margin_cmd->add_option("--tol", mar.tolerance, "the bracket's width to stop at (default: 1 % of the range)")->check(CLI::PositiveNumber);
+  auto* margin_seed_opt = margin_cmd->add_option("--seed", margin_seed, "the run's seed (default: the scenario's)");
+  auto* margin_duration_opt = margin_cmd->add_option("--duration", margin_duration, "the run's length [s]");
+  margin_cmd->add_option("--set", mar.sets, "KEY=VALUE scenario overrides, as for run")->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  margin_cmd->add_option("-j,--jobs", mar.jobs, "probes at once (each round splits the bracket into jobs + 1 parts)")->check(CLI::Range(1, 256));
+  margin_cmd->add_option("--run-timeout", mar.run_timeout_s, "seconds a trial may take (then it counts as failing with 'timeout')")->check(CLI::PositiveNumber);
+  margin_cmd->add_flag("--json", mar.json, "print the result as JSON");
+  margin_cmd->add_flag("--quiet", mar.quiet, "no line per run");
 
   GoldenUpdateOptions gu;
   auto* golden_cmd = app.add_subcommand("golden", "golden log maintenance");
@@ -246,12 +267,17 @@ int main(int argc, char** argv) {
       return exportCommand(log, ex);
     }
     if (*replay_cmd) return replayCommand(log, record);
-    if (*check_cmd) return checkCommand(log, requirements);
+    if (*check_cmd) return checkCommand(log, requirements, check_json);
     if (*report_cmd) return reportCommand(rep);
     if (*minimize_cmd) {
       if (*minimize_seed_opt) mini.seed = minimize_seed;
       if (*minimize_duration_opt) mini.duration_s = minimize_duration;
       return minimizeCommand(mini);
+    }
+    if (*margin_cmd) {
+      if (*margin_seed_opt) mar.seed = margin_seed;
+      if (*margin_duration_opt) mar.duration_s = margin_duration;
+      return marginCommand(mar);
     }
     if (*bisect_cmd) {
       if (*bisect_seed_opt) bis.seed = bisect_seed;

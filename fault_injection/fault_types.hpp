@@ -41,13 +41,17 @@ struct FaultTypeSpec {
   const char* default_target;
   std::vector<FaultParamSpec> params;
   const char* doc;
+  // The supervisor conditions (engine/supervisor/vocabulary.hpp) that answer
+  // this fault: a requirement's reaction counts only when one of them is
+  // reported. Empty: no detector (the fault is judged by its consequences).
+  std::vector<const char*> detected_by = {};
 };
 
 inline const std::vector<FaultTypeSpec>& faultTypes() {
   static const std::vector<FaultTypeSpec> types = {
       {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world", 0.0}},
        "a constant force on the trunk"},
-      {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)"},
+      {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)", {"camera_lost", "map_stale", "perception_lost"}},
       {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²", 0.0}},
        "extra depth noise, σ = k·z² (stereo), on every valid pixel"},
       {"sunlight_holes", "sensor", FaultTarget::kCamera, "all",
@@ -57,7 +61,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        {{"length_px", 1, 9.0, 1.0, 100.0, "px", 1.0}, {"angle_deg", 1, 90.0, -180.0, 180.0, "° in the image (90: vertical)"}},
        "depth smeared along the image motion: each pixel the mean of the valid depths on a segment through it; a segment across an edge (neighbouring samples > 10 % apart in depth) reads invalid"},
       {"stale_image", "sensor", FaultTarget::kCamera, "all", {},
-       "the frame before the fault repeated with its old stamp"},
+       "the frame before the fault repeated with its old stamp", {"camera_lost", "map_stale", "perception_lost"}},
       {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms", 0.0}},
        "messages delivered late (stamps honest)"},
       {"imu_bias", "sensor", FaultTarget::kImu, "gyro", {{"bias", 3, 0.0, -100.0, 100.0, "rad/s or m/s², base", 0.0}},
@@ -69,8 +73,8 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"encoder_noise", "sensor", FaultTarget::kJoint, "all", {{"stddev", 1, 0.01, 0.0, 1.0, "rad", 0.0}},
        "extra white noise on the joint position"},
       {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset"},
-      {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact"},
-      {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact"},
+      {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact", {"contact_implausible"}},
+      {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact", {"contact_implausible"}},
       {"estimator_drift", "estimation", FaultTarget::kBase, "base",
        {{"yaw_rate_deg_s", 1, 2.0, -90.0, 90.0, "°/s", 0.0}},
        "the IMU's attitude output drifts in yaw from the onset (a heading the estimator cannot correct)"},
@@ -78,11 +82,11 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        {{"offset", 3, 0.0, -0.5, 0.5, "m, world", 0.0}, {"yaw_deg", 1, 0.0, -20.0, 20.0, "°", 0.0}},
        "the localization's map-to-odom transform jumps by the offset and yaw for the fault's duration, as after a loop closure"},
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
-       "the MPC's modelled latency (late policies)"},
-      {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped"},
-      {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window reports non-convergence"},
+       "the MPC's modelled latency (late policies)", {"policy_late", "mpc_failing"}},
+      {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped", {"policy_late", "mpc_failing"}},
+      {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window reports non-convergence", {"mpc_nonconverged", "mpc_failing"}},
       {"perception_overrun", "timing", FaultTarget::kPerception, "perception",
-       {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)"},
+       {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)", {"perception_late"}},
       {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×", 1.0}},
        "the task's period and latency stretched by the factor"},
       {"release_jitter", "timing", FaultTarget::kTask, "all", {{"max_ms", 1, 5.0, 0.0, 1000.0, "ms", 0.0}},

@@ -1,45 +1,23 @@
 #include "minimize/minimize.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <map>
 
-#include "check/requirements.hpp"
 #include "engine/core/exit_code.hpp"
 #include "fault_injection/fault_types.hpp"
-#include "logs/log_file.hpp"
-#include "process/child_process.hpp"
-#include "run/json.hpp"
 #include "run/run.hpp"
+#include "trial/trial.hpp"
 
 namespace terrace {
-namespace fs = std::filesystem;
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact form
-  return std::string(buf, r.ptr);
-}
-
-std::string planYaml(const std::vector<FaultSpec>& plan) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < plan.size(); ++i) s += (i ? ", " : "") + faultYaml(plan[i]);
-  return s + "]";
-}
 
 // Times in whole milliseconds: what a person would write, and what the window search resolves.
 Time toMs(Time t) { return (t + kMillisecond / 2) / kMillisecond * kMillisecond; }
 
 class Minimizer {
  public:
-  Minimizer(const MinimizeOptions& o, std::string work) : o_(o), work_(std::move(work)) {
+  Minimizer(const MinimizeOptions& o, const std::string& work) : o_(o), trials_(work, o.requirements, o.run_timeout_s) {
     for (const ScenarioOverride& ov : o.load.overrides)
       if (!(ov.append && ov.key == "faults")) base_.push_back(ov);  // the plan is replaced whole
     seed_ = loadScenario(o.scenario_path, o.load).seed;
@@ -50,60 +28,29 @@ class Minimizer {
     return s.faults;
   }
 
-  // Runs the case with `plan` in a child process (a crash or a hang of one
-  // trial is its verdict, "crash" or "timeout", not the end of minimize); the
-  // names of what failed: criteria by name, requirements by id.
+  // The case with `plan` as one trial (trial/trial.hpp): the names of what
+  // failed, criteria by name, requirements by id.
   std::vector<std::string> failures(const std::vector<FaultSpec>& plan) {
-    const std::string key = planYaml(plan);
+    const std::string key = faultPlanYaml(plan);
     if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
-    std::vector<ScenarioOverride> overrides = base_;
-    overrides.push_back({"faults", key, false, "", 0});
-    const std::string command = runCommandLine(o_.scenario_path, seed_, o_.duration_s, overrides);
-    const std::string summary = (fs::path(work_) / "trial.json").string(), log = (fs::path(work_) / "trial.mcap").string();
-    std::remove(summary.c_str());
-    std::remove(log.c_str());
-    // The same binary as this one ("terrace" in the reproducible command line).
-    const std::string self = shellQuote(fs::read_symlink("/proc/self/exe").string());
-    const std::string cmd = self + command.substr(std::string("terrace").size()) + " --quiet --concurrency none --summary-json " +
-                            shellQuote(summary) + (o_.requirements.empty() ? "" : " --record " + shellQuote(log));
-    RunChildOptions ro;
-    ro.timeout_s = o_.run_timeout_s;
-    const ChildResult r = runChild({"/bin/sh", "-c", cmd}, ro);
-    ++runs_;
-    if (r.interrupted) throw MinimizeError("interrupted", kExitInternal);
+    TrialCase c{o_.scenario_path, seed_, o_.duration_s, base_};
+    c.overrides.push_back({"faults", key, false, "", 0});
     std::vector<std::string> failed;
-    if (r.timed_out) {
-      failed.push_back("timeout");
-    } else if (r.code >= 128) {
-      failed.push_back("crash");
-    } else if (r.code != 0 && r.code != 1) {
-      throw MinimizeError("a trial could not run (" + r.describe() + "): " + r.out.substr(0, 400), r.code);
-    } else {
-      std::ifstream in(summary);
-      std::stringstream text;
-      text << in.rdbuf();
-      const auto doc = parseJson(text.str());
-      if (!doc) throw MinimizeError("a trial wrote no summary (" + summary + ")", kExitInternal);
-      if (const JsonValue* cs = doc->get("criteria"))
-        for (const JsonValue& c : cs->items)
-          if (!c.flag("passed")) failed.push_back(c.str("name"));
-      if (!o_.requirements.empty()) {
-        const auto l = LogFile::load(log);
-        for (const RequirementResult& q : checkRequirements(*l, requirements_))
-          if (q.verdict == Verdict::kFail) failed.push_back(q.id);
-      }
+    try {
+      failed = trials_.run(c).failed;
+    } catch (const TrialError& e) {
+      throw MinimizeError(e.what(), e.exit_code);
     }
-    std::remove(log.c_str());
     cache_[key] = failed;
     return failed;
   }
 
   bool fails(const std::vector<FaultSpec>& plan) {
-    const int before = runs_;
+    const int before = runs();
     const auto f = failures(plan);
     const bool yes = std::find(f.begin(), f.end(), criterion_) != f.end();
-    if (runs_ != before)
-      say("  run " + std::to_string(runs_) + ": " + std::to_string(plan.size()) + " fault(s) " + (yes ? "FAIL" : "pass") + "  " + planYaml(plan));
+    if (runs() != before)
+      say("  run " + std::to_string(runs()) + ": " + std::to_string(plan.size()) + " fault(s) " + (yes ? "FAIL" : "pass") + "  " + faultPlanYaml(plan));
     return yes;
   }
 
@@ -196,61 +143,31 @@ class Minimizer {
   }
 
   void setCriterion(const std::string& c) { criterion_ = c; }
-  void loadRequirementsFile() {
-    if (!o_.requirements.empty()) requirements_ = loadRequirements(o_.requirements);
-  }
-  int runs() const { return runs_; }
+  int runs() const { return trials_.runs(); }
   void say(const std::string& s) const {
     if (o_.say) o_.say(s);
   }
 
  private:
   const MinimizeOptions& o_;
-  std::string work_;  // the trials' summary and log
+  TrialRunner trials_;
   std::vector<ScenarioOverride> base_;
   std::uint64_t seed_ = 0;
-  std::vector<Requirement> requirements_;
   std::map<std::string, std::vector<std::string>> cache_;
   std::string criterion_;
-  int runs_ = 0;
 };
 
 }  // namespace
 
-std::string faultYaml(const FaultSpec& f) {
-  std::string s = "{type: " + f.type + ", target: " + f.target + ", start: " + secondsText(f.start) +
-                  ", duration: " + secondsText(f.duration);
-  if (!f.params.empty()) {
-    s += ", parameters: {";
-    for (std::size_t i = 0; i < f.params.size(); ++i) {
-      const auto& [name, v] = f.params[i];
-      s += (i ? ", " : "") + name + ": ";
-      if (v.size() == 1) {
-        s += num(v[0]);
-      } else {
-        s += "[";
-        for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + num(v[k]);
-        s += "]";
-      }
-    }
-    s += "}";
-  }
-  return s + "}";
-}
-
 MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
   // A folder of its own for the trials, removed on every exit path.
-  std::string work = (fs::temp_directory_path() / "terrace-minimize.XXXXXX").string();
-  if (!mkdtemp(work.data())) throw MinimizeError("cannot make a temporary folder", kExitInternal);
-  struct Cleanup {
-    std::string dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{work};
-  Minimizer m(o, work);
-  m.loadRequirementsFile();
+  std::optional<ScratchDir> work;
+  try {
+    work.emplace("terrace-minimize");
+  } catch (const TrialError& e) {
+    throw MinimizeError(e.what(), e.exit_code);
+  }
+  Minimizer m(o, work->path());
   MinimizeResult res;
   res.original = m.fullPlan();
   if (res.original.empty()) throw MinimizeError(o.scenario_path + ": the case has no fault plan to minimize", 2);
@@ -280,7 +197,7 @@ MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
   std::vector<ScenarioOverride> ovs;
   for (const ScenarioOverride& ov : o.load.overrides)
     if (!(ov.append && ov.key == "faults")) ovs.push_back(ov);
-  ovs.push_back({"faults", planYaml(res.minimal), false, "", 0});
+  ovs.push_back({"faults", faultPlanYaml(res.minimal), false, "", 0});
   const Scenario s = loadScenario(o.scenario_path, o.load);
   res.reproduce = runCommandLine(o.scenario_path, s.seed, o.duration_s, ovs);
   return res;

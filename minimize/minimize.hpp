@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/scenario/scenario.hpp"
+#include "trial/trial.hpp"  // faultYaml
 
 namespace terrace {
 
@@ -42,9 +43,6 @@ struct MinimizeError : std::runtime_error {
   MinimizeError(const std::string& what, int code) : std::runtime_error(what), exit_code(code) {}
   int exit_code;  // 0: nothing to minimize (the case passes); 2: bad input; 4: internal
 };
-
-// The plan as YAML flow entries, one per fault: {type: push, target: base, start: 1, ...}.
-std::string faultYaml(const FaultSpec& f);
 
 // Throws MinimizeError when the full plan passes or the criterion is unknown;
 // ScenarioError / RunError from the scenario and its runs.

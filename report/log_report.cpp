@@ -342,11 +342,11 @@ std::string requirementsSection(const LogFile& log, const std::string& path, con
   passed = passed && fail == 0;
   o << "<p>" << pass << " pass, " << fail << " fail, " << na << " not exercised (of " << results.size() << ", <code>"
     << htmlEscape(path) << "</code>).</p>";
-  o << "<table><tr><th>requirement</th><th>verdict</th><th>measured</th><th>bound</th><th>margin</th><th>detail</th></tr>";
+  o << "<table><tr><th>requirement</th><th>verdict</th><th>measured</th><th>bound</th><th>margin</th><th>robustness</th><th>detail</th></tr>";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const RequirementResult& r = results[i];
     const Requirement* q = i < reqs.size() ? &reqs[i] : nullptr;
-    const bool latency = q && q->max_latency_ms >= 0;
+    const bool latency = q && q->kind == RequirementKind::kBudget;
     const std::string unit = latency ? " ms" : " s";
     std::string bar;
     if (r.measured >= 0 && r.bound > 0) {
@@ -356,7 +356,9 @@ std::string requirementsSection(const LogFile& log, const std::string& path, con
     }
     o << "<tr><td class='req'><code>" << htmlEscape(r.id) << "</code><div>" << htmlEscape(q ? q->text : "") << "</div></td>"
       << verdictCell(r.verdict) << "<td class='num'>" << (r.measured >= 0 ? fixed(r.measured, 3) + unit : "–") << "</td><td class='num'>"
-      << (r.bound > 0 ? fixed(r.bound, 3) + unit : "–") << "</td><td>" << bar << "</td><td class='detail'>" << htmlEscape(r.detail) << "</td></tr>";
+      << (r.bound > 0 ? fixed(r.bound, 3) + unit : "–") << "</td><td>" << bar << "</td><td class='num'>"
+      << (r.has_robustness ? htmlEscape((r.robustness >= 0 ? "+" : "") + fixed(r.robustness, 3) + " " + r.unit + " (" + r.clause + ")") : "–")
+      << "</td><td class='detail'>" << htmlEscape(r.detail) << "</td></tr>";
   }
   o << "</table>";
   return o.str();

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <memory>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/exit_code.hpp"
 #include "engine/core/profiler.hpp"
 #include "engine/harness/simulation.hpp"
@@ -19,7 +20,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 
 namespace terrace {
 namespace {
@@ -162,11 +162,7 @@ std::string shellQuote(const std::string& s) {
 std::string runCommandLine(const std::string& scenario_path, std::uint64_t seed, std::optional<double> duration_s,
                            const std::vector<ScenarioOverride>& overrides) {
   std::string cmd = "terrace run " + shellQuote(scenario_path) + " --seed " + std::to_string(seed);
-  if (duration_s) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, *duration_s);  // shortest exact form
-    cmd += " --duration " + std::string(buf, r.ptr);
-  }
+  if (duration_s) cmd += " --duration " + shortestText(*duration_s);
   for (const ScenarioOverride& o : overrides) {
     if (o.append) {
       const YAML::Node list = YAML::Load(o.value);

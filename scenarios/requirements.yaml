@@ -1,8 +1,11 @@
 # Requirements checked on a log: terrace check LOG --requirements scenarios/requirements.yaml
 # (docs/FAULTS.md). Fault reactions (EARS: WHEN fault, the supervisor SHALL be in
-# one of `states` within `within` s of the fault's start, ...) and the seed's
+# one of `states`, for the condition that answers the fault (the fault table's
+# detected_by), within `within` s of the fault's start, ...), the seed's
 # latency budget (§67.9: point cloud 10 ms, elevation map 15 + analysis 10 ms,
-# MPC 10 ms, WBC 2.5 ms).
+# MPC 10 ms, WBC 2.5 ms), no false alarm and recovery. Speeds are the trunk's
+# measured horizontal speed (averaged over 0.5 s, a gait cycle's stride
+# oscillation less), held from `within` to the window's end.
 requirements:
   - id: REQ-CAM-LOSS
     text: WHEN all cameras are lost for more than 0.5 s, the supervisor SHALL enter MAP_FROZEN within 0.6 s and limit the speed to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
@@ -73,6 +76,15 @@ requirements:
     text: WHEN the localization's map frame jumps (up to 5 cm / 2°, a loop closure) or the heading drifts, the robot SHALL NOT fall (the MPC's view of the map blends to the new frame).
     when: {fault: [map_frame_jump, estimator_drift]}
     no_fall: true
+  - id: REQ-NO-FALSE-ALARM
+    text: Before any fault (in a nominal run, the whole run), the supervisor SHALL report NOMINAL with no condition active.
+    no_false_alarm: true
+  - id: REQ-RECOVERY
+    # The bound is derived from the design, not measured: a camera period (0.1 s) + a perception
+    # period and latency (0.075 s) + three milder steps of recover_after_s (0.6 s) + a report (0.05 s) = 0.83 s.
+    text: WHEN a camera, perception or MPC fault ends, the supervisor SHALL be back to NOMINAL within 1 s, unless it stopped (SAFE_STOP latches).
+    when: {fault: [camera_dropout, stale_image, perception_overrun, mpc_overrun, mpc_skip, mpc_nonconvergence]}
+    recovery: {within: 1.0}
   - id: REQ-LAT-PERCEPTION
     text: The perception update (elevation map + analysis) SHALL stay within its 25 ms budget.
     latency: {task: perception, max_ms: 25}

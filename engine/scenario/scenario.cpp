@@ -2,12 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "engine/core/number_text.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/scenario/yaml_fields.hpp"
 #include "fault_injection/fault_types.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,12 +27,6 @@ ScenarioError::ScenarioError(const std::string& f, int l, const std::string& k, 
       problem(what) {}
 
 namespace {
-
-std::string shortestDouble(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 TerrainFeature parseFeature(const std::string& file, const YAML::Node& n, const std::string& path) {
   YamlFields f(file, n, path);
@@ -281,8 +275,8 @@ void parseDistribution(YamlFields& f, const YAML::Node& n, const std::string& pa
   if (uniform || log_uniform) {
     const std::string k = uniform ? "uniform" : "log_uniform";
     const std::array<double, 2> r = f.vec<2>(k, {0, 0}, -1e9, 1e9);
-    if (r[0] > r[1]) f.fail(f.node(k), f.keyPath(k), "expected [lo, hi] with lo <= hi, found [" + shortestDouble(r[0]) + ", " + shortestDouble(r[1]) + "]");
-    if (log_uniform && r[0] <= 0.0) f.fail(f.node(k), f.keyPath(k), "a log-uniform range must be positive, found lo = " + shortestDouble(r[0]));
+    if (r[0] > r[1]) f.fail(f.node(k), f.keyPath(k), "expected [lo, hi] with lo <= hi, found [" + shortestText(r[0]) + ", " + shortestText(r[1]) + "]");
+    if (log_uniform && r[0] <= 0.0) f.fail(f.node(k), f.keyPath(k), "a log-uniform range must be positive, found lo = " + shortestText(r[0]));
     v.log_uniform = log_uniform;
     v.lo = r[0];
     v.hi = r[1];
@@ -718,7 +712,7 @@ std::vector<DrawnVariation> resolveOverlaps(const std::string& path, const YAML:
       if (!other.IsMap() || !other["start"] || !YAML::convert<double>::decode(other["start"], other_start) ||
           !other["duration"] || !YAML::convert<double>::decode(other["duration"], other_duration))
         f.fail(start, key + ".with", "faults[" + std::to_string(j) + "] needs a start and a duration");
-      DrawnVariation d{key, shortestDouble(other_start + (1.0 - overlap) * other_duration), true};
+      DrawnVariation d{key, shortestText(other_start + (1.0 - overlap) * other_duration), true};
       fault["start"] = YAML::Node(d.value);
       out.push_back(d);
     });
@@ -850,12 +844,12 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
   // A drawn fault field's error, named where the distribution was written.
   const auto drawError = [&](const VariationSpec& v, const std::string& value, const ScenarioError& e) {
     const std::string range = v.uniform ? std::string(v.log_uniform ? "log_uniform" : "uniform") + ": [" +
-                                              shortestDouble(v.lo) + ", " + shortestDouble(v.hi) + "]"
+                                              shortestText(v.lo) + ", " + shortestText(v.hi) + "]"
                                         : "choice";
     return ScenarioError(v.origin_file.empty() ? path : v.origin_file, v.line, v.key,
                          "value " + value + " of {" + range + "}: " + (e.key == v.key ? "" : e.key + ": ") + e.problem);
   };
-  const auto firstValue = [](const VariationSpec& v) { return v.uniform ? shortestDouble(v.lo) : v.choice.front(); };
+  const auto firstValue = [](const VariationSpec& v) { return v.uniform ? shortestText(v.lo) : v.choice.front(); };
   // Errors in a value a distribution or an override wrote (it has no line in
   // the scenario file) are reported where that value came from.
   const auto parse = [&](const YAML::Node& doc) {
@@ -887,7 +881,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
     // the one this seed draws), so a bad range fails on every seed.
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const VariationSpec& v = specs[i];
-      const std::vector<std::string> values = v.uniform ? std::vector<std::string>{shortestDouble(v.lo), shortestDouble(v.hi)} : v.choice;
+      const std::vector<std::string> values = v.uniform ? std::vector<std::string>{shortestText(v.lo), shortestText(v.hi)} : v.choice;
       for (const std::string& value : values) {
         Values with = base;
         with[i] = value;
@@ -908,10 +902,10 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
       d.key = v.key;
       const double u = rng.uniform();  // one draw per distribution, in order
       if (v.log_uniform) {
-        d.value = shortestDouble(v.lo == v.hi ? v.lo : std::exp(std::log(v.lo) + (std::log(v.hi) - std::log(v.lo)) * u));
+        d.value = shortestText(v.lo == v.hi ? v.lo : std::exp(std::log(v.lo) + (std::log(v.hi) - std::log(v.lo)) * u));
         d.numeric = true;
       } else if (v.uniform) {
-        d.value = shortestDouble(v.lo + (v.hi - v.lo) * u);
+        d.value = shortestText(v.lo + (v.hi - v.lo) * u);
         d.numeric = true;
       } else {
         d.value = v.choice[std::min(v.choice.size() - 1, static_cast<std::size_t>(u * static_cast<double>(v.choice.size())))];

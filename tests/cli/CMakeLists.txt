@@ -46,3 +46,5 @@ terrace_cli_test(cli_report report.sh 240 GCC_ONLY)
 # Builds the probed commits of a throw-away repository whose stand-in project builds in seconds.
 terrace_cli_test(cli_bisect bisect.sh 180 GCC_ONLY)
 terrace_cli_test(cli_minimize minimize.sh 240 GCC_ONLY)
+# The push that fells the standing robot, found by bisection and bracketed by two direct runs.
+terrace_cli_test(cli_margin margin.sh 240 GCC_ONLY)

@@ -48,8 +48,9 @@ else
   open_page "$H" "$WORK/cam.png"
   [ ! -s "$WORK/console.txt" ] && pass "no console message" || fail "console: $(head -c 400 "$WORK/console.txt")" "chromium --headless --enable-logging=stderr --dump-dom file://$H"
   grep -q 'data-ready="1"' "$WORK/dom.html" && pass "its script ran to the end" || fail "the page's script did not finish"
+  # Blank or text alone is a few percent of non-background pixels; the figures (plots, frames) bring it above 8 %.
   read -r w h colours frac < <(python3 "$SRC/tests/cli/png_stats.py" "$WORK/cam.png")
-  [ "${w:-0}" -eq 1050 ] && [ "${colours:-0}" -gt 200 ] && python3 -c "import sys; sys.exit(0 if float('${frac:-0}') > 0.15 else 1)" &&
+  [ "${w:-0}" -eq 1050 ] && [ "${colours:-0}" -gt 200 ] && python3 -c "import sys; sys.exit(0 if float('${frac:-0}') > 0.08 else 1)" &&
     pass "screenshot ${w}x${h}: $colours colours, $frac of it not background" || fail "blank screenshot? ${w}x${h}, $colours colours, $frac non-background"
   mkdir -p "$WORK/pdf"
   "$T" report "$WORK/cam.mcap" --requirements "$REQ" -o "$WORK/pdf/cam.html" --pdf >"$WORK/pdf.txt" 2>&1

@@ -1,0 +1,245 @@
+// Requirement verdicts and their robustness on synthetic logs whose answer is
+// known: each clause's margin in its own unit, its sign the verdict's, a
+// trigger that does not answer the fault, a false alarm in a nominal log.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+
+#include "check/requirements.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "engine/msgs/terrace_msgs.pb.h"
+#include "logs/log_file.hpp"
+#include "logs/recorder.hpp"
+
+using namespace terrace;
+
+namespace {
+
+// A log written message by message: the topics the checker reads.
+class SyntheticLog {
+ public:
+  void fault(const std::string& type, const std::string& target, double start, double end) {
+    for (const auto& [phase, t] : {std::pair<std::string, double>{"start", start}, {"end", end}}) {
+      if (t < 0) continue;
+      FaultEvent e;
+      e.set_type(type);
+      e.set_target(target);
+      e.set_phase(phase);
+      e.set_time_ns(fromSeconds(t));
+      add("/faults/events", fromSeconds(t), e);
+    }
+  }
+  // A report every 50 ms on [from, to): `state` with `trigger` and `conditions` active.
+  void states(double from, double to, const std::string& state, const std::string& trigger = "",
+              const std::vector<std::string>& conditions = {}) {
+    for (Time t = fromSeconds(from); t < fromSeconds(to); t += 50 * kMillisecond) {
+      SupervisorState s;
+      s.set_stamp_ns(t);
+      s.set_state(state);
+      s.set_trigger(trigger);
+      for (const std::string& c : conditions) s.add_conditions(c);
+      add("/supervisor/state", t, s);
+    }
+  }
+  // Ground truth every 10 ms on [from, to): forward speed v(t), height h(t).
+  void truth(double from, double to, const std::function<double(double)>& v, const std::function<double(double)>& h) {
+    for (Time t = fromSeconds(from); t < fromSeconds(to); t += 10 * kMillisecond) {
+      GroundTruth g;
+      for (double x : {0.0, 0.0, h(toSeconds(t))}) g.add_base_position(x);
+      for (double x : {1.0, 0.0, 0.0, 0.0}) g.add_base_orientation(x);
+      for (double x : {v(toSeconds(t)), 0.0, 0.0}) g.add_base_linear_velocity(x);
+      g.set_base_height_above_terrain(h(toSeconds(t)));
+      add("/sim/ground_truth", t, g);
+    }
+  }
+  void release(const std::string& task, double t, double latency_ms) {
+    TaskEvent e;
+    e.set_task(task);
+    e.set_start_ns(fromSeconds(t));
+    e.set_latency_ns(static_cast<Time>(latency_ms * 1e6));
+    add("/engine/task_events", fromSeconds(t), e);
+  }
+  std::unique_ptr<LogFile> write(const std::string& path, double end, bool fell = false, double fell_at = -1) {
+    std::stable_sort(messages_.begin(), messages_.end(), [](const Message& a, const Message& b) { return a.t < b.t; });
+    Recorder rec(path, RecorderOptions{}, RunInfo{"synthetic", "synthetic.yaml", "", "", "", 1, fromSeconds(end), 0, "run"}, buildFingerprint());
+    std::map<std::string, TopicId> ids;
+    for (const Message& m : messages_) {
+      if (!ids.count(m.topic)) {
+        const TopicId id = static_cast<TopicId>(ids.size());
+        ids[m.topic] = id;
+        rec.declare(id, Topic{m.topic, m.type, true});
+      }
+      rec.beginInstant(m.t);
+      rec.record(ids[m.topic], m.t, m.t, m.bytes);
+    }
+    KeyValues verdict = {{"fell", fell ? "true" : "false"}};
+    if (fell) verdict.emplace_back("fell_at_ns", std::to_string(fromSeconds(fell_at)));
+    rec.finish(fromSeconds(end), verdict);
+    return LogFile::load(path);
+  }
+
+ private:
+  struct Message {
+    Time t;
+    std::string topic;
+    const google::protobuf::Descriptor* type;
+    std::string bytes;
+  };
+  void add(const std::string& topic, Time t, const google::protobuf::Message& m) {
+    messages_.push_back({t, topic, m.GetDescriptor(), m.SerializeAsString()});
+  }
+  std::vector<Message> messages_;
+};
+
+std::vector<Requirement> requirements(const std::string& yaml) {
+  const std::string path = ::testing::TempDir() + "requirements.yaml";
+  std::ofstream(path) << "requirements:\n" << yaml;
+  return loadRequirements(path);
+}
+
+RequirementResult checked(const LogFile& log, const std::string& yaml) {
+  const auto results = checkRequirements(log, requirements(yaml));
+  EXPECT_EQ(results.size(), 1u);
+  const RequirementResult& r = results.at(0);
+  // The invariant of every kind: a verdict's sign is its robustness's.
+  if (r.verdict == Verdict::kPass) EXPECT_GE(r.robustness, 0.0) << r.id << ": " << r.detail;
+  if (r.verdict == Verdict::kFail) EXPECT_LE(r.robustness, 0.0) << r.id << ": " << r.detail;
+  if (r.verdict != Verdict::kNotExercised) EXPECT_TRUE(r.has_robustness) << r.id;
+  for (const ClauseResult& c : r.clauses)
+    if (r.verdict == Verdict::kPass) EXPECT_GE(c.robustness, 0.0) << r.id << " clause " << c.clause;
+  return r;
+}
+
+std::string tmp(const std::string& name) { return ::testing::TempDir() + name; }
+
+// Camera loss at 1 s for 1.5 s: MAP_FROZEN (camera_lost) from 1.45 s, back to NOMINAL at 2.9 s.
+std::unique_ptr<LogFile> cameraLossLog(const std::string& trigger = "camera_lost") {
+  SyntheticLog l;
+  l.fault("camera_dropout", "all", 1.0, 2.5);
+  l.states(0.0, 1.45, "NOMINAL");
+  l.states(1.45, 2.9, "MAP_FROZEN", trigger, {trigger});
+  l.states(2.9, 4.0, "NOMINAL");
+  // 0.5 m/s, slowing to 0.25 m/s from 1.6 s; standing height 0.45 m.
+  l.truth(0.0, 4.0, [](double t) { return t < 1.6 ? 0.5 : 0.25; }, [](double) { return 0.45; });
+  return l.write(tmp("camera_loss_" + trigger + ".mcap"), 4.0);
+}
+
+}  // namespace
+
+TEST(Requirements, DetectionRobustnessIsTheTimeLeftBeforeTheBound) {
+  const auto log = cameraLossLog();
+  const RequirementResult pass = checked(*log, "  - {id: A, when: {fault: camera_dropout}, states: [MAP_FROZEN], within: 0.6}\n");
+  EXPECT_EQ(pass.verdict, Verdict::kPass);
+  EXPECT_EQ(pass.clause, "detection");
+  EXPECT_EQ(pass.unit, "s");
+  EXPECT_NEAR(pass.robustness, 0.6 - 0.45, 1e-9);
+  const RequirementResult fail = checked(*log, "  - {id: B, when: {fault: camera_dropout}, states: [MAP_FROZEN], within: 0.4}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail);
+  EXPECT_NEAR(fail.robustness, 0.4 - 0.45, 1e-9);
+}
+
+TEST(Requirements, AStateCountsOnlyWithTheConditionThatAnswersTheFault) {
+  // MAP_FROZEN reported, but for policy_late: that does not answer a camera loss.
+  const auto log = cameraLossLog("policy_late");
+  const RequirementResult r = checked(*log, "  - {id: A, when: {fault: camera_dropout}, states: [MAP_FROZEN, BLIND], within: 0.6}\n");
+  EXPECT_EQ(r.verdict, Verdict::kFail);
+  EXPECT_NE(r.detail.find("never detected (by its trigger)"), std::string::npos) << r.detail;
+  EXPECT_LT(r.robustness, 0.0);
+  // Naming that condition as the trigger makes it count.
+  EXPECT_EQ(checked(*log, "  - {id: B, when: {fault: camera_dropout}, states: [MAP_FROZEN], trigger: [policy_late], within: 0.6}\n").verdict,
+            Verdict::kPass);
+}
+
+TEST(Requirements, SpeedIsTheTrunksMeasuredSpeedOverTheWholeWindow) {
+  const auto log = cameraLossLog();
+  // 0.25 m/s from 1.6 s; the 0.2 s average reaches it by 1.8 s.
+  const RequirementResult pass = checked(*log, "  - {id: A, when: {fault: camera_dropout}, speed: {max: 0.3, within: 0.8, average: 0.2}}\n");
+  EXPECT_EQ(pass.verdict, Verdict::kPass);
+  EXPECT_EQ(pass.unit, "m/s");
+  EXPECT_NEAR(pass.robustness, 0.05, 1e-9);
+  // Judged from 0.5 s after the onset: the robot still at 0.5 m/s.
+  const RequirementResult fail = checked(*log, "  - {id: B, when: {fault: camera_dropout}, speed: {max: 0.3, within: 0.5, average: 0.2}}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail);
+  EXPECT_NEAR(fail.robustness, 0.3 - 0.5, 1e-9);
+}
+
+TEST(Requirements, RecoveryIsTheTimeLeftToNominalAfterTheFault) {
+  const auto log = cameraLossLog();
+  const RequirementResult pass = checked(*log, "  - {id: A, when: {fault: camera_dropout}, recovery: {within: 1.0}}\n");
+  EXPECT_EQ(pass.verdict, Verdict::kPass);
+  EXPECT_NEAR(pass.robustness, 1.0 - 0.4, 1e-9);
+  const RequirementResult fail = checked(*log, "  - {id: B, when: {fault: camera_dropout}, recovery: {within: 0.3}}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail);
+  EXPECT_NEAR(fail.robustness, 0.3 - 0.4, 1e-9);
+  // SAFE_STOP latches: no recovery is owed.
+  SyntheticLog l;
+  l.fault("camera_dropout", "all", 1.0, 2.0);
+  l.states(0.0, 1.5, "NOMINAL");
+  l.states(1.5, 4.0, "SAFE_STOP", "perception_lost", {"perception_lost"});
+  EXPECT_EQ(checked(*l.write(tmp("safe_stop.mcap"), 4.0), "  - {id: C, when: {fault: camera_dropout}, recovery: {within: 0.3}}\n").verdict,
+            Verdict::kNotExercised);
+}
+
+TEST(Requirements, NoFallRobustnessIsTheLeastClearanceAboveTheThreshold) {
+  const auto ok = cameraLossLog();
+  const RequirementResult pass = checked(*ok, "  - {id: A, when: {fault: camera_dropout}, no_fall: true}\n");
+  EXPECT_EQ(pass.verdict, Verdict::kPass);
+  EXPECT_EQ(pass.unit, "m");
+  EXPECT_NEAR(pass.robustness, 0.45 - 0.18, 1e-9);  // the default min_base_height
+  SyntheticLog l;
+  l.fault("push", "base", 1.0, 1.2);
+  l.truth(0.0, 3.0, [](double) { return 0.0; }, [](double t) { return t < 1.5 ? 0.45 : 0.15; });
+  const RequirementResult fail = checked(*l.write(tmp("fell.mcap"), 3.0, true, 1.5), "  - {id: B, when: {fault: push}, no_fall: true}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail);
+  EXPECT_NEAR(fail.robustness, 0.15 - 0.18, 1e-9);
+}
+
+TEST(Requirements, AFalseAlarmInANominalLogFails) {
+  SyntheticLog l;
+  l.states(0.0, 0.7, "NOMINAL");
+  l.states(0.7, 0.9, "NOMINAL", "", {"contact_implausible"});
+  l.states(0.9, 3.0, "NOMINAL");
+  const auto log = l.write(tmp("nominal.mcap"), 3.0);
+  const RequirementResult fail = checked(*log, "  - {id: A, no_false_alarm: true}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail);
+  EXPECT_NE(fail.detail.find("false alarm at 0.7 s: contact_implausible"), std::string::npos) << fail.detail;
+  EXPECT_NEAR(fail.robustness, -0.2, 1e-9);  // four 50 ms reports
+  const RequirementResult pass = checked(*log, "  - {id: B, no_false_alarm: {ignore: [contact_implausible]}}\n");
+  EXPECT_EQ(pass.verdict, Verdict::kPass);
+  EXPECT_NEAR(pass.robustness, 3.0, 1e-9);
+  // In a faulted log only the time before the first onset is judged.
+  const auto faulted = cameraLossLog();
+  const RequirementResult before = checked(*faulted, "  - {id: C, no_false_alarm: {after: 0.5}}\n");
+  EXPECT_EQ(before.verdict, Verdict::kPass);
+  EXPECT_NEAR(before.robustness, 0.5, 1e-9);
+}
+
+TEST(Requirements, ATimingFaultExcusesOnlyItsOwnTasksBudget) {
+  SyntheticLog l;
+  l.fault("cpu_load", "perception", 1.0, 2.0);
+  for (int i = 0; i < 30; ++i) {
+    l.release("mpc", 0.1 * i, i >= 10 && i < 20 ? 12.0 : 8.0);  // the MPC slow while perception is loaded
+    l.release("perception", 0.1 * i, i >= 10 && i < 20 ? 40.0 : 20.0);
+  }
+  const auto log = l.write(tmp("budget.mcap"), 3.0);
+  const RequirementResult mpc = checked(*log, "  - {id: A, latency: {task: mpc, max_ms: 10}}\n");
+  EXPECT_EQ(mpc.verdict, Verdict::kFail);
+  EXPECT_NEAR(mpc.robustness, -2.0, 1e-6);
+  const RequirementResult perception = checked(*log, "  - {id: B, latency: {task: perception, max_ms: 25}}\n");
+  EXPECT_EQ(perception.verdict, Verdict::kPass);
+  EXPECT_NEAR(perception.robustness, 5.0, 1e-6);
+  EXPECT_NE(perception.detail.find("10 under a timing fault on perception not judged"), std::string::npos) << perception.detail;
+}
+
+TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
+  try {
+    requirements("  - {id: A, when: {fault: imu_bias}, states: [BLIND], within: 1}\n");
+    ADD_FAILURE() << "accepted a state for a fault nothing detects";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects imu_bias"), std::string::npos) << e.what();
+  }
+}
