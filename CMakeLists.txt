@@ -110,6 +110,7 @@ add_subdirectory(bisect)
 add_subdirectory(trial)
 add_subdirectory(minimize)
 add_subdirectory(margin)
+add_subdirectory(falsify)
 add_subdirectory(cli)
 add_subdirectory(engine/scenario)
 

@@ -37,6 +37,7 @@ struct Campaign {
   std::string name;
   std::string inputs_hash;  // campaign file + every scenario file it names
   std::vector<CampaignCase> cases;
+  std::size_t all_cases = 0;  // before --sample
   // `requirements: FILE` (relative to the campaign file): every case's log is
   // checked against it (terrace check) and its verdicts are in the results; a
   // failed requirement fails the case. `judge: requirements` leaves the
@@ -50,6 +51,10 @@ struct Campaign {
 // overrides); bad input throws ScenarioError naming file, line and key.
 // `only_case`: parse just enough for that case (what each case's process does).
 Campaign loadCampaign(const std::string& path, const std::string& only_case = "");
+// Keeps the first n cases of a fixed shuffle of the campaign's cases (seeded
+// by `seed`), in the campaign's order: a larger n extends a smaller one's
+// sample, so a sampled campaign resumes and grows. n >= the case count: all.
+void sampleCases(Campaign& c, std::size_t n, std::uint64_t seed);
 // Every entry of a golden manifest, with its seed and duration; each case's
 // log is verified against its golden.
 Campaign goldenCampaign(const std::string& manifest_path);

@@ -209,7 +209,7 @@ std::vector<Axis> expandCombined(const std::string& file, const Axis& combined, 
   const std::vector<std::string> from = stringList(f, "from");
   const YAML::Node overlap = f.has("overlap") ? f.node("overlap") : YAML::Load("{uniform: [0, 1]}");
   const YAML::Node start = f.node("start"), duration = f.node("duration");
-  const std::optional<double> sample = f.has("sample") ? std::optional(f.number("sample", 0, 1, 1e6)) : std::nullopt;
+  const double sample = f.number("sample", 0, 1, 1e6);  // 0: every combination
   const std::uint64_t sample_seed = static_cast<std::uint64_t>(f.number("sample_seed", 1, 0, 9007199254740992.0));
   const std::vector<std::string> only = f.has("scenarios") ? stringList(f, "scenarios") : std::vector<std::string>{};
   f.finish();
@@ -259,12 +259,12 @@ std::vector<Axis> expandCombined(const std::string& file, const Axis& combined, 
     ++idx[i - 1];
     for (std::size_t j = i; j < k; ++j) idx[j] = idx[j - 1] + 1;
   }
-  if (sample && *sample < static_cast<double>(subsets.size())) {
+  if (sample > 0 && sample < static_cast<double>(subsets.size())) {
     // A partial Fisher-Yates shuffle, kept in the combinations' order.
     Rng rng(deriveSeed(sample_seed, "combine/" + combined.name));
     std::vector<std::size_t> order(subsets.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const std::size_t n = static_cast<std::size_t>(*sample);
+    const std::size_t n = static_cast<std::size_t>(sample);
     for (std::size_t i = 0; i < n; ++i) std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
     order.resize(n);
     std::sort(order.begin(), order.end());
@@ -445,7 +445,23 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   if (c.cases.empty() && only_case.empty())
     throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
   c.inputs_hash = h.hex();
+  c.all_cases = c.cases.size();
   return c;
+}
+
+void sampleCases(Campaign& c, std::size_t n, std::uint64_t seed) {
+  if (!c.all_cases) c.all_cases = c.cases.size();
+  if (n >= c.cases.size()) return;
+  std::vector<std::size_t> order(c.cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  Rng rng(deriveSeed(seed, "sample/" + c.name));
+  for (std::size_t i = 0; i < n; ++i)
+    std::swap(order[i], order[i + static_cast<std::size_t>(rng.uniform() * static_cast<double>(order.size() - i))]);
+  order.resize(n);
+  std::sort(order.begin(), order.end());
+  std::vector<CampaignCase> kept;
+  for (std::size_t i : order) kept.push_back(c.cases[i]);
+  c.cases = std::move(kept);
 }
 
 Campaign goldenCampaign(const std::string& manifest_path) {

@@ -74,6 +74,34 @@ void caseHeader(JsonWriter& j, const CampaignCase& c) {
   j.field("fault_plan", c.fault_plan);
 }
 
+// The faults as run (drawn values written in): what `terrace fmea` counts a case under.
+std::string faultsJson(const std::vector<FaultSpec>& faults) {
+  JsonWriter j;
+  j.beginArray();
+  for (const FaultSpec& f : faults) {
+    j.begin();
+    j.field("type", f.type);
+    j.field("target", f.target);
+    j.field("start_s", toSeconds(f.start));
+    j.field("duration_s", toSeconds(f.duration));
+    j.end();
+  }
+  j.endArray();
+  return j.str();
+}
+
+// The case's plan as its seed draws it, for a case that produced no result itself.
+std::string plannedFaultsJson(const CampaignCase& c) {
+  try {
+    LoadOptions lo;
+    lo.seed = c.seed;
+    lo.overrides = c.overrides;
+    return faultsJson(loadScenario(c.scenario_path, lo).faults);
+  } catch (const std::exception&) {
+    return "[]";
+  }
+}
+
 // The result of a case that produced none itself (timeout, crash, bad exit).
 std::string brokenResult(const CampaignCase& c, const std::string& status, const std::string& error,
                          const std::string& stderr_tail, const std::string& log, double wall_s) {
@@ -84,6 +112,8 @@ std::string brokenResult(const CampaignCase& c, const std::string& status, const
   j.field("passed", false);
   j.key("variations");
   j.raw("{}");
+  j.key("faults");
+  j.raw(plannedFaultsJson(c));
   j.key("criteria");
   j.raw("[]");
   j.field("error", error);
@@ -177,6 +207,7 @@ std::string stateJson(const Campaign& c, const std::vector<std::string>& builds)
   j.field("name", c.name);
   j.field("campaign_file", c.path);
   j.field("inputs_hash", c.inputs_hash);
+  j.field("requirements", c.requirements);
   j.field("cases", static_cast<std::uint64_t>(c.cases.size()));
   j.key("builds");
   j.beginArray();
@@ -409,6 +440,8 @@ int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::stri
   j.field("passed", passed);
   j.key("variations");
   j.raw(variationsJson(r.scenario.variations));
+  j.key("faults");
+  j.raw(faultsJson(r.scenario.faults));
   j.key("criteria");
   j.raw(criteriaJson(r.criteria));
   if (!requirements.empty()) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -90,6 +91,37 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
       }
       r.target = w.text("target", "");
       r.min_duration = w.number("min_duration", 0.0, 0.0, 3600.0);
+      if (w.has("parameters")) {
+        YamlFields ps(path, w.node("parameters"), key + ".when.parameters");
+        const YAML::Node pn = w.node("parameters");
+        for (auto it = pn.begin(); it != pn.end(); ++it) {
+          Requirement::ParameterRange pr;
+          std::string name = it->first.Scalar();
+          const std::string pkey = key + ".when.parameters." + name;
+          if (const std::size_t open = name.find('['); open != std::string::npos && name.back() == ']') {
+            pr.element = static_cast<std::size_t>(std::atoi(name.substr(open + 1).c_str()));
+            name = name.substr(0, open);
+          }
+          pr.name = name;
+          // Every listed type must have the parameter.
+          for (const std::string& type : r.faults) {
+            bool found = false;
+            for (const FaultParamSpec& spec : findFaultType(type)->params)
+              found = found || (spec.name == name && pr.element < static_cast<std::size_t>(spec.size));
+            if (!found) ps.fail(it->first, pkey, "fault " + type + " has no parameter " + it->first.Scalar());
+          }
+          ps.has(it->first.Scalar());
+          YamlFields range(path, it->second, pkey);
+          if (range.has("above")) pr.lo = range.number("above", 0, -1e300, 1e300), pr.lo_open = true;
+          if (range.has("min")) pr.lo = range.number("min", 0, -1e300, 1e300);
+          if (range.has("below")) pr.hi = range.number("below", 0, -1e300, 1e300), pr.hi_open = true;
+          if (range.has("max")) pr.hi = range.number("max", 0, -1e300, 1e300);
+          range.finish();
+          if (pr.lo > pr.hi) range.fail(it->second, pkey, "an empty range");
+          r.parameters.push_back(pr);
+        }
+        ps.finish();
+      }
       w.finish();
       const auto names = [&](const char* field, const std::set<std::string>& known, std::vector<std::string>& out) {
         if (!f.has(field)) return;
@@ -153,6 +185,7 @@ namespace {
 struct Window {
   std::string type, target;
   Time start = 0, end = -1;  // end < 0: still active at the log's end
+  std::size_t index = 0;     // in the scenario's fault list
   Time endOr(Time log_end) const { return end < 0 ? log_end : end; }
 };
 
@@ -188,12 +221,14 @@ struct Signals {
   bool fell = false;
   Time fell_at = -1;
   Limits limits;  // the stored scenario's fall thresholds
+  std::vector<FaultSpec> faults;  // the stored scenario's plan, drawn from the run's seed
+  bool has_scenario = false;
 };
 
 Signals readSignals(const LogFile& log) {
   Signals s;
   for (const auto& [t, ev] : messagesOf<FaultEvent>(log, "/faults/events")) {
-    if (ev.phase() == "start") s.windows.push_back({ev.type(), ev.target(), ev.time_ns(), -1});
+    if (ev.phase() == "start") s.windows.push_back({ev.type(), ev.target(), ev.time_ns(), -1, ev.index()});
     if (ev.phase() == "end")
       for (Window& w : s.windows)
         if (w.type == ev.type() && w.target == ev.target() && w.end < 0) w.end = ev.time_ns();
@@ -207,9 +242,15 @@ Signals readSignals(const LogFile& log) {
   if (!fell_at.empty()) s.fell_at = std::stoll(fell_at);
   if (const std::string* text = log.attachment("scenario.yaml")) {
     try {
-      s.limits = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *text).limits;
+      LoadOptions load;
+      const std::string seed = log.metadataValue("terrace.run", "seed");
+      if (!seed.empty() && seed.find_first_not_of("0123456789") == std::string::npos) load.seed = std::stoull(seed);
+      const Scenario scenario = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *text, load);
+      s.limits = scenario.limits;
+      s.faults = scenario.faults;
+      s.has_scenario = true;
     } catch (const std::exception&) {
-      // A scenario this build cannot parse keeps the default thresholds.
+      // A scenario this build cannot parse keeps the default thresholds (and no parameters to judge by).
     }
   }
   return s;
@@ -240,6 +281,7 @@ class Clauses {
     if (!decisive) return;
     r.has_robustness = true;
     r.robustness = decisive->result.robustness;
+    r.normalized = decisive->result.robustness / decisive->scale;
     r.unit = decisive->result.unit;
     r.clause = decisive->result.clause;
   }
@@ -373,7 +415,21 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
   RequirementResult res;
   res.id = r.id;
   res.bound = r.within;
-  const auto matches = [&](const Window& w) { return contains(r.faults, w.type) && (r.target.empty() || w.target == r.target); };
+  // A window whose parameters are outside the requirement's ranges is not its business.
+  const auto inRange = [&](const Window& w) {
+    if (r.parameters.empty()) return true;
+    if (w.index >= s.faults.size() || s.faults[w.index].type != w.type) return false;
+    for (const Requirement::ParameterRange& p : r.parameters) {
+      const double v = s.faults[w.index].param(p.name, p.element);
+      if (v < p.lo || v > p.hi || (p.lo_open && v == p.lo) || (p.hi_open && v == p.hi)) return false;
+    }
+    return true;
+  };
+  const auto matches = [&](const Window& w) {
+    return contains(r.faults, w.type) && (r.target.empty() || w.target == r.target) && inRange(w);
+  };
+  if (!r.parameters.empty() && !s.has_scenario && std::any_of(s.windows.begin(), s.windows.end(), [&](const Window& w) { return contains(r.faults, w.type); }))
+    throw RequirementError(log_path + ": " + r.id + " judges by the fault's parameters, and the log's scenario cannot be read to know them");
   const bool detects = !r.states.empty() || !r.conditions.empty();
   if ((detects || r.recovery_within >= 0) && s.states.empty() && std::any_of(s.windows.begin(), s.windows.end(), matches))
     throw RequirementError(log_path + ": no /supervisor/state channel (a run of the mpc stack is needed for " + r.id + ")");
@@ -459,7 +515,14 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
   if (episodes == 0) {
     std::string types;
     for (const std::string& f : r.faults) types += (types.empty() ? "" : "/") + f;
-    res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + " in the log" + open;
+    std::string range;
+    for (const Requirement::ParameterRange& p : r.parameters) {
+      range += range.empty() ? " with " : " and ";
+      range += p.name + (p.element ? "[" + std::to_string(p.element) + "]" : "");
+      if (p.lo > -1e300) range += (p.lo_open ? " > " : " ≥ ") + number(p.lo);
+      if (p.hi < 1e300) range += (p.lo > -1e300 ? "," : "") + std::string(p.hi_open ? " < " : " ≤ ") + number(p.hi);
+    }
+    res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + range + " in the log" + open;
     return res;
   }
   clauses.into(res);

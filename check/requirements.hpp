@@ -3,7 +3,8 @@
 // scenarios/requirements.yaml; docs/FAULTS.md). A requirement is one of:
 //  * a fault reaction (EARS: WHEN fault … the supervisor SHALL be in STATES
 //    within FDTI, the speed limit ≤ v within t, the robot SHALL NOT fall):
-//      when: {fault: TYPE or [TYPE, ...], target: T (optional), min_duration: s (optional)}
+//      when: {fault: TYPE or [TYPE, ...], target: T (optional), min_duration: s (optional),
+//             parameters: {NAME: {above: x, below: y, min: x, max: y}} (optional)}
 //      states: [MAP_FROZEN, ...] and/or conditions: [contact_implausible, ...]   within: s
 //        (neither: only the speed and no-fall clauses are judged)
 //      trigger: [condition, ...]      (optional; default: the fault table's detected_by)
@@ -48,6 +49,16 @@ struct Requirement {
   std::vector<std::string> faults;
   std::string target;
   double min_duration = 0.0;
+  // when.parameters: {NAME or NAME[i]: {above, below, min, max}}: only the
+  // fault windows whose parameter is in that range (the magnitude the
+  // requirement is about: an overrun short enough never makes a policy late).
+  struct ParameterRange {
+    std::string name;
+    std::size_t element = 0;
+    double lo = -1e300, hi = 1e300;
+    bool lo_open = false, hi_open = false;
+  };
+  std::vector<ParameterRange> parameters;
   std::vector<std::string> states, conditions;
   // The conditions that answer the fault (`trigger:`, else the fault table's
   // detected_by): a report in `states` counts only with one of them active or
@@ -96,6 +107,7 @@ struct RequirementResult {
   // with the least margin relative to its bound. Unset when not exercised.
   bool has_robustness = false;
   double robustness = 0.0;
+  double normalized = 0.0;  // robustness / its clause's bound: comparable across units (what falsify minimizes)
   std::string unit, clause;
   std::vector<ClauseResult> clauses;  // each clause's worst over the fault windows
 };

@@ -3,9 +3,12 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "campaign/campaign.hpp"
+#include "campaign/fmea.hpp"
 #include "campaign/statistics.hpp"
 #include "cli/commands.hpp"
 
@@ -43,6 +46,11 @@ int campaignCommand(const CampaignCommandOptions& a) {
   }
   if (!a.run_case.empty()) return runCampaignCase(c, o, a.run_case);
   if (!a.one_case.empty()) return superviseCampaignCase(c, o, a.one_case);
+  if (a.sample > 0 && a.sample < c.cases.size()) {
+    sampleCases(c, a.sample, a.sample_seed);
+    std::printf("campaign: a sample of %zu of the %zu cases (--sample %zu --sample-seed %llu)\n", c.cases.size(), c.all_cases, a.sample,
+                static_cast<unsigned long long>(a.sample_seed));
+  }
   return runCampaign(c, o);
 }
 
@@ -59,6 +67,52 @@ int campaignPlanCommand(double target, double confidence, std::size_t failures) 
   for (const std::size_t cases : {10u, 30u, 100u})
     std::printf("  %3zu cases, none failing: the pass rate is at least %.1f %% at %g confidence\n", cases,
                 100.0 * lowerBound(cases, cases, confidence), confidence);
+  return kExitOk;
+}
+
+}  // namespace terrace
+
+namespace terrace {
+
+int fmeaCommand(const std::string& dir, const std::string& requirements_arg, bool json) {
+  namespace fs = std::filesystem;
+  std::vector<ResultLine> lines;
+  try {
+    lines = readResultsFile((fs::path(dir) / "results.jsonl").string());
+  } catch (const ResultsError& e) {
+    std::cerr << "terrace fmea: " << e.what() << "\n";
+    return kExitBadLog;
+  }
+  if (lines.empty()) {
+    std::cerr << "terrace fmea: " << dir << ": no results (results.jsonl is missing or empty; run the campaign first)\n";
+    return kExitBadInput;
+  }
+  // The requirements the campaign judged by (campaign.json), unless given.
+  std::string path = requirements_arg;
+  if (path.empty()) {
+    std::ifstream in((fs::path(dir) / "campaign.json").string());
+    std::stringstream text;
+    text << in.rdbuf();
+    if (const auto state = parseJson(text.str())) path = state->str("requirements");
+  }
+  std::vector<Requirement> reqs;
+  if (!path.empty()) {
+    try {
+      reqs = loadRequirements(path);
+    } catch (const std::exception& e) {
+      std::cerr << "terrace fmea: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  std::vector<JsonValue> results;
+  for (const ResultLine& l : lines) results.push_back(l.value);
+  const Fmea f = buildFmea(results, reqs);
+  if (json) {
+    std::cout << fmeaJson(f) << "\n";
+  } else {
+    std::cout << "fmea: " << results.size() << " cases of " << dir << (path.empty() ? " (no requirements file: none judged)" : ", judged by " + path) << "\n\n"
+              << fmeaText(f);
+  }
   return kExitOk;
 }
 

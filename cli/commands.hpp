@@ -81,6 +81,8 @@ struct CampaignCommandOptions {
   bool restart = false, slurm = false, collect = false, goldens = false, allow_mixed_builds = false;
   std::string retry;
   std::string one_case, run_case;  // --case ID (supervised), --run-case ID (in this process)
+  std::size_t sample = 0;          // 0: every case
+  std::uint64_t sample_seed = 1;
 };
 struct ReportCommandOptions {
   std::string input, output, requirements;
@@ -125,8 +127,21 @@ struct MarginCommandOptions {
 // 0 a boundary found (or no failure in the range: the output says which), 1 the case fails already at the
 // passing end, 2 bad input, 4 internal (a trial that cannot run).
 int marginCommand(const MarginCommandOptions& o);
+struct FalsifyCommandOptions {
+  std::string campaign, scenario, variant, plan, requirement, algorithm = "direct";
+  std::optional<std::uint64_t> seed;
+  std::uint64_t search_seed = 1;
+  int budget = 50;
+  double run_timeout_s = 600;
+  bool first_failure = false, no_minimize = false, json = false, quiet = false;
+};
+// 1 the worst case found fails (printed, minimized), 0 none failed within the budget, 2 bad input, 4 internal.
+int falsifyCommand(const FalsifyCommandOptions& o);
 // 0 all cases passed, 1 some failed, 2 bad campaign file, 3 unreadable results.
 int campaignCommand(const CampaignCommandOptions& o);
+// `terrace fmea DIR`: the fault-coverage table of a campaign's results; 2 no results or a bad
+// requirements file, 3 unreadable results.
+int fmeaCommand(const std::string& dir, const std::string& requirements, bool json);
 // `terrace campaign plan`: the cases a claim "pass rate >= target at confidence" needs; 2 for a target of 0 or 1.
 int campaignPlanCommand(double target, double confidence, std::size_t failures);
 // KEYFILE (secret, 0600) and KEYFILE.pub; 2 when either exists.

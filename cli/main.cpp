@@ -152,6 +152,32 @@ int main(int argc, char** argv) {
   minimize_cmd->add_option("--run-timeout", mini.run_timeout_s, "seconds a trial may take (then it counts as failing with 'timeout')")
       ->check(CLI::PositiveNumber);
 
+  std::string fmea_dir, fmea_requirements;
+  bool fmea_json = false;
+  auto* fmea_cmd = app.add_subcommand("fmea", "a campaign's fault coverage: per fault type its detector, requirements, pass rate, worst latency and robustness");
+  fmea_cmd->add_option("campaign_dir", fmea_dir, "a campaign results folder")->required();
+  fmea_cmd->add_option("--requirements", fmea_requirements, "the requirements YAML (default: the campaign's)");
+  fmea_cmd->add_flag("--json", fmea_json, "print the table as JSON");
+
+  FalsifyCommandOptions fal;
+  std::uint64_t falsify_seed = 0;
+  auto* falsify_cmd = app.add_subcommand("falsify", "the drawn fault fields of a campaign cell that give a requirement its lowest robustness (NLopt)");
+  falsify_cmd->add_option("campaign", fal.campaign, "a campaign file whose fault plan draws its fields")->required();
+  falsify_cmd->add_option("--budget", fal.budget, "runs in all")->check(CLI::Range(1, 100000));
+  falsify_cmd->add_option("--scenario", fal.scenario, "the cell's scenario name (needed when the campaign has several)");
+  falsify_cmd->add_option("--variant", fal.variant, "the cell's variant");
+  falsify_cmd->add_option("--plan", fal.plan, "the cell's fault plan");
+  auto* falsify_seed_opt = falsify_cmd->add_option("--seed", falsify_seed, "the case's seed (default: the campaign's first)");
+  falsify_cmd->add_option("--requirement", fal.requirement, "the requirement whose robustness to minimize (default: the least of all, normalized)");
+  falsify_cmd->add_option("--algorithm", fal.algorithm, "direct (DIRECT-L, then BOBYQA), crs (CRS2, then BOBYQA) or random (the baseline)")
+      ->check(CLI::IsMember({"direct", "crs", "random"}));
+  falsify_cmd->add_option("--search-seed", fal.search_seed, "the search's own seed");
+  falsify_cmd->add_flag("--first-failure", fal.first_failure, "stop at the first failing case");
+  falsify_cmd->add_flag("--no-minimize", fal.no_minimize, "do not minimize the worst case's plan");
+  falsify_cmd->add_option("--run-timeout", fal.run_timeout_s, "seconds a run may take")->check(CLI::PositiveNumber);
+  falsify_cmd->add_flag("--json", fal.json, "print the result as JSON");
+  falsify_cmd->add_flag("--quiet", fal.quiet, "no line per run");
+
   MarginCommandOptions mar;
   std::uint64_t margin_seed = 0;
   double margin_duration = 0;
@@ -229,6 +255,9 @@ int main(int argc, char** argv) {
                          "resume with another build: keep the earlier results, record both builds (each result names its own)");
   campaign_cmd->add_option("--retry", camp.retry, "errors: run again the cases whose result is an error or a timeout")
       ->check(CLI::IsMember({"errors"}));
+  campaign_cmd->add_option("--sample", camp.sample, "run N cases: the first N of a fixed shuffle (resumable; a larger N extends it)")
+      ->check(CLI::PositiveNumber);
+  campaign_cmd->add_option("--sample-seed", camp.sample_seed, "the shuffle's seed (default 1)");
   campaign_cmd->add_flag("--goldens", camp.goldens, "every golden of the manifest, each log verified against its golden");
   campaign_cmd->add_option("--manifest", camp.manifest, "golden manifest for --goldens");
   campaign_cmd->add_flag("--slurm", camp.slurm, "submit the cases as a Slurm job array (DIR on a shared file system)");
@@ -273,6 +302,11 @@ int main(int argc, char** argv) {
       if (*minimize_seed_opt) mini.seed = minimize_seed;
       if (*minimize_duration_opt) mini.duration_s = minimize_duration;
       return minimizeCommand(mini);
+    }
+    if (*fmea_cmd) return fmeaCommand(fmea_dir, fmea_requirements, fmea_json);
+    if (*falsify_cmd) {
+      if (*falsify_seed_opt) fal.seed = falsify_seed;
+      return falsifyCommand(fal);
     }
     if (*margin_cmd) {
       if (*margin_seed_opt) mar.seed = margin_seed;

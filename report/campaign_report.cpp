@@ -1,6 +1,7 @@
 #include "report/campaign_report.hpp"
 
 #include "campaign/campaign.hpp"
+#include "campaign/fmea.hpp"
 #include "campaign/statistics.hpp"
 
 #include <algorithm>
@@ -56,6 +57,43 @@ struct ReqStats {
   std::vector<double> measured;
 };
 
+// The fault-coverage table (campaign/fmea.hpp): one row per fault type, those never run included.
+std::string fmeaSection(const std::vector<JsonValue>& results, const std::string& requirements_path, std::vector<std::string>& notes) {
+  std::vector<Requirement> reqs;
+  if (!requirements_path.empty()) {
+    try {
+      reqs = loadRequirements(requirements_path);
+    } catch (const std::exception& e) {
+      notes.push_back(std::string("fault coverage without requirements: ") + e.what());
+    }
+  }
+  const Fmea f = buildFmea(results, reqs);
+  std::ostringstream o;
+  o << "<h2>Fault coverage</h2><p class='sub'>One row per fault type of the fault table (<code>terrace fmea</code>). Diagnostic coverage: "
+    << f.covered << " of " << f.rows.size() << " types (" << fixed(100.0 * f.coverage(), 0)
+    << " %) have a detector and a detection requirement exercised and never failed.</p>"
+    << "<table><tr><th>fault type</th><th>kind</th><th>detector</th><th>reaction</th><th>requirements</th><th>cases</th><th>pass rate (95 % interval)</th>"
+       "<th>worst detection / bound</th><th>worst robustness</th></tr>";
+  const auto list = [](const std::vector<std::string>& v, const char* none) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+    return htmlEscape(s.empty() ? none : s);
+  };
+  for (const FmeaRow& r : f.rows) {
+    const double rate = r.cases ? static_cast<double>(r.passed) / static_cast<double>(r.cases) : 0.0;
+    o << "<tr><td><code>" << htmlEscape(r.type) << "</code></td><td>" << r.kind << "</td><td" << (r.detectors.empty() ? " class='fail'" : "") << ">"
+      << list(r.detectors, "none: no detector") << "</td><td>" << list(r.reactions, "–") << "</td><td>" << list(r.requirements, "–")
+      << "</td><td class='num'>" << r.cases << "</td><td class='num' style='background:" << (r.cases ? rateColour(rate) : "#fff") << "'>"
+      << (r.cases ? std::to_string(r.passed) + "/" + std::to_string(r.cases) + " (" + fixed(100 * r.interval.lo, 1) + "–" + fixed(100 * r.interval.hi, 1) + " %)"
+                  : "not run")
+      << "</td><td class='num'>" << (r.worst_latency < 0 ? "–" : (r.worst_latency >= 1e8 ? std::string("never") : fixed(r.worst_latency, 3)) + " / " + fixed(r.latency_bound, 3) + " s")
+      << "</td><td class='num'>" << (r.has_robustness ? (r.worst_robustness >= 0 ? "+" : "") + fixed(r.worst_robustness, 3) + " " + htmlEscape(r.robustness_unit) + " (" + htmlEscape(r.robustness_requirement) + ")" : "–")
+      << "</td></tr>";
+  }
+  o << "</table>";
+  return o.str();
+}
+
 }  // namespace
 
 CampaignReport campaignReport(const std::string& dir, const CampaignReportOptions& opt) {
@@ -64,11 +102,11 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
   if (!std::ifstream(results_path)) throw std::runtime_error(results_path + ": cannot read (not a campaign results folder?)");
   std::vector<JsonValue> results;
   for (ResultLine& line : readResultsFile(results_path)) results.push_back(std::move(line.value));
-  std::string name = fs::path(dir).filename().string();
+  std::string name = fs::path(dir).filename().string(), requirements_path;
   if (std::ifstream cj((fs::path(dir) / "campaign.json").string()); cj) {
     std::stringstream ss;
     ss << cj.rdbuf();
-    if (auto c = parseJson(ss.str())) name = c->str("name", name);
+    if (auto c = parseJson(ss.str())) name = c->str("name", name), requirements_path = c->str("requirements");
   }
 
   // Pass-rate matrix: rows fault plans, columns scenario (× variant where there are several).
@@ -161,6 +199,8 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
     }
     o << "</table><p class='sub'>Latencies in seconds for fault reactions, milliseconds for latency budgets (as the requirement's bound).</p>";
   }
+
+  o << fmeaSection(results, requirements_path, out.notes);
 
   o << "<h2>Failed cases</h2>";
   if (failed.empty()) o << "<p class='pass'>none</p>";

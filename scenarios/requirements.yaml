@@ -27,14 +27,20 @@ requirements:
     within: 0.6
     no_fall: true
   - id: REQ-SDF-STALE
-    text: WHEN the perception update overruns, the supervisor SHALL flag SDF_STALE within 0.2 s and the MPC keeps the previous SDF.
-    when: {fault: perception_overrun, min_duration: 0.3}
+    # Only an overrun past 102.5 ms leaves the newest update older than perception_timeout_s (0.15 s)
+    # where the supervisor looks: the age peaks at the period (50 ms) + the latency, less the
+    # supervisor's tick (2.5 ms). A shorter one is judged by REQ-TIMING-NO-FALL alone.
+    text: WHEN the perception update overruns past 102.5 ms, the supervisor SHALL flag SDF_STALE within 0.2 s and the MPC keeps the previous SDF.
+    when: {fault: perception_overrun, min_duration: 0.3, parameters: {latency_ms: {above: 102.5}}}
     states: [SDF_STALE, MAP_FROZEN, BLIND, MPC_FALLBACK, SAFE_STOP]
     within: 0.2
     no_fall: true
   - id: REQ-MPC-LATE
-    text: WHEN the MPC's policies come late, the supervisor SHALL enter MPC_FALLBACK within 50 ms and limit the speed to 0.2 m/s within 1 s.
-    when: {fault: mpc_overrun}
+    # Only an overrun past 17.5 ms makes a policy late where the supervisor looks: its age peaks at
+    # the MPC period (10 ms) + the latency, less the supervisor's tick (2.5 ms), against
+    # policy_timeout_s (25 ms). A shorter one is judged by REQ-TIMING-NO-FALL alone.
+    text: WHEN the MPC's policies come late (an overrun past 17.5 ms), the supervisor SHALL enter MPC_FALLBACK within 50 ms and the speed SHALL be at most 0.2 m/s from 1 s on.
+    when: {fault: mpc_overrun, parameters: {latency_ms: {above: 17.5}}}
     states: [MPC_FALLBACK, SAFE_STOP]
     within: 0.05
     speed: {max: 0.2, within: 1.0}

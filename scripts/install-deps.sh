@@ -9,6 +9,8 @@ PKGS=(
   libeigen3-dev libode-dev libopencv-dev liburdfdom-dev libceres-dev libsundials-dev
   libosmesa6-dev libgl-dev libyaml-cpp-dev libxxhash-dev libzstd-dev zlib1g-dev libcli11-dev
   libprotobuf-dev protobuf-compiler libgtest-dev
+  # terrace falsify: derivative-free global search (DIRECT-L, CRS2) and local refinement (BOBYQA).
+  libnlopt-dev
   # Ed25519 signatures over a log's chain, fingerprint and run metadata (terrace sign, keygen).
   libsodium-dev
   nodejs

@@ -930,6 +930,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
     drawn.insert(drawn.end(), starts.begin(), starts.end());
     s.seed = seed;
     s.variation_specs = own;
+    s.fault_draws = fault_draws;
     s.variations = drawn;
   }
   if (options.overrides.empty()) {

@@ -289,7 +289,8 @@ struct Scenario {
   double localization_rate_hz = 0.0;
   std::vector<CriterionSpec> criteria;  // no_fall first, always
   std::vector<VariationSpec> variation_specs;
-  std::vector<DrawnVariation> variations;  // drawn from `seed`, in file order
+  std::vector<VariationSpec> fault_draws;  // the fault plan's distributions (in_fault_plan), in document order
+  std::vector<DrawnVariation> variations;  // drawn from `seed`: the variations', then the fault plan's
 };
 
 // Parses and validates. `text_override` parses given bytes as if they were the

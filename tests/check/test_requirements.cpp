@@ -22,10 +22,11 @@ namespace {
 // A log written message by message: the topics the checker reads.
 class SyntheticLog {
  public:
-  void fault(const std::string& type, const std::string& target, double start, double end) {
+  void fault(const std::string& type, const std::string& target, double start, double end, unsigned index = 0) {
     for (const auto& [phase, t] : {std::pair<std::string, double>{"start", start}, {"end", end}}) {
       if (t < 0) continue;
       FaultEvent e;
+      e.set_index(index);
       e.set_type(type);
       e.set_target(target);
       e.set_phase(phase);
@@ -63,9 +64,10 @@ class SyntheticLog {
     e.set_latency_ns(static_cast<Time>(latency_ms * 1e6));
     add("/engine/task_events", fromSeconds(t), e);
   }
+  std::string scenario_text;  // the log's scenario.yaml attachment (the plan the checker reads parameters from)
   std::unique_ptr<LogFile> write(const std::string& path, double end, bool fell = false, double fell_at = -1) {
     std::stable_sort(messages_.begin(), messages_.end(), [](const Message& a, const Message& b) { return a.t < b.t; });
-    Recorder rec(path, RecorderOptions{}, RunInfo{"synthetic", "synthetic.yaml", "", "", "", 1, fromSeconds(end), 0, "run"}, buildFingerprint());
+    Recorder rec(path, RecorderOptions{}, RunInfo{"synthetic", "synthetic.yaml", scenario_text, "", "", 1, fromSeconds(end), 0, "run", "{}", ""}, buildFingerprint());
     std::map<std::string, TopicId> ids;
     for (const Message& m : messages_) {
       if (!ids.count(m.topic)) {
@@ -106,11 +108,16 @@ RequirementResult checked(const LogFile& log, const std::string& yaml) {
   EXPECT_EQ(results.size(), 1u);
   const RequirementResult& r = results.at(0);
   // The invariant of every kind: a verdict's sign is its robustness's.
-  if (r.verdict == Verdict::kPass) EXPECT_GE(r.robustness, 0.0) << r.id << ": " << r.detail;
-  if (r.verdict == Verdict::kFail) EXPECT_LE(r.robustness, 0.0) << r.id << ": " << r.detail;
-  if (r.verdict != Verdict::kNotExercised) EXPECT_TRUE(r.has_robustness) << r.id;
-  for (const ClauseResult& c : r.clauses)
-    if (r.verdict == Verdict::kPass) EXPECT_GE(c.robustness, 0.0) << r.id << " clause " << c.clause;
+  if (r.verdict == Verdict::kPass) {
+    EXPECT_GE(r.robustness, 0.0) << r.id << ": " << r.detail;
+    for (const ClauseResult& c : r.clauses) EXPECT_GE(c.robustness, 0.0) << r.id << " clause " << c.clause;
+  }
+  if (r.verdict == Verdict::kFail) {
+    EXPECT_LE(r.robustness, 0.0) << r.id << ": " << r.detail;
+  }
+  if (r.verdict != Verdict::kNotExercised) {
+    EXPECT_TRUE(r.has_robustness) << r.id;
+  }
   return r;
 }
 
@@ -241,5 +248,38 @@ TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
     ADD_FAILURE() << "accepted a state for a fault nothing detects";
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects imu_bias"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Requirements, WhenParametersJudgeOnlyTheFaultsInTheirRange) {
+  SyntheticLog l;
+  l.scenario_text = R"(name: synthetic
+robot: robot.urdf
+duration: 4
+terrain: {features: [{type: plane}]}
+faults:
+  - {type: mpc_overrun, start: 1, duration: 0.5, parameters: {latency_ms: 12}}
+  - {type: mpc_overrun, start: 2, duration: 0.5, parameters: {latency_ms: 30}}
+)";
+  l.fault("mpc_overrun", "mpc", 1.0, 1.5, 0);
+  l.fault("mpc_overrun", "mpc", 2.0, 2.5, 1);
+  l.states(0.0, 2.02, "NOMINAL");  // the 12 ms overrun is never late: nothing to detect
+  l.states(2.02, 2.6, "MPC_FALLBACK", "policy_late", {"policy_late"});
+  l.states(2.6, 4.0, "NOMINAL");
+  const auto log = l.write(tmp("parameters.mcap"), 4.0);
+  const std::string req = "  - {id: A, when: {fault: mpc_overrun, parameters: {latency_ms: {above: 17.5}}}, states: [MPC_FALLBACK], within: 0.05}\n";
+  const RequirementResult r = checked(*log, req);
+  EXPECT_EQ(r.verdict, Verdict::kPass) << r.detail;
+  EXPECT_NE(r.detail.find("1 fault window(s)"), std::string::npos) << r.detail;
+  EXPECT_NEAR(r.robustness, 0.05 - 0.02, 1e-9);
+  // Without the range, the 12 ms window is judged too, and never detected.
+  EXPECT_EQ(checked(*log, "  - {id: B, when: {fault: mpc_overrun}, states: [MPC_FALLBACK], within: 0.05}\n").verdict, Verdict::kFail);
+  EXPECT_EQ(checked(*log, "  - {id: C, when: {fault: mpc_overrun, parameters: {latency_ms: {min: 40}}}, states: [MPC_FALLBACK], within: 0.05}\n").detail,
+            "no mpc_overrun fault with latency_ms ≥ 40 in the log");
+  try {
+    requirements("  - {id: D, when: {fault: mpc_skip, parameters: {latency_ms: {min: 1}}}, states: [MPC_FALLBACK], within: 0.05}\n");
+    ADD_FAILURE() << "accepted a parameter the fault does not have";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("requirements[0].when.parameters.latency_ms: fault mpc_skip has no parameter latency_ms"), std::string::npos) << e.what();
   }
 }

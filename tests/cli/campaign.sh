@@ -275,6 +275,24 @@ for id in trot_in_place.default.shove.s2 trot_in_place.default.pairs-shove+slow.
   got=$("$T" info --json "$id.mcap" 2>/dev/null | sed -n 's/.*"hash":"\([0-9a-f]*\)".*/\1/p')
   [ -n "$got" ] && [ "$got" = "$want_hash" ] && pass "$id: its reproduce command draws the same plan (log hash $got)" || fail "$id reproduced '$got', recorded $want_hash" "$repro"
 done
+"$T" campaign drawn.yaml -o sout --sample 3 >s3.out 2>&1
+first=$(python3 -c "import json; print(' '.join(sorted(json.loads(l)['id'] for l in open('sout/results.jsonl'))))")
+"$T" campaign drawn.yaml -o sout --sample 5 >s5.out 2>&1
+grown=$(python3 -c "import json; print(' '.join(sorted(json.loads(l)['id'] for l in open('sout/results.jsonl'))))")
+kept=$(python3 -c "import sys; a, b = set(sys.argv[1].split()), set(sys.argv[2].split()); print(len(a), len(b), a <= b)" "$first" "$grown")
+[ "$kept" = "3 5 True" ] && grep -q "a sample of 3 of the 8 cases" s3.out && grep -q "(2 run now" s5.out &&
+  pass "--sample 3 runs 3 of the 8 cases; --sample 5 keeps them and runs 2 more" || fail "--sample: $kept; $(tail -2 s3.out s5.out)"
+"$T" fmea dout --requirements "$SRC/scenarios/requirements.yaml" >fmea.out 2>&1
+rc=$?
+rows=$(grep -c '^| [a-z_]* | [a-z]* | ' fmea.out)
+[ $rc -eq 0 ] && [ "$rows" -eq 27 ] && grep -q '^| push | environment | none: no detector |' fmea.out &&
+  grep -qE '^\| mpc_skip \| timing \| policy_late, mpc_failing \| .* \| 4 \| ' fmea.out && grep -q '^diagnostic coverage: ' fmea.out &&
+  pass "fmea: one row per fault type (27), those without a detector named; mpc_skip in 4 cases; $(grep '^diagnostic' fmea.out)" || fail "fmea: exit $rc, $(cat fmea.out)"
+"$T" fmea dout --json | python3 -c "import json, sys; f = json.load(sys.stdin); assert len(f['rows']) == 27 and 0 <= f['coverage'] <= 1" &&
+  pass "fmea --json" || fail "fmea --json"
+"$T" fmea nothing-here >/dev/null 2>fmea.err; rc=$?
+[ $rc -eq 2 ] && grep -q "no results" fmea.err && pass "fmea of a folder without results: exit 2" || fail "fmea of nothing: exit $rc $(cat fmea.err)"
+
 bad() {  # bad NAME PLANS_YAML EXPECTED_MESSAGE
   printf 'name: bad\nscenarios: [scen/trot_in_place.yaml]\nfault_plans:\n%s\n' "$2" >"bad_$1.yaml"
   "$T" campaign "bad_$1.yaml" -o "bad_$1" >/dev/null 2>"bad_$1.err"

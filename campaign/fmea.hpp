@@ -1,0 +1,45 @@
+#pragma once
+// The campaign's fault coverage, FMEA-style (`terrace fmea DIR`, and a section
+// of the campaign report): one row per type of the fault table — the
+// supervisor condition that detects it (the table's detected_by), the reaction
+// the requirements expect, the requirements that judge it, the cases run with
+// it and their pass rate with its exact 95 % interval, the worst detection
+// latency against its bound, the worst robustness. A type with no detector is
+// a row that says so, never left out. Diagnostic coverage: the share of types
+// with a detector and a detection requirement that was exercised and never
+// failed.
+#include <string>
+#include <vector>
+
+#include "campaign/statistics.hpp"
+#include "check/requirements.hpp"
+#include "run/json.hpp"
+
+namespace terrace {
+
+struct FmeaRow {
+  std::string type, kind;
+  std::vector<std::string> detectors;     // supervisor conditions; empty: none
+  std::vector<std::string> reactions;     // the states (or conditions) its requirements expect
+  std::vector<std::string> requirements;  // the ids that judge it
+  std::size_t cases = 0, passed = 0;
+  Interval interval;                      // of the pass rate (cases > 0)
+  double worst_latency = -1, latency_bound = 0;  // [s], the worst detection and its bound; -1 none
+  bool has_robustness = false;
+  double worst_robustness = 0;
+  std::string robustness_unit, robustness_requirement;
+  bool covered = false;
+};
+
+struct Fmea {
+  std::vector<FmeaRow> rows;  // the fault table's order
+  std::size_t covered = 0;
+  double coverage() const { return rows.empty() ? 0.0 : static_cast<double>(covered) / static_cast<double>(rows.size()); }
+};
+
+// From a campaign's results (each with its `faults` and `requirements`) and the requirements it was judged by.
+Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements);
+std::string fmeaText(const Fmea& f);  // a Markdown table and the coverage line
+std::string fmeaJson(const Fmea& f);
+
+}  // namespace terrace
