@@ -16,6 +16,7 @@ struct RunOptions {
   std::optional<double> duration_s;
   std::vector<std::string> sets;    // KEY=VALUE scenario overrides
   std::vector<std::string> faults;  // YAML fault entries appended to the scenario's
+  std::string override_order;       // 's' / 'f' per --set / --fault, in the order given
   std::string record;
   std::string summary_json;
   std::optional<double> snapshot_at_s;
@@ -32,7 +33,10 @@ struct RunOptions {
 
 int runCommand(const RunOptions& o);
 // --set KEY=VALUE and --fault YAML as scenario overrides (RunError on a malformed one).
-std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& sets, const std::vector<std::string>& faults);
+// --set and --fault values as overrides, in the order typed (`order`: one 's' or 'f' per flag, as
+// parsed): a --set may name a key inside a fault a --fault before it appended.
+std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& sets, const std::vector<std::string>& faults,
+                                              const std::string& order = "");
 // mode: "auto" (bit for bit on the same build fingerprint; across fingerprints
 // identical hashes pass, else replay), "exact", "tolerance" (closed-loop logs
 // within the manifest's tolerances) or "replay" (the golden's inputs through

@@ -42,9 +42,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario, "scenario YAML file");
   run_cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(CLI::Range(0.0, 9007199254740992.0));
   run_cmd->add_option("--duration", run.duration_s, "override the duration [s]");
-  run_cmd->add_option("--set", run.sets, "KEY=VALUE: set a scenario key (YAML value), e.g. controller.kp=25 or commands[1].vx=0.6")
+  auto* run_set_opt = run_cmd->add_option("--set", run.sets, "KEY=VALUE: set a scenario key (YAML value), e.g. controller.kp=25 or commands[1].vx=0.6")
       ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  run_cmd->add_option("--fault", run.faults,
+  auto* run_fault_opt = run_cmd->add_option("--fault", run.faults,
                       "append a fault (YAML), e.g. '{type: push, start: 3, duration: 0.2, parameters: {force: [0, 100, 0]}}'")
       ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run_cmd->add_option("--record", run.record, "write the MCAP log here");
@@ -282,6 +282,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) {
+      for (const CLI::Option* opt : run_cmd->parse_order())
+        if (opt == run_set_opt || opt == run_fault_opt) run.override_order += opt == run_set_opt ? 's' : 'f';
       if (run.scenario.empty() == run.resume.empty()) {
         std::cerr << "terrace run: give a SCENARIO or --resume FILE (one of them)\n";
         return kExitBadInput;

@@ -10,15 +10,23 @@
 
 namespace terrace {
 
-std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& sets, const std::vector<std::string>& faults) {
+std::vector<ScenarioOverride> parseSetOptions(const std::vector<std::string>& sets, const std::vector<std::string>& faults,
+                                              const std::string& order) {
   std::vector<ScenarioOverride> out;
-  for (const std::string& s : sets) {
+  std::size_t next_set = 0, next_fault = 0;
+  const auto set = [&](const std::string& s) {
     const std::size_t eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
       throw RunError(kExitBadInput, "--set '" + s + "': expected KEY=VALUE (e.g. controller.kp=25)");
     out.push_back({s.substr(0, eq), s.substr(eq + 1), false, "", 0});
+  };
+  // In the order given ('s' a --set, 'f' a --fault), then whatever the order does not cover.
+  for (const char c : order) {
+    if (c == 's' && next_set < sets.size()) set(sets[next_set++]);
+    if (c == 'f' && next_fault < faults.size()) out.push_back({"faults", "[" + faults[next_fault++] + "]", true, "", 0});
   }
-  for (const std::string& f : faults) out.push_back({"faults", "[" + f + "]", true, "", 0});
+  for (; next_set < sets.size(); ++next_set) set(sets[next_set]);
+  for (; next_fault < faults.size(); ++next_fault) out.push_back({"faults", "[" + faults[next_fault] + "]", true, "", 0});
   return out;
 }
 
@@ -50,7 +58,7 @@ int runCommand(const RunOptions& o) {
   }
   RunResult r;
   try {
-    rq.load.overrides = parseSetOptions(o.sets, o.faults);
+    rq.load.overrides = parseSetOptions(o.sets, o.faults, o.override_order);
     r = runScenario(rq);
   } catch (const RunError& e) {
     std::cerr << "terrace run: " << e.what() << "\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "campaign/campaign.hpp"
@@ -12,12 +13,19 @@
 namespace terrace {
 namespace {
 
+// Six significant digits: what a person would type (the text is the value the run uses).
+std::string sixDigits(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 // A unit coordinate as the field's value (YAML scalar text).
 std::string valueAt(const VariationSpec& v, double u) {
   u = std::clamp(u, 0.0, 1.0);
   if (!v.uniform) return v.choice[std::min(v.choice.size() - 1, static_cast<std::size_t>(u * static_cast<double>(v.choice.size())))];
-  if (v.log_uniform) return shortestText(v.lo == v.hi ? v.lo : std::exp(std::log(v.lo) + (std::log(v.hi) - std::log(v.lo)) * u));
-  return shortestText(v.lo + (v.hi - v.lo) * u);
+  if (v.log_uniform) return sixDigits(v.lo == v.hi ? v.lo : std::exp(std::log(v.lo) + (std::log(v.hi) - std::log(v.lo)) * u));
+  return sixDigits(v.lo + (v.hi - v.lo) * u);
 }
 
 std::string rangeText(const VariationSpec& v) {
@@ -75,7 +83,7 @@ FalsifyResult falsify(const FalsifyOptions& o) {
   }
 
   ScratchDir work("terrace-falsify");
-  const TrialRunner trials(work.path(), requirements, o.run_timeout_s);
+  const TrialRunner trials(work.path(), requirements, o.run_timeout_s, "all");  // one trial at a time: all cores to it
   const auto caseAt = [&](const std::vector<double>& u) {
     TrialCase c{cell.scenario_path, cell.seed, cell.duration_s, cell.overrides};
     for (std::size_t i = 0; i < box.size(); ++i) c.overrides.push_back({box[i].key, valueAt(box[i], u[i]), false, "", 0});

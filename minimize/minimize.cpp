@@ -15,11 +15,15 @@ namespace {
 // Times in whole milliseconds: what a person would write, and what the window search resolves.
 Time toMs(Time t) { return (t + kMillisecond / 2) / kMillisecond * kMillisecond; }
 
+// An override that writes the fault plan or a key inside it (`faults[1].start`, falsify's): the
+// trials replace the plan whole, with every value written out.
+bool isPlanOverride(const ScenarioOverride& ov) { return ov.key == "faults" || ov.key.rfind("faults[", 0) == 0; }
+
 class Minimizer {
  public:
   Minimizer(const MinimizeOptions& o, const std::string& work) : o_(o), trials_(work, o.requirements, o.run_timeout_s) {
     for (const ScenarioOverride& ov : o.load.overrides)
-      if (!(ov.append && ov.key == "faults")) base_.push_back(ov);  // the plan is replaced whole
+      if (!isPlanOverride(ov)) base_.push_back(ov);  // the plan is replaced whole
     seed_ = loadScenario(o.scenario_path, o.load).seed;
   }
 
@@ -196,7 +200,7 @@ MinimizeResult minimizeFaultPlan(const MinimizeOptions& o) {
   if (res.minimal.empty()) res.faults_yaml = "faults: []\n";
   std::vector<ScenarioOverride> ovs;
   for (const ScenarioOverride& ov : o.load.overrides)
-    if (!(ov.append && ov.key == "faults")) ovs.push_back(ov);
+    if (!isPlanOverride(ov)) ovs.push_back(ov);
   ovs.push_back({"faults", faultPlanYaml(res.minimal), false, "", 0});
   const Scenario s = loadScenario(o.scenario_path, o.load);
   res.reproduce = runCommandLine(o.scenario_path, s.seed, o.duration_s, ovs);

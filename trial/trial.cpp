@@ -67,8 +67,8 @@ ScratchDir::~ScratchDir() {
   fs::remove_all(path_, ec);
 }
 
-TrialRunner::TrialRunner(std::string work_dir, const std::string& requirements, double timeout_s)
-    : work_(std::move(work_dir)), requirements_path_(requirements), timeout_s_(timeout_s) {
+TrialRunner::TrialRunner(std::string work_dir, const std::string& requirements, double timeout_s, std::string concurrency)
+    : work_(std::move(work_dir)), requirements_path_(requirements), concurrency_(std::move(concurrency)), timeout_s_(timeout_s) {
   if (!requirements.empty()) requirements_ = loadRequirements(requirements);
 }
 
@@ -80,7 +80,7 @@ TrialResult TrialRunner::run(const TrialCase& c, int slot) const {
   // The same binary as this one ("terrace" in the reproducible command line).
   const std::string self = shellQuote(fs::read_symlink("/proc/self/exe").string());
   const std::string command = c.reproduce();
-  const std::string cmd = self + command.substr(std::string("terrace").size()) + " --quiet --concurrency none --summary-json " +
+  const std::string cmd = self + command.substr(std::string("terrace").size()) + " --quiet --concurrency " + concurrency_ + " --summary-json " +
                           shellQuote(summary) + (requirements_path_.empty() ? "" : " --record " + shellQuote(log));
   RunChildOptions ro;
   ro.timeout_s = timeout_s_;

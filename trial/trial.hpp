@@ -59,14 +59,15 @@ class ScratchDir {
 class TrialRunner {
  public:
   // requirements: a requirements YAML checked on every trial's log ("" = none).
-  TrialRunner(std::string work_dir, const std::string& requirements, double timeout_s);
+  // concurrency: the run's (`none` where trials run side by side, `all` for one at a time).
+  TrialRunner(std::string work_dir, const std::string& requirements, double timeout_s, std::string concurrency = "none");
   // Thread-safe: trials of different `slot`s run at once (each its own scratch files).
   TrialResult run(const TrialCase& c, int slot = 0) const;
   int runs() const { return runs_.load(); }
   bool checksRequirements() const { return !requirements_path_.empty(); }
 
  private:
-  std::string work_, requirements_path_;
+  std::string work_, requirements_path_, concurrency_;
   std::vector<Requirement> requirements_;
   double timeout_s_;
   mutable std::atomic<int> runs_{0};

@@ -48,3 +48,5 @@ terrace_cli_test(cli_bisect bisect.sh 180 GCC_ONLY)
 terrace_cli_test(cli_minimize minimize.sh 240 GCC_ONLY)
 # The push that fells the standing robot, found by bisection and bracketed by two direct runs.
 terrace_cli_test(cli_margin margin.sh 240 GCC_ONLY)
+# The push that fells the standing robot, found by DIRECT-L within a budget of 10 and minimized.
+terrace_cli_test(cli_falsify falsify.sh 240 GCC_ONLY)
