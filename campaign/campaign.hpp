@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/margins.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "run/json.hpp"
 
@@ -45,6 +46,7 @@ struct Campaign {
   // robot on purpose misses the goal by design); `both` (the default) keeps them.
   std::string requirements;
   bool judge_criteria = true;
+  std::vector<CampaignMargin> margins;  // `margins:` (campaign/margins.hpp), measured after the cases
 };
 
 // Parses and validates a campaign file and every case's scenario (with its

@@ -339,8 +339,9 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   Campaign c;
   c.path = path;
   c.name = f.text("name", fs::path(path).stem().string());
-  if (!f.has("scenarios")) f.fail(root, "scenarios", "required key is missing");
-  const std::vector<std::string> patterns = stringList(f, "scenarios");
+  if (f.has("margins")) c.margins = parseMargins(path, f);
+  if (!f.has("scenarios") && c.margins.empty()) f.fail(root, "scenarios", "required key is missing (or give `margins:`)");
+  const std::vector<std::string> patterns = f.has("scenarios") ? stringList(f, "scenarios") : std::vector<std::string>{};
   const std::optional<std::vector<std::uint64_t>> seeds =
       f.has("seeds") ? std::optional(parseSeeds(f)) : std::nullopt;
   std::optional<double> duration;
@@ -442,7 +443,12 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
       }
     }
   }
-  if (c.cases.empty() && only_case.empty())
+  for (const CampaignMargin& m : c.margins) {
+    const Scenario s = loadScenario(m.search.scenario_path);
+    h.add(m.search.scenario_path, s.text);
+    h.add(s.robot, robotText(s.robot));
+  }
+  if (c.cases.empty() && c.margins.empty() && only_case.empty())
     throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
   c.inputs_hash = h.hex();
   c.all_cases = c.cases.size();

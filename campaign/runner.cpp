@@ -536,6 +536,7 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
     fs::remove_all(fs::path(o.dir) / "logs", ec);
     fs::remove(fs::path(o.dir) / "results.jsonl", ec);
     fs::remove(fs::path(o.dir) / "junit.xml", ec);
+    fs::remove(fs::path(o.dir) / "margins.jsonl", ec);
     fs::create_directories(fs::path(o.dir) / "cases", ec);
     fs::create_directories(fs::path(o.dir) / "logs", ec);
   }
@@ -628,10 +629,14 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
   if (tty) std::printf("\n");
   writeResults(o.dir, results);
   writeJunit(c, o.dir, results.lines);
-  printTable(c, results.lines, std::cout);
-  std::printf("campaign: %zu cases in %.1f s (%zu run now, -j %d); results in %s/results.jsonl, %s/junit.xml\n", total,
-              (Profiler::nowMs() - t0) * 1e-3, todo.size(), o.jobs, o.dir.c_str(), o.dir.c_str());
-  return allCasesPassed(results.lines) ? kOk : kFailed;
+  if (total > 0) {
+    printTable(c, results.lines, std::cout);
+    std::printf("campaign: %zu cases in %.1f s (%zu run now, -j %d); results in %s/results.jsonl, %s/junit.xml\n", total,
+                (Profiler::nowMs() - t0) * 1e-3, todo.size(), o.jobs, o.dir.c_str(), o.dir.c_str());
+  }
+  const bool margins_ok = runMargins(c.margins, o.dir, c.requirements, o.jobs);
+  if (!c.margins.empty()) std::printf("campaign: %zu margins in %s/margins.jsonl\n", c.margins.size(), o.dir.c_str());
+  return (total == 0 || allCasesPassed(results.lines)) && margins_ok ? kOk : kFailed;  // a margins-only campaign has no case
 }
 
 }  // namespace terrace

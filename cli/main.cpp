@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "campaign/margins.hpp"
 #include "cli/commands.hpp"
 #include "logs/fingerprint.hpp"
 #include "logs/mcap/mcap.hpp"
@@ -248,6 +249,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--target-rate", plan_target, "the pass rate to show, e.g. 0.99")->check(CLI::Range(0.0, 1.0))->required();
   plan_cmd->add_option("--confidence", plan_confidence, "one-sided confidence, e.g. 0.95")->check(CLI::Range(0.0, 1.0));
   plan_cmd->add_option("--failures", plan_failures, "failures the campaign may have and still show it (default 0)");
+  std::string compare_a, compare_b;
+  auto* compare_cmd = campaign_cmd->add_subcommand("compare", "pass rates per cell and margins of two campaign folders side by side; what got worse flagged");
+  compare_cmd->add_option("dir_a", compare_a, "the reference results folder")->required();
+  compare_cmd->add_option("dir_b", compare_b, "the results folder to judge")->required();
   campaign_cmd->add_option("-j,--jobs", camp.jobs, "cases run at once")->check(CLI::Range(1, 256));
   campaign_cmd->add_option("--keep-logs", camp.keep_logs, "which case logs to keep")->check(CLI::IsMember({"failed", "all", "none"}));
   campaign_cmd->add_flag("--restart", camp.restart, "discard the folder's results (needed when the inputs or the build changed)");
@@ -326,6 +331,7 @@ int main(int argc, char** argv) {
     if (*keygen_cmd) return keygenCommand(key_path, signer);
     if (*sign_cmd) return signCommand(log, key_path, sign_output);
     if (*plan_cmd) return campaignPlanCommand(plan_target, plan_confidence, plan_failures);
+    if (*compare_cmd) return compareCampaigns(compare_a, compare_b);
     if (*campaign_cmd) {
       if (camp.dir.empty()) {
         std::cerr << "terrace campaign: --output DIR is required\n";

@@ -1,6 +1,7 @@
 #include "trial/trial.hpp"
 
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -77,8 +78,9 @@ TrialResult TrialRunner::run(const TrialCase& c, int slot) const {
   const std::string summary = base + ".json", log = base + ".mcap";
   std::remove(summary.c_str());
   std::remove(log.c_str());
-  // The same binary as this one ("terrace" in the reproducible command line).
-  const std::string self = shellQuote(fs::read_symlink("/proc/self/exe").string());
+  // The same binary as this one ("terrace" in the reproducible command line), by its
+  // /proc entry: it stays this binary when a rebuild replaces the file mid-search.
+  const std::string self = "/proc/" + std::to_string(getpid()) + "/exe";
   const std::string command = c.reproduce();
   const std::string cmd = self + command.substr(std::string("terrace").size()) + " --quiet --concurrency " + concurrency_ + " --summary-json " +
                           shellQuote(summary) + (requirements_path_.empty() ? "" : " --record " + shellQuote(log));

@@ -24,7 +24,7 @@ for problem in "$HERE"/*.yaml; do
     for method in direct random; do
       budget=$([ $method = direct ] && echo 40 || echo "$CAP")
       grep -q "^$name	$seed	$method	" "$OUT" && continue
-      json=$("$T" falsify "$problem" --algorithm $method --search-seed "$seed" --budget "$budget" --first-failure --no-minimize --json 2>/dev/null | tail -1)
+      json=$("$T" falsify "bench/falsify/$name.yaml" --algorithm $method --search-seed "$seed" --budget "$budget" --first-failure --no-minimize --json 2>/dev/null | tail -1)
       line=$(python3 -c "
 import json, sys
 r = json.loads(sys.argv[1])

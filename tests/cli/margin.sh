@@ -5,7 +5,10 @@
 #      within its tolerance, and its two ends, run directly, stand and fall;
 #   2. over a fault's duration; a range without a failure (exit 0, said so);
 #      a case that fails at the passing end (exit 1);
-#   3. bad input exits 2 naming what is wrong.
+#   3. bad input exits 2 naming what is wrong;
+#   4. a campaign's `margins:` section writes margins.jsonl, and `terrace
+#      campaign compare` flags a margin made worse on purpose (a softer stance
+#      falls to a smaller push) while the same folder compares clean.
 set -u -o pipefail
 T=${1:-} SRC=${2:-}
 source "$(dirname "$0")/lib.sh"
@@ -54,4 +57,30 @@ bad "the scenario has no push fault" --fault push --param 'force[1]' --range 0 1
 bad "'no_flight' is neither a criterion of the scenario nor a requirement" --fault "$PUSH" --param 'force[1]' --range 0 100 --requirement no_flight
 bad "the two ends are equal" --fault "$PUSH" --param 'force[1]' --range 5 5
 bad "value 99999 out of range" --fault '{type: push, start: 1.5, duration: 0.3, parameters: {force: [0, 99999, 0]}}' --param 'force[1]' --range 0 100
+
+section "a campaign's margins, compared"
+sed 's/^  kp: .*/  kp: 60/' "$STAND" >soft_stand.yaml
+sed -i "s|robot: robots/|robot: $SRC/scenarios/robots/|" soft_stand.yaml
+for side in stiff soft; do
+  scen=$([ $side = stiff ] && echo "$STAND" || echo "$WORK/soft_stand.yaml")
+  cat >margins_$side.yaml <<EOT
+name: $side
+margins:
+  push_stand: {scenario: $scen, duration: 3, fault: {type: push, start: 1.5, duration: 0.3, parameters: {force: [0, 100, 0]}}, param: 'force[1]', range: [0, 400], requirement: no_fall, tol: 10}
+EOT
+  "$T" campaign margins_$side.yaml -o $side -j 2 >$side.out 2>&1 || fail "campaign margins_$side.yaml: $(cat $side.out)"
+done
+b_stiff=$(python3 -c "import json; print(json.loads(open('stiff/margins.jsonl').readline())['boundary'])" 2>/dev/null)
+b_soft=$(python3 -c "import json; print(json.loads(open('soft/margins.jsonl').readline())['boundary'])" 2>/dev/null)
+[ -n "$b_stiff" ] && [ -n "$b_soft" ] && pass "margins.jsonl: the push margin is $b_stiff N at kp 300, $b_soft N at kp 60" || fail "margins: $(cat stiff.out soft.out)"
+"$T" campaign compare stiff stiff >same.out 2>&1
+rc=$?
+[ $rc -eq 0 ] && grep -q "compare: 0 got worse" same.out && pass "a folder against itself: exit 0, nothing worse" || fail "compare same: exit $rc, $(cat same.out)"
+"$T" campaign compare stiff soft >worse.out 2>&1
+rc=$?
+[ $rc -eq 1 ] && grep -qE "^push_stand .* WORSE$" worse.out && pass "the softer stance's margin is flagged: exit 1, $(grep push_stand worse.out | tr -s ' ')" ||
+  fail "compare worse: exit $rc, $(cat worse.out)"
+"$T" campaign compare soft stiff >better.out 2>&1
+rc=$?
+[ $rc -eq 0 ] && pass "the other way round it got better: exit 0" || fail "compare better: exit $rc, $(cat better.out)"
 finish
