@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/core/time.hpp"
+#include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/scenario/scenario.hpp"
 #include "engine/scenario/yaml_fields.hpp"
@@ -58,10 +59,15 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
     r.id = f.requiredText("id");
     if (!ids.insert(r.id).second) f.fail(f.node("id"), key + ".id", "duplicate id " + r.id);
     r.text = f.text("text", "");
-    const bool reaction = f.has("when"), budget = f.has("latency"), quiet = f.has("no_false_alarm");
-    if (int(reaction) + int(budget) + int(quiet) != 1)
-      f.fail(list[i], key, "expected exactly one of `when` (a fault reaction), `latency` (a budget) or `no_false_alarm`");
-    if (quiet) {
+    const bool reaction = f.has("when"), budget = f.has("latency"), quiet = f.has("no_false_alarm"), e2e = f.has("end_to_end");
+    if (int(reaction) + int(budget) + int(quiet) + int(e2e) != 1)
+      f.fail(list[i], key, "expected exactly one of `when` (a fault reaction), `latency` (a budget), `end_to_end` or `no_false_alarm`");
+    if (e2e) {
+      r.kind = RequirementKind::kEndToEnd;
+      YamlFields l(path, f.node("end_to_end"), key + ".end_to_end");
+      r.max_latency_ms = l.requiredNumber("max_ms", 0.0, 1e6);
+      l.finish();
+    } else if (quiet) {
       r.kind = RequirementKind::kNoFalseAlarm;
       const YAML::Node q = f.node("no_false_alarm");
       if (!(q.IsScalar() && q.Scalar() == "true")) {
@@ -217,6 +223,10 @@ struct Signals {
   std::vector<std::pair<Time, SupervisorState>> states;
   std::vector<std::pair<Time, TaskEvent>> tasks;
   std::vector<std::pair<Time, GroundTruth>> truth;  // empty in a thinned log
+  std::vector<std::pair<Time, Time>> images;        // (visible at, captured at), every camera, in log order
+  std::vector<std::pair<Time, PerceptionOutput>> snapshots;
+  std::vector<std::pair<Time, MpcStatus>> statuses;
+  std::vector<Time> commands;                       // /control/joint_command's log times
   Time end = 0;
   bool fell = false;
   Time fell_at = -1;
@@ -236,6 +246,15 @@ Signals readSignals(const LogFile& log) {
   s.states = messagesOf<SupervisorState>(log, "/supervisor/state");
   s.tasks = messagesOf<TaskEvent>(log, "/engine/task_events");
   s.truth = messagesOf<GroundTruth>(log, "/sim/ground_truth");
+  for (const LogChannel& c : log.channels()) {
+    if (c.topic.rfind("/sensors/depth/", 0) != 0) continue;
+    for (const auto& [t, img] : messagesOf<foxglove::RawImage>(log, c.topic))
+      s.images.emplace_back(t, img.timestamp().seconds() * kSecond + img.timestamp().nanos());
+  }
+  std::sort(s.images.begin(), s.images.end());
+  s.snapshots = messagesOf<PerceptionOutput>(log, "/perception/snapshot");
+  s.statuses = messagesOf<MpcStatus>(log, "/mpc/status");
+  for (const auto& [t, c] : messagesOf<JointCommand>(log, "/control/joint_command")) s.commands.push_back(t);
   s.end = log.endTime();
   s.fell = log.metadataValue("terrace.result", "fell") == "true";
   const std::string fell_at = log.metadataValue("terrace.result", "fell_at_ns");
@@ -369,6 +388,76 @@ RequirementResult checkBudget(const Requirement& r, const Signals& s) {
     c.add("budget", r.max_latency_ms - res.measured, "ms", r.max_latency_ms);
     c.into(res);
   }
+  return res;
+}
+
+// Each depth image's capture to the first joint command that ran on it: the
+// command at t_c uses the newest policy visible (its /mpc/status), solved on
+// the perception update of its terrain stamp; that update's map holds the
+// images visible at the newest update at or before it that fused any.
+RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const std::string& log_path) {
+  RequirementResult res;
+  res.id = r.id;
+  res.bound = r.max_latency_ms;
+  if (s.images.empty() || s.snapshots.empty()) {
+    res.detail = "no depth image or perception update in the log (a blind run, or a thinned log)";
+    return res;
+  }
+  if (s.statuses.empty() || s.commands.empty())
+    throw RequirementError(log_path + ": no /mpc/status or /control/joint_command (" + r.id + " traces an image to the joint command)");
+  // What excuses a command: a timing fault on a task of the chain, or a camera fault.
+  const auto excused = [&](Time t) {
+    for (const Window& w : s.windows) {
+      if (t < w.start || t >= w.endOr(s.end + 1)) continue;
+      const FaultTypeSpec* spec = findFaultType(w.type);
+      if (!spec) continue;
+      if (std::string(spec->kind) == "timing") return true;
+      if (spec->target == FaultTarget::kCamera || (w.type == "sensor_delay" && w.target != "imu" && w.target != "encoders" && w.target != "contacts"))
+        return true;
+    }
+    return false;
+  };
+  std::size_t status = 0, excused_count = 0, judged = 0;
+  Time last_capture = -1, worst_at = -1;
+  for (const Time t_c : s.commands) {
+    while (status + 1 < s.statuses.size() && s.statuses[status + 1].first <= t_c) ++status;
+    if (s.statuses[status].first > t_c) continue;  // no policy yet
+    const MpcStatus& m = s.statuses[status].second;
+    if (m.terrain_stamp_ns() < 0 || m.perceptive_weight() <= 0.0) continue;  // a blind solve uses no image
+    // The newest update at or before the policy's terrain stamp that fused an image.
+    Time fused_at = -1;
+    for (auto it = s.snapshots.rbegin(); it != s.snapshots.rend(); ++it)
+      if (it->second.stamp_ns() <= m.terrain_stamp_ns() && it->second.images_used() > 0) {
+        fused_at = it->second.stamp_ns();
+        break;
+      }
+    if (fused_at < 0) continue;
+    // The newest image visible at that update's release.
+    const auto after = std::upper_bound(s.images.begin(), s.images.end(), std::make_pair(fused_at, std::numeric_limits<Time>::max()));
+    if (after == s.images.begin()) continue;
+    Time capture = -1;
+    for (auto it = s.images.begin(); it != after; ++it) capture = std::max(capture, it->second);
+    if (capture == last_capture) continue;  // not the first command on this image
+    last_capture = capture;
+    if (excused(t_c)) {
+      ++excused_count;
+      continue;
+    }
+    ++judged;
+    const double ms = toSeconds(t_c - capture) * 1e3;
+    if (ms > res.measured) res.measured = ms, worst_at = t_c;
+  }
+  const std::string also = excused_count ? " (" + std::to_string(excused_count) + " under a timing or camera fault not judged)" : "";
+  if (judged == 0) {
+    res.detail = "no image reached a joint command outside faults" + also;
+    return res;
+  }
+  res.verdict = res.measured <= r.max_latency_ms ? Verdict::kPass : Verdict::kFail;
+  res.detail = std::to_string(judged) + " images to the joint command, worst " + number(res.measured) + " ms (at " +
+               seconds(toSeconds(worst_at)) + ")" + also;
+  Clauses c;
+  c.add("budget", r.max_latency_ms - res.measured, "ms", r.max_latency_ms);
+  c.into(res);
   return res;
 }
 
@@ -546,6 +635,7 @@ std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::
     switch (r.kind) {
       case RequirementKind::kBudget: out.push_back(checkBudget(r, s)); break;
       case RequirementKind::kNoFalseAlarm: out.push_back(checkNoFalseAlarm(r, s)); break;
+      case RequirementKind::kEndToEnd: out.push_back(checkEndToEnd(r, s, log.path())); break;
       case RequirementKind::kReaction: out.push_back(checkReaction(r, s, log.path())); break;
     }
   }

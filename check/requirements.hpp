@@ -19,6 +19,14 @@
 //    bound after the window ends (unless SAFE_STOP, which latches); no fall.
 //    A window the log ends before judging is not exercised. No matching
 //    fault: not exercised.
+//  * an end-to-end budget: end_to_end: {max_ms: x} — every depth image's
+//    capture to the first joint command that used it ≤ x, traced through the
+//    messages' provenance: the command at t_c runs on the newest policy
+//    visible (/mpc/status), solved against the perception update of its
+//    terrain_stamp_ns, which fused the depth images visible at that update's
+//    release (/perception/snapshot with images_used > 0). Commands of a blind
+//    MPC use no image; under a timing fault on the chain's tasks or a camera
+//    fault the budget is the fault's reaction requirement's, not this one's.
 //  * no false alarm: no_false_alarm: {after: s, ignore: [condition, ...]} —
 //    every report from `after` to the first fault's onset (the whole run
 //    without faults) is NOMINAL with no condition active.
@@ -39,7 +47,7 @@ struct RequirementError : std::runtime_error {
 };
 
 // A requirement's kind: which of the keys below it uses.
-enum class RequirementKind { kReaction, kBudget, kNoFalseAlarm };
+enum class RequirementKind { kReaction, kBudget, kNoFalseAlarm, kEndToEnd };
 
 struct Requirement {
   std::string id, text;
@@ -73,6 +81,8 @@ struct Requirement {
   // latency budget
   std::string task;
   double max_latency_ms = -1.0;
+  // end to end: end_to_end: {max_ms: x} — from a depth image's capture to the
+  // first joint command that used it (max_latency_ms holds x)
   // no false alarm: no degraded state and no condition (but `ignore`) outside
   // fault windows, judged from `after` s and up to the first fault's onset
   double after = 0.0;

@@ -602,7 +602,7 @@ std::string latencySection(const LogFile& log, const Data& d, const std::vector<
   if (order.empty()) return o.str() + "<p class='na'>no /engine/task_events in the log</p>";
   std::map<std::string, double> budget;
   for (const Requirement& r : reqs)
-    if (r.max_latency_ms >= 0) budget[r.task] = r.max_latency_ms;
+    if (r.kind == RequirementKind::kBudget) budget[r.task] = r.max_latency_ms;
   const KeyValues* prof = log.metadata("terrace.profile");
   const auto profiled = [&](const std::string& key) -> std::string {
     if (!prof) return "–";

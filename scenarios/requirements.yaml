@@ -91,6 +91,9 @@ requirements:
     text: WHEN a camera, perception or MPC fault ends, the supervisor SHALL be back to NOMINAL within 1 s, unless it stopped (SAFE_STOP latches).
     when: {fault: [camera_dropout, stale_image, perception_overrun, mpc_overrun, mpc_skip, mpc_nonconvergence]}
     recovery: {within: 1.0}
+  - id: REQ-LAT-END-TO-END
+    text: A depth image SHALL reach the joint commands within 50 ms of its capture (seed §67.9), outside timing and camera faults.
+    end_to_end: {max_ms: 50}
   - id: REQ-LAT-PERCEPTION
     text: The perception update (elevation map + analysis) SHALL stay within its 25 ms budget.
     latency: {task: perception, max_ms: 25}

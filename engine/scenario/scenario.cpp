@@ -636,7 +636,9 @@ std::vector<VariationSpec> faultDistributions(const std::string& path, const YAM
   const YAML::Node faults = root.IsMap() ? root["faults"] : YAML::Node();
   if (!faults || !faults.IsSequence()) return out;
   const auto add = [&](const YAML::Node& n, const std::string& key, bool numeric) {
-    const auto [file, line] = originOf(path, n, key, overrides);
+    const auto origin = originOf(path, n, key, overrides);  // not a structured binding: clang 14 cannot capture one
+    const std::string file = origin.first;
+    const int line = origin.second;
     VariationSpec v;
     v.key = key;
     v.in_fault_plan = true;
@@ -651,7 +653,9 @@ std::vector<VariationSpec> faultDistributions(const std::string& path, const YAM
     out.push_back(std::move(v));
   };
   const auto notDrawn = [&](const YAML::Node& n, const std::string& key) {
-    const auto [file, line] = originOf(path, n, key, overrides);
+    const auto origin = originOf(path, n, key, overrides);
+    const std::string file = origin.first;
+    const int line = origin.second;
     throw ScenarioError(file, line, key, "cannot be drawn (a fault's start, duration, target and parameters can)");
   };
   for (std::size_t i = 0; i < faults.size(); ++i) {
@@ -697,7 +701,9 @@ std::vector<DrawnVariation> resolveOverlaps(const std::string& path, const YAML:
     const YAML::Node start = fault.IsMap() ? static_cast<const YAML::Node&>(fault)["start"] : YAML::Node();
     if (!start || !start.IsMap() || !start["overlap"]) continue;
     const std::string key = "faults[" + std::to_string(i) + "].start";
-    const auto [file, line] = originOf(path, start, key, overrides);
+    const auto origin = originOf(path, start, key, overrides);
+    const std::string file = origin.first;
+    const int line = origin.second;
     atOrigin(file, line, [&] {
       YamlFields f(file, start, key);
       const double overlap = f.requiredNumber("overlap", 0.0, 1.0);

@@ -11,6 +11,7 @@
 
 #include "check/requirements.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "logs/log_file.hpp"
 #include "logs/recorder.hpp"
@@ -56,6 +57,30 @@ class SyntheticLog {
       g.set_base_height_above_terrain(h(toSeconds(t)));
       add("/sim/ground_truth", t, g);
     }
+  }
+  // A depth image captured at `capture`, visible at `visible`.
+  void image(double capture, double visible) {
+    foxglove::RawImage m;
+    m.mutable_timestamp()->set_seconds(fromSeconds(capture) / kSecond);
+    m.mutable_timestamp()->set_nanos(static_cast<std::int32_t>(fromSeconds(capture) % kSecond));
+    add("/sensors/depth/front", fromSeconds(visible), m);
+  }
+  // A perception update released at `stamp` (fusing `images` new images), published at `visible`.
+  void snapshot(double stamp, double visible, unsigned images) {
+    PerceptionOutput p;
+    p.set_stamp_ns(fromSeconds(stamp));
+    p.set_images_used(images);
+    add("/perception/snapshot", fromSeconds(visible), p);
+  }
+  // An MPC solve on the update of `terrain_stamp` (< 0: blind), its policy visible at `visible`.
+  void policy(double terrain_stamp, double visible) {
+    MpcStatus m;
+    m.set_terrain_stamp_ns(terrain_stamp < 0 ? -1 : fromSeconds(terrain_stamp));
+    m.set_perceptive_weight(terrain_stamp < 0 ? 0.0 : 1.0);
+    add("/mpc/status", fromSeconds(visible), m);
+  }
+  void commands(double from, double to) {
+    for (Time t = fromSeconds(from); t < fromSeconds(to); t += 2500 * kMicrosecond) add("/control/joint_command", t, JointCommand());
   }
   void release(const std::string& task, double t, double latency_ms) {
     TaskEvent e;
@@ -282,4 +307,33 @@ faults:
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("requirements[0].when.parameters.latency_ms: fault mpc_skip has no parameter latency_ms"), std::string::npos) << e.what();
   }
+}
+
+TEST(Requirements, EndToEndTracesAnImageToTheFirstJointCommandOnIt) {
+  SyntheticLog l;
+  // Images every 50 ms, visible 6.5 ms after capture; perception at 50 ms
+  // ticks fuses what is visible (not the image of its own instant), published
+  // 19 ms later; the MPC's next 10 ms release solves on it, its policy 7.5 ms later.
+  for (int k = 0; k < 6; ++k) {
+    const double t = 0.05 * k;
+    l.image(t, t + 0.0065);
+    if (k > 0) {
+      l.snapshot(t, t + 0.019, 1);
+      l.policy(t, t + 0.02 + 0.0075);  // the release at t + 20 ms is the first after the snapshot is visible
+    }
+  }
+  l.policy(-1, 0.0075);  // blind before the first update: uses no image
+  l.commands(0.0, 0.3);
+  const auto log = l.write(tmp("e2e.mcap"), 0.3);
+  // The image of t = 0 is fused at 50 ms, solved on at 70 ms, commanded from 77.5 ms.
+  const RequirementResult fail = checked(*log, "  - {id: A, end_to_end: {max_ms: 50}}\n");
+  EXPECT_EQ(fail.verdict, Verdict::kFail) << fail.detail;
+  EXPECT_NEAR(fail.measured, 77.5, 1e-6);
+  EXPECT_NEAR(fail.robustness, 50 - 77.5, 1e-6);
+  EXPECT_NE(fail.detail.find("5 images to the joint command, worst 77.5 ms"), std::string::npos) << fail.detail;
+  EXPECT_EQ(checked(*log, "  - {id: B, end_to_end: {max_ms: 80}}\n").verdict, Verdict::kPass);
+  // Under a camera fault the chain is the fault's reaction requirement's.
+  SyntheticLog f = l;
+  f.fault("camera_dropout", "all", 0.0, 0.3);
+  EXPECT_EQ(checked(*f.write(tmp("e2e_fault.mcap"), 0.3), "  - {id: C, end_to_end: {max_ms: 50}}\n").verdict, Verdict::kNotExercised);
 }

@@ -12,7 +12,10 @@ section "camera loss on the perceptive flat course"
   --fault '{type: camera_dropout, target: all, start: 3, duration: 2}' >/dev/null; [ $? -le 1 ] || fail "run with camera_dropout"
 "$T" check "$WORK/cam.mcap" --requirements "$REQ" >"$WORK/cam.out" 2>&1
 rc=$?
-[ "$rc" -eq 0 ] && pass "exit 0 (all exercised requirements pass)" || fail "exit $rc" "$T check $WORK/cam.mcap --requirements $REQ"
+# Every exercised requirement passes but the end-to-end budget (79 ms against 50: the cameras and
+# perception release on the same instants; docs/FAULTS.md), so the exit is 1.
+[ "$rc" -eq 1 ] && [ "$(grep -c '  fail  ' "$WORK/cam.out")" -eq 1 ] && grep -qE '^REQ-LAT-END-TO-END  fail  [0-9]+ images to the joint command, worst 79 ms' "$WORK/cam.out" &&
+  pass "exit 1: only REQ-LAT-END-TO-END fails (79 ms from capture to joint command)" || fail "exit $rc: $(grep '  fail  ' "$WORK/cam.out")" "$T check $WORK/cam.mcap --requirements $REQ"
 grep -qE '^REQ-CAM-LOSS  pass  1 fault window\(s\), worst detection 0\.45[0-9]* s \(bound 0\.6 s\)' "$WORK/cam.out" &&
   pass "REQ-CAM-LOSS passes, MAP_FROZEN 0.45 s after the loss (0.5 s after the last image)" || fail "REQ-CAM-LOSS: $(grep CAM-LOSS "$WORK/cam.out")"
 grep -qE '^REQ-MAP-STALE  pass .*worst detection 1\.00[0-9]* s' "$WORK/cam.out" && pass "REQ-MAP-STALE: BLIND 1.00 s after the loss (1 s after the last update that fused an image)" || fail "REQ-MAP-STALE: $(grep MAP-STALE "$WORK/cam.out")"
@@ -81,6 +84,8 @@ assert {x['clause'] for x in c['clauses']} == {'detection', 'speed', 'no_fall'},
 d = [x for x in c['clauses'] if x['clause'] == 'detection'][0]
 assert abs(d['robustness'] - (c['bound'] - c['measured'])) < 1e-9, c
 assert by['REQ-NO-FALSE-ALARM']['verdict'] == 'pass' and by['REQ-RECOVERY']['verdict'] == 'pass', (by['REQ-NO-FALSE-ALARM'], by['REQ-RECOVERY'])
+e = by['REQ-LAT-END-TO-END']
+assert e['verdict'] == 'fail' and abs(e['robustness'] - (50 - e['measured'])) < 1e-9, e
 print(len(rs), 'verdicts; REQ-CAM-LOSS', c['robustness'], c['unit'], c['clause'])
 " "$WORK/cam.json" 2>&1) && pass "$signs" || fail "check --json: $signs"
 
