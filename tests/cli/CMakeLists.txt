@@ -42,6 +42,8 @@ terrace_cli_test(cli_check check.sh 180)
 terrace_cli_test(cli_mcap_core mcap_core.sh 360)
 # Logs rewritten by @mcap/core with one byte flipped, a message dropped, two swapped: every judging command exits 3.
 terrace_cli_test(cli_integrity integrity.sh 300)
+# Both install tests/js's packages (npm ci) when they are missing: never at once.
+set_tests_properties(cli_mcap_core cli_integrity PROPERTIES RESOURCE_LOCK tests_js_node_modules)
 terrace_cli_test(cli_report report.sh 240 GCC_ONLY)
 # Builds the probed commits of a throw-away repository whose stand-in project builds in seconds.
 terrace_cli_test(cli_bisect bisect.sh 180 GCC_ONLY)
