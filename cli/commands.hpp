@@ -137,7 +137,7 @@ struct FalsifyCommandOptions {
   std::uint64_t search_seed = 1;
   int budget = 50;
   double run_timeout_s = 600;
-  bool first_failure = false, no_minimize = false, json = false, quiet = false;
+  bool first_failure = false, no_minimize = false, no_course_variations = false, json = false, quiet = false;
 };
 // 1 the worst case found fails (printed, minimized), 0 none failed within the budget, 2 bad input, 4 internal.
 int falsifyCommand(const FalsifyCommandOptions& o);

@@ -24,6 +24,7 @@ int falsifyCommand(const FalsifyCommandOptions& c) {
   o.search.stop_at_failure = c.first_failure;
   o.run_timeout_s = c.run_timeout_s;
   o.minimize = !c.no_minimize;
+  o.course_variations = !c.no_course_variations;
   if (!c.quiet && !c.json) o.say = [](const std::string& s) { std::cout << "falsify:" << s << std::endl; };
   try {
     const FalsifyResult r = falsify(o);

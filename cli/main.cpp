@@ -175,6 +175,7 @@ int main(int argc, char** argv) {
   falsify_cmd->add_option("--search-seed", fal.search_seed, "the search's own seed");
   falsify_cmd->add_flag("--first-failure", fal.first_failure, "stop at the first failing case");
   falsify_cmd->add_flag("--no-minimize", fal.no_minimize, "do not minimize the worst case's plan");
+  falsify_cmd->add_flag("--no-course-variations", fal.no_course_variations, "search the fault plan's fields alone (the scenario's variations as its seed draws them)");
   falsify_cmd->add_option("--run-timeout", fal.run_timeout_s, "seconds a run may take")->check(CLI::PositiveNumber);
   falsify_cmd->add_flag("--json", fal.json, "print the result as JSON");
   falsify_cmd->add_flag("--quiet", fal.quiet, "no line per run");

@@ -67,11 +67,13 @@ FalsifyResult falsify(const FalsifyOptions& o) {
   load.seed = cell.seed;
   load.overrides = cell.overrides;
   const Scenario scenario = loadScenario(cell.scenario_path, load);
-  const std::vector<VariationSpec>& box = scenario.fault_draws;
+  // The box: the scenario's own variations (the course: positions, step heights), then the fault plan's draws.
+  std::vector<VariationSpec> box = o.course_variations ? scenario.variation_specs : std::vector<VariationSpec>{};
+  box.insert(box.end(), scenario.fault_draws.begin(), scenario.fault_draws.end());
   FalsifyResult res;
   res.cell = cell.scenario_name + "." + cell.variant + "." + cell.fault_plan + " seed " + std::to_string(cell.seed);
   if (box.empty())
-    throw FalsifyError(res.cell + ": its fault plan draws nothing (write a distribution in place of a start, duration, target or parameter)",
+    throw FalsifyError(res.cell + ": nothing is drawn (no variations, and the fault plan writes no distribution in place of a start, duration, target or parameter)",
                        kExitBadInput);
   for (const VariationSpec& v : box) res.dimensions.push_back({v.key, rangeText(v)});
   const std::string requirements = campaign.requirements;
@@ -86,7 +88,12 @@ FalsifyResult falsify(const FalsifyOptions& o) {
   const TrialRunner trials(work.path(), requirements, o.run_timeout_s, "all");  // one trial at a time: all cores to it
   const auto caseAt = [&](const std::vector<double>& u) {
     TrialCase c{cell.scenario_path, cell.seed, cell.duration_s, cell.overrides};
-    for (std::size_t i = 0; i < box.size(); ++i) c.overrides.push_back({box[i].key, valueAt(box[i], u[i]), false, "", 0});
+    for (std::size_t i = 0; i < box.size(); ++i) {
+      // A variation is pinned by replacing its entry with a one-value choice (its draw still
+      // taken from the stream, so the fault plan's draws stay where they were); a fault field is set.
+      if (box[i].in_fault_plan) c.overrides.push_back({box[i].key, valueAt(box[i], u[i]), false, "", 0});
+      else c.overrides.push_back({"variations[" + std::to_string(i) + "]", "{key: '" + box[i].key + "', choice: [" + valueAt(box[i], u[i]) + "]}", false, "", 0});
+    }
     return c;
   };
   // The objective: the requirement's normalized robustness (the least over

@@ -1,9 +1,9 @@
 #pragma once
 // `terrace falsify CAMPAIGN_FILE`: the case of one campaign cell (scenario ×
-// variant × fault plan, its first seed) whose drawn fault fields — every
-// distribution the fault plan writes: onsets, durations, targets, magnitudes,
-// overlaps — give the lowest robustness of a requirement, searched over the
-// box of those fields (falsify/search.hpp), each probe a trial (trial/). The
+// variant × fault plan, its first seed) whose drawn fields — the scenario's
+// variations (the course) and every distribution the fault plan writes
+// (onsets, durations, targets, magnitudes, overlaps) — give the lowest
+// robustness of a requirement, searched over the box of those fields (falsify/search.hpp), each probe a trial (trial/). The
 // worst case found is handed to minimize (its smallest failing plan) when it
 // fails. Every probe is the cell's scenario and seed with the fields set, so
 // the best case reproduces with one command line.
@@ -25,6 +25,7 @@ struct FalsifyOptions {
   SearchOptions search;
   double run_timeout_s = 600;
   bool minimize = true;                 // hand a failing best case to minimize
+  bool course_variations = true;        // the scenario's own variations in the box (false: the fault plan's fields alone)
   std::function<void(const std::string&)> say;
 };
 

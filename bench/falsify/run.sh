@@ -3,7 +3,8 @@
 # case, per problem and search seed (docs/BENCHMARKS.md, docs/FAULTS.md).
 #   bash bench/falsify/run.sh [TERRACE] [SEEDS] [RANDOM_CAP]
 # For each problem (bench/falsify/*.yaml but requirements.yaml) and search
-# seed: `terrace falsify --algorithm direct --first-failure` (budget 40), then
+# seed, over the fault plan's fields (--no-course-variations: the courses'
+# variations as the seed draws them): `terrace falsify --algorithm direct --first-failure` (budget 40), then
 # `--algorithm random` with the same seed (budget RANDOM_CAP, default 60; a
 # search that finds nothing is reported as "> budget"). Lines go to
 # bench/falsify/results.tsv (problem, seed, method, runs to the first failure
@@ -24,7 +25,7 @@ for problem in "$HERE"/*.yaml; do
     for method in direct random; do
       budget=$([ $method = direct ] && echo 40 || echo "$CAP")
       grep -q "^$name	$seed	$method	" "$OUT" && continue
-      json=$("$T" falsify "bench/falsify/$name.yaml" --algorithm $method --search-seed "$seed" --budget "$budget" --first-failure --no-minimize --json 2>/dev/null | tail -1)
+      json=$("$T" falsify "bench/falsify/$name.yaml" --algorithm $method --search-seed "$seed" --budget "$budget" --first-failure --no-minimize --no-course-variations --json 2>/dev/null | tail -1)
       line=$(python3 -c "
 import json, sys
 r = json.loads(sys.argv[1])

@@ -572,8 +572,11 @@ void applyOverride(const std::string& path, YAML::Node& root, const ScenarioOver
   const std::vector<KeyStep> steps = splitKeyPath(o.key);
   const std::string file = o.origin_file.empty() ? path : o.origin_file;
   if (steps.empty()) throw ScenarioError(file, o.origin_line, o.key, "malformed key (expected a.b[1].c)");
-  if (steps.front().name == "variations" || steps.front().name == "seed" || steps.front().name == "name")
-    throw ScenarioError(file, o.origin_line, o.key, "'" + steps.front().name + "' cannot be overridden");
+  // One variation may be replaced (falsify pins it: {key, choice: [value]}); the list, the seed and the name not.
+  const bool one_variation = steps.front().name == "variations" && steps.size() == 2 && steps[1].index >= 0 && !o.append;
+  if ((steps.front().name == "variations" && !one_variation) || steps.front().name == "seed" || steps.front().name == "name")
+    throw ScenarioError(file, o.origin_line, o.key, "'" + steps.front().name + "' cannot be overridden" +
+                                                       (steps.front().name == "variations" ? " (one entry can: variations[i]={key: K, choice: [V]})" : ""));
   // Rebuilt without line marks: errors inside it are then the override's.
   const YAML::Node value = unmarked(loadYaml(file, o.origin_line, o.key, o.value));
   YAML::Node target = nodeAt(root, steps, o.key, file, o.origin_line);

@@ -14,6 +14,9 @@ cd "$WORK" || exit 1
 mkdir -p scen
 cp "$SRC/scenarios/stand.yaml" scen/
 ln -s "$SRC/scenarios/robots" scen/robots
+cp scen/stand.yaml scen/stand_varied.yaml
+sed -i 's/^name: stand$/name: stand_varied/' scen/stand_varied.yaml
+printf "variations:\n  - {key: 'initial.base_position[1]', uniform: [-0.02, 0.02]}\n" >>scen/stand_varied.yaml
 cat >reqs.yaml <<'EOT'
 requirements:
   - {id: REQ-PUSH-NO-FALL, when: {fault: push}, no_fall: true}
@@ -42,6 +45,17 @@ eval "$cmd --quiet --summary-json direct.json" >/dev/null 2>&1
 python3 -c "import json, sys; r = json.load(open('f.json')); sys.exit(0 if 'type: push' in r['minimal_plan'] and r['minimal_reproduce'] else 1)" &&
   pass "minimize shrank it: $(python3 -c "import json; print(json.load(open('f.json'))['minimal_plan'].splitlines()[-1].strip())")" || fail "no minimal plan: $(cat f.json)"
 
+section "the course's variations are in the box"
+sed 's|scen/stand.yaml|scen/stand_varied.yaml|' push.yaml >varied.yaml
+"$T" falsify varied.yaml --budget 10 --first-failure --no-minimize >v.out 2>&1
+rc=$?
+[ $rc -eq 1 ] && grep -q "2 drawn field(s)" v.out && grep -qF "initial.base_position[1] ~ uniform [-0.02, 0.02]" v.out && grep -q "first failure at run" v.out &&
+  pass "the variation and the push: 2 fields, a failing case found ($(grep 'first failure' v.out | sed 's/.*; //'))" || fail "falsify with a variation: exit $rc, $(cat v.out)"
+repro=$(grep '^reproduce: ' v.out | sed 's/^reproduce: //')
+cmd=${repro/terrace run/\"$T\" run}
+eval "$cmd --quiet --summary-json vdirect.json" >/dev/null 2>&1
+[ "$(python3 -c "import json; print(json.load(open('vdirect.json'))['fell'])" 2>/dev/null)" = True ] && pass "its reproduce command (the variation pinned) falls" || fail "the varied case's reproduce command did not fall" "$repro"
+
 section "random sampling: the seeded baseline"
 "$T" falsify push.yaml --algorithm random --search-seed 4 --budget 6 --no-minimize --json >r1.json 2>/dev/null
 "$T" falsify push.yaml --algorithm random --search-seed 4 --budget 6 --no-minimize --json >r2.json 2>/dev/null
@@ -59,7 +73,7 @@ bad() {  # bad EXPECTED FILE [ARGS...]
 sed '/^requirements:/d; /^judge:/d' push.yaml >noreq.yaml
 bad "the campaign needs \`requirements:\`" noreq.yaml
 sed 's/{uniform: \[0, 200\]}/100/' push.yaml >fixed.yaml
-bad "its fault plan draws nothing" fixed.yaml
+bad "nothing is drawn" fixed.yaml
 sed 's/^seeds: \[3\]/seeds: [3]\nvariants: {a: {}, b: {controller.kd: 6}}/' push.yaml >two.yaml
 bad "2 cells match" two.yaml
 bad "--requirement REQ-NOPE: no such requirement" push.yaml --requirement REQ-NOPE

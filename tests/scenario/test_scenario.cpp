@@ -217,6 +217,27 @@ TEST(Scenario, VariationsAreDrawnFromTheSeedAndWrittenIntoTheScenario) {
   EXPECT_EQ(parseScenario("dir/s.yaml", kVaried).variations[0].value, parseScenario("dir/s.yaml", kVaried, seven).variations[0].value);
 }
 
+TEST(Scenario, OneVariationCanBePinnedByAnOverride) {
+  LoadOptions o;
+  o.seed = 3;
+  o.overrides = {{"variations[0]", "{key: 'terrain.features[1].slope_deg', choice: [12.5]}", false, "", 0}};
+  const Scenario pinned = parseScenario("dir/s.yaml", kVaried, o);
+  EXPECT_EQ(pinned.terrain.features[1].slope_deg, 12.5);
+  // Its draw is still taken, so the next variation draws what it drew before.
+  LoadOptions plain;
+  plain.seed = 3;
+  EXPECT_EQ(pinned.variations[1].value, parseScenario("dir/s.yaml", kVaried, plain).variations[1].value);
+  LoadOptions whole;
+  whole.overrides = {{"variations", "[]", false, "", 0}};
+  try {
+    parseScenario("dir/s.yaml", kVaried, whole);
+    ADD_FAILURE() << "the whole variations list was overridden";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'variations' cannot be overridden (one entry can: variations[i]={key: K, choice: [V]})"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Scenario, BadVariationsNameFileLineAndKey) {
   const std::string head = kGood + "variations:\n";
   // A range the parser rejects at one end fails on every seed, naming the variation's line.
