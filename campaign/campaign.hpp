@@ -73,6 +73,7 @@ struct CampaignOptions {
   std::string self;  // this terrace binary (children run `self campaign ... --case ID`)
   bool goldens = false;
   std::string campaign_arg;  // the campaign file as given, for child command lines
+  std::string selection;     // " --sample N --sample-seed S" when sampled: what a resume or --collect must repeat
 };
 
 // `terrace campaign`: exit 0 all passed, 1 a case failed, 2 bad campaign file,

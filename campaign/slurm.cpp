@@ -70,7 +70,7 @@ int submitSlurm(const Campaign& c, const CampaignOptions& o, const std::vector<c
   writeFileAtomically((dir / "slurm" / "job_id").string(), out + "\n");
   std::cout << "campaign: submitted " << todo.size() << " cases as Slurm job " << out << " (" << script << ")\n"
             << "campaign: collect the results with: terrace campaign " << (o.goldens ? "--goldens" : shellQuote(o.campaign_arg))
-            << " -o " << shellQuote(o.dir) << " --collect\n";
+            << " -o " << shellQuote(o.dir) << o.selection << " --collect\n";
   return kExitOk;
 }
 

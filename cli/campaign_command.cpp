@@ -48,6 +48,7 @@ int campaignCommand(const CampaignCommandOptions& a) {
   if (!a.one_case.empty()) return superviseCampaignCase(c, o, a.one_case);
   if (a.sample > 0 && a.sample < c.cases.size()) {
     sampleCases(c, a.sample, a.sample_seed);
+    o.selection = " --sample " + std::to_string(a.sample) + " --sample-seed " + std::to_string(a.sample_seed);
     std::printf("campaign: a sample of %zu of the %zu cases (--sample %zu --sample-seed %llu)\n", c.cases.size(), c.all_cases, a.sample,
                 static_cast<unsigned long long>(a.sample_seed));
   }
