@@ -22,17 +22,27 @@ namespace terrace {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<JsonValue> readJsonLines(const std::string& path) {
-  std::vector<JsonValue> out;
-  std::ifstream in(path);
-  std::string line;
+// DIR/margins.jsonl read back: one margin per line; a last line without its
+// newline is a write that was interrupted and is dropped (the margin runs
+// again); any other line that does not parse throws naming PATH:LINE.
+std::vector<std::pair<std::string, JsonValue>> readJsonLines(const std::string& path) {
+  std::vector<std::pair<std::string, JsonValue>> out;
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  std::size_t start = 0;
   int n = 0;
-  while (std::getline(in, line)) {
+  while (start < all.size()) {
+    const std::size_t end = all.find('\n', start);
+    if (end == std::string::npos) break;  // torn last line
     ++n;
+    const std::string line = all.substr(start, end - start);
+    start = end + 1;
     if (line.empty()) continue;
     auto v = parseJson(line);
     if (!v) throw ResultsError(path + ":" + std::to_string(n) + ": not a JSON line");
-    out.push_back(std::move(*v));
+    out.emplace_back(line, std::move(*v));
   }
   return out;
 }
@@ -121,7 +131,17 @@ std::vector<CampaignMargin> parseMargins(const std::string& file, YamlFields& ca
 bool runMargins(const std::vector<CampaignMargin>& margins, const std::string& dir, const std::string& requirements, int jobs) {
   const std::string path = (fs::path(dir) / "margins.jsonl").string();
   std::map<std::string, JsonValue> done;
-  for (JsonValue& v : readJsonLines(path)) done[v.str("name")] = std::move(v);
+  std::string kept;  // the complete lines: a torn last one is rewritten away before a margin is appended
+  try {
+    for (auto& [text, v] : readJsonLines(path)) {
+      kept += text + "\n";
+      done[v.str("name")] = std::move(v);
+    }
+  } catch (const ResultsError& e) {
+    std::cerr << "terrace campaign: " << e.what() << "\n";
+    return false;
+  }
+  if (fs::exists(path)) writeFileAtomically(path, kept);
   bool ok = true;
   for (const CampaignMargin& m : margins) {
     if (done.count(m.name)) continue;
@@ -162,8 +182,8 @@ int compareCampaigns(const std::string& a, const std::string& b) {
   try {
     ra = readResultsFile((fs::path(a) / "results.jsonl").string());
     rb = readResultsFile((fs::path(b) / "results.jsonl").string());
-    ma = readJsonLines((fs::path(a) / "margins.jsonl").string());
-    mb = readJsonLines((fs::path(b) / "margins.jsonl").string());
+    for (auto& line : readJsonLines((fs::path(a) / "margins.jsonl").string())) ma.push_back(std::move(line.second));
+    for (auto& line : readJsonLines((fs::path(b) / "margins.jsonl").string())) mb.push_back(std::move(line.second));
   } catch (const std::exception& e) {
     std::cerr << "terrace campaign compare: " << e.what() << "\n";
     return kExitBadLog;

@@ -73,6 +73,11 @@ done
 b_stiff=$(python3 -c "import json; print(json.loads(open('stiff/margins.jsonl').readline())['boundary'])" 2>/dev/null)
 b_soft=$(python3 -c "import json; print(json.loads(open('soft/margins.jsonl').readline())['boundary'])" 2>/dev/null)
 [ -n "$b_stiff" ] && [ -n "$b_soft" ] && pass "margins.jsonl: the push margin is $b_stiff N at kp 300, $b_soft N at kp 60" || fail "margins: $(cat stiff.out soft.out)"
+printf '{"name":"torn' >>stiff/margins.jsonl  # a write cut short
+"$T" campaign margins_stiff.yaml -o stiff -j 2 >again.out 2>&1
+rc=$?
+[ $rc -eq 0 ] && [ "$(wc -l <stiff/margins.jsonl)" -eq 1 ] && [ -z "$(tail -c 1 stiff/margins.jsonl | tr -d '\n')" ] &&
+  pass "resumed over a torn last line: the line dropped, the margin kept, nothing run again" || fail "torn margins.jsonl: exit $rc, $(cat again.out)"
 "$T" campaign compare stiff stiff >same.out 2>&1
 rc=$?
 [ $rc -eq 0 ] && grep -q "compare: 0 got worse" same.out && pass "a folder against itself: exit 0, nothing worse" || fail "compare same: exit $rc, $(cat same.out)"
