@@ -29,7 +29,7 @@ std::string number(double v, const char* format = "%.3g") {
 
 }  // namespace
 
-Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements) {
+Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements, const std::vector<JsonValue>& margins) {
   Fmea out;
   for (const FaultTypeSpec& t : faultTypes()) {
     FmeaRow row;
@@ -85,6 +85,15 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
       row.robustness_unit = unit;
       row.robustness_requirement = w.second;
     }
+    for (const JsonValue& m : margins) {
+      if (m.str("fault_type") != row.type) continue;
+      const std::string field = m.str("field").substr(m.str("field").find('.') + 1);
+      const std::string outcome = m.str("outcome");
+      row.margins.push_back(m.str("name") + ": " + field +
+                            (outcome == "boundary" ? " holds at " + number(m.num("passes"), "%.6g") + ", fails at " + number(m.num("fails"), "%.6g")
+                             : outcome == "no failure in the range" ? " holds up to " + number(m.num("fail_end"), "%.6g")
+                                                                    : " fails at " + number(m.num("pass_end"), "%.6g")));
+    }
     if (row.cases > 0) row.interval = clopperPearson(row.passed, row.cases);
     row.covered = !row.detectors.empty() && exercised && !failed;
     out.covered += row.covered;
@@ -95,8 +104,8 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
 
 std::string fmeaText(const Fmea& f) {
   std::string s =
-      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | worst detection / bound | worst robustness | covered |\n"
-      "|---|---|---|---|---|---|---|---|---|---|\n";
+      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | worst detection / bound | worst robustness | margin | covered |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FmeaRow& r : f.rows) {
     const std::string rate = r.cases ? std::to_string(r.passed) + "/" + std::to_string(r.cases) + " (" + number(100.0 * r.interval.lo, "%.1f") +
                                            "–" + number(100.0 * r.interval.hi, "%.1f") + " %)"
@@ -106,7 +115,7 @@ std::string fmeaText(const Fmea& f) {
     const std::string robust = r.has_robustness ? number(r.worst_robustness, "%+.3g") + " " + r.robustness_unit + " (" + r.robustness_requirement + ")" : "—";
     s += "| " + r.type + " | " + r.kind + " | " + joined(r.detectors, "none: no detector") + " | " + joined(r.reactions) + " | " +
          joined(r.requirements) + " | " + std::to_string(r.cases) + " | " + rate + " | " + latency + " | " + robust + " | " +
-         (r.covered ? "yes" : "no") + " |\n";
+         joined(r.margins) + " | " + (r.covered ? "yes" : "no") + " |\n";
   }
   s += "\ndiagnostic coverage: " + std::to_string(f.covered) + " of " + std::to_string(f.rows.size()) + " fault types (" +
        number(100.0 * f.coverage(), "%.0f") + " %) have a detector and a detection requirement exercised and never failed\n";
@@ -133,6 +142,7 @@ std::string fmeaJson(const Fmea& f) {
     list("detectors", r.detectors);
     list("reactions", r.reactions);
     list("requirements", r.requirements);
+    list("margins", r.margins);
     j.field("cases", static_cast<std::uint64_t>(r.cases));
     j.field("passed", static_cast<std::uint64_t>(r.passed));
     j.key("interval");

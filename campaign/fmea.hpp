@@ -4,7 +4,7 @@
 // supervisor condition that detects it (the table's detected_by), the reaction
 // the requirements expect, the requirements that judge it, the cases run with
 // it and their pass rate with its exact 95 % interval, the worst detection
-// latency against its bound, the worst robustness. A type with no detector is
+// latency against its bound, the worst robustness, the margins measured on it. A type with no detector is
 // a row that says so, never left out. Diagnostic coverage: the share of types
 // with a detector and a detection requirement that was exercised and never
 // failed.
@@ -28,6 +28,7 @@ struct FmeaRow {
   bool has_robustness = false;
   double worst_robustness = 0;
   std::string robustness_unit, robustness_requirement;
+  std::vector<std::string> margins;       // the campaign's margins on this type: "NAME: FIELD holds at X, fails at Y"
   bool covered = false;
 };
 
@@ -37,8 +38,10 @@ struct Fmea {
   double coverage() const { return rows.empty() ? 0.0 : static_cast<double>(covered) / static_cast<double>(rows.size()); }
 };
 
-// From a campaign's results (each with its `faults` and `requirements`) and the requirements it was judged by.
-Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements);
+// From a campaign's results (each with its `faults` and `requirements`), the requirements it was
+// judged by and its margins (DIR/margins.jsonl lines).
+Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements,
+               const std::vector<JsonValue>& margins = {});
 std::string fmeaText(const Fmea& f);  // a Markdown table and the coverage line
 std::string fmeaJson(const Fmea& f);
 

@@ -53,6 +53,7 @@ std::string marginLine(const CampaignMargin& m, const MarginResult& r) {
   j.field("name", m.name);
   j.field("scenario", m.search.scenario_path);
   j.field("field", r.field_key);
+  j.field("fault_type", r.fault_type);
   j.field("judged_by", m.search.criterion.empty() ? std::string("the case") : m.search.criterion);
   const char* outcome = r.outcome == MarginResult::Outcome::kBoundary    ? "boundary"
                         : r.outcome == MarginResult::Outcome::kNoFailure ? "no failure in the range"
@@ -83,6 +84,12 @@ double reach(const JsonValue& m) {
 }
 
 }  // namespace
+
+std::vector<JsonValue> readMarginsFile(const std::string& dir) {
+  std::vector<JsonValue> out;
+  for (auto& line : readJsonLines((fs::path(dir) / "margins.jsonl").string())) out.push_back(std::move(line.second));
+  return out;
+}
 
 std::vector<CampaignMargin> parseMargins(const std::string& file, YamlFields& campaign) {
   std::vector<CampaignMargin> out;

@@ -35,6 +35,9 @@ std::vector<CampaignMargin> parseMargins(const std::string& file, YamlFields& ca
 // table; returns false when a search could not run.
 bool runMargins(const std::vector<CampaignMargin>& margins, const std::string& dir, const std::string& requirements, int jobs);
 
+// DIR/margins.jsonl (none: empty); throws ResultsError naming PATH:LINE for a bad line.
+std::vector<JsonValue> readMarginsFile(const std::string& dir);
+
 // `terrace campaign compare DIR_A DIR_B`: pass rates per cell and margins side
 // by side; 1 when anything got worse, 0 when nothing did, 3 unreadable results.
 int compareCampaigns(const std::string& a, const std::string& b);

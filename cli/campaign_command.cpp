@@ -84,7 +84,14 @@ int fmeaCommand(const std::string& dir, const std::string& requirements_arg, boo
     std::cerr << "terrace fmea: " << e.what() << "\n";
     return kExitBadLog;
   }
-  if (lines.empty()) {
+  std::vector<JsonValue> margins;
+  try {
+    margins = readMarginsFile(dir);
+  } catch (const ResultsError& e) {
+    std::cerr << "terrace fmea: " << e.what() << "\n";
+    return kExitBadLog;
+  }
+  if (lines.empty() && margins.empty()) {
     std::cerr << "terrace fmea: " << dir << ": no results (results.jsonl is missing or empty; run the campaign first)\n";
     return kExitBadInput;
   }
@@ -107,7 +114,7 @@ int fmeaCommand(const std::string& dir, const std::string& requirements_arg, boo
   }
   std::vector<JsonValue> results;
   for (const ResultLine& l : lines) results.push_back(l.value);
-  const Fmea f = buildFmea(results, reqs);
+  const Fmea f = buildFmea(results, reqs, margins);
   if (json) {
     std::cout << fmeaJson(f) << "\n";
   } else {

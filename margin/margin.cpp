@@ -102,6 +102,7 @@ MarginResult findMargin(const MarginOptions& o) {
   ScratchDir work("terrace-margin");
   const TrialRunner trials(work.path(), o.requirements, o.run_timeout_s);
   MarginResult res;
+  res.fault_type = plan[index].type;
   res.field_key = "faults[" + std::to_string(index) + "]." +
                   (field.kind == FieldRef::Kind::kParam ? "parameters." + o.field : o.field);
   const auto caseAt = [&](double v) {

@@ -46,6 +46,7 @@ struct MarginProbe {
 struct MarginResult {
   enum class Outcome { kBoundary, kNoFailure, kFailsAtPassEnd } outcome = Outcome::kBoundary;
   std::string field_key;       // e.g. faults[1].parameters.force[1]
+  std::string fault_type;      // the fault whose field moves
   MarginProbe passes, fails;   // the bracket's ends (kBoundary); the range's ends otherwise
   std::vector<MarginProbe> probes;  // every run, in order
   bool monotone = true;        // false: a probe passed beyond one that failed

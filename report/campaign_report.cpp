@@ -58,7 +58,8 @@ struct ReqStats {
 };
 
 // The fault-coverage table (campaign/fmea.hpp): one row per fault type, those never run included.
-std::string fmeaSection(const std::vector<JsonValue>& results, const std::string& requirements_path, std::vector<std::string>& notes) {
+std::string fmeaSection(const std::string& dir, const std::vector<JsonValue>& results, const std::string& requirements_path,
+                        std::vector<std::string>& notes) {
   std::vector<Requirement> reqs;
   if (!requirements_path.empty()) {
     try {
@@ -67,13 +68,19 @@ std::string fmeaSection(const std::vector<JsonValue>& results, const std::string
       notes.push_back(std::string("fault coverage without requirements: ") + e.what());
     }
   }
-  const Fmea f = buildFmea(results, reqs);
+  std::vector<JsonValue> margins;
+  try {
+    margins = readMarginsFile(dir);
+  } catch (const std::exception& e) {
+    notes.push_back(std::string("fault coverage without margins: ") + e.what());
+  }
+  const Fmea f = buildFmea(results, reqs, margins);
   std::ostringstream o;
   o << "<h2>Fault coverage</h2><p class='sub'>One row per fault type of the fault table (<code>terrace fmea</code>). Diagnostic coverage: "
     << f.covered << " of " << f.rows.size() << " types (" << fixed(100.0 * f.coverage(), 0)
     << " %) have a detector and a detection requirement exercised and never failed.</p>"
     << "<table><tr><th>fault type</th><th>kind</th><th>detector</th><th>reaction</th><th>requirements</th><th>cases</th><th>pass rate (95 % interval)</th>"
-       "<th>worst detection / bound</th><th>worst robustness</th></tr>";
+       "<th>worst detection / bound</th><th>worst robustness</th><th>margin</th></tr>";
   const auto list = [](const std::vector<std::string>& v, const char* none) {
     std::string s;
     for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -88,7 +95,7 @@ std::string fmeaSection(const std::vector<JsonValue>& results, const std::string
                   : "not run")
       << "</td><td class='num'>" << (r.worst_latency < 0 ? "–" : (r.worst_latency >= 1e8 ? std::string("never") : fixed(r.worst_latency, 3)) + " / " + fixed(r.latency_bound, 3) + " s")
       << "</td><td class='num'>" << (r.has_robustness ? (r.worst_robustness >= 0 ? "+" : "") + fixed(r.worst_robustness, 3) + " " + htmlEscape(r.robustness_unit) + " (" + htmlEscape(r.robustness_requirement) + ")" : "–")
-      << "</td></tr>";
+      << "</td><td>" << list(r.margins, "–") << "</td></tr>";
   }
   o << "</table>";
   return o.str();
@@ -200,7 +207,7 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
     o << "</table><p class='sub'>Latencies in seconds for fault reactions, milliseconds for latency budgets (as the requirement's bound).</p>";
   }
 
-  o << fmeaSection(results, requirements_path, out.notes);
+  o << fmeaSection(dir, results, requirements_path, out.notes);
 
   o << "<h2>Failed cases</h2>";
   if (failed.empty()) o << "<p class='pass'>none</p>";
