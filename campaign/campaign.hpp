@@ -99,5 +99,10 @@ struct ResultLine {
   JsonValue value;
 };
 std::vector<ResultLine> readResultsFile(const std::string& path);
+// Any JSON-lines file of the campaign folder read the same way (margins.jsonl):
+// each line an object whose `name_key` is a non-empty string and which has the
+// `present` keys; `what` names a line in messages.
+std::vector<ResultLine> readJsonLinesFile(const std::string& path, const std::string& what, const std::string& name_key,
+                                          const std::vector<std::string>& present = {});
 
 }  // namespace terrace

@@ -22,31 +22,6 @@ namespace terrace {
 namespace fs = std::filesystem;
 namespace {
 
-// DIR/margins.jsonl read back: one margin per line; a last line without its
-// newline is a write that was interrupted and is dropped (the margin runs
-// again); any other line that does not parse throws naming PATH:LINE.
-std::vector<std::pair<std::string, JsonValue>> readJsonLines(const std::string& path) {
-  std::vector<std::pair<std::string, JsonValue>> out;
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string all = text.str();
-  std::size_t start = 0;
-  int n = 0;
-  while (start < all.size()) {
-    const std::size_t end = all.find('\n', start);
-    if (end == std::string::npos) break;  // torn last line
-    ++n;
-    const std::string line = all.substr(start, end - start);
-    start = end + 1;
-    if (line.empty()) continue;
-    auto v = parseJson(line);
-    if (!v) throw ResultsError(path + ":" + std::to_string(n) + ": not a JSON line");
-    out.emplace_back(line, std::move(*v));
-  }
-  return out;
-}
-
 std::string marginLine(const CampaignMargin& m, const MarginResult& r) {
   JsonWriter j;
   j.begin();
@@ -85,9 +60,14 @@ double reach(const JsonValue& m) {
 
 }  // namespace
 
+namespace {
+// DIR/margins.jsonl read back (campaign.hpp readJsonLinesFile: a torn last line is dropped and the margin runs again).
+std::vector<ResultLine> marginLines(const std::string& dir) { return readJsonLinesFile((fs::path(dir) / "margins.jsonl").string(), "margin", "name"); }
+}  // namespace
+
 std::vector<JsonValue> readMarginsFile(const std::string& dir) {
   std::vector<JsonValue> out;
-  for (auto& line : readJsonLines((fs::path(dir) / "margins.jsonl").string())) out.push_back(std::move(line.second));
+  for (ResultLine& line : marginLines(dir)) out.push_back(std::move(line.value));
   return out;
 }
 
@@ -140,9 +120,9 @@ bool runMargins(const std::vector<CampaignMargin>& margins, const std::string& d
   std::map<std::string, JsonValue> done;
   std::string kept;  // the complete lines: a torn last one is rewritten away before a margin is appended
   try {
-    for (auto& [text, v] : readJsonLines(path)) {
-      kept += text + "\n";
-      done[v.str("name")] = std::move(v);
+    for (ResultLine& line : marginLines(dir)) {
+      kept += line.text + "\n";
+      done[line.value.str("name")] = std::move(line.value);
     }
   } catch (const ResultsError& e) {
     std::cerr << "terrace campaign: " << e.what() << "\n";
@@ -189,8 +169,8 @@ int compareCampaigns(const std::string& a, const std::string& b) {
   try {
     ra = readResultsFile((fs::path(a) / "results.jsonl").string());
     rb = readResultsFile((fs::path(b) / "results.jsonl").string());
-    for (auto& line : readJsonLines((fs::path(a) / "margins.jsonl").string())) ma.push_back(std::move(line.second));
-    for (auto& line : readJsonLines((fs::path(b) / "margins.jsonl").string())) mb.push_back(std::move(line.second));
+    ma = readMarginsFile(a);
+    mb = readMarginsFile(b);
   } catch (const std::exception& e) {
     std::cerr << "terrace campaign compare: " << e.what() << "\n";
     return kExitBadLog;

@@ -347,7 +347,8 @@ std::string clock(double s) {
 
 }  // namespace
 
-std::vector<ResultLine> readResultsFile(const std::string& path) {
+std::vector<ResultLine> readJsonLinesFile(const std::string& path, const std::string& what, const std::string& name_key,
+                                          const std::vector<std::string>& present) {
   std::vector<ResultLine> out;
   if (!fs::exists(path)) return out;
   const std::string text = readFile(path);
@@ -360,14 +361,19 @@ std::vector<ResultLine> readResultsFile(const std::string& path) {
     start = nl + 1;
     std::string why;
     auto v = parseJson(line, &why);
-    if (v && v->type == JsonValue::Type::Object && (v->str("id").empty() || !v->get("status")))
-      why = v->str("id").empty() ? "no \"id\"" : "no status";
+    if (v && v->type == JsonValue::Type::Object) {
+      if (v->str(name_key).empty()) why = "no \"" + name_key + "\"";
+      for (const std::string& key : present)
+        if (why.empty() && !v->get(key)) why = "no " + key;
+    }
     if (!v || v->type != JsonValue::Type::Object || !why.empty())
-      throw ResultsError(path + ":" + std::to_string(line_no) + ": not a case result (" + (why.empty() ? "not an object" : why) + ")");
+      throw ResultsError(path + ":" + std::to_string(line_no) + ": not a " + what + " (" + (why.empty() ? "not an object" : why) + ")");
     out.push_back({std::move(line), std::move(*v)});
   }
   return out;
 }
+
+std::vector<ResultLine> readResultsFile(const std::string& path) { return readJsonLinesFile(path, "case result", "id", {"status"}); }
 
 int runCampaignCase(const Campaign& c, const CampaignOptions& o, const std::string& id) {
   const CampaignCase* k = nullptr;

@@ -235,7 +235,9 @@ struct Signals {
   bool has_scenario = false;
 };
 
-Signals readSignals(const LogFile& log) {
+// `trace`: also what an end-to-end budget follows (every depth image's stamp, the
+// perception updates, the MPC's statuses, the joint commands), decoded only then.
+Signals readSignals(const LogFile& log, bool trace) {
   Signals s;
   for (const auto& [t, ev] : messagesOf<FaultEvent>(log, "/faults/events")) {
     if (ev.phase() == "start") s.windows.push_back({ev.type(), ev.target(), ev.time_ns(), -1, ev.index()});
@@ -247,14 +249,16 @@ Signals readSignals(const LogFile& log) {
   s.tasks = messagesOf<TaskEvent>(log, "/engine/task_events");
   s.truth = messagesOf<GroundTruth>(log, "/sim/ground_truth");
   for (const LogChannel& c : log.channels()) {
-    if (c.topic.rfind("/sensors/depth/", 0) != 0) continue;
+    if (!trace || c.topic.rfind("/sensors/depth/", 0) != 0) continue;
     for (const auto& [t, img] : messagesOf<foxglove::RawImage>(log, c.topic))
       s.images.emplace_back(t, img.timestamp().seconds() * kSecond + img.timestamp().nanos());
   }
   std::sort(s.images.begin(), s.images.end());
-  s.snapshots = messagesOf<PerceptionOutput>(log, "/perception/snapshot");
-  s.statuses = messagesOf<MpcStatus>(log, "/mpc/status");
-  for (const auto& [t, c] : messagesOf<JointCommand>(log, "/control/joint_command")) s.commands.push_back(t);
+  if (trace) {
+    s.snapshots = messagesOf<PerceptionOutput>(log, "/perception/snapshot");
+    s.statuses = messagesOf<MpcStatus>(log, "/mpc/status");
+    for (const auto& [t, c] : messagesOf<JointCommand>(log, "/control/joint_command")) s.commands.push_back(t);
+  }
   s.end = log.endTime();
   s.fell = log.metadataValue("terrace.result", "fell") == "true";
   const std::string fell_at = log.metadataValue("terrace.result", "fell_at_ns");
@@ -417,27 +421,27 @@ RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const st
     }
     return false;
   };
+  // The image each policy was solved on (-1: none), a function of the policy alone: the newest
+  // image visible at the newest update at or before its terrain stamp that fused any.
+  std::vector<Time> newest(s.images.size());  // the newest capture among the first k + 1 images visible
+  for (std::size_t k = 0; k < s.images.size(); ++k) newest[k] = std::max(k ? newest[k - 1] : -1, s.images[k].second);
+  std::vector<Time> traced(s.statuses.size(), -1);
+  for (std::size_t i = 0; i < s.statuses.size(); ++i) {
+    const MpcStatus& m = s.statuses[i].second;
+    if (m.terrain_stamp_ns() < 0 || m.perceptive_weight() <= 0.0) continue;  // a blind solve uses no image
+    Time fused_at = -1;
+    for (auto it = s.snapshots.rbegin(); it != s.snapshots.rend() && fused_at < 0; ++it)
+      if (it->second.stamp_ns() <= m.terrain_stamp_ns() && it->second.images_used() > 0) fused_at = it->second.stamp_ns();
+    const auto after = std::upper_bound(s.images.begin(), s.images.end(), std::make_pair(fused_at, std::numeric_limits<Time>::max()));
+    if (fused_at >= 0 && after != s.images.begin()) traced[i] = newest[static_cast<std::size_t>(after - s.images.begin()) - 1];
+  }
   std::size_t status = 0, excused_count = 0, judged = 0;
   Time last_capture = -1, worst_at = -1;
   for (const Time t_c : s.commands) {
     while (status + 1 < s.statuses.size() && s.statuses[status + 1].first <= t_c) ++status;
     if (s.statuses[status].first > t_c) continue;  // no policy yet
-    const MpcStatus& m = s.statuses[status].second;
-    if (m.terrain_stamp_ns() < 0 || m.perceptive_weight() <= 0.0) continue;  // a blind solve uses no image
-    // The newest update at or before the policy's terrain stamp that fused an image.
-    Time fused_at = -1;
-    for (auto it = s.snapshots.rbegin(); it != s.snapshots.rend(); ++it)
-      if (it->second.stamp_ns() <= m.terrain_stamp_ns() && it->second.images_used() > 0) {
-        fused_at = it->second.stamp_ns();
-        break;
-      }
-    if (fused_at < 0) continue;
-    // The newest image visible at that update's release.
-    const auto after = std::upper_bound(s.images.begin(), s.images.end(), std::make_pair(fused_at, std::numeric_limits<Time>::max()));
-    if (after == s.images.begin()) continue;
-    Time capture = -1;
-    for (auto it = s.images.begin(); it != after; ++it) capture = std::max(capture, it->second);
-    if (capture == last_capture) continue;  // not the first command on this image
+    const Time capture = traced[status];
+    if (capture < 0 || capture == last_capture) continue;  // no image, or not the first command on this image
     last_capture = capture;
     if (excused(t_c)) {
       ++excused_count;
@@ -629,7 +633,7 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
 }  // namespace
 
 std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::vector<Requirement>& reqs) {
-  const Signals s = readSignals(log);
+  const Signals s = readSignals(log, std::any_of(reqs.begin(), reqs.end(), [](const Requirement& r) { return r.kind == RequirementKind::kEndToEnd; }));
   std::vector<RequirementResult> out;
   for (const Requirement& r : reqs) {
     switch (r.kind) {
