@@ -64,9 +64,10 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
         if (detection_ids.count(id)) {
           exercised = true;
           failed = failed || verdict == "fail";
-          const JsonValue* m = v.get("measured");
-          if (m && m->type == JsonValue::Type::Number && m->number > row.worst_latency)
-            row.worst_latency = m->number, row.latency_bound = v.num("bound");
+          row.latency_bound = std::max(row.latency_bound, v.num("bound"));
+          if (const JsonValue* per_window = v.get("latencies"))
+            for (const JsonValue& x : per_window->items) row.latencies.push_back(x.number);
+          row.undetected += static_cast<int>(v.num("undetected", 0));
         }
         const JsonValue* rob = v.get("robustness");
         if (rob && rob->type == JsonValue::Type::Number) {
@@ -94,6 +95,7 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
                              : outcome == "no failure in the range" ? " holds up to " + number(m.num("fail_end"), "%.6g")
                                                                     : " fails at " + number(m.num("pass_end"), "%.6g")));
     }
+    if (!row.latencies.empty()) row.worst_latency = quantile(row.latencies, 1.0);
     if (row.cases > 0) row.interval = clopperPearson(row.passed, row.cases);
     row.covered = !row.detectors.empty() && exercised && !failed;
     out.covered += row.covered;
@@ -104,14 +106,17 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
 
 std::string fmeaText(const Fmea& f) {
   std::string s =
-      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | worst detection / bound | worst robustness | margin | covered |\n"
+      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | detection min / median / p95 / max (bound) | worst robustness | margin | covered |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FmeaRow& r : f.rows) {
     const std::string rate = r.cases ? std::to_string(r.passed) + "/" + std::to_string(r.cases) + " (" + number(100.0 * r.interval.lo, "%.1f") +
                                            "–" + number(100.0 * r.interval.hi, "%.1f") + " %)"
                                      : "not run";
-    const std::string latency = r.worst_latency < 0 ? "—"
-                                : (r.worst_latency >= 1e8 ? std::string("never") : number(r.worst_latency) + " s") + " / " + number(r.latency_bound) + " s";
+    std::string latency = r.latencies.empty() ? "—"
+                                              : number(quantile(r.latencies, 0)) + " / " + number(quantile(r.latencies, 0.5)) + " / " +
+                                                    number(quantile(r.latencies, 0.95)) + " / " + number(quantile(r.latencies, 1)) + " s";
+    if (r.undetected) latency += (r.latencies.empty() ? "" : ", ") + std::string("never ×") + std::to_string(r.undetected);
+    if (!r.latencies.empty() || r.undetected) latency += " (" + number(r.latency_bound) + " s)";
     const std::string robust = r.has_robustness ? number(r.worst_robustness, "%+.3g") + " " + r.robustness_unit + " (" + r.robustness_requirement + ")" : "—";
     s += "| " + r.type + " | " + r.kind + " | " + joined(r.detectors, "none: no detector") + " | " + joined(r.reactions) + " | " +
          joined(r.requirements) + " | " + std::to_string(r.cases) + " | " + rate + " | " + latency + " | " + robust + " | " +
@@ -150,6 +155,18 @@ std::string fmeaJson(const Fmea& f) {
     j.key("worst_latency_s");
     r.worst_latency >= 0 ? j.value(r.worst_latency) : j.raw("null");
     j.field("latency_bound_s", r.latency_bound);
+    j.key("detection_latency_s");  // the distribution over every detected window
+    if (r.latencies.empty()) j.raw("null");
+    else {
+      j.begin();
+      j.field("min", quantile(r.latencies, 0));
+      j.field("median", quantile(r.latencies, 0.5));
+      j.field("p95", quantile(r.latencies, 0.95));
+      j.field("max", quantile(r.latencies, 1));
+      j.field("windows", static_cast<std::uint64_t>(r.latencies.size()));
+      j.end();
+    }
+    j.field("undetected", static_cast<std::uint64_t>(r.undetected));
     j.key("worst_robustness");
     r.has_robustness ? j.value(r.worst_robustness) : j.raw("null");
     j.field("robustness_unit", r.robustness_unit);

@@ -25,6 +25,8 @@ struct FmeaRow {
   std::size_t cases = 0, passed = 0;
   Interval interval;                      // of the pass rate (cases > 0)
   double worst_latency = -1, latency_bound = 0;  // [s], the worst detection and its bound; -1 none
+  std::vector<double> latencies;          // [s] each detected fault window's detection latency
+  int undetected = 0;                     // fault windows its detection requirements judged and never saw detected
   bool has_robustness = false;
   double worst_robustness = 0;
   std::string robustness_unit, robustness_requirement;

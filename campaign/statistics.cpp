@@ -1,5 +1,6 @@
 #include "campaign/statistics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -98,6 +99,12 @@ std::string rateWithInterval(std::size_t passed, std::size_t cases) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.0f %% [%.0f, %.0f]", 100.0 * passed / cases, 100.0 * i.lo, 100.0 * i.hi);
   return buf;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 }  // namespace terrace

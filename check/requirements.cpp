@@ -557,7 +557,8 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
       }
       const double latency = toSeconds((t_s < 0 ? s.end : t_s) - w.start);
       clauses.add("detection", r.within - latency, "s", r.within);
-      res.measured = std::max(res.measured, t_s >= 0 ? latency : 1e9);
+      if (t_s >= 0) res.latencies.push_back(latency), res.measured = std::max(res.measured, latency);
+      else ++res.undetected;
       if (latency > r.within) why = t_s < 0 ? "never detected (by its trigger)" : "detected only after " + seconds(latency);
       judged = true;
     }
@@ -656,6 +657,13 @@ std::string requirementsJson(const std::vector<RequirementResult>& results) {
     j.key("measured");
     v.measured >= 0 ? j.value(v.measured) : j.raw("null");
     j.field("bound", v.bound);
+    if (!v.latencies.empty() || v.undetected > 0) {
+      j.key("latencies");
+      j.beginArray();
+      for (double x : v.latencies) j.value(x);
+      j.endArray();
+      j.field("undetected", static_cast<std::uint64_t>(v.undetected));
+    }
     j.key("robustness");
     v.has_robustness ? j.value(v.robustness) : j.raw("null");
     j.field("unit", v.unit);

@@ -111,6 +111,8 @@ struct RequirementResult {
   std::string id;
   Verdict verdict = Verdict::kNotExercised;
   double measured = -1.0;  // [s] worst detection latency (fault) or [ms] worst latency (budget); -1 none
+  std::vector<double> latencies;  // [s] each judged fault window's detection latency (detected ones)
+  int undetected = 0;             // judged fault windows never detected (by their trigger) before the log ends
   double bound = 0.0;      // [s] or [ms]
   std::string detail;
   // The clause that decides: the most violated one on a failure, else the one
@@ -125,7 +127,7 @@ struct RequirementResult {
 // Throws RequirementError when the log lacks what a requirement needs (no /supervisor/state).
 std::vector<RequirementResult> checkRequirements(const LogFile& log, const std::vector<Requirement>& reqs);
 
-// The results as JSON: [{id, verdict, measured, bound, robustness, unit, clause, clauses, detail}].
+// The results as JSON: [{id, verdict, measured, bound, latencies, undetected, robustness, unit, clause, clauses, detail}].
 std::string requirementsJson(const std::vector<RequirementResult>& results);
 
 }  // namespace terrace

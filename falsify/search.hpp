@@ -1,11 +1,12 @@
 #pragma once
 // The search under `terrace falsify`: the lowest value of an objective over
-// the unit box [0, 1]^d, with a derivative-free optimizer (NLopt) — a global
-// phase (DIRECT-L, randomized by the search seed, or CRS2 with local
-// mutation) and a local refinement of the best point (BOBYQA; Nelder-Mead in
-// one dimension) — or uniform random sampling, the baseline it is measured
-// against. The objective is told apart from the verdict: a point "fails" when
-// the evaluator says so (a requirement's verdict), and the search can stop at
+// the unit box [0, 1]^d, with a derivative-free optimizer (NLopt) — rounds
+// of a global phase (DIRECT-L, randomized by the search seed, or CRS2 with
+// local mutation), each a little longer, and a local refinement of the best
+// point so far (BOBYQA; Nelder-Mead in one dimension), every point evaluated
+// once — or uniform random sampling, the baseline it is measured against.
+// The objective is told apart from the verdict: a point "fails" when the
+// evaluator says so (a requirement's verdict), and the search can stop at
 // the first failure (what the runs-to-first-failure benchmark counts).
 #include <cstdint>
 #include <functional>
@@ -24,7 +25,6 @@ struct SearchOptions {
   int budget = 50;                    // evaluations in all
   std::string algorithm = "direct";   // direct | crs | random
   std::uint64_t seed = 1;             // the search's own randomness (DIRECT-L's, CRS2's, random's)
-  double refine_share = 0.3;          // of the budget left to the local refinement (direct, crs)
   bool stop_at_failure = false;
 };
 

@@ -31,12 +31,6 @@ std::string rateColour(double r) {
   return "#f1c6c2";
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
-}
-
 // A strip of dots (one per case) on [0, max(bound, worst)] with the bound marked.
 std::string latencyStrip(const std::vector<double>& v, double bound) {
   const double W = 220, H = 22, hi = std::max(bound, v.empty() ? bound : *std::max_element(v.begin(), v.end())) * 1.05;
@@ -54,7 +48,8 @@ std::string latencyStrip(const std::vector<double>& v, double bound) {
 struct ReqStats {
   int pass = 0, fail = 0, na = 0;
   double bound = 0;
-  std::vector<double> measured;
+  std::vector<double> measured;  // each fault window's detection latency [s], or each case's worst latency [ms]
+  int undetected = 0;            // fault windows never detected
 };
 
 // The fault-coverage table (campaign/fmea.hpp): one row per fault type, those never run included.
@@ -142,8 +137,13 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
         const std::string verdict = v.str("verdict");
         (verdict == "pass" ? s.pass : verdict == "fail" ? s.fail : s.na)++;
         s.bound = v.num("bound", s.bound);
-        const double m = v.num("measured", -1);
-        if (verdict != "not exercised" && m >= 0) s.measured.push_back(m);
+        if (verdict == "not exercised") continue;
+        if (const JsonValue* per_window = v.get("latencies")) {
+          for (const JsonValue& x : per_window->items) s.measured.push_back(x.number);
+          s.undetected += static_cast<int>(v.num("undetected", 0));
+        } else if (const double m = v.num("measured", -1); m >= 0) {
+          s.measured.push_back(m);
+        }
       }
   }
 
@@ -202,6 +202,7 @@ CampaignReport campaignReport(const std::string& dir, const CampaignReportOption
       o << "<tr><td><code>" << htmlEscape(id) << "</code></td><td class='num pass'>" << s.pass << "</td><td class='num"
         << (s.fail ? " fail" : "") << "'>" << s.fail << "</td><td class='num na'>" << s.na << "</td><td class='num'>"
         << (m.empty() ? "–" : fixed(quantile(m, 0) ) + " · " + fixed(quantile(m, 0.5)) + " · " + fixed(quantile(m, 0.95)) + " · " + fixed(quantile(m, 1)))
+        << (s.undetected ? " · never detected: " + std::to_string(s.undetected) : "")
         << "</td><td class='num'>" << fixed(s.bound) << "</td><td>" << (m.empty() ? "" : latencyStrip(m, s.bound)) << "</td></tr>";
     }
     o << "</table><p class='sub'>Latencies in seconds for fault reactions, milliseconds for latency budgets (as the requirement's bound).</p>";

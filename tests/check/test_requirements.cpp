@@ -169,6 +169,9 @@ TEST(Requirements, DetectionRobustnessIsTheTimeLeftBeforeTheBound) {
   EXPECT_EQ(pass.clause, "detection");
   EXPECT_EQ(pass.unit, "s");
   EXPECT_NEAR(pass.robustness, 0.6 - 0.45, 1e-9);
+  ASSERT_EQ(pass.latencies.size(), 1u);  // the window's latency, for the campaign's distribution
+  EXPECT_NEAR(pass.latencies[0], 0.45, 1e-9);
+  EXPECT_EQ(pass.undetected, 0);
   const RequirementResult fail = checked(*log, "  - {id: B, when: {fault: camera_dropout}, states: [MAP_FROZEN], within: 0.4}\n");
   EXPECT_EQ(fail.verdict, Verdict::kFail);
   EXPECT_NEAR(fail.robustness, 0.4 - 0.45, 1e-9);
@@ -181,6 +184,9 @@ TEST(Requirements, AStateCountsOnlyWithTheConditionThatAnswersTheFault) {
   EXPECT_EQ(r.verdict, Verdict::kFail);
   EXPECT_NE(r.detail.find("never detected (by its trigger)"), std::string::npos) << r.detail;
   EXPECT_LT(r.robustness, 0.0);
+  EXPECT_TRUE(r.latencies.empty());  // counted apart, never as a latency
+  EXPECT_EQ(r.undetected, 1);
+  EXPECT_LT(r.measured, 0.0);
   // Naming that condition as the trigger makes it count.
   EXPECT_EQ(checked(*log, "  - {id: B, when: {fault: camera_dropout}, states: [MAP_FROZEN], trigger: [policy_late], within: 0.6}\n").verdict,
             Verdict::kPass);

@@ -248,6 +248,7 @@ fault_plans:
   shove: [{type: push, start: {uniform: [0.1, 0.3]}, duration: 0.1, parameters: {force: [0, {uniform: [20, 60]}, 0]}}]
   pairs: {combine: 2, from: [shove, skip, slow], overlap: {uniform: [0, 1]}}
 EOF
+echo "requirements: $SRC/scenarios/requirements.yaml" >>drawn.yaml  # judged: fmea's detection latencies below
 "$T" campaign drawn.yaml -o dout -j 2 --keep-logs all >dout.out 2>&1
 rc=$?
 ids=$(python3 -c "import json; print(' '.join(sorted(json.loads(l)['id'] for l in open('dout/results.jsonl'))))")
@@ -288,8 +289,14 @@ rows=$(grep -c '^| [a-z_]* | [a-z]* | ' fmea.out)
 [ $rc -eq 0 ] && [ "$rows" -eq 27 ] && grep -q '^| push | environment | none: no detector |' fmea.out &&
   grep -qE '^\| mpc_skip \| timing \| policy_late, mpc_failing \| .* \| 4 \| ' fmea.out && grep -q '^diagnostic coverage: ' fmea.out &&
   pass "fmea: one row per fault type (27), those without a detector named; mpc_skip in 4 cases; $(grep '^diagnostic' fmea.out)" || fail "fmea: exit $rc, $(cat fmea.out)"
-"$T" fmea dout --json | python3 -c "import json, sys; f = json.load(sys.stdin); assert len(f['rows']) == 27 and 0 <= f['coverage'] <= 1" &&
-  pass "fmea --json" || fail "fmea --json"
+"$T" fmea dout --json | python3 -c "
+import json, sys
+f = json.load(sys.stdin)
+assert len(f['rows']) == 27 and 0 <= f['coverage'] <= 1
+skip = [r for r in f['rows'] if r['type'] == 'mpc_skip'][0]
+d = skip['detection_latency_s']
+assert d['windows'] >= 1 and 0 < d['min'] <= d['median'] <= d['p95'] <= d['max'] == skip['worst_latency_s'] <= skip['latency_bound_s'], skip
+" && pass "fmea --json: mpc_skip's detection latency distribution (min <= median <= p95 <= max <= bound)" || fail "fmea --json"
 "$T" fmea nothing-here >/dev/null 2>fmea.err; rc=$?
 [ $rc -eq 2 ] && grep -q "no results" fmea.err && pass "fmea of a folder without results: exit 2" || fail "fmea of nothing: exit $rc $(cat fmea.err)"
 
