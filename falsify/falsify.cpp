@@ -98,7 +98,11 @@ FalsifyResult falsify(const FalsifyOptions& o) {
   };
   // The objective: the requirement's normalized robustness (the least over
   // every exercised requirement without --requirement); a case where it is
-  // not exercised holds it vacuously (+1, a full bound of margin).
+  // not exercised holds it vacuously: kVacuous, above any exercised value
+  // (a clause's margin is at most its bound, a trunk's clearance a few times
+  // the fall height), so the search never prefers a case that tests nothing.
+  // Exercised values are not capped: above one bound of margin they still
+  // tell a nearer miss from a farther one.
   std::vector<std::pair<std::vector<double>, std::string>> decided;  // each evaluated point, and what gave its value
   const Objective objective = [&](const std::vector<double>& u) {
     TrialResult r;
@@ -107,7 +111,8 @@ FalsifyResult falsify(const FalsifyOptions& o) {
     } catch (const TrialError& e) {
       throw FalsifyError(e.what(), e.exit_code);
     }
-    Evaluation e{1.0, false};
+    constexpr double kVacuous = 10.0;
+    Evaluation e{kVacuous, false};
     std::string by;
     for (const RequirementResult& q : r.requirements) {
       if (!o.requirement.empty() && q.id != o.requirement) continue;
