@@ -84,7 +84,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
        "the MPC's modelled latency (late policies)", {"policy_late", "mpc_failing"}},
       {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped", {"policy_late", "mpc_failing"}},
-      {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window reports non-convergence", {"mpc_nonconverged", "mpc_failing"}},
+      {"mpc_nonconvergence", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC solve in the window is cut short before its line search: no step accepted, the shifted previous plan published, the solver's own status not converged", {"mpc_nonconverged", "mpc_failing"}},
       {"perception_overrun", "timing", FaultTarget::kPerception, "perception",
        {{"latency_ms", 1, 200.0, 0.0, 5000.0, "ms"}}, "the perception update's modelled latency (SDF timeout)", {"perception_late"}},
       {"cpu_load", "timing", FaultTarget::kTask, "all", {{"factor", 1, 2.0, 1.0, 100.0, "×", 1.0}},

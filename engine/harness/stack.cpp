@@ -105,6 +105,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.status = topics_.mpc_status;
     st.estimate = topics_.estimate;
     st.command = topics_.command;
+    st.wbc = topics_.wbc_status;
     st.state = topics_.supervisor_state;
     st.decision = topics_.supervisor_command;
     supervisor_ = std::make_unique<Supervisor>(scenario.supervisor, st, periodFromRate(scenario.timing.controller.rate_hz),
@@ -144,7 +145,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
     if (t.perception_output) reads.push_back(t.perception_output);
-    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate});
+    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = task("supervisor", tm.controller);
     spec.latency = 0;
@@ -222,8 +223,8 @@ Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
   return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, weight](TaskContext& out) {
     MpcPolicy policy;
     MpcStatus status;
-    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight)) return;
-    if (out.forcedFailure()) status.set_converged(false);
+    // A forced failure (mpc_nonconvergence) cuts the solve short: the solver's own failing state, published as is.
+    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight, out.forcedFailure())) return;
     if (policy.nodes() > 0) out.publish(topics_.policy, policy);
     out.publish(topics_.mpc_status, status);
   };
@@ -248,6 +249,7 @@ void Stack::runController(TaskContext& ctx) {
     if (policy && est && js && !stand) {
       WbcDiagnostics diag;
       JointCommand cmd = tracker_->track(ctx.now(), *policy, *est, *js, bus.latest<FootContact>(topics_.foot_contact), diag);
+      diag.set_policy_t0(policy->t0());  // what the supervisor judges the fallback by
       send(ctx, js, diag.force_limited(), cmd);
       ctx.publish(topics_.wbc_status, diag);
       return;

@@ -149,7 +149,7 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
 
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                       const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status,
-                      double perceptive_scale) {
+                      double perceptive_scale, bool cut_short) {
   const double weight = perceptive_weight_ * perceptive_scale;
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
@@ -195,7 +195,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   heading_.apply(tg, x(sx::theta), c);
   integral_.apply(tg, c_yaw * vx_w + s_yaw * vy_w, -s_yaw * vx_w + c_yaw * vy_w, x(sx::w + 2),
                   view && !levelAround(*view, x, integral_.level_tolerance), c);
-  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, weight);
+  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, weight, cut_short);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);

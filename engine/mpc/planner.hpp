@@ -96,7 +96,7 @@ class MpcPlanner {
   // `contact`: the newest foot contact reading (touch-down from measurement).
   // perceptive_scale in [0, 1] (the supervisor's ramp) multiplies the perceptive weight.
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
-            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0);
+            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0, bool cut_short = false);
   const ModelParams& params() const { return params_; }
   // The SQP's per-node loops over two threads (SqpSolver::setSplitNodes).
   void setSplitNodes(bool split) { sqp_.setSplitNodes(split); }

@@ -814,8 +814,17 @@ void SqpSolver::linearise(int k) {
   g.r = g.Pu.transpose() * Rp0r;
 }
 
+void SqpSolver::reject(SqpStatus& status, double merit0) {
+  status.rejected = true;
+  status.alpha = 0.0;
+  double dk, ek, head_k;
+  status.cost = evaluate(traj_, dk, ek, &head_k);
+  status.defect = dk, status.eq_violation = ek, status.head_violation = head_k;
+  status.merit = merit0;
+}
+
 SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
-                             const PerceivedTerrain* terrain, double perceptive_weight) {
+                             const PerceivedTerrain* terrain, double perceptive_weight, bool cut_short) {
   if (!initialised_) initialise(t0, x_measured, schedule);
   else shift(t0);
   // The estimate's yaw lives in (−π, π]; the plan's is continuous. Unwrap the
@@ -889,6 +898,10 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
   trial = traj_;
   double alpha = 1.0;
   for (;; alpha *= 0.5, ++status.line_search_steps) {
+    if (cut_short) {
+      reject(status, merit0);
+      break;
+    }
     for (int k = 0; k <= n_; ++k) trial.x[k] = traj_.x[k] + alpha * dx[k];
     for (int k = 0; k < n_; ++k) trial.u[k] = traj_.u[k] + alpha * du[k];
     double dt, et, head;
@@ -901,12 +914,7 @@ SqpStatus SqpSolver::iterate(double t0, const StateVector& x_measured, const Mpc
       break;
     }
     if (alpha <= s_.alpha_min) {
-      status.rejected = true;
-      status.alpha = 0.0;
-      double dk, ek, head_k;
-      status.cost = evaluate(traj_, dk, ek, &head_k);
-      status.defect = dk, status.eq_violation = ek, status.head_violation = head_k;
-      status.merit = merit0;
+      reject(status, merit0);
       break;
     }
   }

@@ -172,8 +172,12 @@ class SqpSolver {
   void setSplitNodes(bool split) { nodes_.setSplit(split); }
   // One real-time iteration at gait time t0 from the measured state, against
   // `terrain` (null: blind) with the perceptive terms at `perceptive_weight`.
+  // `cut_short`: the solve runs out of its line-search trials before the
+  // first (a deadline or an iteration cap: the mpc_nonconvergence fault): no
+  // step is accepted, the shifted previous plan is kept and its residuals
+  // decide the status, as for any rejected step.
   SqpStatus iterate(double t0, const StateVector& x_measured, const MpcCommand& cmd, const ContactSchedule& schedule,
-                    const PerceivedTerrain* terrain = nullptr, double perceptive_weight = 0.0);
+                    const PerceivedTerrain* terrain = nullptr, double perceptive_weight = 0.0, bool cut_short = false);
   const Trajectory& solution() const { return traj_; }
   // Each leg's next touch-down as planned by the last iteration.
   const std::array<PlannedFoothold, kNumLegs>& footholds() const { return footholds_; }
@@ -244,6 +248,8 @@ class SqpSolver {
   double terminalCost(const StateVector& dx) const;
   // Cost, defects and equality violation (all nodes, and the head's) of a candidate trajectory.
   double evaluate(const Trajectory& tr, double& defect, double& eq, double* head = nullptr);
+  // No step accepted: the current iterate kept, its residuals in the status.
+  void reject(SqpStatus& status, double merit0);
   // Node k's model (stages_[k]: dynamics, cost and equalities, projected) and merit terms at traj_.
   void linearise(int k);
   void shift(double t0);

@@ -136,7 +136,12 @@ void Supervisor::step(TaskContext& ctx) {
   }
   m_.weight = toward(m_.weight, blind ? 0.0 : 1.0, c_.weight_ramp * dt);
   if (safe_stop && m_.speed_limit == 0.0 && m_.stopped_since < 0) m_.stopped_since = now;
-  const bool expired = policy && now - policy_t0 > horizon_;
+  // Expired: the policy the motion tracker follows — while it holds one, the
+  // one it reported (older than the newest), else the newest — is older than
+  // the MPC's horizon. The newest alone would let a held policy run out.
+  const WbcDiagnostics* tracked = t_.wbc ? bus.latest<WbcDiagnostics>(t_.wbc) : nullptr;
+  const Time tracked_t0 = nonconverged && tracked ? static_cast<Time>(std::llround(tracked->policy_t0() * 1e9)) : policy_t0;
+  const bool expired = policy && now - tracked_t0 > horizon_;
   const bool stand = expired || (safe_stop && m_.stopped_since >= 0 && toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
 
   SupervisorCommand decision;
@@ -165,6 +170,7 @@ void Supervisor::step(TaskContext& ctx) {
   s.set_map_age_s(map_age);
   s.set_perception_age_s(perception_age);
   s.set_policy_age_s(policy_age);
+  s.set_tracked_policy_age_s(policy ? toSeconds(now - tracked_t0) : 0.0);
   s.set_nonconverged_streak(m_.streak);
   ctx.publish(t_.state, s);
 }

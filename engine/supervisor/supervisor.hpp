@@ -38,6 +38,7 @@ struct SupervisorTopics {
   TopicId perception = 0;          // /perception/snapshot
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
   TopicId estimate = 0;            // /estimation/state (contact plausibility)
+  TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
   TopicId command = 0;             // /command/base (reset)
   TopicId state = 0;               // out: /supervisor/state
   TopicId decision = 0;            // out: /supervisor/command (internal)

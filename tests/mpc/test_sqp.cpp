@@ -91,3 +91,32 @@ TEST(Sqp, TrotPlanTracksVelocityAndRespectsTheModes) {
   const int mid = static_cast<int>(0.2 / settings.dt);
   EXPECT_NEAR(footPositionWorld(p, tr.x[mid], 0).z() - 0.03, settings.swing.height, 0.02);
 }
+
+// The mpc_nonconvergence fault: a solve cut short before its first line-search
+// trial accepts no step. Its status says so from the solver's own residuals,
+// and the plan it leaves is the previous one shifted, not a converged one.
+TEST(Sqp, ASolveCutShortIsRejectedAndKeepsThePreviousPlan) {
+  const JointVector q0 = standingJoints(model(), 0.48);
+  const ModelParams p = modelParams(model(), q0);
+  SqpSolver sqp(p, MpcSettings{}, q0);
+  const StateVector x = standingState(p, standingJoints(model(), 0.45), 0.45);
+  MpcCommand cmd;
+  cmd.vx = 0.5;
+  const ContactSchedule schedule(Gait::trot());
+  for (int it = 0; it < 10; ++it) ASSERT_TRUE(sqp.iterate(0.01 * it, x, cmd, schedule).qp_ok);
+  const SqpStatus good = sqp.iterate(0.1, x, cmd, schedule);
+  ASSERT_TRUE(good.converged) << "head violation " << good.head_violation;
+  const Trajectory before = sqp.solution();
+  const SqpStatus cut = sqp.iterate(0.1, x, cmd, schedule, nullptr, 0.0, true);
+  EXPECT_TRUE(cut.qp_ok);  // the QP itself solved
+  EXPECT_TRUE(cut.rejected);
+  EXPECT_EQ(cut.alpha, 0.0);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_GT(cut.step_norm, 0.0);  // a step was computed and not taken
+  double moved = 0;  // the shift at the same t0 re-plans no node: the inputs stay (to rounding)
+  for (std::size_t k = 0; k < before.u.size(); ++k) moved = std::max(moved, (sqp.solution().u[k] - before.u[k]).lpNorm<Eigen::Infinity>());
+  EXPECT_LT(moved, 1e-6);
+  std::printf("cut short: step %.3g not taken, inputs moved %.3g, head violation %.3g\n", cut.step_norm, moved, cut.head_violation);
+  // The next uncut solve converges again from there.
+  EXPECT_TRUE(sqp.iterate(0.11, x, cmd, schedule).qp_ok);
+}

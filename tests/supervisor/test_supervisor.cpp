@@ -126,6 +126,26 @@ TEST(Supervisor, NonConvergedSolvesHoldThePreviousPolicy) {
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
 
+TEST(Supervisor, ANonConvergenceLongerThanTheHorizonStandsOnTheHeldPolicysAge) {
+  // Unconverged solves for 2.5 s: fresh policies keep coming (the solver's
+  // shifted plans), so only the age of the one the MRT holds says it ran out.
+  Closed r(trot("[{type: mpc_nonconvergence, start: 3, duration: 2.5}]", false), 6 * kSecond);
+  const SupervisorState* fb = r.states.first("MPC_FALLBACK");
+  ASSERT_TRUE(fb) << where(r.states);
+  EXPECT_EQ(fb->trigger(), "mpc_nonconverged");
+  const SupervisorState* stood = nullptr;
+  for (const SupervisorState& s : r.states.trace) {
+    if (s.stamp_ns() < 3 * kSecond || s.stamp_ns() > 5500 * kMillisecond) continue;
+    EXPECT_LT(s.policy_age_s(), 0.025) << "the newest policy stays fresh at " << s.stamp_ns();
+    if (!s.stand()) EXPECT_LE(s.tracked_policy_age_s(), 1.0 + 0.01) << "an expired policy tracked at " << s.stamp_ns();
+    if (s.stand() && !stood) stood = &s;
+  }
+  ASSERT_TRUE(stood) << where(r.states);
+  EXPECT_GT(stood->tracked_policy_age_s(), 1.0);  // it stood because the held policy ran out, at the horizon
+  EXPECT_LT(stood->stamp_ns(), 4100 * kMillisecond);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
+
 TEST(Supervisor, RepeatedMpcFailureStopsStandsAndWaitsForAReset) {
   // No policy for 1.5 s: late (MPC_FALLBACK), failing for 1 s (SAFE_STOP), past its horizon (stand).
   Closed r(trot("[{type: mpc_skip, start: 3, duration: 1.5}]", false, "  - {t: 7, base_height: 0.48, vx: 0.5, reset: true}\n"),
