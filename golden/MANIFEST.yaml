@@ -125,10 +125,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "6f807c3f75be1c4ba5a8fa2f287b09e2"
+    hash: "5f71c1f431a42c871f437e9c2102313c"
     messages: 20062
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -166,10 +166,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "73ec4f3694b51d767b795d3366a6483a"
+    hash: "782737a5f952f78e30ded1e7514c150a"
     messages: 20064
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -207,10 +207,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "a8f5781b934d6ba45311bb14af276140"
+    hash: "639920887966ad9872fc35896a9551c2"
     messages: 20063
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -247,10 +247,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "f3c2d77288cd5f8c9bdc67da554f9789"
+    hash: "b408c58157dcbe62851f81b2bcbdcbcf"
     messages: 20065
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -288,10 +288,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "6bdb02123f9fe78133156bf7898e3772"
+    hash: "74eedec6adea27b713167156079ffcad"
     messages: 20064
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -329,10 +329,10 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "2b7452f44ef1499c804d525daeec1a51"
+    hash: "f9451bb57b0795be1f52bd20f785e41f"
     messages: 4087
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -370,10 +370,10 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "ae62192311ac65dcbf41c323505bd978"
+    hash: "bb722385cbbabe159aab862b77b02384"
     messages: 4087
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -411,10 +411,10 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "c709cc825d014523492ff046891c3a38"
+    hash: "ee90e3e52e6fdbdf102643219e2df78f"
     messages: 4087
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -451,10 +451,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "b4d6f9a5bceb8422fdfeb1fd94e7d616"
+    hash: "12e21298f258354df83e29bd3e89778f"
     messages: 65907
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -491,10 +491,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "dc1a4dd77b6549182ff23c2a0bc31a5d"
+    hash: "d54d16cfff17e89336f75f953ffa91d3"
     messages: 49415
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -531,10 +531,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "cd5f7d02dcc4b52a6c2c88756ff86dae"
+    hash: "a6c38908688e5a5e82acecb1e82dd40a"
     messages: 57658
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -572,10 +572,10 @@ goldens:
     log: fault_camera_dropout.mcap
     seed: 301
     duration: 3.5
-    hash: "811ebc7e44f361a2369bc1cec7a19ba3"
+    hash: "d6b9cb22f8fe881912a78eba8ad4636f"
     messages: 14343
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -613,10 +613,10 @@ goldens:
     log: fault_contact_false.mcap
     seed: 313
     duration: 3.5
-    hash: "eab7e33842b923c3af7de8aa6b134fd7"
+    hash: "37f39c0c3484ef7211ff56069a8fd42c"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -654,10 +654,10 @@ goldens:
     log: fault_contact_missing.mcap
     seed: 314
     duration: 3.5
-    hash: "c5fcb2ec2316bd42a6ab08243408bd97"
+    hash: "a79015bdcf16c82f431771cb03b5c120"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -695,10 +695,10 @@ goldens:
     log: fault_cpu_load.mcap
     seed: 319
     duration: 3.5
-    hash: "c8b61f86dbcc63d5e2aafbee2f897720"
+    hash: "0a903a8776b44e29dca5ac97b43a7aef"
     messages: 12955
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -736,10 +736,10 @@ goldens:
     log: fault_dead_joint.mcap
     seed: 323
     duration: 3.5
-    hash: "ae9aeabf3e071d628175f5f099ca9c2c"
+    hash: "8dc644bba4fe248f7dac172cf9662506"
     messages: 14292
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -777,10 +777,10 @@ goldens:
     log: fault_depth_noise.mcap
     seed: 302
     duration: 3.5
-    hash: "5957f109722f5c8495d5ca5a42548992"
+    hash: "ccf493d2f19344184bc7bb9a164e2d8d"
     messages: 14389
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -818,10 +818,10 @@ goldens:
     log: fault_encoder_noise.mcap
     seed: 311
     duration: 3.5
-    hash: "3add7b5f7f1f492e2af5ebc765ba63e9"
+    hash: "64cfea1c748ce8ccd3aeac2ea92f329c"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -859,10 +859,10 @@ goldens:
     log: fault_encoder_stuck.mcap
     seed: 312
     duration: 3.5
-    hash: "f48c842575401b2e3b857263ab00acd8"
+    hash: "8a88358a7d4f3b1ede87c4537c221738"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -900,10 +900,10 @@ goldens:
     log: fault_estimator_drift.mcap
     seed: 315
     duration: 3.5
-    hash: "b88166e3fd63a6d9b9bc75a57cb52629"
+    hash: "c2ac29aafce034758a658935d9bc81c2"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -941,10 +941,10 @@ goldens:
     log: fault_friction_change.mcap
     seed: 324
     duration: 3.5
-    hash: "9da9977903a86a30b660eafd608177eb"
+    hash: "984269a08f67de07985fa7e21a1ff1af"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -982,10 +982,10 @@ goldens:
     log: fault_imu_bias.mcap
     seed: 308
     duration: 3.5
-    hash: "a4d0932afd5fe5d150b3986fb8b66567"
+    hash: "7ed4af2e41375c94a694baa7232cee42"
     messages: 14037
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1023,10 +1023,10 @@ goldens:
     log: fault_imu_drift.mcap
     seed: 309
     duration: 3.5
-    hash: "6383ebe2dbc87c03a8ffb87ead8d8eb8"
+    hash: "894c9406e0ab357e274d8de98fad5ab7"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1064,10 +1064,10 @@ goldens:
     log: fault_imu_noise.mcap
     seed: 310
     duration: 3.5
-    hash: "956a34b2b33678f988170cb5b1ac48c8"
+    hash: "8b4c6b91a8204cddf6dc818e67a71564"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1105,10 +1105,10 @@ goldens:
     log: fault_motion_blur.mcap
     seed: 304
     duration: 3.5
-    hash: "116d41ccc5feee312e5e1310b0e97255"
+    hash: "7d8dea149490cc02ad2766e7c3587c75"
     messages: 14389
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1146,10 +1146,10 @@ goldens:
     log: fault_mpc_nonconvergence.mcap
     seed: 318
     duration: 3.5
-    hash: "3a2f92407340c5d568ffe075b72fd86d"
-    messages: 14039
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    hash: "b5ad3a7c43e505d512f339366be9450d"
+    messages: 14049
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1187,10 +1187,10 @@ goldens:
     log: fault_mpc_overrun.mcap
     seed: 316
     duration: 3.5
-    hash: "154f942f9a64e877db95dae288d9cadf"
+    hash: "9074bbf42d19b5f2847166ae8ded2b39"
     messages: 14038
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1228,10 +1228,10 @@ goldens:
     log: fault_mpc_skip.mcap
     seed: 317
     duration: 3.5
-    hash: "648b21a2550b95b8c3160fc3aeb42d5d"
+    hash: "081e6cf1811bca4b0a000906ab904d3b"
     messages: 13947
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1269,10 +1269,10 @@ goldens:
     log: fault_payload.mcap
     seed: 325
     duration: 3.5
-    hash: "f7f88f7d19a0c46329b15e77e04f86db"
+    hash: "e11de53e32196e4223bc78e003257425"
     messages: 14037
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1310,10 +1310,10 @@ goldens:
     log: fault_perception_overrun.mcap
     seed: 307
     duration: 3.5
-    hash: "3f64f310c271532ffec1f8fb80622c85"
+    hash: "ded5f2fa21a53b2cf24a77130a965b4d"
     messages: 14390
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1351,10 +1351,10 @@ goldens:
     log: fault_push.mcap
     seed: 300
     duration: 3.5
-    hash: "362b9b17541e49ac4a7740464bcf1184"
+    hash: "bc8533323f8e479ba2ec8eb4d46724f7"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1392,10 +1392,10 @@ goldens:
     log: fault_release_jitter.mcap
     seed: 320
     duration: 3.5
-    hash: "cf708cc3405901e176d09dc5de525bef"
+    hash: "2df0881dcedfc6a091a33f8d422ad4af"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1433,10 +1433,10 @@ goldens:
     log: fault_sensor_delay.mcap
     seed: 306
     duration: 3.5
-    hash: "2eaac05753b5112e90826a68e538d484"
+    hash: "7752505ba5285e91734ed9c2e6eceba9"
     messages: 14389
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1474,10 +1474,10 @@ goldens:
     log: fault_stale_image.mcap
     seed: 305
     duration: 3.5
-    hash: "879fe19abb88b29335badc294dea6eb0"
+    hash: "d68ea15484f7f9c4f0b25bbbdab47591"
     messages: 14391
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1515,10 +1515,10 @@ goldens:
     log: fault_sunlight_holes.mcap
     seed: 303
     duration: 3.5
-    hash: "7f9363ba88ff705103f31ce5c0ff700a"
+    hash: "41cef43dba539e6601ce3f989e7e9a6f"
     messages: 14389
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1556,10 +1556,10 @@ goldens:
     log: fault_torque_limit.mcap
     seed: 321
     duration: 3.5
-    hash: "a4b756d71a4cb3038d7bbef3e51c5dc0"
+    hash: "1a99e9f5d991b14116f195a6f6991a5d"
     messages: 14036
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1597,10 +1597,10 @@ goldens:
     log: fault_weak_joint.mcap
     seed: 322
     duration: 3.5
-    hash: "547e6a119ff55a6bcb063bc088b2b8a1"
+    hash: "8dbc0ea09edce9cc18a87ea2484292b4"
     messages: 14090
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1638,10 +1638,10 @@ goldens:
     log: fault_map_frame_jump.mcap
     seed: 326
     duration: 3.5
-    hash: "d561a051693234e3c8a1b6aaae210fe9"
+    hash: "25d9601b7f6a2cb8ca31bf41548f4f41"
     messages: 14424
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
+    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
