@@ -55,6 +55,13 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
       ++row.cases;
       row.passed += res.flag("passed");
       const JsonValue* verdicts = res.get("requirements");
+      const JsonValue* summary = res.get("summary");
+      bool own_failed = summary && summary->flag("fell");  // a fall fails a type with no requirement of its own too
+      if (verdicts)
+        for (const JsonValue& v : verdicts->items)
+          own_failed = own_failed || (v.str("verdict") == "fail" &&
+                                      std::find(row.requirements.begin(), row.requirements.end(), v.str("id")) != row.requirements.end());
+      row.own_passed += !own_failed;
       if (!verdicts) continue;
       for (const JsonValue& v : verdicts->items) {
         const std::string id = v.str("id");
@@ -96,7 +103,7 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
                                                                     : " fails at " + number(m.num("pass_end"), "%.6g")));
     }
     if (!row.latencies.empty()) row.worst_latency = quantile(row.latencies, 1.0);
-    if (row.cases > 0) row.interval = clopperPearson(row.passed, row.cases);
+    if (row.cases > 0) row.interval = clopperPearson(row.passed, row.cases), row.own_interval = clopperPearson(row.own_passed, row.cases);
     row.covered = !row.detectors.empty() && exercised && !failed;
     out.covered += row.covered;
     out.rows.push_back(row);
@@ -106,12 +113,15 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
 
 std::string fmeaText(const Fmea& f) {
   std::string s =
-      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | detection min / median / p95 / max (bound) | worst robustness | margin | covered |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | its requirements held (95 % interval) | detection min / median / p95 / max (bound) | worst robustness | margin | covered |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FmeaRow& r : f.rows) {
-    const std::string rate = r.cases ? std::to_string(r.passed) + "/" + std::to_string(r.cases) + " (" + number(100.0 * r.interval.lo, "%.1f") +
-                                           "–" + number(100.0 * r.interval.hi, "%.1f") + " %)"
-                                     : "not run";
+    const auto rateText = [&](std::size_t passed, const Interval& ci) {
+      return r.cases ? std::to_string(passed) + "/" + std::to_string(r.cases) + " (" + number(100.0 * ci.lo, "%.1f") + "–" +
+                           number(100.0 * ci.hi, "%.1f") + " %)"
+                     : std::string("not run");
+    };
+    const std::string rate = rateText(r.passed, r.interval), own = rateText(r.own_passed, r.own_interval);
     std::string latency = r.latencies.empty() ? "—"
                                               : number(quantile(r.latencies, 0)) + " / " + number(quantile(r.latencies, 0.5)) + " / " +
                                                     number(quantile(r.latencies, 0.95)) + " / " + number(quantile(r.latencies, 1)) + " s";
@@ -119,7 +129,7 @@ std::string fmeaText(const Fmea& f) {
     if (!r.latencies.empty() || r.undetected) latency += " (" + number(r.latency_bound) + " s)";
     const std::string robust = r.has_robustness ? number(r.worst_robustness, "%+.3g") + " " + r.robustness_unit + " (" + r.robustness_requirement + ")" : "—";
     s += "| " + r.type + " | " + r.kind + " | " + joined(r.detectors, "none: no detector") + " | " + joined(r.reactions) + " | " +
-         joined(r.requirements) + " | " + std::to_string(r.cases) + " | " + rate + " | " + latency + " | " + robust + " | " +
+         joined(r.requirements) + " | " + std::to_string(r.cases) + " | " + rate + " | " + own + " | " + latency + " | " + robust + " | " +
          joined(r.margins) + " | " + (r.covered ? "yes" : "no") + " |\n";
   }
   s += "\ndiagnostic coverage: " + std::to_string(f.covered) + " of " + std::to_string(f.rows.size()) + " fault types (" +
@@ -152,6 +162,9 @@ std::string fmeaJson(const Fmea& f) {
     j.field("passed", static_cast<std::uint64_t>(r.passed));
     j.key("interval");
     r.cases ? j.array({r.interval.lo, r.interval.hi}) : j.raw("null");
+    j.field("own_passed", static_cast<std::uint64_t>(r.own_passed));  // every requirement judging the type held, and no fall
+    j.key("own_interval");
+    r.cases ? j.array({r.own_interval.lo, r.own_interval.hi}) : j.raw("null");
     j.key("worst_latency_s");
     r.worst_latency >= 0 ? j.value(r.worst_latency) : j.raw("null");
     j.field("latency_bound_s", r.latency_bound);

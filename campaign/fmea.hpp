@@ -24,6 +24,8 @@ struct FmeaRow {
   std::vector<std::string> requirements;  // the ids that judge it
   std::size_t cases = 0, passed = 0;
   Interval interval;                      // of the pass rate (cases > 0)
+  std::size_t own_passed = 0;             // cases where every requirement judging this type held (a failure elsewhere not counted)
+  Interval own_interval;
   double worst_latency = -1, latency_bound = 0;  // [s], the worst detection and its bound; -1 none
   std::vector<double> latencies;          // [s] each detected fault window's detection latency
   int undetected = 0;                     // fault windows its detection requirements judged and never saw detected

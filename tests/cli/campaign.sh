@@ -296,6 +296,7 @@ assert len(f['rows']) == 27 and 0 <= f['coverage'] <= 1
 skip = [r for r in f['rows'] if r['type'] == 'mpc_skip'][0]
 d = skip['detection_latency_s']
 assert d['windows'] >= 1 and 0 < d['min'] <= d['median'] <= d['p95'] <= d['max'] == skip['worst_latency_s'] <= skip['latency_bound_s'], skip
+assert all(0 <= r['own_passed'] <= r['cases'] for r in f['rows']) and skip['own_passed'] == skip['cases'], skip  # its own requirements held
 " && pass "fmea --json: mpc_skip's detection latency distribution (min <= median <= p95 <= max <= bound)" || fail "fmea --json"
 "$T" fmea nothing-here >/dev/null 2>fmea.err; rc=$?
 [ $rc -eq 2 ] && grep -q "no results" fmea.err && pass "fmea of a folder without results: exit 2" || fail "fmea of nothing: exit $rc $(cat fmea.err)"
