@@ -111,22 +111,28 @@ Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirem
   return out;
 }
 
+std::string fmeaRateText(std::size_t passed, std::size_t cases, const Interval& ci) {
+  if (cases == 0) return "not run";
+  return std::to_string(passed) + "/" + std::to_string(cases) + " (" + number(100.0 * ci.lo, "%.1f") + "–" + number(100.0 * ci.hi, "%.1f") + " %)";
+}
+
+std::string fmeaDetectionText(const FmeaRow& r) {
+  if (r.latencies.empty() && r.undetected == 0) return "—";
+  std::string s;
+  if (!r.latencies.empty())
+    s = number(quantile(r.latencies, 0)) + " / " + number(quantile(r.latencies, 0.5)) + " / " + number(quantile(r.latencies, 0.95)) + " / " +
+        number(quantile(r.latencies, 1)) + " s";
+  if (r.undetected) s += (s.empty() ? "" : ", ") + std::string("never ×") + std::to_string(r.undetected);
+  return s + " (" + number(r.latency_bound) + " s)";
+}
+
 std::string fmeaText(const Fmea& f) {
   std::string s =
       "| fault type | kind | detector | reaction | requirements | cases | pass rate (95 % interval) | its requirements held (95 % interval) | detection min / median / p95 / max (bound) | worst robustness | margin | covered |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FmeaRow& r : f.rows) {
-    const auto rateText = [&](std::size_t passed, const Interval& ci) {
-      return r.cases ? std::to_string(passed) + "/" + std::to_string(r.cases) + " (" + number(100.0 * ci.lo, "%.1f") + "–" +
-                           number(100.0 * ci.hi, "%.1f") + " %)"
-                     : std::string("not run");
-    };
-    const std::string rate = rateText(r.passed, r.interval), own = rateText(r.own_passed, r.own_interval);
-    std::string latency = r.latencies.empty() ? "—"
-                                              : number(quantile(r.latencies, 0)) + " / " + number(quantile(r.latencies, 0.5)) + " / " +
-                                                    number(quantile(r.latencies, 0.95)) + " / " + number(quantile(r.latencies, 1)) + " s";
-    if (r.undetected) latency += (r.latencies.empty() ? "" : ", ") + std::string("never ×") + std::to_string(r.undetected);
-    if (!r.latencies.empty() || r.undetected) latency += " (" + number(r.latency_bound) + " s)";
+    const std::string rate = fmeaRateText(r.passed, r.cases, r.interval), own = fmeaRateText(r.own_passed, r.cases, r.own_interval);
+    const std::string latency = fmeaDetectionText(r);
     const std::string robust = r.has_robustness ? number(r.worst_robustness, "%+.3g") + " " + r.robustness_unit + " (" + r.robustness_requirement + ")" : "—";
     s += "| " + r.type + " | " + r.kind + " | " + joined(r.detectors, "none: no detector") + " | " + joined(r.reactions) + " | " +
          joined(r.requirements) + " | " + std::to_string(r.cases) + " | " + rate + " | " + own + " | " + latency + " | " + robust + " | " +

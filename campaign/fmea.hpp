@@ -46,7 +46,11 @@ struct Fmea {
 // judged by and its margins (DIR/margins.jsonl lines).
 Fmea buildFmea(const std::vector<JsonValue>& results, const std::vector<Requirement>& requirements,
                const std::vector<JsonValue>& margins = {});
-std::string fmeaText(const Fmea& f);  // a Markdown table and the coverage line
+std::string fmeaText(const Fmea& f);
+// A row's cells as the table and the report print them: "3/4 (19.4–99.4 %)" or
+// "not run"; "0.02 / 0.03 / 0.04 / 0.04 s, never ×1 (0.05 s)" or "—".
+std::string fmeaRateText(std::size_t passed, std::size_t cases, const Interval& ci);
+std::string fmeaDetectionText(const FmeaRow& r);  // a Markdown table and the coverage line
 std::string fmeaJson(const Fmea& f);
 
 }  // namespace terrace

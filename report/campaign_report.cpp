@@ -75,7 +75,7 @@ std::string fmeaSection(const std::string& dir, const std::vector<JsonValue>& re
     << f.covered << " of " << f.rows.size() << " types (" << fixed(100.0 * f.coverage(), 0)
     << " %) have a detector and a detection requirement exercised and never failed.</p>"
     << "<table><tr><th>fault type</th><th>kind</th><th>detector</th><th>reaction</th><th>requirements</th><th>cases</th><th>pass rate (95 % interval)</th>"
-       "<th>worst detection / bound</th><th>worst robustness</th><th>margin</th></tr>";
+       "<th>its requirements held</th><th>detection min / median / p95 / max (bound)</th><th>worst robustness</th><th>margin</th></tr>";
   const auto list = [](const std::vector<std::string>& v, const char* none) {
     std::string s;
     for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -86,9 +86,8 @@ std::string fmeaSection(const std::string& dir, const std::vector<JsonValue>& re
     o << "<tr><td><code>" << htmlEscape(r.type) << "</code></td><td>" << r.kind << "</td><td" << (r.detectors.empty() ? " class='fail'" : "") << ">"
       << list(r.detectors, "none: no detector") << "</td><td>" << list(r.reactions, "–") << "</td><td>" << list(r.requirements, "–")
       << "</td><td class='num'>" << r.cases << "</td><td class='num' style='background:" << (r.cases ? rateColour(rate) : "#fff") << "'>"
-      << (r.cases ? std::to_string(r.passed) + "/" + std::to_string(r.cases) + " (" + fixed(100 * r.interval.lo, 1) + "–" + fixed(100 * r.interval.hi, 1) + " %)"
-                  : "not run")
-      << "</td><td class='num'>" << (r.worst_latency < 0 ? "–" : (r.worst_latency >= 1e8 ? std::string("never") : fixed(r.worst_latency, 3)) + " / " + fixed(r.latency_bound, 3) + " s")
+      << fmeaRateText(r.passed, r.cases, r.interval) << "</td><td class='num'>" << fmeaRateText(r.own_passed, r.cases, r.own_interval)
+      << "</td><td class='num'>" << htmlEscape(fmeaDetectionText(r))
       << "</td><td class='num'>" << (r.has_robustness ? (r.worst_robustness >= 0 ? "+" : "") + fixed(r.worst_robustness, 3) + " " + htmlEscape(r.robustness_unit) + " (" + htmlEscape(r.robustness_requirement) + ")" : "–")
       << "</td><td>" << list(r.margins, "–") << "</td></tr>";
   }
