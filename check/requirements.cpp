@@ -95,7 +95,14 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
         if (!findFaultType(type)) w.fail(n, key + ".when.fault", "unknown fault type '" + type + "'");
         r.faults.push_back(type);
       }
-      r.target = w.text("target", "");
+      if (const YAML::Node t = w.node("target")) {
+        if (!t.IsScalar() && (!t.IsSequence() || t.size() == 0)) w.fail(t, key + ".when.target", "expected a target or a list of them");
+        for (std::size_t k = 0; k < (t.IsSequence() ? t.size() : 1); ++k) {
+          const YAML::Node n = t.IsSequence() ? t[k] : t;
+          if (!n.IsScalar()) w.fail(n, key + ".when.target", "expected a target name");
+          r.targets.push_back(n.Scalar());
+        }
+      }
       r.min_duration = w.number("min_duration", 0.0, 0.0, 3600.0);
       if (w.has("parameters")) {
         YamlFields ps(path, w.node("parameters"), key + ".when.parameters");
@@ -519,7 +526,7 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
     return true;
   };
   const auto matches = [&](const Window& w) {
-    return contains(r.faults, w.type) && (r.target.empty() || w.target == r.target) && inRange(w);
+    return contains(r.faults, w.type) && (r.targets.empty() || contains(r.targets, w.target)) && inRange(w);
   };
   if (!r.parameters.empty() && !s.has_scenario && std::any_of(s.windows.begin(), s.windows.end(), [&](const Window& w) { return contains(r.faults, w.type); }))
     throw RequirementError(log_path + ": " + r.id + " judges by the fault's parameters, and the log's scenario cannot be read to know them");
@@ -616,7 +623,9 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
       if (p.lo > -1e300) range += (p.lo_open ? " > " : " ≥ ") + number(p.lo);
       if (p.hi < 1e300) range += (p.lo > -1e300 ? "," : "") + std::string(p.hi_open ? " < " : " ≤ ") + number(p.hi);
     }
-    res.detail = "no " + types + " fault" + (r.target.empty() ? "" : " on " + r.target) + range + " in the log" + open;
+    std::string on;
+    for (const std::string& t : r.targets) on += (on.empty() ? " on " : " or ") + t;
+    res.detail = "no " + types + " fault" + on + range + " in the log" + open;
     return res;
   }
   clauses.into(res);

@@ -3,7 +3,7 @@
 // scenarios/requirements.yaml; docs/FAULTS.md). A requirement is one of:
 //  * a fault reaction (EARS: WHEN fault … the supervisor SHALL be in STATES
 //    within FDTI, the speed limit ≤ v within t, the robot SHALL NOT fall):
-//      when: {fault: TYPE or [TYPE, ...], target: T (optional), min_duration: s (optional),
+//      when: {fault: TYPE or [TYPE, ...], target: T or [T, ...] (optional), min_duration: s (optional),
 //             parameters: {NAME: {above: x, below: y, min: x, max: y}} (optional)}
 //      states: [MAP_FROZEN, ...] and/or conditions: [contact_implausible, ...]   within: s
 //        (neither: only the speed and no-fall clauses are judged)
@@ -55,7 +55,7 @@ struct Requirement {
   RequirementKind kind = RequirementKind::kReaction;
   // fault reaction
   std::vector<std::string> faults;
-  std::string target;
+  std::vector<std::string> targets;  // empty: any
   double min_duration = 0.0;
   // when.parameters: {NAME or NAME[i]: {above, below, min, max}}: only the
   // fault windows whose parameter is in that range (the magnitude the

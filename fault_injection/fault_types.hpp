@@ -51,7 +51,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
   static const std::vector<FaultTypeSpec> types = {
       {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world", 0.0}},
        "a constant force on the trunk"},
-      {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)", {"camera_lost", "map_stale", "perception_lost"}},
+      {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)", {"camera_lost", "camera_degraded", "map_stale", "perception_lost"}},
       {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²", 0.0}},
        "extra depth noise, σ = k·z² (stereo), on every valid pixel"},
       {"sunlight_holes", "sensor", FaultTarget::kCamera, "all",
@@ -61,7 +61,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        {{"length_px", 1, 9.0, 1.0, 100.0, "px", 1.0}, {"angle_deg", 1, 90.0, -180.0, 180.0, "° in the image (90: vertical)"}},
        "depth smeared along the image motion: each pixel the mean of the valid depths on a segment through it; a segment across an edge (neighbouring samples > 10 % apart in depth) reads invalid"},
       {"stale_image", "sensor", FaultTarget::kCamera, "all", {},
-       "the frame before the fault repeated with its old stamp", {"camera_lost", "map_stale", "perception_lost"}},
+       "the frame before the fault repeated with its old stamp", {"camera_lost", "camera_degraded", "map_stale", "perception_lost"}},
       {"sensor_delay", "sensor", FaultTarget::kSensor, "imu", {{"delay_ms", 1, 20.0, 0.0, 2000.0, "ms", 0.0}},
        "messages delivered late (stamps honest)"},
       {"imu_bias", "sensor", FaultTarget::kImu, "gyro", {{"bias", 3, 0.0, -100.0, 100.0, "rad/s or m/s², base", 0.0}},

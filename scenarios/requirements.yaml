@@ -14,6 +14,13 @@ requirements:
     within: 0.6
     speed: {max: 0.3, within: 1.5}
     no_fall: true
+  - id: REQ-CAM-PARTIAL
+    text: WHEN one camera is lost or repeats an old frame for more than 0.5 s while another still sees, the supervisor SHALL report camera_degraded within 0.6 s and limit the speed to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
+    when: {fault: [camera_dropout, stale_image], target: [front, rear], min_duration: 0.5}
+    conditions: [camera_degraded]
+    within: 0.6
+    speed: {max: 0.3, within: 1.5}
+    no_fall: true
   - id: REQ-MAP-STALE
     text: WHEN no image reaches the map for more than 1 s, the supervisor SHALL run the MPC blind (BLIND) within 1.1 s.
     when: {fault: camera_dropout, target: all, min_duration: 1.0}

@@ -75,6 +75,7 @@ struct SupervisorConfig {
   double recover_after_s = 0.2;        // hysteresis: a milder state only after this long
   double frozen_speed = 0.3, blind_speed = 0.3, fallback_speed = 0.2;  // [m/s] limits
   double contact_speed = 0.3;          // [m/s] while a contact switch is distrusted (the estimator's plausibility)
+  double camera_degraded_speed = 0.3;  // [m/s] while one camera is silent (camera_timeout_s) and another still sees
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "engine/core/archive.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
@@ -25,6 +26,15 @@ struct Condition {
 
 double ageOf(Time now, Time newest) { return toSeconds(now - std::max<Time>(newest, 0)); }
 
+// The newest image of the longest-silent camera, when one has been silent for
+// more than `timeout` (the others not: that is camera_lost).
+std::optional<Time> silentCamera(Time now, const std::vector<Time>& newest, double timeout) {
+  std::optional<Time> oldest;
+  for (Time t : newest)
+    if (ageOf(now, t) > timeout && (!oldest || t < *oldest)) oldest = t;
+  return oldest;
+}
+
 // v moved toward target by at most step.
 double toward(double v, double target, double step) { return v < target ? std::min(target, v + step) : std::max(target, v - step); }
 
@@ -39,9 +49,13 @@ void Supervisor::step(TaskContext& ctx) {
   const double dt = toSeconds(period_);
 
   // What the messages show.
-  for (TopicId id : t_.depth)
-    if (const auto* img = bus.latest<foxglove::RawImage>(id))
-      m_.newest_image = std::max<Time>(m_.newest_image, img->timestamp().seconds() * kSecond + img->timestamp().nanos());
+  m_.newest_per_camera.resize(t_.depth.size(), -1);
+  for (std::size_t i = 0; i < t_.depth.size(); ++i)
+    if (const auto* img = bus.latest<foxglove::RawImage>(t_.depth[i])) {
+      const Time stamp = img->timestamp().seconds() * kSecond + img->timestamp().nanos();
+      m_.newest_per_camera[i] = std::max<Time>(m_.newest_per_camera[i], stamp);
+      m_.newest_image = std::max<Time>(m_.newest_image, stamp);
+    }
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -74,6 +88,8 @@ void Supervisor::step(TaskContext& ctx) {
 
   std::vector<Condition> active;
   if (cameras && camera_age > c_.camera_timeout_s) active.push_back({conditionName(ConditionId::kCameraLost), Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
+  else if (const std::optional<Time> silent = silentCamera(now, m_.newest_per_camera, c_.camera_timeout_s))
+    active.push_back({conditionName(ConditionId::kCameraDegraded), Degraded::kNominal, *silent, c_.camera_degraded_speed});
   if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
   if (t_.perception && perception_age > c_.perception_timeout_s)
     active.push_back({conditionName(ConditionId::kPerceptionLate), Degraded::kSdfStale, m_.newest_update});

@@ -14,6 +14,7 @@
 //   perception_lost  no depth image for > perception_lost_s                  → SAFE_STOP
 //   mpc_failing      MPC_FALLBACK for > fallback_limit_s                     → SAFE_STOP
 //   contact_implausible  the estimator distrusts a contact switch             → (state kept) speed ≤ contact_speed
+//   camera_degraded  one camera (not every one) silent for > camera_timeout_s → (state kept: the others still feed the map) speed ≤ camera_degraded_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -53,6 +54,7 @@ struct SupervisorMemory {
   Time fallback_since = -1;      // MPC_FALLBACK's entry (mpc_failing)
   Time stopped_since = -1;       // SAFE_STOP with the speed limit at 0
   Time newest_image = -1, newest_update = -1, newest_fused = -1;
+  std::vector<Time> newest_per_camera;  // each camera's newest image stamp (t_.depth's order)
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -63,8 +65,8 @@ struct SupervisorMemory {
   static void fields(A& a, S& s) {
     a.tag("supervisor");
     a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
-      s.newest_update, s.newest_fused, s.first_nonconverged, s.statuses_seen, s.commands_seen, s.streak, s.speed_limit, s.weight,
-      s.last_report);
+      s.newest_update, s.newest_fused, s.newest_per_camera, s.first_nonconverged, s.statuses_seen, s.commands_seen, s.streak,
+      s.speed_limit, s.weight, s.last_report);
   }
 };
 

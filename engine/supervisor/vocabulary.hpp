@@ -24,11 +24,12 @@ enum class ConditionId {
   kMpcNonconverged,
   kPerceptionLost,
   kMpcFailing,
-  kContactImplausible
+  kContactImplausible,
+  kCameraDegraded
 };
-inline constexpr std::array<std::string_view, 8> kConditionNames = {"camera_lost",      "map_stale",       "perception_late",
+inline constexpr std::array<std::string_view, 9> kConditionNames = {"camera_lost",      "map_stale",       "perception_late",
                                                                     "policy_late",      "mpc_nonconverged", "perception_lost",
-                                                                    "mpc_failing",      "contact_implausible"};
+                                                                    "mpc_failing",      "contact_implausible", "camera_degraded"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -177,6 +177,15 @@ TEST(Requirements, DetectionRobustnessIsTheTimeLeftBeforeTheBound) {
   EXPECT_NEAR(fail.robustness, 0.4 - 0.45, 1e-9);
 }
 
+TEST(Requirements, ATargetListMatchesAnyOfItsTargets) {
+  const auto log = cameraLossLog();  // camera_dropout on "all"
+  EXPECT_EQ(checked(*log, "  - {id: A, when: {fault: camera_dropout, target: [front, rear]}, states: [MAP_FROZEN], within: 0.6}\n").verdict,
+            Verdict::kNotExercised);
+  EXPECT_EQ(checked(*log, "  - {id: B, when: {fault: camera_dropout, target: [front, all]}, states: [MAP_FROZEN], within: 0.6}\n").verdict,
+            Verdict::kPass);
+  EXPECT_EQ(checked(*log, "  - {id: C, when: {fault: camera_dropout, target: all}, states: [MAP_FROZEN], within: 0.6}\n").verdict, Verdict::kPass);
+}
+
 TEST(Requirements, AStateCountsOnlyWithTheConditionThatAnswersTheFault) {
   // MAP_FROZEN reported, but for policy_late: that does not answer a camera loss.
   const auto log = cameraLossLog("policy_late");

@@ -4,6 +4,7 @@
 // SAFE_STOP left only on a reset command — the robot never falls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -112,6 +113,31 @@ TEST(Supervisor, AllCamerasLostFreezesTheMapThenGoesBlindSlowsAndRecovers) {
   ASSERT_TRUE(back) << where(r.states);
   EXPECT_LT(back->since_ns(), onset + 2500 * kMillisecond);
   EXPECT_EQ(r.states.trace.back().perceptive_weight(), 1.0);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
+
+TEST(Supervisor, OneCameraLostSlowsWhileTheOtherStillFeedsTheMap) {
+  // REQ-CAM-PARTIAL: the front camera lost > 0.5 s → camera_degraded within 0.6 s, speed ≤ 0.3 m/s
+  // within 1.5 s; the state stays NOMINAL (the rear camera still feeds the map), then recovers.
+  const Time onset = 3 * kSecond;
+  Closed r(trot("[{type: camera_dropout, target: front, start: 3, duration: 2}]", true), 7 * kSecond);
+  const SupervisorState* first = nullptr;
+  for (const SupervisorState& s : r.states.trace) {
+    const bool degraded = std::find(s.conditions().begin(), s.conditions().end(), "camera_degraded") != s.conditions().end();
+    if (s.stamp_ns() < onset) EXPECT_FALSE(degraded) << "a false alarm at " << s.stamp_ns();
+    if (degraded && !first) first = &s;
+    EXPECT_EQ(s.state(), "NOMINAL") << s.stamp_ns() << " " << s.trigger();
+    if (s.stamp_ns() >= onset + 1500 * kMillisecond && s.stamp_ns() < onset + 2 * kSecond) {
+      EXPECT_TRUE(degraded) << s.stamp_ns();
+      EXPECT_GE(s.speed_limit(), 0.0);
+      EXPECT_LE(s.speed_limit(), 0.3 + 1e-9);
+      EXPECT_LT(s.map_age_s(), 0.5) << "the rear camera's images still reach the map";
+    }
+    if (s.stamp_ns() > onset + 2500 * kMillisecond) EXPECT_FALSE(degraded) << "not recovered at " << s.stamp_ns();
+  }
+  ASSERT_TRUE(first) << where(r.states);
+  EXPECT_GT(first->stamp_ns() - onset, 400 * kMillisecond);  // the timeout (0.5 s) after the last image
+  EXPECT_LE(first->stamp_ns() - onset, 600 * kMillisecond);
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
 
