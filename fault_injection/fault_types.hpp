@@ -72,7 +72,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        "extra white noise per sample"},
       {"encoder_noise", "sensor", FaultTarget::kJoint, "all", {{"stddev", 1, 0.01, 0.0, 1.0, "rad", 0.0}},
        "extra white noise on the joint position"},
-      {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset"},
+      {"encoder_stuck", "sensor", FaultTarget::kJoint, "LF_KFE", {}, "position and velocity frozen at the onset", {"encoder_frozen"}},
       {"contact_false", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads contact", {"contact_implausible"}},
       {"contact_missing", "sensor", FaultTarget::kLeg, "LF", {}, "the contact switch reads no contact", {"contact_implausible"}},
       {"estimator_drift", "estimation", FaultTarget::kBase, "base",

@@ -64,6 +64,13 @@ requirements:
     states: [MPC_FALLBACK, SAFE_STOP]
     within: 0.04
     no_fall: true
+  - id: REQ-ENCODER-STUCK
+    text: WHEN a joint encoder freezes (its readings repeat while its drive is driven) for more than 0.1 s, the supervisor SHALL report encoder_frozen within 0.1 s and limit the speed to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
+    when: {fault: encoder_stuck, min_duration: 0.1}
+    conditions: [encoder_frozen]
+    within: 0.1
+    speed: {max: 0.3, within: 1.5}
+    no_fall: true
   - id: REQ-CONTACT-STUCK-ON
     text: WHEN a foot's contact switch is stuck reading contact, the estimator SHALL distrust it (supervisor condition contact_implausible) within 0.6 s, the speed SHALL be limited to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
     when: {fault: contact_false}

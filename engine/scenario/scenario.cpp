@@ -457,6 +457,9 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     c.frozen_speed = v.number("frozen_speed", c.frozen_speed, 0.0, 10.0);
     c.contact_speed = v.number("contact_speed", c.contact_speed, 0.0, 10.0);
     c.camera_degraded_speed = v.number("camera_degraded_speed", c.camera_degraded_speed, 0.0, 10.0);
+    c.encoder_frozen_samples = static_cast<int>(v.number("encoder_frozen_samples", c.encoder_frozen_samples, 2, 100000));
+    c.encoder_frozen_torque_nm = v.number("encoder_frozen_torque_nm", c.encoder_frozen_torque_nm, 0.0, 1e4);
+    c.encoder_frozen_speed = v.number("encoder_frozen_speed", c.encoder_frozen_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

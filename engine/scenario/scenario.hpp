@@ -76,6 +76,9 @@ struct SupervisorConfig {
   double frozen_speed = 0.3, blind_speed = 0.3, fallback_speed = 0.2;  // [m/s] limits
   double contact_speed = 0.3;          // [m/s] while a contact switch is distrusted (the estimator's plausibility)
   double camera_degraded_speed = 0.3;  // [m/s] while one camera is silent (camera_timeout_s) and another still sees
+  int encoder_frozen_samples = 8;      // joint readings in a row repeated bit for bit (20 ms at 400 Hz) → encoder_frozen
+  double encoder_frozen_torque_nm = 0.05;  // ... while the drive's measured torque moved by more (5 torque resolutions)
+  double encoder_frozen_speed = 0.2;   // [m/s] while an encoder is frozen: its leg's kinematics are wrong, worse than a distrusted contact (0.3); MPC_FALLBACK's
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

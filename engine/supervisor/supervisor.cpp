@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 
@@ -43,6 +44,38 @@ double toward(double v, double target, double step) { return v < target ? std::m
 Supervisor::Supervisor(const SupervisorConfig& config, const SupervisorTopics& topics, Time period, Time mpc_horizon)
     : c_(config), t_(topics), period_(period), horizon_(mpc_horizon) {}
 
+// A reading repeated bit for bit: the encoder's velocity noise (and any motion)
+// makes that impossible for a live one; the drive's torque moving meanwhile
+// says the joint is driven. The onset is the last sample that changed.
+void Supervisor::watchEncoders(const JointState& js) {
+  const std::size_t n = static_cast<std::size_t>(std::min(js.position_size(), std::min(js.velocity_size(), js.torque_size())));
+  const bool first = m_.joint_position.size() != n;
+  if (first) {
+    m_.joint_position.assign(n, 0.0f), m_.joint_velocity.assign(n, 0.0f), m_.frozen_torque_lo.assign(n, 0.0f);
+    m_.frozen_torque_hi.assign(n, 0.0f), m_.frozen_count.assign(n, 0), m_.frozen_since.assign(n, -1);
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const float q = js.position(static_cast<int>(j)), qd = js.velocity(static_cast<int>(j)), tau = js.torque(static_cast<int>(j));
+    const bool repeated = !first && std::memcmp(&q, &m_.joint_position[j], sizeof q) == 0 && std::memcmp(&qd, &m_.joint_velocity[j], sizeof qd) == 0;
+    if (!repeated) {
+      m_.frozen_count[j] = 0, m_.frozen_since[j] = -1, m_.frozen_torque_lo[j] = m_.frozen_torque_hi[j] = tau;
+    } else {
+      if (m_.frozen_count[j]++ == 0) m_.frozen_since[j] = js.stamp_ns();
+      m_.frozen_torque_lo[j] = std::min(m_.frozen_torque_lo[j], tau), m_.frozen_torque_hi[j] = std::max(m_.frozen_torque_hi[j], tau);
+    }
+    m_.joint_position[j] = q, m_.joint_velocity[j] = qd;
+  }
+}
+
+std::optional<Time> Supervisor::frozenEncoder() const {
+  std::optional<Time> onset;
+  for (std::size_t j = 0; j < m_.frozen_count.size(); ++j)
+    if (m_.frozen_count[j] >= static_cast<std::uint32_t>(c_.encoder_frozen_samples) &&
+        m_.frozen_torque_hi[j] - m_.frozen_torque_lo[j] > c_.encoder_frozen_torque_nm && (!onset || m_.frozen_since[j] < *onset))
+      onset = m_.frozen_since[j];
+  return onset;
+}
+
 void Supervisor::step(TaskContext& ctx) {
   const Bus& bus = ctx.bus();
   const Time now = ctx.now();
@@ -56,6 +89,10 @@ void Supervisor::step(TaskContext& ctx) {
       m_.newest_per_camera[i] = std::max<Time>(m_.newest_per_camera[i], stamp);
       m_.newest_image = std::max<Time>(m_.newest_image, stamp);
     }
+  if (t_.joints && bus.deliveredCount(t_.joints) > m_.joint_states_seen) {
+    m_.joint_states_seen = bus.deliveredCount(t_.joints);
+    watchEncoders(*bus.latest<JointState>(t_.joints));
+  }
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -90,6 +127,8 @@ void Supervisor::step(TaskContext& ctx) {
   if (cameras && camera_age > c_.camera_timeout_s) active.push_back({conditionName(ConditionId::kCameraLost), Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
   else if (const std::optional<Time> silent = silentCamera(now, m_.newest_per_camera, c_.camera_timeout_s))
     active.push_back({conditionName(ConditionId::kCameraDegraded), Degraded::kNominal, *silent, c_.camera_degraded_speed});
+  if (const std::optional<Time> frozen = frozenEncoder())
+    active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
   if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
   if (t_.perception && perception_age > c_.perception_timeout_s)
     active.push_back({conditionName(ConditionId::kPerceptionLate), Degraded::kSdfStale, m_.newest_update});

@@ -15,6 +15,8 @@
 //   mpc_failing      MPC_FALLBACK for > fallback_limit_s                     → SAFE_STOP
 //   contact_implausible  the estimator distrusts a contact switch             → (state kept) speed ≤ contact_speed
 //   camera_degraded  one camera (not every one) silent for > camera_timeout_s → (state kept: the others still feed the map) speed ≤ camera_degraded_speed
+//   encoder_frozen   a joint's position and velocity readings repeat bit for bit for encoder_frozen_samples
+//                    while its drive's measured torque changes by > encoder_frozen_torque_nm → (state kept) speed ≤ encoder_frozen_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -23,6 +25,7 @@
 // in charge in any state. Speed limit and weight ramp (speed_ramp,
 // weight_ramp): no step in what the MPC is asked.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,7 @@ struct SupervisorTopics {
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
   TopicId estimate = 0;            // /estimation/state (contact plausibility)
   TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
+  TopicId joints = 0;              // /sensors/joint_state: frozen encoders
   TopicId command = 0;             // /command/base (reset)
   TopicId state = 0;               // out: /supervisor/state
   TopicId decision = 0;            // out: /supervisor/command (internal)
@@ -55,6 +59,12 @@ struct SupervisorMemory {
   Time stopped_since = -1;       // SAFE_STOP with the speed limit at 0
   Time newest_image = -1, newest_update = -1, newest_fused = -1;
   std::vector<Time> newest_per_camera;  // each camera's newest image stamp (t_.depth's order)
+  // Each joint's last reading, how many in a row repeated it bit for bit (and
+  // the first repeat's stamp), and its drive torque's range over the repeats.
+  std::uint64_t joint_states_seen = 0;
+  std::vector<float> joint_position, joint_velocity, frozen_torque_lo, frozen_torque_hi;
+  std::vector<std::uint32_t> frozen_count;
+  std::vector<Time> frozen_since;
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -65,8 +75,9 @@ struct SupervisorMemory {
   static void fields(A& a, S& s) {
     a.tag("supervisor");
     a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
-      s.newest_update, s.newest_fused, s.newest_per_camera, s.first_nonconverged, s.statuses_seen, s.commands_seen, s.streak,
-      s.speed_limit, s.weight, s.last_report);
+      s.newest_update, s.newest_fused, s.newest_per_camera, s.joint_states_seen, s.joint_position, s.joint_velocity,
+      s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.first_nonconverged, s.statuses_seen,
+      s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
 
@@ -82,6 +93,8 @@ class Supervisor {
   }
 
  private:
+  void watchEncoders(const JointState& js);
+  std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is
   SupervisorConfig c_;
   SupervisorTopics t_;
   Time period_, horizon_;

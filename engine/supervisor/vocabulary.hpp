@@ -25,11 +25,12 @@ enum class ConditionId {
   kPerceptionLost,
   kMpcFailing,
   kContactImplausible,
-  kCameraDegraded
+  kCameraDegraded,
+  kEncoderFrozen
 };
-inline constexpr std::array<std::string_view, 9> kConditionNames = {"camera_lost",      "map_stale",       "perception_late",
-                                                                    "policy_late",      "mpc_nonconverged", "perception_lost",
-                                                                    "mpc_failing",      "contact_implausible", "camera_degraded"};
+inline constexpr std::array<std::string_view, 10> kConditionNames = {
+    "camera_lost", "map_stale",           "perception_late", "policy_late",   "mpc_nonconverged",
+    "perception_lost", "mpc_failing", "contact_implausible", "camera_degraded", "encoder_frozen"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -141,6 +141,23 @@ TEST(Supervisor, OneCameraLostSlowsWhileTheOtherStillFeedsTheMap) {
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
 
+TEST(Supervisor, AFrozenEncoderIsReportedWithinItsWindow) {
+  // REQ-ENCODER-STUCK: LF_KFE's readings frozen from 3 s for 1 s → encoder_frozen within 0.1 s (8 samples
+  // at 400 Hz, reported within 50 ms), never before the onset nor after the readings move again.
+  const Time onset = 3 * kSecond;
+  Closed r(trot("[{type: encoder_stuck, target: LF_KFE, start: 3, duration: 1}]", false), 5 * kSecond);
+  const SupervisorState* first = nullptr;
+  for (const SupervisorState& s : r.states.trace) {
+    const bool frozen = std::find(s.conditions().begin(), s.conditions().end(), "encoder_frozen") != s.conditions().end();
+    if (s.stamp_ns() < onset || s.stamp_ns() > onset + 1100 * kMillisecond) EXPECT_FALSE(frozen) << "at " << s.stamp_ns();
+    if (frozen && !first) first = &s;
+    if (s.stamp_ns() >= onset + 100 * kMillisecond && s.stamp_ns() < onset + kSecond) EXPECT_TRUE(frozen) << s.stamp_ns();
+  }
+  ASSERT_TRUE(first) << where(r.states);
+  EXPECT_LE(first->stamp_ns() - onset, 100 * kMillisecond);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
+
 TEST(Supervisor, NonConvergedSolvesHoldThePreviousPolicy) {
   Closed r(trot("[{type: mpc_nonconvergence, start: 3, duration: 0.5}]", false), 5 * kSecond);
   const SupervisorState* fb = r.states.first("MPC_FALLBACK");
