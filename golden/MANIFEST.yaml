@@ -859,10 +859,10 @@ goldens:
     log: fault_encoder_stuck.mcap
     seed: 312
     duration: 3.5
-    hash: "8a88358a7d4f3b1ede87c4537c221738"
+    hash: "6ed530cd861629f178aa2c2b7c51a33a"
     messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "encoder_frozen (issue 29): the supervisor reports the frozen LF_KFE encoder and limits the speed to 0.2 m/s"
+    commit: c70740c81d50870649df64b958936bcbf915f115
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -874,7 +874,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
