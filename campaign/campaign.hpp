@@ -37,6 +37,11 @@ struct Campaign {
   std::string path;  // the campaign file ("" for --goldens)
   std::string name;
   std::string inputs_hash;  // campaign file + every scenario file it names
+  // Every input file (the campaign, its requirements, scenarios and robots)
+  // and the digest of its bytes when the campaign was loaded: a case starts
+  // only while they still hold (changedInputFile), so one folder never mixes
+  // results of two versions of an input.
+  std::vector<std::pair<std::string, std::uint64_t>> input_files;
   std::vector<CampaignCase> cases;
   std::size_t all_cases = 0;  // before --sample
   // `requirements: FILE` (relative to the campaign file): every case's log is
@@ -57,6 +62,9 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case = ""
 // by `seed`), in the campaign's order: a larger n extends a smaller one's
 // sample, so a sampled campaign resumes and grows. n >= the case count: all.
 void sampleCases(Campaign& c, std::size_t n, std::uint64_t seed);
+// The first input file whose bytes differ from when the campaign was loaded
+// (or that is gone); "" while none does.
+std::string changedInputFile(const Campaign& c);
 // Every entry of a golden manifest, with its seed and duration; each case's
 // log is verified against its golden.
 Campaign goldenCampaign(const std::string& manifest_path);

@@ -38,11 +38,28 @@ std::string readText(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+// A file's bytes as they are now (0: unreadable).
+std::uint64_t fileDigest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 0;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string bytes = ss.str();
+  return XXH3_64bits(bytes.data(), bytes.size());
+}
+
 struct Hasher {
   XXH3_state_t* s = XXH3_createState();
+  std::vector<std::string> files;  // every file added, once
   Hasher() { XXH3_64bits_reset(s); }
   ~Hasher() { XXH3_freeState(s); }
+  // The files as the campaign read them, for changedInputFile.
+  void watch(Campaign& c) const {
+    c.input_files.clear();
+    for (const std::string& f : files) c.input_files.emplace_back(f, fileDigest(f));
+  }
   void add(const std::string& name, const std::string& text) {
+    if (std::find(files.begin(), files.end(), name) == files.end()) files.push_back(name);
     for (const std::string* p : {&name, &text}) {
       const std::uint64_t n = p->size();
       XXH3_64bits_update(s, &n, sizeof n);
@@ -451,8 +468,15 @@ Campaign loadCampaign(const std::string& path, const std::string& only_case) {
   if (c.cases.empty() && c.margins.empty() && only_case.empty())
     throw ScenarioError(path, 0, "", "the campaign has no cases (every variant or fault plan excludes every scenario)");
   c.inputs_hash = h.hex();
+  h.watch(c);
   c.all_cases = c.cases.size();
   return c;
+}
+
+std::string changedInputFile(const Campaign& c) {
+  for (const auto& [path, digest] : c.input_files)
+    if (fileDigest(path) != digest) return path;
+  return "";
 }
 
 void sampleCases(Campaign& c, std::size_t n, std::uint64_t seed) {
@@ -497,6 +521,7 @@ Campaign goldenCampaign(const std::string& manifest_path) {
     c.cases.push_back(cc);
   }
   c.inputs_hash = h.hex();
+  h.watch(c);
   return c;
 }
 

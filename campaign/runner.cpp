@@ -607,8 +607,12 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
   for (const std::string& l : results.lines) count(parseJson(l));
   const double t0 = Profiler::nowMs();
   double last_write = t0;
-  while (next < todo.size() || sup.running() > 0) {
-    while (next < todo.size() && sup.running() < static_cast<std::size_t>(std::max(1, o.jobs))) sup.start(*todo[next++]);
+  std::string changed;  // an input file edited while the campaign runs: no case starts after it
+  while ((next < todo.size() && changed.empty()) || sup.running() > 0) {
+    while (next < todo.size() && changed.empty() && sup.running() < static_cast<std::size_t>(std::max(1, o.jobs))) {
+      changed = changedInputFile(c);
+      if (changed.empty()) sup.start(*todo[next++]);
+    }
     for (const auto& [id, line] : sup.reap(tty ? 250 : 1e9)) {
       results.add(id, line);
       ++finished;
@@ -635,6 +639,13 @@ int runCampaign(const Campaign& c, const CampaignOptions& o) {
   if (tty) std::printf("\n");
   writeResults(o.dir, results);
   writeJunit(c, o.dir, results.lines);
+  if (changed.empty()) changed = changedInputFile(c);  // edited while the last cases ran
+  if (!changed.empty()) {
+    std::cerr << "terrace campaign: " << changed << " changed while the campaign ran: " << todo.size() - next
+              << " case(s) not started; the " << finished << " run now may have read either version. The results are kept in "
+              << o.dir << "; restore the file to resume, or rerun with --restart\n";
+    return kBadInput;
+  }
   if (total > 0) {
     printTable(c, results.lines, std::cout);
     std::printf("campaign: %zu cases in %.1f s (%zu run now, -j %d); results in %s/results.jsonl, %s/junit.xml\n", total,

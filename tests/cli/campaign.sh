@@ -426,4 +426,21 @@ results moved/results.jsonl >moved.txt 2>/dev/null
 [ $rc -eq 0 ] && [ "$(grep -c ' passed ' moved.txt)" -eq $CASES ] && pass "all $CASES cases passed after the binary was removed" ||
   fail "exit $rc, $(grep -vc ' passed ' moved.txt) of $(wc -l <moved.txt) cases not passed: $(grep -v ' passed ' moved.txt | head -2)"
 
+section "an input file edited while the campaign runs: no case starts after it, exit 2"
+mkdir -p edited
+cp scen/trot_in_place.yaml edited/trot_in_place.yaml
+printf 'name: edited\nscenarios: [edited/trot_in_place.yaml]\nseeds: [1, 2, 3, 4, 5, 6]\nduration: 0.6\n' >edit.yaml
+"$T" campaign edit.yaml -o edit_out -j 1 >edit.out 2>edit.err &
+pid=$!
+for _ in $(seq 200); do [ -n "$(ls edit_out/cases 2>/dev/null)" ] && break; sleep 0.05; done
+echo "# edited" >>edited/trot_in_place.yaml
+wait $pid
+rc=$?
+ran=$(wc -l <edit_out/results.jsonl 2>/dev/null || echo 0)
+[ $rc -eq 2 ] && grep -q "edited/trot_in_place.yaml changed while the campaign ran" edit.err && [ "$ran" -lt 6 ] &&
+  pass "exit 2 naming the file; $ran of 6 cases ran, no case started after the edit" || fail "exit $rc, $ran cases: $(cat edit.err)"
+"$T" campaign edit.yaml -o edit_out -j 1 >edit2.out 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "holds results of other inputs" edit2.out && pass "resuming with the edited file is refused" || fail "resume after the edit: exit $rc, $(tail -2 edit2.out)"
+
 finish
