@@ -71,6 +71,22 @@ requirements:
     within: 0.1
     speed: {max: 0.3, within: 1.5}
     no_fall: true
+  - id: REQ-DRIVE-DEAD
+    # 20 joint states off the drive's law (50 ms), then the next 50 ms report.
+    text: WHEN a drive gives no torque for more than 0.1 s, the supervisor SHALL report actuator_fault within 0.1 s, and the robot SHALL NOT fall.
+    when: {fault: dead_joint, min_duration: 0.1}
+    conditions: [actuator_fault]
+    within: 0.1
+    no_fall: true
+  - id: REQ-DRIVE-WEAK
+    # A drive at gain g is off by (1 - g) of what it is asked: past the detector's 30 % share only
+    # below 0.7 (0.6 with margin), and only while asked for more than 3 N m / (1 - g): its leg's next
+    # stance, within half a gait cycle (0.4 s), then 50 ms of samples and the next report.
+    text: WHEN a drive's torque is scaled by 0.6 or less for more than 0.5 s, the supervisor SHALL report actuator_fault within 0.5 s, and the robot SHALL NOT fall.
+    when: {fault: weak_joint, min_duration: 0.5, parameters: {gain: {max: 0.6}}}
+    conditions: [actuator_fault]
+    within: 0.5
+    no_fall: true
   - id: REQ-CONTACT-STUCK-ON
     text: WHEN a foot's contact switch is stuck reading contact, the estimator SHALL distrust it (supervisor condition contact_implausible) within 0.6 s, the speed SHALL be limited to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
     when: {fault: contact_false}

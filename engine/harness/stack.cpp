@@ -107,6 +107,8 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.command = topics_.command;
     st.wbc = topics_.wbc_status;
     st.joints = topics_.joint_state;
+    st.joint_command = topics_.joint_command;
+    for (int j = 0; j < kNumJoints; ++j) st.effort.push_back(model.actuated(j).effort);
     st.state = topics_.supervisor_state;
     st.decision = topics_.supervisor_command;
     supervisor_ = std::make_unique<Supervisor>(scenario.supervisor, st, periodFromRate(scenario.timing.controller.rate_hz),
@@ -146,7 +148,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
     if (t.perception_output) reads.push_back(t.perception_output);
-    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state});
+    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = task("supervisor", tm.controller);
     spec.latency = 0;

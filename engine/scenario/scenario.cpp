@@ -460,6 +460,11 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
     c.encoder_frozen_samples = static_cast<int>(v.number("encoder_frozen_samples", c.encoder_frozen_samples, 2, 100000));
     c.encoder_frozen_torque_nm = v.number("encoder_frozen_torque_nm", c.encoder_frozen_torque_nm, 0.0, 1e4);
     c.encoder_frozen_speed = v.number("encoder_frozen_speed", c.encoder_frozen_speed, 0.0, 10.0);
+    c.actuator_fault_samples = static_cast<int>(v.number("actuator_fault_samples", c.actuator_fault_samples, 1, 100000));
+    c.actuator_residual_nm = v.number("actuator_residual_nm", c.actuator_residual_nm, 0.0, 1e4);
+    c.actuator_residual_share = v.number("actuator_residual_share", c.actuator_residual_share, 0.0, 1.0);
+    c.actuator_fault_speed = v.number("actuator_fault_speed", c.actuator_fault_speed, 0.0, 10.0);
+    c.actuator_clear_s = v.number("actuator_clear_s", c.actuator_clear_s, 0.0, 3600.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

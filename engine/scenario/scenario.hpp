@@ -78,6 +78,11 @@ struct SupervisorConfig {
   double camera_degraded_speed = 0.3;  // [m/s] while one camera is silent (camera_timeout_s) and another still sees
   int encoder_frozen_samples = 8;      // joint readings in a row repeated bit for bit (20 ms at 400 Hz) → encoder_frozen
   double encoder_frozen_torque_nm = 0.05;  // ... while the drive's measured torque moved by more (5 torque resolutions)
+  int actuator_fault_samples = 20;     // joint states in a row with a drive's torque off its law (50 ms at 400 Hz) → actuator_fault
+  double actuator_residual_nm = 3.0;   // [N m] ... off by more than this (the one-step lag of the law, kp Δq, stays under 1 N m)
+  double actuator_residual_share = 0.3;  // ... and by more than this share of the expected torque
+  double actuator_clear_s = 0.5;       // [s] a drive found off is trusted again after following its law this long
+  double actuator_fault_speed = 0.2;   // [m/s] while a drive is off its law
   double encoder_frozen_speed = 0.2;   // [m/s] while an encoder is frozen: its leg's kinematics are wrong, worse than a distrusted contact (0.3); MPC_FALLBACK's
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s

@@ -67,6 +67,46 @@ void Supervisor::watchEncoders(const JointState& js) {
   }
 }
 
+// The drive's measured torque against the law it was sent, evaluated at the
+// measured joint (the drive evaluates it a physics step earlier: kp q̇ dt,
+// under 1 N m) and clamped at its effort: a weak, dead or torque-limited drive
+// gives less than that, for as long as it is asked for more.
+void Supervisor::watchDrives(const JointState& js, const JointCommand* cmd) {
+  const std::size_t n = t_.effort.size();
+  m_.residual_count.resize(n, 0), m_.agree_count.resize(n, 0), m_.residual_since.resize(n, -1), m_.drive_faulty_since.resize(n, -1);
+  const bool usable = cmd && m_.gains.known && cmd->position_target_size() == static_cast<int>(n) &&
+                      cmd->velocity_target_size() == static_cast<int>(n) && cmd->torque_feedforward_size() == static_cast<int>(n) &&
+                      js.position_size() == static_cast<int>(n) && js.velocity_size() == static_cast<int>(n) && js.torque_size() == static_cast<int>(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    bool off = false;
+    // A frozen encoder's angle cannot evaluate the law: that joint is encoder_frozen's, not the drive's.
+    const bool frozen = j < m_.frozen_count.size() && m_.frozen_count[j] >= static_cast<std::uint32_t>(c_.encoder_frozen_samples);
+    if (usable && !frozen) {
+      const int i = static_cast<int>(j);
+      const double law = cmd->torque_feedforward(i) + m_.gains.kp[j] * (cmd->position_target(i) - js.position(i)) +
+                         m_.gains.kd[j] * (cmd->velocity_target(i) - js.velocity(i));
+      const double expected = std::clamp(law, -t_.effort[j], t_.effort[j]);
+      off = std::fabs(expected - js.torque(i)) > std::max(c_.actuator_residual_nm, c_.actuator_residual_share * std::fabs(expected));
+    }
+    if (!off) {
+      m_.residual_count[j] = 0, m_.residual_since[j] = -1;
+      if (usable && m_.drive_faulty_since[j] >= 0 && ++m_.agree_count[j] * period_ >= fromSeconds(c_.actuator_clear_s)) m_.drive_faulty_since[j] = -1;
+    } else {
+      m_.agree_count[j] = 0;
+      if (m_.residual_count[j]++ == 0) m_.residual_since[j] = js.stamp_ns();
+      if (m_.residual_count[j] >= static_cast<std::uint32_t>(c_.actuator_fault_samples) && m_.drive_faulty_since[j] < 0)
+        m_.drive_faulty_since[j] = m_.residual_since[j];
+    }
+  }
+}
+
+std::optional<Time> Supervisor::faultyDrive() const {
+  std::optional<Time> onset;
+  for (Time since : m_.drive_faulty_since)
+    if (since >= 0 && (!onset || since < *onset)) onset = since;
+  return onset;
+}
+
 std::optional<Time> Supervisor::frozenEncoder() const {
   std::optional<Time> onset;
   for (std::size_t j = 0; j < m_.frozen_count.size(); ++j)
@@ -91,7 +131,13 @@ void Supervisor::step(TaskContext& ctx) {
     }
   if (t_.joints && bus.deliveredCount(t_.joints) > m_.joint_states_seen) {
     m_.joint_states_seen = bus.deliveredCount(t_.joints);
-    watchEncoders(*bus.latest<JointState>(t_.joints));
+    const JointState& js = *bus.latest<JointState>(t_.joints);
+    watchEncoders(js);
+    if (t_.joint_command && bus.deliveredCount(t_.joint_command) > m_.joint_commands_seen) {
+      m_.joint_commands_seen = bus.deliveredCount(t_.joint_command);
+      holdGains(*bus.latest<JointCommand>(t_.joint_command), m_.gains);
+    }
+    watchDrives(js, t_.joint_command ? bus.latest<JointCommand>(t_.joint_command) : nullptr);
   }
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
@@ -127,6 +173,8 @@ void Supervisor::step(TaskContext& ctx) {
   if (cameras && camera_age > c_.camera_timeout_s) active.push_back({conditionName(ConditionId::kCameraLost), Degraded::kMapFrozen, m_.newest_image, c_.frozen_speed});
   else if (const std::optional<Time> silent = silentCamera(now, m_.newest_per_camera, c_.camera_timeout_s))
     active.push_back({conditionName(ConditionId::kCameraDegraded), Degraded::kNominal, *silent, c_.camera_degraded_speed});
+  if (const std::optional<Time> drive = faultyDrive())
+    active.push_back({conditionName(ConditionId::kActuatorFault), Degraded::kNominal, *drive, c_.actuator_fault_speed});
   if (const std::optional<Time> frozen = frozenEncoder())
     active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
   if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});

@@ -17,6 +17,9 @@
 //   camera_degraded  one camera (not every one) silent for > camera_timeout_s → (state kept: the others still feed the map) speed ≤ camera_degraded_speed
 //   encoder_frozen   a joint's position and velocity readings repeat bit for bit for encoder_frozen_samples
 //                    while its drive's measured torque changes by > encoder_frozen_torque_nm → (state kept) speed ≤ encoder_frozen_speed
+//   actuator_fault   a drive's measured torque off the impedance law it was sent (clamped at its effort) by more than
+//                    max(actuator_residual_nm, actuator_residual_share × expected) for actuator_fault_samples, held until it
+//                    follows its law again for actuator_clear_s (a weak drive is off only while asked for much) → (state kept) speed ≤ actuator_fault_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "engine/core/archive.hpp"
+#include "engine/control/drive_gains.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/scenario/scenario.hpp"
@@ -43,7 +47,9 @@ struct SupervisorTopics {
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
   TopicId estimate = 0;            // /estimation/state (contact plausibility)
   TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
-  TopicId joints = 0;              // /sensors/joint_state: frozen encoders
+  TopicId joints = 0;              // /sensors/joint_state: frozen encoders, the drives' measured torques
+  TopicId joint_command = 0;       // /control/joint_command: the impedance law each drive was sent
+  std::vector<double> effort;      // each joint's effort limit [N m] (the URDF's); empty: no actuator check
   TopicId command = 0;             // /command/base (reset)
   TopicId state = 0;               // out: /supervisor/state
   TopicId decision = 0;            // out: /supervisor/command (internal)
@@ -65,6 +71,13 @@ struct SupervisorMemory {
   std::vector<float> joint_position, joint_velocity, frozen_torque_lo, frozen_torque_hi;
   std::vector<std::uint32_t> frozen_count;
   std::vector<Time> frozen_since;
+  // The drives' impedance law as last sent (gains held as the drives hold
+  // them), and each drive's torque residual run: samples in a row off, since.
+  std::uint64_t joint_commands_seen = 0;
+  DriveGains gains;
+  std::vector<std::uint32_t> residual_count, agree_count;  // samples in a row off / on its law
+  std::vector<Time> residual_since;
+  std::vector<Time> drive_faulty_since;  // a drive found off (latched until it agrees again for actuator_clear_s); -1 none
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -76,7 +89,8 @@ struct SupervisorMemory {
     a.tag("supervisor");
     a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
       s.newest_update, s.newest_fused, s.newest_per_camera, s.joint_states_seen, s.joint_position, s.joint_velocity,
-      s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.first_nonconverged, s.statuses_seen,
+      s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
+      s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
@@ -94,6 +108,8 @@ class Supervisor {
 
  private:
   void watchEncoders(const JointState& js);
+  void watchDrives(const JointState& js, const JointCommand* cmd);
+  std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is
   std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is
   SupervisorConfig c_;
   SupervisorTopics t_;

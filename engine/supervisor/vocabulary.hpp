@@ -26,11 +26,12 @@ enum class ConditionId {
   kMpcFailing,
   kContactImplausible,
   kCameraDegraded,
-  kEncoderFrozen
+  kEncoderFrozen,
+  kActuatorFault
 };
-inline constexpr std::array<std::string_view, 10> kConditionNames = {
-    "camera_lost", "map_stale",           "perception_late", "policy_late",   "mpc_nonconverged",
-    "perception_lost", "mpc_failing", "contact_implausible", "camera_degraded", "encoder_frozen"};
+inline constexpr std::array<std::string_view, 11> kConditionNames = {
+    "camera_lost",     "map_stale",   "perception_late",     "policy_late",     "mpc_nonconverged", "perception_lost",
+    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -158,6 +158,27 @@ TEST(Supervisor, AFrozenEncoderIsReportedWithinItsWindow) {
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
 
+// The first report with `condition` at or after `from`, or null.
+const SupervisorState* firstWith(const States& st, const std::string& condition, Time from) {
+  for (const SupervisorState& s : st.trace)
+    if (s.stamp_ns() >= from && std::find(s.conditions().begin(), s.conditions().end(), condition) != s.conditions().end()) return &s;
+  return nullptr;
+}
+
+TEST(Supervisor, ADriveOffItsImpedanceLawIsReported) {
+  // REQ-DRIVE-DEAD and REQ-DRIVE-WEAK: the drive's measured torque against the law it was sent.
+  const Time onset = 3 * kSecond;
+  for (const char* fault : {"{type: dead_joint, target: LF_KFE, start: 3, duration: 0.3}",
+                            "{type: weak_joint, target: LF_KFE, start: 3, duration: 1, parameters: {gain: 0.5}}"}) {
+    Closed r(trot(std::string("[") + fault + "]", false), 4500 * kMillisecond);
+    const SupervisorState* early = firstWith(r.states, "actuator_fault", 0);
+    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
+    const SupervisorState* first = firstWith(r.states, "actuator_fault", onset);
+    ASSERT_TRUE(first) << fault << " " << where(r.states);
+    EXPECT_LE(first->stamp_ns() - onset, (std::string(fault).find("dead") != std::string::npos ? 100 : 500) * kMillisecond) << fault;
+  }
+}
+
 TEST(Supervisor, NonConvergedSolvesHoldThePreviousPolicy) {
   Closed r(trot("[{type: mpc_nonconvergence, start: 3, duration: 0.5}]", false), 5 * kSecond);
   const SupervisorState* fb = r.states.first("MPC_FALLBACK");
