@@ -736,10 +736,10 @@ goldens:
     log: fault_dead_joint.mcap
     seed: 323
     duration: 3.5
-    hash: "8dc644bba4fe248f7dac172cf9662506"
-    messages: 14292
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "bf532cda611ddc558e53c17edee6e34d"
+    messages: 14277
+    reason: "actuator_fault (issue 29): the supervisor reports the dead / weak drive and limits the speed to 0.2 m/s"
+    commit: 661b706e49abb76dc44545cafdd88f4844f303de
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -751,7 +751,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1597,10 +1597,10 @@ goldens:
     log: fault_weak_joint.mcap
     seed: 322
     duration: 3.5
-    hash: "8dbc0ea09edce9cc18a87ea2484292b4"
-    messages: 14090
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "1dd579ac2f455f968c29bc694d39203c"
+    messages: 14114
+    reason: "actuator_fault (issue 29): the supervisor reports the dead / weak drive and limits the speed to 0.2 m/s"
+    commit: 661b706e49abb76dc44545cafdd88f4844f303de
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1612,7 +1612,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
