@@ -69,7 +69,8 @@ seeds: [1]
 duration: 3
 fault_plans:
   none: []
-  dead_knee: {faults: [{type: dead_joint, target: LF_KFE, start: 1.0, duration: 2.0}]}
+  # two dead knees on a diagonal: one alone the supervisor's slow-down (actuator_fault) now survives
+  dead_knee: {faults: [{type: dead_joint, target: LF_KFE, start: 1.0, duration: 2.0}, {type: dead_joint, target: RH_KFE, start: 1.0, duration: 2.0}]}
 YAML
 "$T" campaign camp/c.yaml -o camp/out -j 2 >/dev/null 2>&1
 "$T" report camp/out -o camp/report.html >"$WORK/camp.txt" 2>&1
