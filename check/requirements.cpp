@@ -31,6 +31,16 @@ const char* verdictName(Verdict v) {
   return "?";
 }
 
+namespace {
+
+// `KEY: X` or `KEY: [X, Y, ...]`: the items (a scalar is its own one item).
+std::vector<YAML::Node> scalarOrItems(const YAML::Node& n) {
+  if (!n.IsSequence()) return {n};
+  return std::vector<YAML::Node>(n.begin(), n.end());
+}
+
+}  // namespace
+
 std::vector<Requirement> loadRequirements(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError(path, 0, "", "cannot open the requirements file");
@@ -89,16 +99,14 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
       const YAML::Node fault = w.node("fault");
       if (!fault || (!fault.IsScalar() && !fault.IsSequence()) || (fault.IsSequence() && fault.size() == 0))
         w.fail(fault ? fault : list[i], key + ".when.fault", "expected a fault type or a list of them");
-      for (std::size_t k = 0; k < (fault.IsSequence() ? fault.size() : 1); ++k) {
-        const YAML::Node n = fault.IsSequence() ? fault[k] : fault;
+      for (const YAML::Node& n : scalarOrItems(fault)) {
         const std::string type = n.IsScalar() ? n.Scalar() : "";
         if (!findFaultType(type)) w.fail(n, key + ".when.fault", "unknown fault type '" + type + "'");
         r.faults.push_back(type);
       }
       if (const YAML::Node t = w.node("target")) {
         if (!t.IsScalar() && (!t.IsSequence() || t.size() == 0)) w.fail(t, key + ".when.target", "expected a target or a list of them");
-        for (std::size_t k = 0; k < (t.IsSequence() ? t.size() : 1); ++k) {
-          const YAML::Node n = t.IsSequence() ? t[k] : t;
+        for (const YAML::Node& n : scalarOrItems(t)) {
           if (!n.IsScalar()) w.fail(n, key + ".when.target", "expected a target name");
           r.targets.push_back(n.Scalar());
         }

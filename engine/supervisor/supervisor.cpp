@@ -27,12 +27,18 @@ struct Condition {
 
 double ageOf(Time now, Time newest) { return toSeconds(now - std::max<Time>(newest, 0)); }
 
+// The earliest of the onsets seen so far: a condition over several sensors
+// starts with the first of them to go wrong.
+void keepEarliest(std::optional<Time>& onset, Time t) {
+  if (!onset || t < *onset) onset = t;
+}
+
 // The newest image of the longest-silent camera, when one has been silent for
 // more than `timeout` (the others not: that is camera_lost).
 std::optional<Time> silentCamera(Time now, const std::vector<Time>& newest, double timeout) {
   std::optional<Time> oldest;
   for (Time t : newest)
-    if (ageOf(now, t) > timeout && (!oldest || t < *oldest)) oldest = t;
+    if (ageOf(now, t) > timeout) keepEarliest(oldest, t);
   return oldest;
 }
 
@@ -103,7 +109,7 @@ void Supervisor::watchDrives(const JointState& js, const JointCommand* cmd) {
 std::optional<Time> Supervisor::faultyDrive() const {
   std::optional<Time> onset;
   for (Time since : m_.drive_faulty_since)
-    if (since >= 0 && (!onset || since < *onset)) onset = since;
+    if (since >= 0) keepEarliest(onset, since);
   return onset;
 }
 
@@ -111,8 +117,8 @@ std::optional<Time> Supervisor::frozenEncoder() const {
   std::optional<Time> onset;
   for (std::size_t j = 0; j < m_.frozen_count.size(); ++j)
     if (m_.frozen_count[j] >= static_cast<std::uint32_t>(c_.encoder_frozen_samples) &&
-        m_.frozen_torque_hi[j] - m_.frozen_torque_lo[j] > c_.encoder_frozen_torque_nm && (!onset || m_.frozen_since[j] < *onset))
-      onset = m_.frozen_since[j];
+        m_.frozen_torque_hi[j] - m_.frozen_torque_lo[j] > c_.encoder_frozen_torque_nm)
+      keepEarliest(onset, m_.frozen_since[j]);
   return onset;
 }
 
@@ -161,7 +167,7 @@ void Supervisor::step(TaskContext& ctx) {
   }
   const EstimatedState* est = t_.estimate ? bus.latest<EstimatedState>(t_.estimate) : nullptr;
   const MpcPolicy* policy = t_.policy ? bus.latest<MpcPolicy>(t_.policy) : nullptr;
-  const Time policy_t0 = policy ? static_cast<Time>(std::llround(policy->t0() * 1e9)) : -1;
+  const Time policy_t0 = policy ? fromSeconds(policy->t0()) : -1;
 
   const bool cameras = !t_.depth.empty();
   const double camera_age = cameras ? ageOf(now, m_.newest_image) : 0.0;
@@ -243,7 +249,7 @@ void Supervisor::step(TaskContext& ctx) {
   // one it reported (older than the newest), else the newest — is older than
   // the MPC's horizon. The newest alone would let a held policy run out.
   const WbcDiagnostics* tracked = t_.wbc ? bus.latest<WbcDiagnostics>(t_.wbc) : nullptr;
-  const Time tracked_t0 = nonconverged && tracked ? static_cast<Time>(std::llround(tracked->policy_t0() * 1e9)) : policy_t0;
+  const Time tracked_t0 = nonconverged && tracked ? fromSeconds(tracked->policy_t0()) : policy_t0;
   const bool expired = policy && now - tracked_t0 > horizon_;
   const bool stand = expired || (safe_stop && m_.stopped_since >= 0 && toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
 

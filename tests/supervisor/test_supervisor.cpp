@@ -33,7 +33,19 @@ struct States : RecordSink {
       if (s.state() == state && s.stamp_ns() >= from) return &s;
     return nullptr;
   }
+  // The first report with `condition` active at or after `from`, or null.
+  const SupervisorState* firstWith(const std::string& condition, Time from = 0) const;
 };
+
+bool has(const SupervisorState& s, const std::string& condition) {
+  return std::find(s.conditions().begin(), s.conditions().end(), condition) != s.conditions().end();
+}
+
+const SupervisorState* States::firstWith(const std::string& condition, Time from) const {
+  for (const SupervisorState& s : trace)
+    if (s.stamp_ns() >= from && has(s, condition)) return &s;
+  return nullptr;
+}
 
 // Trot at 0.5 m/s on flat ground, the MPC stack; `perceptive`: two small cameras feeding it.
 std::string trot(const std::string& faults, bool perceptive, const std::string& extra_commands = "") {
@@ -123,7 +135,7 @@ TEST(Supervisor, OneCameraLostSlowsWhileTheOtherStillFeedsTheMap) {
   Closed r(trot("[{type: camera_dropout, target: front, start: 3, duration: 2}]", true), 7 * kSecond);
   const SupervisorState* first = nullptr;
   for (const SupervisorState& s : r.states.trace) {
-    const bool degraded = std::find(s.conditions().begin(), s.conditions().end(), "camera_degraded") != s.conditions().end();
+    const bool degraded = has(s, "camera_degraded");
     if (s.stamp_ns() < onset) EXPECT_FALSE(degraded) << "a false alarm at " << s.stamp_ns();
     if (degraded && !first) first = &s;
     EXPECT_EQ(s.state(), "NOMINAL") << s.stamp_ns() << " " << s.trigger();
@@ -148,7 +160,7 @@ TEST(Supervisor, AFrozenEncoderIsReportedWithinItsWindow) {
   Closed r(trot("[{type: encoder_stuck, target: LF_KFE, start: 3, duration: 1}]", false), 5 * kSecond);
   const SupervisorState* first = nullptr;
   for (const SupervisorState& s : r.states.trace) {
-    const bool frozen = std::find(s.conditions().begin(), s.conditions().end(), "encoder_frozen") != s.conditions().end();
+    const bool frozen = has(s, "encoder_frozen");
     if (s.stamp_ns() < onset || s.stamp_ns() > onset + 1100 * kMillisecond) EXPECT_FALSE(frozen) << "at " << s.stamp_ns();
     if (frozen && !first) first = &s;
     if (s.stamp_ns() >= onset + 100 * kMillisecond && s.stamp_ns() < onset + kSecond) EXPECT_TRUE(frozen) << s.stamp_ns();
@@ -158,24 +170,19 @@ TEST(Supervisor, AFrozenEncoderIsReportedWithinItsWindow) {
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
 
-// The first report with `condition` at or after `from`, or null.
-const SupervisorState* firstWith(const States& st, const std::string& condition, Time from) {
-  for (const SupervisorState& s : st.trace)
-    if (s.stamp_ns() >= from && std::find(s.conditions().begin(), s.conditions().end(), condition) != s.conditions().end()) return &s;
-  return nullptr;
-}
-
 TEST(Supervisor, ADriveOffItsImpedanceLawIsReported) {
   // REQ-DRIVE-DEAD and REQ-DRIVE-WEAK: the drive's measured torque against the law it was sent.
   const Time onset = 3 * kSecond;
-  for (const char* fault : {"{type: dead_joint, target: LF_KFE, start: 3, duration: 0.3}",
-                            "{type: weak_joint, target: LF_KFE, start: 3, duration: 1, parameters: {gain: 0.5}}"}) {
+  const std::pair<const char*, Time> cases[] = {
+      {"{type: dead_joint, target: LF_KFE, start: 3, duration: 0.3}", 100 * kMillisecond},                       // REQ-DRIVE-DEAD's bound
+      {"{type: weak_joint, target: LF_KFE, start: 3, duration: 1, parameters: {gain: 0.5}}", 500 * kMillisecond}};  // REQ-DRIVE-WEAK's
+  for (const auto& [fault, bound] : cases) {
     Closed r(trot(std::string("[") + fault + "]", false), 4500 * kMillisecond);
-    const SupervisorState* early = firstWith(r.states, "actuator_fault", 0);
+    const SupervisorState* early = r.states.firstWith("actuator_fault");
     EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
-    const SupervisorState* first = firstWith(r.states, "actuator_fault", onset);
+    const SupervisorState* first = r.states.firstWith("actuator_fault", onset);
     ASSERT_TRUE(first) << fault << " " << where(r.states);
-    EXPECT_LE(first->stamp_ns() - onset, (std::string(fault).find("dead") != std::string::npos ? 100 : 500) * kMillisecond) << fault;
+    EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
   }
 }
 
