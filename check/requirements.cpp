@@ -450,6 +450,10 @@ RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const st
     const auto after = std::upper_bound(s.images.begin(), s.images.end(), std::make_pair(fused_at, std::numeric_limits<Time>::max()));
     if (fused_at >= 0 && after != s.images.begin()) traced[i] = newest[static_cast<std::size_t>(after - s.images.begin()) - 1];
   }
+  // Images taken before the first perceptive solve wait for the MPC to start using the map (warm-up).
+  Time first_perceptive = -1;
+  for (std::size_t i = 0; i < s.statuses.size() && first_perceptive < 0; ++i)
+    if (traced[i] >= 0) first_perceptive = s.statuses[i].first;
   std::size_t status = 0, excused_count = 0, judged = 0;
   Time last_capture = -1, worst_at = -1;
   for (const Time t_c : s.commands) {
@@ -457,6 +461,7 @@ RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const st
     if (s.statuses[status].first > t_c) continue;  // no policy yet
     const Time capture = traced[status];
     if (capture < 0 || capture == last_capture) continue;  // no image, or not the first command on this image
+    if (capture < first_perceptive) continue;
     last_capture = capture;
     if (excused(t_c)) {
       ++excused_count;

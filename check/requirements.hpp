@@ -25,7 +25,9 @@
 //    visible (/mpc/status), solved against the perception update of its
 //    terrain_stamp_ns, which fused the depth images visible at that update's
 //    release (/perception/snapshot with images_used > 0). Commands of a blind
-//    MPC use no image; under a timing fault on the chain's tasks or a camera
+//    MPC use no image, and images taken before the first perceptive solve
+//    (the warm-up, while the MPC waits for its map) are not judged; under a
+//    timing fault on the chain's tasks or a camera
 //    fault the budget is the fault's reaction requirement's, not this one's.
 //  * no false alarm: no_false_alarm: {after: s, ignore: [condition, ...]} —
 //    every report from `after` to the first fault's onset (the whole run

@@ -1,5 +1,5 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-add_library(terrace_core STATIC rng.cpp bus.cpp engine.cpp profiler.cpp worker.cpp)
+add_library(terrace_core STATIC rng.cpp bus.cpp engine.cpp latency_model.cpp profiler.cpp worker.cpp)
 target_include_directories(terrace_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(terrace_core PUBLIC terrace_msgs Eigen3::Eigen Threads::Threads)

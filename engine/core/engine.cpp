@@ -31,7 +31,7 @@ int Engine::addTask(const TaskSpec& spec, TaskFn fn) {
   for (const auto& w : workers_)
     if (w) throw std::logic_error("engine: task " + spec.name + " added after the run started");
   if (spec.period <= 0) throw std::invalid_argument("task " + spec.name + ": period must be positive");
-  if (spec.phase < 0 || spec.latency < 0) throw std::invalid_argument("task " + spec.name + ": negative phase or latency");
+  if (spec.phase < 0) throw std::invalid_argument("task " + spec.name + ": negative phase");
   specs_.push_back(spec);
   fns_.push_back(std::move(fn));
   prepares_.emplace_back();
@@ -39,6 +39,9 @@ int Engine::addTask(const TaskSpec& spec, TaskFn fn) {
   workers_.emplace_back();
   next_release_.push_back(spec.phase);
   sequence_.push_back(0);
+  busy_until_.push_back(0);
+  overruns_.push_back(0);
+  skipped_.push_back(0);
   profile_ids_.push_back(profiler_ ? profiler_->id(spec.name) : -1);
   wait_ids_.push_back(-1);
   return static_cast<int>(specs_.size()) - 1;
@@ -126,12 +129,18 @@ bool Engine::step(Time end) {
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     if (next_release_[i] != t) continue;
     const TaskSpec& spec = specs_[i];
-    TaskRelease release{spec.period, spec.latency, false, false};
+    TaskRelease release{spec.period, spec.latency.draw(spec.seed, sequence_[i]), false, false};
     if (release_hook_ && spec.record_event) release_hook_(spec, t, release);
     if (!(release.period > 0) || release.latency < 0) throw std::logic_error("engine: release hook gave task " + spec.name + " a bad period or latency");
     next_release_[i] = t + release.period;
     if (release.skip) continue;
+    if (t < busy_until_[i]) {  // the previous release's work is still in flight: an overrun
+      ++overruns_[i];
+      ++skipped_[i];
+      continue;
+    }
     const Time visible = t + release.latency;
+    busy_until_[i] = visible;
     if (spec.record_event) {
       TaskEvent ev;
       ev.set_task(spec.name);
@@ -139,8 +148,10 @@ bool Engine::step(Time end) {
       ev.set_latency_ns(release.latency);
       ev.set_forced_failure(release.fail);
       ev.set_sequence(sequence_[i]);
+      ev.set_overrun_skips(skipped_[i]);
       bus_.publish(task_events_, ev, t, t);
     }
+    skipped_[i] = 0;
     ++sequence_[i];
     TaskContext ctx(bus_, t, visible, release.fail);
     if (prepares_[i] && concurrency_ && visible > t) launch(i, ctx);
@@ -178,7 +189,7 @@ void Engine::fields(A& a, S& e) {
       if (names[i] != e.specs_[i].name) throw ArchiveError("snapshot: task " + names[i] + " where " + e.specs_[i].name + " expected");
   }
   for (std::size_t i = 0; i < e.specs_.size(); ++i)
-    a(e.specs_[i].period, e.specs_[i].latency, e.next_release_[i], e.sequence_[i], e.in_flight_[i]);
+    a(e.specs_[i].period, e.next_release_[i], e.sequence_[i], e.busy_until_[i], e.overruns_[i], e.skipped_[i], e.in_flight_[i]);
   if constexpr (A::kLoading) {
     e.bus_.setNow(e.now_);
     for (const InFlight& f : e.in_flight_)

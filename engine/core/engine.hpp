@@ -1,6 +1,10 @@
 #pragma once
 // The logical-clock engine: periodic tasks with period, phase and modelled
-// latency, released in one fixed order at every instant.
+// latency (drawn per release, engine/core/latency_model.hpp), released in one
+// fixed order at every instant. A release that comes while the task's previous
+// work is still in flight (before its output is visible) is skipped and
+// counted, as on a real single-threaded solver: a 30 ms MPC at 100 Hz runs at
+// 33 Hz.
 //
 // At each instant t the engine (1) tells the clock observers, (2) delivers the
 // messages that became visible at or before t, (3) runs the tasks due at t in
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "engine/core/bus.hpp"
+#include "engine/core/latency_model.hpp"
 #include "engine/core/time.hpp"
 
 namespace terrace {
@@ -32,7 +37,8 @@ struct TaskSpec {
   std::string name;
   Time period = 0;
   Time phase = 0;
-  Time latency = 0;
+  LatencyModel latency;        // drawn per release
+  std::uint64_t seed = 0;      // the stream of the latency draws
   bool record_event = false;  // publish a TaskEvent on /engine/task_events at each start
 };
 
@@ -70,7 +76,8 @@ class TaskContext {
 };
 
 // A task's release as the engine will run it; a release hook (timing faults)
-// may change it. The task event records the start and the latency.
+// may change it. The task event records the start, the latency and the
+// releases skipped since the task's previous start.
 struct TaskRelease {
   Time period = 0;    // to the next release
   Time latency = 0;   // output visible at start + latency
@@ -122,6 +129,8 @@ class Engine {
   Time nextInstant() const;
 
   const std::vector<TaskSpec>& tasks() const { return specs_; }
+  // Releases of task i skipped so far because its previous work was in flight.
+  std::uint64_t overruns(std::size_t i) const { return overruns_[i]; }
 
   // Snapshot state (engine/core/archive.hpp): the clock, each task's timing,
   // next release and sequence number, and the staged output of work in
@@ -155,6 +164,9 @@ class Engine {
   bool concurrency_ = true;
   std::vector<Time> next_release_;
   std::vector<std::uint64_t> sequence_;
+  std::vector<Time> busy_until_;            // the visible time of the task's newest release
+  std::vector<std::uint64_t> overruns_;     // releases skipped, in all
+  std::vector<std::uint32_t> skipped_;      // releases skipped since the newest start
   std::vector<int> profile_ids_;
   std::vector<int> wait_ids_;  // "<task>_wait": the clock waiting for a concurrent task's work
   TopicId task_events_ = 0;

@@ -52,7 +52,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
     effects_ = faults_.update(ctx.now(), events);
     for (const FaultEvent& e : events) ctx.publish(fault_events_, e);
   });
-  engine_.addTask({"commands", periodFromRate(tm.commands.rate_hz), 0, fromSeconds(tm.commands.latency_ms * 1e-3)},
+  engine_.addTask(taskSpec("commands", tm.commands, scenario.seed, false),
                   [this](TaskContext& ctx) {
                     // Publish each schedule point once, at the first release at or after its time.
                     if (next_command_ < scenario_.commands.size() && scenario_.commands[next_command_].t <= ctx.now()) {
@@ -69,7 +69,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                       ++next_command_;
                     }
                   });
-  engine_.addTask({"sensors", periodFromRate(tm.sensors.rate_hz), 0, fromSeconds(tm.sensors.latency_ms * 1e-3)},
+  engine_.addTask(taskSpec("sensors", tm.sensors, scenario.seed, false),
                   [this](TaskContext& ctx) {
                     ImuReading imu;
                     JointState js;
@@ -80,7 +80,7 @@ Simulation::Simulation(const Scenario& scenario, const RobotModel& model, Profil
                     publishSensor(ctx, stack_topics_.foot_contact, fc);
                   });
   if (cameras_) {
-    engine_.addTask({"cameras", periodFromRate(tm.cameras.rate_hz), 0, fromSeconds(tm.cameras.latency_ms * 1e-3)},
+    engine_.addTask(taskSpec("cameras", tm.cameras, scenario.seed, false),
                     [this](TaskContext& ctx) {
                       const BaseState b = world_->base();
                       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

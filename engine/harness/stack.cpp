@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "engine/core/archive.hpp"
+#include "engine/core/rng.hpp"
 
 namespace terrace {
 namespace {
@@ -24,15 +25,6 @@ ControllerConfig holdConfig(const ControllerConfig& c) {
   ControllerConfig h;
   h.stand_up_duration = 0.5;
   return h;
-}
-
-TaskSpec task(const char* name, const TaskTiming& t) {
-  TaskSpec s;
-  s.name = name;
-  s.period = periodFromRate(t.rate_hz);
-  s.latency = fromSeconds(t.latency_ms * 1e-3);
-  s.record_event = true;
-  return s;
 }
 
 // The one table of the stack's recorded topics, in channel order;
@@ -66,6 +58,17 @@ StackTopics stackTopics(const Scenario& scenario, TopicFn topic) {
 }
 
 }  // namespace
+
+TaskSpec taskSpec(const std::string& name, const TaskTiming& timing, std::uint64_t run_seed, bool record_event) {
+  TaskSpec s;
+  s.name = name;
+  s.period = periodFromRate(timing.rate_hz);
+  s.phase = fromSeconds(timing.phase_ms * 1e-3);
+  s.latency = timing.latency;
+  s.seed = deriveSeed(run_seed, "timing/" + name);
+  s.record_event = record_event;
+  return s;
+}
 
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario) {
   return stackTopics(scenario, [&](auto type, const std::string& name) { return bus.declare<typename decltype(type)::type>(name); });
@@ -133,7 +136,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (estimator_) {
     std::vector<TopicId> reads = {t.imu, t.joint_state, t.foot_contact};
     if (estimatesFromGroundTruth(config_)) reads = {t.ground_truth};
-    tasks_.push_back({task("estimator", tm.estimator), reads, {t.estimate}, {}, [this](TaskContext& c) { runEstimator(c); },
+    tasks_.push_back({taskSpec("estimator", tm.estimator, scenario.seed, true), reads, {t.estimate}, {}, [this](TaskContext& c) { runEstimator(c); },
                       TaskState::of(*estimator_), {}});
   }
   if (perception_) {
@@ -142,7 +145,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     if (t.map_frame) reads.push_back(t.map_frame);
     std::vector<TopicId> internal;
     if (t.terrain) internal.push_back(t.terrain);
-    tasks_.push_back({task("perception", tm.perception), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
+    tasks_.push_back({taskSpec("perception", tm.perception, scenario.seed, true), reads, {t.perception_map, t.perception_planes, t.perception_output}, internal,
                       {}, TaskState::of(*perception_), [this](TaskContext& c) { return perception_->prepare(c); }});
   }
   if (supervisor_) {
@@ -150,7 +153,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     if (t.perception_output) reads.push_back(t.perception_output);
     reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
-    TaskSpec spec = task("supervisor", tm.controller);
+    TaskSpec spec = taskSpec("supervisor", tm.controller, scenario.seed, true);
     spec.latency = 0;
     tasks_.push_back({spec, reads, {t.supervisor_state}, {t.supervisor_command}, [this](TaskContext& c) { supervisor_->step(c); },
                       TaskState::of(*supervisor_), {}});
@@ -158,12 +161,12 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (planner_) {
     std::vector<TopicId> reads = {t.estimate, t.joint_state, t.command, t.foot_contact, t.supervisor_command};
     if (t.terrain) reads.push_back(t.terrain);
-    tasks_.push_back({task("mpc", tm.mpc), reads, {t.policy, t.mpc_status}, {}, {},
+    tasks_.push_back({taskSpec("mpc", tm.mpc, scenario.seed, true), reads, {t.policy, t.mpc_status}, {}, {},
                       TaskState::of(*planner_), [this](TaskContext& c) { return prepareMpc(c); }});
   }
   std::vector<TopicId> reads = {t.joint_state, t.imu, t.foot_contact, t.command}, writes = {t.joint_command, t.safety};
   if (tracker_) reads.insert(reads.end(), {t.policy, t.estimate, t.supervisor_command}), writes.push_back(t.wbc_status);
-  tasks_.push_back({task("controller", tm.controller), reads, writes, {}, [this](TaskContext& c) { runController(c); },
+  tasks_.push_back({taskSpec("controller", tm.controller, scenario.seed, true), reads, writes, {}, [this](TaskContext& c) { runController(c); },
                     tracker_ ? TaskState::of(sent_gains_, stand_, *tracker_, controller_) : TaskState::of(sent_gains_, stand_, controller_), {}});
   // A concurrent task's step in place is its prepare's work, run at once (replay, --concurrency none).
   for (StackTask& t : tasks_)

@@ -45,6 +45,10 @@ struct StackTopics {
 // last, so scenarios without it keep their channel ids. find throws
 // std::runtime_error naming the missing channel.
 StackTopics declareStackTopics(Bus& bus, const Scenario& scenario);
+
+// The engine task `name` on the scenario's timing: its period, phase and
+// latency model, its latency draws on the run seed's stream "timing/<name>".
+TaskSpec taskSpec(const std::string& name, const TaskTiming& timing, std::uint64_t run_seed, bool record_event);
 StackTopics findStackTopics(const Bus& bus, const Scenario& scenario);
 // Declares the stack's unrecorded topics (after every recorded one, so a log's
 // channel ids do not depend on them) — /perception/terrain, the MPC's terrain

@@ -67,14 +67,90 @@ TerrainFeature parseFeature(const std::string& file, const YAML::Node& n, const 
   return t;
 }
 
+// latency_ms: a constant or [lo, hi] (drawn uniformly); latency_quantiles_ms:
+// [[p, ms], ...], p from 0 to 1 (what `terrace calibrate` writes).
+LatencyModel parseLatency(YamlFields& f, const LatencyModel& def) {
+  const bool plain = f.has("latency_ms"), quantiles = f.has("latency_quantiles_ms");
+  if (plain && quantiles)
+    f.fail(f.node("latency_quantiles_ms"), f.keyPath("latency_quantiles_ms"), "give latency_ms or latency_quantiles_ms, not both");
+  const auto ns = [](double ms) { return fromSeconds(ms * 1e-3); };
+  if (plain) {
+    const YAML::Node n = f.node("latency_ms");
+    if (!n.IsSequence()) return LatencyModel(ns(f.number("latency_ms", 0.0, 0.0, 1000.0)));
+    const std::string key = f.keyPath("latency_ms");
+    if (n.size() != 2) f.fail(n, key, "expected a number or [lo, hi] (drawn uniformly)");
+    const double lo = f.toNumber(n[0], key + "[0]", 0.0, 1000.0), hi = f.toNumber(n[1], key + "[1]", 0.0, 1000.0);
+    if (hi < lo) f.fail(n, key, "expected [lo, hi] with lo <= hi");
+    return LatencyModel::uniform(ns(lo), ns(hi));
+  }
+  if (!quantiles) return def;
+  const YAML::Node n = f.node("latency_quantiles_ms");
+  const std::string key = f.keyPath("latency_quantiles_ms");
+  if (!n.IsSequence() || n.size() < 1) f.fail(n, key, "expected a list of [p, ms] pairs, p from 0 to 1");
+  std::vector<std::pair<double, Time>> knots;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!n[i].IsSequence() || n[i].size() != 2) f.fail(n[i], k, "expected [p, ms]");
+    knots.emplace_back(f.toNumber(n[i][0], k + "[0]", 0.0, 1.0), ns(f.toNumber(n[i][1], k + "[1]", 0.0, 1000.0)));
+  }
+  try {
+    return LatencyModel(std::move(knots));
+  } catch (const std::invalid_argument& e) {
+    f.fail(n, key, e.what());
+  }
+}
+
 TaskTiming parseTiming(YamlFields& parent, const std::string& key, TaskTiming def, double max_rate) {
   if (!parent.has(key)) return def;
   YamlFields f(parent.file(), parent.node(key), parent.keyPath(key));
   TaskTiming t;
   t.rate_hz = f.number("rate_hz", def.rate_hz, 1.0, max_rate);
-  t.latency_ms = f.number("latency_ms", def.latency_ms, 0.0, 1000.0);
+  t.phase_ms = f.number("phase_ms", def.phase_ms, 0.0, 1000.0);
+  if (t.phase_ms * 1e-3 >= 1.0 / t.rate_hz) f.fail(f.node("phase_ms"), f.keyPath("phase_ms"), "the phase must be shorter than the period");
+  t.latency = parseLatency(f, def.latency);
   f.finish();
   return t;
+}
+
+// timing.file: the latency models `terrace calibrate` wrote, one per task;
+// the scenario's own timing entries override them.
+void applyTimingFile(const std::string& scenario_path, YamlFields& t, const LoadOptions& options, Timing& timing) {
+  const std::string ref = t.requiredText("file");
+  timing.file = (std::filesystem::path(scenario_path).parent_path() / ref).lexically_normal().string();
+  if (options.timing_file_text) {
+    timing.file_text = *options.timing_file_text;
+  } else {
+    std::ifstream in(timing.file, std::ios::binary);
+    if (!in) t.fail(t.node("file"), "timing.file", "cannot open " + timing.file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    timing.file_text = ss.str();
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(timing.file_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(timing.file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  YamlFields f(timing.file, root, "");
+  f.has("calibrated_from");  // provenance, free form
+  f.number("scale", 1.0, 0.0, 1000.0);
+  if (!f.has("tasks")) f.fail(root, "tasks", "required key is missing");
+  const YAML::Node tasks = f.node("tasks");
+  if (!tasks.IsMap()) f.fail(tasks, "tasks", "expected a mapping of task names");
+  YamlFields tf(timing.file, tasks, "tasks");
+  for (auto it = tasks.begin(); it != tasks.end(); ++it) {
+    const std::string name = it->first.Scalar();
+    const auto* entry = std::find_if(Timing::tasks().begin(), Timing::tasks().end(), [&](const Timing::Entry& e) { return name == e.first; });
+    if (entry == Timing::tasks().end()) tf.fail(it->first, "tasks." + name, "unknown task (physics, sensors, controller, commands, estimator, mpc, cameras, perception)");
+    YamlFields e(timing.file, tf.node(name), "tasks." + name);
+    e.number("samples", 0.0, 0.0, 1e12);
+    TaskTiming& task = timing.*(entry->second);
+    task.latency = parseLatency(e, task.latency);
+    e.finish();
+  }
+  tf.finish();
+  f.finish();
 }
 
 CameraSpec parseCamera(const std::string& file, const YAML::Node& n, const std::string& path) {
@@ -305,7 +381,7 @@ VariationSpec parseVariation(const std::string& file, const YAML::Node& n, const
   return v;
 }
 
-Scenario parseDocument(const std::string& path, const YAML::Node& root) {
+Scenario parseDocument(const std::string& path, const YAML::Node& root, const LoadOptions& options) {
   if (!root || root.IsNull()) throw ScenarioError(path, 0, "", "empty scenario file");
   Scenario s;
   s.path = path;
@@ -398,30 +474,23 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
 
   if (f.has("timing")) {
     YamlFields t(path, f.node("timing"), "timing");
-    s.timing.physics = parseTiming(t, "physics", s.timing.physics, 20000.0);
-    s.timing.sensors = parseTiming(t, "sensors", s.timing.sensors, 20000.0);
-    s.timing.controller = parseTiming(t, "controller", s.timing.controller, 20000.0);
-    s.timing.commands = parseTiming(t, "commands", s.timing.commands, 20000.0);
-    s.timing.estimator = parseTiming(t, "estimator", s.timing.estimator, 20000.0);
-    s.timing.mpc = parseTiming(t, "mpc", s.timing.mpc, 20000.0);
-    s.timing.cameras = parseTiming(t, "cameras", s.timing.cameras, 20000.0);
-    s.timing.perception = parseTiming(t, "perception", s.timing.perception, 20000.0);
+    if (t.has("file")) applyTimingFile(path, t, options, s.timing);
+    for (const auto& [name, member] : Timing::tasks()) s.timing.*member = parseTiming(t, name, s.timing.*member, 20000.0);
     t.finish();
   }
-  // Integer periods in nanoseconds, and every rate an integer divisor of physics.
-  const auto checkRate = [&](const char* key, const TaskTiming& tt) {
-    const double period = 1e9 / tt.rate_hz;
+  // Integer periods and phases in nanoseconds.
+  const auto checkRate = [&](const std::string& key, double rate_hz) {
+    const double period = 1e9 / rate_hz;
     if (std::fabs(period - std::round(period)) > 1e-6)
-      throw ScenarioError(path, lineOf(root), std::string("timing.") + key + ".rate_hz", "period must be a whole number of nanoseconds");
+      throw ScenarioError(path, lineOf(root), key + ".rate_hz", "period must be a whole number of nanoseconds");
   };
-  checkRate("physics", s.timing.physics);
-  checkRate("sensors", s.timing.sensors);
-  checkRate("controller", s.timing.controller);
-  checkRate("commands", s.timing.commands);
-  checkRate("estimator", s.timing.estimator);
-  checkRate("mpc", s.timing.mpc);
-  checkRate("cameras", s.timing.cameras);
-  checkRate("perception", s.timing.perception);
+  for (const auto& [name, member] : Timing::tasks()) {
+    const TaskTiming& tt = s.timing.*member;
+    checkRate(std::string("timing.") + name, tt.rate_hz);
+    const double phase = tt.phase_ms * 1e6;
+    if (std::fabs(phase - std::round(phase)) > 1e-6)
+      throw ScenarioError(path, lineOf(root), std::string("timing.") + name + ".phase_ms", "phase must be a whole number of nanoseconds");
+  }
 
   if (f.has("noise")) {
     YamlFields n(path, f.node("noise"), "noise");
@@ -486,7 +555,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root) {
                  std::to_string(static_cast<int>(s.timing.estimator.rate_hz)) + " Hz)");
     r.finish();
   }
-  checkRate("recording.ground_truth", TaskTiming{s.ground_truth_rate_hz, 0});
+  checkRate("recording.ground_truth", s.ground_truth_rate_hz);
   if (f.has("criteria")) {
     const YAML::Node cs = f.node("criteria");
     if (!cs.IsSequence()) f.fail(cs, "criteria", "expected a list of criteria ({type: ..., ...})");
@@ -872,7 +941,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
   // the scenario file) are reported where that value came from.
   const auto parse = [&](const YAML::Node& doc) {
     try {
-      return parseDocument(path, doc);
+      return parseDocument(path, doc, options);
     } catch (const ScenarioError& e) {
       for (const VariationSpec& v : fault_draws)
         if (writtenBy(e, v.key)) throw drawError(v, firstValue(v), e);
@@ -904,7 +973,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
         Values with = base;
         with[i] = value;
         try {
-          parseDocument(path, document(specs, with));
+          parseDocument(path, document(specs, with), options);
         } catch (const ScenarioError& e) {
           if (v.in_fault_plan) throw drawError(v, value, e);
           if (!writtenBy(e, joinKeyPath(splitKeyPath(v.key)))) throw;
@@ -937,7 +1006,7 @@ Scenario parseScenario(const std::string& path, const std::string& text, const L
     const YAML::Node varied = document(specs, drawn_values, &starts);
     const std::uint64_t seed = s.seed;
     try {
-      s = parseDocument(path, varied);
+      s = parseDocument(path, varied, options);
     } catch (const ScenarioError& e) {
       // Each value alone is valid; these together are not (a drawn duration
       // against a repeat, say): the message names them all.

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/latency_model.hpp"
 #include "engine/core/time.hpp"
 
 namespace terrace {
@@ -122,23 +123,45 @@ struct ControllerConfig {
 
 struct TaskTiming {
   double rate_hz = 0.0;
-  double latency_ms = 0.0;
+  double phase_ms = 0.0;  // the first release, after 0
+  LatencyModel latency;   // drawn per release (engine/core/latency_model.hpp)
 };
 
-// Default modelled latencies: the seed's latency budget table (§67.9), the
-// middle of ANYmal D's measured range per module — point cloud 5–8 ms,
-// elevation map 10–15 ms + steppability, segmentation, SDF 5–8 ms, MPC
-// 5–10 ms, WBC 1–2 ms: 36 ms from a depth image to a joint command, inside the
-// measured 30–45 ms and the 50 ms budget (checked as requirements).
+// The deployed schedule. Latencies by default: the seed's latency table
+// (§67.9), ANYmal D's measured range per module, drawn uniformly per release
+// — point cloud 5–8 ms, elevation map 10–15 ms + steppability, segmentation
+// and SDF 5–8 ms, MPC 5–10 ms, WBC 1–2 ms. Phases: the cameras expose at 0;
+// perception is released 8 ms later (the point cloud's longest latency), so
+// it fuses the frame just taken; the MPC at 2 ms past each 10 ms, so it takes
+// the update perception finishes at 23–31 ms at its release at 32 ms. A depth
+// image then reaches the joint commands in 38.5–44.5 ms (the seed's measured
+// 30–45 ms; the 50 ms budget is a requirement). `timing: {file: ...}` takes
+// the latencies from `terrace calibrate`.
 struct Timing {
-  TaskTiming physics{2000.0, 0.0};
-  TaskTiming sensors{400.0, 0.0};
-  TaskTiming controller{400.0, 1.5};
-  TaskTiming commands{100.0, 0.0};
-  TaskTiming estimator{400.0, 0.0};
-  TaskTiming mpc{100.0, 7.5};
-  TaskTiming cameras{20.0, 6.5};      // depth image → point cloud
-  TaskTiming perception{20.0, 19.0};  // elevation map 12.5 ms + analysis 6.5 ms
+  TaskTiming physics{2000.0};
+  TaskTiming sensors{400.0};
+  TaskTiming controller{400.0, 0.0, LatencyModel::uniform(1'000'000, 2'000'000)};
+  TaskTiming commands{100.0};
+  TaskTiming estimator{400.0};
+  TaskTiming mpc{100.0, 2.0, LatencyModel::uniform(5'000'000, 10'000'000)};
+  TaskTiming cameras{20.0, 0.0, LatencyModel::uniform(5'000'000, 8'000'000)};  // depth image → point cloud
+  TaskTiming perception{20.0, 8.0, LatencyModel::uniform(15'000'000, 23'000'000)};  // elevation map + analysis
+  std::string file;  // the calibration file the latencies came from, resolved ("" none)
+  std::string file_text;
+
+  // Every task's timing by its name in `timing:` (the engine's task name).
+  using Entry = std::pair<const char*, TaskTiming Timing::*>;
+  static const std::array<Entry, 8>& tasks() {
+    static const std::array<Entry, 8> t = {{{"physics", &Timing::physics},
+                                            {"sensors", &Timing::sensors},
+                                            {"controller", &Timing::controller},
+                                            {"commands", &Timing::commands},
+                                            {"estimator", &Timing::estimator},
+                                            {"mpc", &Timing::mpc},
+                                            {"cameras", &Timing::cameras},
+                                            {"perception", &Timing::perception}}};
+    return t;
+  }
 };
 
 struct SensorNoise {
@@ -263,6 +286,9 @@ struct ScenarioOverride {
 struct LoadOptions {
   std::optional<std::uint64_t> seed;        // replaces the file's seed (variations draw from it)
   std::vector<ScenarioOverride> overrides;  // applied in order, before the variations
+  // The text of the scenario's `timing.file` as a log recorded it (replay and
+  // resume); unset: read from the file, relative to the scenario.
+  std::optional<std::string> timing_file_text;
 };
 
 struct Limits {
