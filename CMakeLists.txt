@@ -111,6 +111,7 @@ add_subdirectory(trial)
 add_subdirectory(minimize)
 add_subdirectory(margin)
 add_subdirectory(falsify)
+add_subdirectory(calibrate)
 add_subdirectory(cli)
 add_subdirectory(engine/scenario)
 

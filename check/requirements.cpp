@@ -18,6 +18,7 @@
 #include "engine/supervisor/vocabulary.hpp"
 #include "fault_injection/fault_types.hpp"
 #include "logs/log_file.hpp"
+#include "logs/log_scenario.hpp"
 #include "run/json.hpp"
 
 namespace terrace {
@@ -280,10 +281,7 @@ Signals readSignals(const LogFile& log, bool trace) {
   if (!fell_at.empty()) s.fell_at = std::stoll(fell_at);
   if (const std::string* text = log.attachment("scenario.yaml")) {
     try {
-      LoadOptions load;
-      const std::string seed = log.metadataValue("terrace.run", "seed");
-      if (!seed.empty() && seed.find_first_not_of("0123456789") == std::string::npos) load.seed = std::stoull(seed);
-      const Scenario scenario = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *text, load);
+      const Scenario scenario = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *text, loadOptionsOf(log));
       s.limits = scenario.limits;
       s.faults = scenario.faults;
       s.has_scenario = true;

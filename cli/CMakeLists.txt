@@ -1,7 +1,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core)
-add_library(terrace_cli STATIC run_command.cpp log_commands.cpp golden_commands.cpp sign_commands.cpp grid_export.cpp campaign_command.cpp report_command.cpp bisect_command.cpp minimize_command.cpp margin_command.cpp falsify_command.cpp)
+add_library(terrace_cli STATIC calibrate_command.cpp run_command.cpp log_commands.cpp golden_commands.cpp sign_commands.cpp grid_export.cpp campaign_command.cpp report_command.cpp bisect_command.cpp minimize_command.cpp margin_command.cpp falsify_command.cpp)
 target_include_directories(terrace_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(terrace_cli PUBLIC terrace_campaign terrace_check terrace_report terrace_bisect terrace_minimize terrace_margin terrace_falsify yaml-cpp)
+target_link_libraries(terrace_cli PUBLIC terrace_calibrate terrace_campaign terrace_check terrace_report terrace_bisect terrace_minimize terrace_margin terrace_falsify yaml-cpp)
 # main.cpp (CLI11, about 10 s to compile) once, for terrace and terrace_x87 alike.
 add_library(terrace_main OBJECT main.cpp)
 target_link_libraries(terrace_main PRIVATE terrace_cli)

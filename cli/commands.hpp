@@ -152,6 +152,14 @@ int campaignPlanCommand(double target, double confidence, std::size_t failures);
 int keygenCommand(const std::string& path, const std::string& name);
 // LOG signed in place (or to `output`); 2 bad key file, 3 a log that cannot be signed (corrupt, truncated).
 int signCommand(const std::string& log, const std::string& key_path, const std::string& output);
+struct CalibrateOptions {
+  std::vector<std::string> logs;
+  std::string output;
+  double scale = 1.0;
+  std::vector<std::string> tasks;  // default: calibrate/calibrate.hpp kCalibratedTasks
+};
+// Exit 0: written; 2: bad usage or a log without a profile; 3: a log that cannot be read.
+int calibrateCommand(const CalibrateOptions& o);
 class LogFile;
 // "signed by 'NAME' (ed25519:…): holds", or "not signed".
 std::string signatureLine(const LogFile& log);

@@ -240,6 +240,14 @@ int main(int argc, char** argv) {
   sign_cmd->add_option("--key", key_path, "the secret key file (terrace keygen)")->required();
   sign_cmd->add_option("-o,--output", sign_output, "write the signed log here (default: in place)");
 
+  CalibrateOptions cal;
+  auto* calibrate_cmd = app.add_subcommand("calibrate", "latency models per task from the measured compute in logs, for a scenario's timing.file");
+  calibrate_cmd->add_option("logs", cal.logs, "logs recorded by terrace run (their terrace.profile records)")->required();
+  calibrate_cmd->add_option("-o,--output", cal.output, "the timing file to write (YAML)")->required();
+  calibrate_cmd->add_option("--scale", cal.scale, "multiply every latency (a slower target computer: 1.8)");
+  calibrate_cmd->add_option("--task", cal.tasks, "a task to fit (repeatable; default cameras, perception, mpc, controller)")
+      ->expected(1)->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
   CampaignCommandOptions camp;
   auto* campaign_cmd = app.add_subcommand("campaign", "scenarios x variants x fault plans x seeds, each case in its own process");
   campaign_cmd->add_option("campaign", camp.file, "campaign YAML file (docs/CAMPAIGNS.md)");
@@ -331,6 +339,7 @@ int main(int argc, char** argv) {
     if (*fsck_cmd) return fsckCommand(fsck_paths);
     if (*keygen_cmd) return keygenCommand(key_path, signer);
     if (*sign_cmd) return signCommand(log, key_path, sign_output);
+    if (*calibrate_cmd) return calibrateCommand(cal);
     if (*plan_cmd) return campaignPlanCommand(plan_target, plan_confidence, plan_failures);
     if (*compare_cmd) return compareCampaigns(compare_a, compare_b);
     if (*campaign_cmd) {

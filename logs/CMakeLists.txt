@@ -12,7 +12,7 @@ add_custom_target(terrace_git_commit
   COMMENT "" VERBATIM)
 
 find_package(OpenCV REQUIRED COMPONENTS core)
-add_library(terrace_logs STATIC fingerprint.cpp hash_chain.cpp chain_audit.cpp recorder.cpp log_file.cpp signature.cpp log_seek.cpp compare.cpp manifest.cpp grid_layer.cpp)
+add_library(terrace_logs STATIC fingerprint.cpp hash_chain.cpp chain_audit.cpp recorder.cpp log_file.cpp log_scenario.cpp signature.cpp log_seek.cpp compare.cpp manifest.cpp grid_layer.cpp)
 add_dependencies(terrace_logs terrace_git_commit)
 target_include_directories(terrace_logs PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
   PRIVATE ${OpenCV_INCLUDE_DIRS} /usr/include/eigen3)

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "engine/core/archive.hpp"
+#include "logs/log_scenario.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 
 namespace terrace {
@@ -55,6 +56,7 @@ Recorder::Recorder(const std::string& path, const RecorderOptions& options, cons
                           {"reproduce", run.reproduce}}});
   writer_.writeAttachment({0, 0, "scenario.yaml", "application/yaml", run.scenario_text});
   writer_.writeAttachment({0, 0, "robot.urdf", "application/xml", run.robot_text});
+  if (!run.timing_text.empty()) writer_.writeAttachment({0, 0, kTimingAttachment, "application/yaml", run.timing_text});
 
   writer_.addSchema({kHashChannelId, HashCheckpoint::descriptor()->full_name(), "protobuf",
                      fileDescriptorSet(HashCheckpoint::descriptor())});

@@ -37,7 +37,8 @@ struct RecorderOptions {
   std::vector<std::string> digest_only;  // topic patterns whose messages are kept as window digests, not bytes
 };
 
-// What a log says about its run (metadata "terrace.run" and two attachments).
+// What a log says about its run (metadata "terrace.run" and the attachments:
+// scenario.yaml, robot.urdf and, when the scenario names one, timing.yaml).
 struct RunInfo {
   std::string scenario_name, scenario_path, scenario_text, robot_path, robot_text;
   std::uint64_t seed = 0;
@@ -46,6 +47,7 @@ struct RunInfo {
   std::string origin;   // "run", "resume", "replay"
   std::string variations = "{}";  // the values drawn from the seed (JSON object)
   std::string reproduce;          // the command line that runs it again
+  std::string timing_text;        // the scenario's timing.file, as read ("" none)
 };
 
 class Recorder : public RecordSink, public ClockObserver {

@@ -6,6 +6,7 @@
 #include "engine/harness/stack.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/robot/robot_model.hpp"
+#include "logs/log_scenario.hpp"
 
 namespace terrace {
 namespace {
@@ -41,9 +42,9 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   const std::string scenario_path = log.metadataValue("terrace.run", "scenario_path");
   Scenario scenario;
   RobotModel model;
-  LoadOptions load;  // the run's seed: the variations are drawn from it
+  LoadOptions load = loadOptionsOf(log);  // the run's seed (the variations are drawn from it) and timing file
   const std::string seed = log.metadataValue("terrace.run", "seed");
-  if (!seed.empty()) load.seed = parseCount(seed);
+  if (!seed.empty()) load.seed = parseCount(seed);  // a bad one is an error here
   try {
     scenario = parseScenario(scenario_path, *scenario_text, load);
     model = parseRobotModel(*robot_text, log.metadataValue("terrace.run", "robot_path"));
@@ -90,6 +91,7 @@ ReplayResult replayLog(const LogFile& log, const std::string& record_path, const
   info.scenario_text = *scenario_text;
   info.robot_path = log.metadataValue("terrace.run", "robot_path");
   info.robot_text = *robot_text;
+  info.timing_text = scenario.timing.file_text;
   info.seed = scenario.seed;
   info.duration = log.endTime();
   info.start = log.startTime();

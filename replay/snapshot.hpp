@@ -18,13 +18,14 @@ constexpr int kSnapshotFormatVersion = 8;
 
 struct SnapshotHeader {
   std::string scenario_path, scenario_text, robot_path, robot_text;
+  std::string timing_text;  // the scenario's timing.file ("" none)
   std::uint64_t seed = 0;
   Time duration = 0;
   Time time = 0;
   KeyValues platform;
   template <class A, class S>
   static void fields(A& a, S& s) {
-    a(s.scenario_path, s.scenario_text, s.robot_path, s.robot_text, s.seed, s.duration, s.time, s.platform);
+    a(s.scenario_path, s.scenario_text, s.robot_path, s.robot_text, s.timing_text, s.seed, s.duration, s.time, s.platform);
   }
 };
 

@@ -20,6 +20,7 @@
 #include "engine/supervisor/vocabulary.hpp"
 #include "logs/grid_layer.hpp"
 #include "logs/log_file.hpp"
+#include "logs/log_scenario.hpp"
 #include "logs/signature.hpp"
 #include "report/page.hpp"
 #include "report/png.hpp"
@@ -604,21 +605,24 @@ std::string latencySection(const LogFile& log, const Data& d, const std::vector<
   for (const Requirement& r : reqs)
     if (r.kind == RequirementKind::kBudget) budget[r.task] = r.max_latency_ms;
   const KeyValues* prof = log.metadata("terrace.profile");
-  const auto profiled = [&](const std::string& key) -> std::string {
-    if (!prof) return "–";
-    for (const auto& [k, v] : *prof)
-      if (k == key) return fixed(std::atof(v.c_str()), 3);
-    return "–";
+  const auto profiled = [&](const std::string& key) -> double {
+    if (prof)
+      for (const auto& [k, v] : *prof)
+        if (k == key) return std::atof(v.c_str());
+    return NAN;
   };
   o << "<table><tr><th>task</th><th>releases</th><th>period [ms]</th><th>modelled latency median / max [ms]</th><th>budget [ms]</th>"
-       "<th>deadline misses</th><th>forced failures</th><th>compute median / p99 [ms]</th></tr>";
+       "<th>deadline misses</th><th>overrun skips</th><th>forced failures</th><th>measured compute median / p99 [ms]</th></tr>";
+  std::vector<std::string> optimistic;
   for (const std::string& task : order) {
     const auto& ev = by_task[task];
     std::vector<double> periods, lat;
     int forced = 0;
+    std::uint64_t skips = 0;
     for (std::size_t i = 0; i < ev.size(); ++i) {
       lat.push_back(ev[i]->latency_ns() * 1e-6);
       forced += ev[i]->forced_failure();
+      skips += ev[i]->overrun_skips();
       if (i > 0) periods.push_back((ev[i]->start_ns() - ev[i - 1]->start_ns()) * 1e-6);
     }
     const double period = median(periods);
@@ -626,16 +630,29 @@ std::string latencySection(const LogFile& log, const Data& d, const std::vector<
     for (double l : lat) misses += std::isfinite(period) && l > period;
     const double max_lat = lat.empty() ? NAN : *std::max_element(lat.begin(), lat.end());
     const auto b = budget.find(task);
+    const double p99 = profiled(task + ".p99_ms");
+    // Modelled latency 0 is a task the model runs instantly (no claim on its compute).
+    const bool optimistic_model = std::isfinite(p99) && max_lat > 0 && p99 > max_lat;
+    if (optimistic_model) optimistic.push_back(task);
     o << "<tr><td>" << htmlEscape(task) << "</td><td class='num'>" << ev.size() << "</td><td class='num'>" << fixed(period, 2)
       << "</td><td class='num'>" << fixed(median(lat), 2) << " / " << fixed(max_lat, 2) << "</td><td class='num'>"
       << (b == budget.end() ? "–" : fixed(b->second, 1) + (max_lat > b->second ? " <span class='fail'>exceeded</span>" : "")) << "</td><td class='num'>"
-      << (misses ? "<span class='fail'>" + std::to_string(misses) + "</span>" : "0") << "</td><td class='num'>" << forced
-      << "</td><td class='num'>" << profiled(task + ".median_ms") << " / " << profiled(task + ".p99_ms") << "</td></tr>";
+      << (misses ? "<span class='fail'>" + std::to_string(misses) + "</span>" : "0") << "</td><td class='num'>" << skips
+      << "</td><td class='num'>" << forced << "</td><td class='num'>" << fixed(profiled(task + ".median_ms"), 3) << " / " << fixed(p99, 3)
+      << (optimistic_model ? " <span class='fail'>above the modelled max</span>" : "") << "</td></tr>";
   }
   o << "</table><p class='sub'>Modelled latency and period come from the log (logical time; a deadline miss is a release whose output "
        "came later than its period). Compute is measured on the machine that recorded the log (the log's terrace.profile record, "
        "outside the hash chain)"
-    << (prof ? "" : "; this log has none") << ".</p>";
+    << (prof ? "" : "; this log has none") << ". An overrun skip is a release dropped because the task's previous work was still "
+       "in flight.</p>";
+  if (!optimistic.empty()) {
+    std::string names;
+    for (const std::string& t : optimistic) names += (names.empty() ? "" : ", ") + t;
+    o << "<p class='fail'>The timing model is optimistic for " << htmlEscape(names)
+      << ": the measured p99 compute exceeds the largest modelled latency. Fit the model to this machine "
+         "(<code>terrace calibrate LOG -o timing.yaml</code>, then <code>timing: {file: timing.yaml}</code>).</p>";
+  }
   return o.str();
 }
 
@@ -659,10 +676,7 @@ std::string viewsSection(const LogFile& log, const Data& d, const LogReportOptio
   if (static_cast<int>(keep.size()) > opt.max_images - 1) keep.resize(std::max(0, opt.max_images - 1));
   keep.push_back({log.endTime(), "the end"});
   try {
-    LoadOptions load;
-    const std::string seed = log.metadataValue("terrace.run", "seed");
-    if (!seed.empty() && seed.find_first_not_of("0123456789") == std::string::npos) load.seed = std::stoull(seed);
-    const Scenario scenario = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *scenario_text, load);
+    const Scenario scenario = parseScenario(log.metadataValue("terrace.run", "scenario_path"), *scenario_text, loadOptionsOf(log));
     const RobotModel model = parseRobotModel(*robot_text, "robot.urdf (from the log)");
     const TerrainModel terrain(scenario.terrain);
     o << "<div class='figs'>";

@@ -92,6 +92,13 @@ std::string summaryJson(const RunResult& r, const Simulation& sim, const Profile
   if (const TopicId id = sim.bus().find("/mpc/status"))
     if (const MpcStatus* st = sim.bus().latest<MpcStatus>(id)) nonconverged = st->nonconverged_count();
   j.field("mpc_nonconverged_count", nonconverged);
+  // Releases skipped because the task's previous work was still in flight, per task with a modelled latency.
+  j.key("overruns");
+  j.begin();
+  const Engine& engine = sim.engine();
+  for (std::size_t i = 0; i < engine.tasks().size(); ++i)
+    if (engine.tasks()[i].latency.max() > 0) j.field(engine.tasks()[i].name, engine.overruns(i));
+  j.end();
   // The newest perception update, for scripts (campaigns, certification).
   if (const TopicId id = sim.bus().find("/perception/snapshot"))
     if (const PerceptionOutput* p = sim.bus().latest<PerceptionOutput>(id)) {
@@ -232,6 +239,7 @@ RunResult runScenario(const RunRequest& rq) {
       const SnapshotHeader& h = snapshot->header();
       LoadOptions lo;
       lo.seed = h.seed;
+      if (!h.timing_text.empty()) lo.timing_file_text = h.timing_text;
       scenario = parseScenario(h.scenario_path, h.scenario_text, lo);
       scenario.duration = h.duration;
       model = parseRobotModel(h.robot_text, h.robot_path);
@@ -262,7 +270,8 @@ RunResult runScenario(const RunRequest& rq) {
                end,           snapshot ? snapshot->header().time : 0, snapshot ? "resume" : "run",
                variationsJson(scenario.variations),
                snapshot ? "terrace run --resume " + shellQuote(rq.resume)
-                        : runCommandLine(rq.scenario_path, scenario.seed, rq.duration_s, rq.load.overrides)};
+                        : runCommandLine(rq.scenario_path, scenario.seed, rq.duration_s, rq.load.overrides),
+               scenario.timing.file_text};
   // The fingerprint of this run: the Mesa it rendered with, if any, as loaded.
   Fingerprint fp = buildFingerprint();
   if (const std::string mesa = loadedMesaVersion(); !mesa.empty()) fp.setPlatform("mesa", mesa);
@@ -295,7 +304,7 @@ RunResult runScenario(const RunRequest& rq) {
   };
   if (snap_at) {
     runTo(*snap_at);
-    SnapshotHeader h{scenario.path, scenario.text, scenario.robot, robot_text, scenario.seed, end, *snap_at, fp.platform};
+    SnapshotHeader h{scenario.path, scenario.text, scenario.robot, robot_text, scenario.timing.file_text, scenario.seed, end, *snap_at, fp.platform};
     writeSnapshot(rq.snapshot, h, sim, *rec);
   }
   runTo(end);
@@ -315,7 +324,9 @@ RunResult runScenario(const RunRequest& rq) {
     profile.emplace_back(t.name + ".count", std::to_string(t.count));
     profile.emplace_back(t.name + ".median_ms", jsonNumber(t.median_ms));
     profile.emplace_back(t.name + ".p99_ms", jsonNumber(t.p99_ms));
+    profile.emplace_back(t.name + ".quantiles_ms", numberList(t.quantiles_ms));
   }
+  profile.emplace_back("quantile_p", numberList(std::vector<double>(kProfileQuantiles.begin(), kProfileQuantiles.end())));
   rec->writeMetadata("terrace.profile", profile);
   rec->finish(end, verdict);
   out.wall_s = (Profiler::nowMs() - t0) * 1e-3;

@@ -38,8 +38,8 @@ struct TaskSpec {
   Time period = 0;
   Time phase = 0;
   LatencyModel latency;        // drawn per release
-  std::uint64_t seed = 0;      // the stream of the latency draws
   bool record_event = false;  // publish a TaskEvent on /engine/task_events at each start
+  std::uint64_t seed = 0;      // the stream of the latency draws
 };
 
 // A message a concurrent task's work published, not yet on the bus.

@@ -1,8 +1,33 @@
 #include "engine/core/profiler.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "engine/core/number_text.hpp"
 
 namespace terrace {
+
+std::string numberList(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : " ") + shortestText(x);
+  return out;
+}
+
+bool parseNumberList(const std::string& text, std::vector<double>& out) {
+  out.clear();
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end) {
+    double x = 0.0;
+    const auto r = std::from_chars(p, end, x);
+    if (r.ec != std::errc() || !std::isfinite(x)) return false;
+    out.push_back(x);
+    p = r.ptr;
+    if (p < end && *p++ != ' ') return false;
+  }
+  return !out.empty();
+}
 
 int Profiler::id(const std::string& name) {
   for (std::size_t i = 0; i < names_.size(); ++i)
@@ -24,6 +49,11 @@ std::vector<TimingStats> Profiler::stats() const {
       std::sort(v.begin(), v.end());
       s.median_ms = v[v.size() / 2];
       s.p99_ms = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
+      // The quantiles leave out the first release, which pays one-time set-up (the
+      // GL context, first allocations): a latency model drawn from them would repeat it.
+      std::vector<double> steady(samples_[i].begin() + (samples_[i].size() > 1 ? 1 : 0), samples_[i].end());
+      std::sort(steady.begin(), steady.end());
+      for (double p : kProfileQuantiles) s.quantiles_ms.push_back(steady[std::min(steady.size() - 1, static_cast<std::size_t>(p * static_cast<double>(steady.size())))]);
     }
     out.push_back(s);
   }

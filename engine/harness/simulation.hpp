@@ -46,6 +46,7 @@ class Simulation {
   Bus& bus() { return bus_; }
   const Bus& bus() const { return bus_; }
   Engine& engine() { return engine_; }
+  const Engine& engine() const { return engine_; }
   const World& world() const { return *world_; }
   const Scenario& scenario() const { return scenario_; }
   const RunMonitor& monitor() const { return monitor_; }

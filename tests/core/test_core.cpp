@@ -8,6 +8,7 @@
 
 #include "engine/core/archive.hpp"
 #include "engine/core/engine.hpp"
+#include "engine/core/latency_model.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/core/worker.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
@@ -345,12 +346,16 @@ TEST(Engine, AConcurrentTaskGivesTheInPlaceRecordBitForBit) {
   EXPECT_EQ(serial.seen, concurrent.seen);
   EXPECT_TRUE(sameRecords(serial.cap, concurrent.cap));
   // The planner's output is visible at release + 4 ms, not before; the late
-  // 30 ms release's at 45 ms, after the 40 ms release's (the newest delivered wins).
+  // 30 ms release's at 45 ms. The 40 ms release came while it was in flight:
+  // skipped (an overrun), so nothing new at 44 ms; the 50 ms release runs.
   EXPECT_EQ(concurrent.seen[3], -1.0);
   EXPECT_EQ(concurrent.seen[4], 0.0);
   EXPECT_EQ(concurrent.seen[34], concurrent.seen[24]);
-  EXPECT_NE(concurrent.seen[44], concurrent.seen[43]);
+  EXPECT_EQ(concurrent.seen[44], concurrent.seen[43]);
   EXPECT_NE(concurrent.seen[45], concurrent.seen[44]);
+  EXPECT_NE(concurrent.seen[54], concurrent.seen[53]);
+  EXPECT_EQ(concurrent.engine.overruns(1), 1u);
+  EXPECT_EQ(serial.engine.overruns(1), 1u);
   // Where /s1, /s2 and /same share visible and start time, they are recorded in task order.
   std::vector<TopicId> at14;
   for (const Capture::Rec& r : concurrent.cap.recs)
@@ -427,4 +432,71 @@ TEST(SplitLoop, EveryIndexRunsOnceAndTheLowestFailureIsTheOneRethrown) {
       EXPECT_LT(started.load(), 1000) << "split " << split;
     }
   }
+}
+
+// The seed's example (§67.9): a 30 ms solve released at 100 Hz runs at 33 Hz,
+// each start's task event counting the two releases skipped before it.
+TEST(Engine, AnOverrunSkipsTheReleasesThatComeWhileTheWorkIsInFlight) {
+  Bus bus;
+  Capture cap;
+  bus.setSink(&cap);
+  Engine engine(bus);
+  std::vector<Time> starts;
+  engine.addTask({"mpc", 10 * kMillisecond, 0, 30 * kMillisecond, true}, [&](TaskContext& ctx) { starts.push_back(ctx.now()); });
+  engine.runUntil(kSecond);
+  ASSERT_EQ(starts.size(), 34u);  // 0, 30, ..., 990 ms
+  for (std::size_t i = 0; i < starts.size(); ++i) EXPECT_EQ(starts[i], static_cast<Time>(i) * 30 * kMillisecond);
+  EXPECT_EQ(engine.overruns(0), 66u);
+  std::vector<std::uint32_t> skips;
+  for (const Capture::Rec& r : cap.recs) {
+    TaskEvent ev;
+    if (r.id == bus.find("/engine/task_events") && ev.ParseFromString(r.bytes)) skips.push_back(ev.overrun_skips());
+  }
+  ASSERT_EQ(skips.size(), 34u);
+  EXPECT_EQ(skips.front(), 0u);
+  for (std::size_t i = 1; i < skips.size(); ++i) EXPECT_EQ(skips[i], 2u) << "start " << i;
+}
+
+TEST(LatencyModel, DrawsAreAFunctionOfTheStreamAndTheReleaseAlone) {
+  const LatencyModel m = LatencyModel::uniform(5 * kMillisecond, 10 * kMillisecond);
+  std::vector<Time> a, b;
+  Time lo = kSecond, hi = 0;
+  double sum = 0.0;
+  for (std::uint64_t r = 0; r < 4000; ++r) {
+    a.push_back(m.draw(42, r));
+    b.push_back(m.draw(43, r));
+    lo = std::min(lo, a.back()), hi = std::max(hi, a.back());
+    sum += toSeconds(a.back());
+  }
+  EXPECT_EQ(m.draw(42, 17), a[17]);  // no state: the same release draws the same latency
+  EXPECT_NE(a, b);                   // another stream, other draws
+  EXPECT_GE(lo, 5 * kMillisecond);
+  EXPECT_LE(hi, 10 * kMillisecond);
+  EXPECT_LT(lo, 5100 * kMicrosecond);  // the range is covered
+  EXPECT_GT(hi, 9900 * kMicrosecond);
+  EXPECT_NEAR(sum / 4000.0, 7.5e-3, 0.1e-3);
+  EXPECT_EQ(LatencyModel(7 * kMillisecond).draw(1, 2), 7 * kMillisecond);
+}
+
+TEST(LatencyModel, QuantilesInterpolateLinearlyAndBadKnotsAreRefused) {
+  const LatencyModel m({{0.0, 1 * kMillisecond}, {0.5, 2 * kMillisecond}, {1.0, 10 * kMillisecond}});
+  EXPECT_EQ(m.at(0.0), 1 * kMillisecond);
+  EXPECT_EQ(m.at(0.25), 1500 * kMicrosecond);
+  EXPECT_EQ(m.at(0.5), 2 * kMillisecond);
+  EXPECT_EQ(m.at(0.75), 6 * kMillisecond);
+  EXPECT_EQ(m.at(1.0), 10 * kMillisecond);
+  EXPECT_EQ(m.max(), 10 * kMillisecond);
+  const auto refused = [](std::vector<std::pair<double, Time>> k, const std::string& why) {
+    try {
+      LatencyModel{std::move(k)};
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what()).find(why) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused({{0.1, 1}, {1.0, 2}}, "first quantile's p must be 0"));
+  EXPECT_TRUE(refused({{0.0, 1}, {0.9, 2}}, "last quantile's p must be 1"));
+  EXPECT_TRUE(refused({{0.0, 1}, {0.5, 3}, {0.5, 4}, {1.0, 5}}, "p must rise"));
+  EXPECT_TRUE(refused({{0.0, 3}, {1.0, 2}}, "must not fall"));
+  EXPECT_TRUE(refused({}, "without quantiles"));
 }

@@ -428,3 +428,55 @@ TEST(Scenario, KeyPaths) {
   EXPECT_EQ(k[4].index, 2);
   for (const char* bad : {"", ".a", "a.", "a..b", "[1]", "a[x]", "a[]", "a b", "a[1"}) EXPECT_TRUE(splitKeyPath(bad).empty()) << bad;
 }
+
+TEST(Scenario, TimingLatenciesArePlainRangesOrQuantilesWithPhases) {
+  const Scenario d = parseScenario("dir/s.yaml", kGood);
+  EXPECT_EQ(d.timing.mpc.latency.min(), 5 * kMillisecond);  // the seed's measured ranges
+  EXPECT_EQ(d.timing.mpc.latency.max(), 10 * kMillisecond);
+  EXPECT_DOUBLE_EQ(d.timing.perception.phase_ms, 8.0);
+  const Scenario s = parseScenario("dir/s.yaml", kGood + R"(timing:
+  mpc: {rate_hz: 50, phase_ms: 3, latency_ms: 12}
+  perception: {latency_ms: [10, 30]}
+  controller: {latency_quantiles_ms: [[0, 0.5], [0.9, 1], [1, 4]]}
+)");
+  EXPECT_DOUBLE_EQ(s.timing.mpc.rate_hz, 50.0);
+  EXPECT_DOUBLE_EQ(s.timing.mpc.phase_ms, 3.0);
+  EXPECT_TRUE(s.timing.mpc.latency.isConstant());
+  EXPECT_EQ(s.timing.mpc.latency.max(), 12 * kMillisecond);
+  EXPECT_EQ(s.timing.perception.latency.min(), 10 * kMillisecond);
+  EXPECT_EQ(s.timing.perception.latency.max(), 30 * kMillisecond);
+  EXPECT_DOUBLE_EQ(s.timing.perception.phase_ms, 8.0);  // kept where not given
+  EXPECT_EQ(s.timing.controller.latency.at(0.9), kMillisecond);
+  EXPECT_EQ(s.timing.controller.latency.max(), 4 * kMillisecond);
+  const auto bad = [](const std::string& timing) { return errorOf(kGood + "timing:\n" + timing); };
+  EXPECT_NE(bad("  mpc: {phase_ms: 10}\n").find("timing.mpc.phase_ms: the phase must be shorter than the period"), std::string::npos);
+  EXPECT_NE(bad("  mpc: {latency_ms: [8, 5]}\n").find("timing.mpc.latency_ms: expected [lo, hi] with lo <= hi"), std::string::npos);
+  EXPECT_NE(bad("  mpc: {latency_ms: [1, 2, 3]}\n").find("expected a number or [lo, hi]"), std::string::npos);
+  EXPECT_NE(bad("  mpc: {latency_ms: 5, latency_quantiles_ms: [[0, 5], [1, 6]]}\n").find("not both"), std::string::npos);
+  EXPECT_NE(bad("  mpc: {latency_quantiles_ms: [[0, 5], [1, 4]]}\n").find("timing.mpc.latency_quantiles_ms: latency quantile 2 of 2: latencies must not fall"),
+            std::string::npos);
+  EXPECT_NE(bad("  mpc: {latency_quantiles_ms: [[0.2, 5], [1, 6]]}\n").find("first quantile's p must be 0"), std::string::npos);
+}
+
+TEST(Scenario, ATimingFileGivesLatenciesTheScenarioCanOverride) {
+  const std::string file = R"(calibrated_from: [{log: a.mcap}]
+scale: 1.8
+tasks:
+  mpc: {samples: 100, latency_quantiles_ms: [[0, 2], [0.5, 3], [1, 9]]}
+  perception: {samples: 20, latency_quantiles_ms: [[0, 4], [1, 8]]}
+)";
+  LoadOptions lo;
+  lo.timing_file_text = file;
+  const Scenario s = parseScenario("dir/s.yaml", kGood + "timing:\n  file: timing.yaml\n  perception: {latency_ms: 20}\n", lo);
+  EXPECT_EQ(s.timing.file, "dir/timing.yaml");
+  EXPECT_EQ(s.timing.file_text, file);
+  EXPECT_EQ(s.timing.mpc.latency.at(0.5), 3 * kMillisecond);
+  EXPECT_EQ(s.timing.mpc.latency.max(), 9 * kMillisecond);
+  EXPECT_EQ(s.timing.perception.latency.max(), 20 * kMillisecond);  // the scenario's own entry wins
+  EXPECT_EQ(s.timing.controller.latency.max(), 2 * kMillisecond);   // untouched: the default
+  lo.timing_file_text = "tasks:\n  gpu: {latency_ms: 3}\n";
+  EXPECT_NE(errorOf(kGood + "timing: {file: t.yaml}\n", lo).find("dir/t.yaml:2: tasks.gpu: unknown task"), std::string::npos);
+  lo.timing_file_text = "tasks:\n  mpc: {latency_quantiles_ms: [[0, 3], [1, 2]]}\n";
+  EXPECT_NE(errorOf(kGood + "timing: {file: t.yaml}\n", lo).find("dir/t.yaml:2: tasks.mpc.latency_quantiles_ms"), std::string::npos);
+  EXPECT_NE(errorOf(kGood + "timing: {file: missing.yaml}\n").find("timing.file: cannot open dir/missing.yaml"), std::string::npos);
+}
