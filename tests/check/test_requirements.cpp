@@ -340,12 +340,13 @@ TEST(Requirements, EndToEndTracesAnImageToTheFirstJointCommandOnIt) {
   l.policy(-1, 0.0075);  // blind before the first update: uses no image
   l.commands(0.0, 0.3);
   const auto log = l.write(tmp("e2e.mcap"), 0.3);
-  // The image of t = 0 is fused at 50 ms, solved on at 70 ms, commanded from 77.5 ms.
+  // The image of t = 0 is fused at 50 ms, solved on at 70 ms, commanded from 77.5 ms. The
+  // images taken before that first perceptive solve (0 and 50 ms) are the warm-up: not judged.
   const RequirementResult fail = checked(*log, "  - {id: A, end_to_end: {max_ms: 50}}\n");
   EXPECT_EQ(fail.verdict, Verdict::kFail) << fail.detail;
   EXPECT_NEAR(fail.measured, 77.5, 1e-6);
   EXPECT_NEAR(fail.robustness, 50 - 77.5, 1e-6);
-  EXPECT_NE(fail.detail.find("5 images to the joint command, worst 77.5 ms"), std::string::npos) << fail.detail;
+  EXPECT_NE(fail.detail.find("3 images to the joint command, worst 77.5 ms"), std::string::npos) << fail.detail;
   EXPECT_EQ(checked(*log, "  - {id: B, end_to_end: {max_ms: 80}}\n").verdict, Verdict::kPass);
   // Under a camera fault the chain is the fault's reaction requirement's.
   SyntheticLog f = l;

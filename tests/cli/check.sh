@@ -12,13 +12,13 @@ section "camera loss on the perceptive flat course"
   --fault '{type: camera_dropout, target: all, start: 3, duration: 2}' >/dev/null; [ $? -le 1 ] || fail "run with camera_dropout"
 "$T" check "$WORK/cam.mcap" --requirements "$REQ" >"$WORK/cam.out" 2>&1
 rc=$?
-# Every exercised requirement passes but the end-to-end budget (79 ms against 50: the cameras and
-# perception release on the same instants; docs/FAULTS.md), so the exit is 1.
-[ "$rc" -eq 1 ] && [ "$(grep -c '  fail  ' "$WORK/cam.out")" -eq 1 ] && grep -qE '^REQ-LAT-END-TO-END  fail  [0-9]+ images to the joint command, worst 79 ms' "$WORK/cam.out" &&
-  pass "exit 1: only REQ-LAT-END-TO-END fails (79 ms from capture to joint command)" || fail "exit $rc: $(grep '  fail  ' "$WORK/cam.out")" "$T check $WORK/cam.mcap --requirements $REQ"
+# Every exercised requirement passes, the end-to-end budget too (38.5-44.5 ms by the schedule:
+# engine/scenario/scenario.hpp, Timing), so the exit is 0.
+[ "$rc" -eq 0 ] && [ "$(grep -c '  fail  ' "$WORK/cam.out")" -eq 0 ] && grep -qE '^REQ-LAT-END-TO-END  pass  [0-9]+ images to the joint command, worst 4[0-4](\.[0-9]+)? ms' "$WORK/cam.out" &&
+  pass "exit 0: every exercised requirement passes, REQ-LAT-END-TO-END within 44.5 ms" || fail "exit $rc: $(grep -E '  fail  |END-TO-END' "$WORK/cam.out")" "$T check $WORK/cam.mcap --requirements $REQ"
 grep -qE '^REQ-CAM-LOSS  pass  1 fault window\(s\), worst detection 0\.45[0-9]* s \(bound 0\.6 s\)' "$WORK/cam.out" &&
   pass "REQ-CAM-LOSS passes, MAP_FROZEN 0.45 s after the loss (0.5 s after the last image)" || fail "REQ-CAM-LOSS: $(grep CAM-LOSS "$WORK/cam.out")"
-grep -qE '^REQ-MAP-STALE  pass .*worst detection 1\.00[0-9]* s' "$WORK/cam.out" && pass "REQ-MAP-STALE: BLIND 1.00 s after the loss (1 s after the last update that fused an image)" || fail "REQ-MAP-STALE: $(grep MAP-STALE "$WORK/cam.out")"
+grep -qE '^REQ-MAP-STALE  pass .*worst detection 0\.9[56][0-9]* s' "$WORK/cam.out" && pass "REQ-MAP-STALE: BLIND 0.96 s after the loss (1 s after the update at 2.958 s that fused the last image)" || fail "REQ-MAP-STALE: $(grep MAP-STALE "$WORK/cam.out")"
 grep -q '^REQ-MPC-LATE  not exercised' "$WORK/cam.out" && pass "an MPC requirement is not exercised by a camera fault" || fail "REQ-MPC-LATE verdict"
 
 section "MPC overrun on the blind trot: detected in time; the measured speed judged; the budget not judged under the fault"
@@ -42,15 +42,15 @@ assert int(sys.argv[2]) == (1 if failed else 0), (sys.argv[2], failed)
 print('detected after %.3f s; speed margin %+.3f m/s; %s; exit %s' % (r['measured'], c['speed']['robustness'], r['verdict'], sys.argv[2]))
 " "$WORK/mpc.json" $rc 2>&1) && pass "REQ-MPC-LATE: $late" || fail "REQ-MPC-LATE: $late"
 "$T" check "$WORK/mpc.mcap" --requirements "$REQ" >"$WORK/mpc.out" 2>&1
-grep -qE '^REQ-LAT-MPC  pass  [0-9]+ releases \(150 under a timing fault on mpc not judged\)' "$WORK/mpc.out" &&
-  pass "REQ-LAT-MPC: the 150 overrun releases (1.5 s at 100 Hz) are the fault's, not the budget's" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
+grep -qE '^REQ-LAT-MPC  pass  [0-9]+ releases \(50 under a timing fault on mpc not judged\)' "$WORK/mpc.out" &&
+  pass "REQ-LAT-MPC: the 50 overrun releases (1.5 s at 33 Hz: an overrun drops the rate) are the fault's, not the budget's" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/mpc.out")"
 
 section "a budget the configuration breaks: exit 1"
 "$T" run "$SRC/scenarios/trot_flat.yaml" --duration 2 --quiet --record "$WORK/slow.mcap" --set timing.mpc.latency_ms=12 >/dev/null; [ $? -le 1 ] || fail "run with a 12 ms MPC"
 "$T" check "$WORK/slow.mcap" --requirements "$REQ" >"$WORK/slow.out" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] && pass "exit 1 (a violation)" || fail "exit $rc, expected 1"
-grep -q '^REQ-LAT-MPC  fail  mpc at 0 s: modelled latency 12' "$WORK/slow.out" && pass "REQ-LAT-MPC fails at the first release" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/slow.out")"
+grep -q '^REQ-LAT-MPC  fail  mpc at 0.002 s: modelled latency 12' "$WORK/slow.out" && pass "REQ-LAT-MPC fails at the first release (2 ms: the MPC's phase)" || fail "REQ-LAT-MPC: $(grep LAT-MPC "$WORK/slow.out")"
 
 section "a stuck contact switch on the blind trot: a condition, not a state; the no-fall clause of a fault list"
 "$T" run "$SRC/scenarios/trot_flat.yaml" --duration 6 --quiet --record "$WORK/contact.mcap" \
@@ -85,7 +85,7 @@ d = [x for x in c['clauses'] if x['clause'] == 'detection'][0]
 assert abs(d['robustness'] - (c['bound'] - c['measured'])) < 1e-9, c
 assert by['REQ-NO-FALSE-ALARM']['verdict'] == 'pass' and by['REQ-RECOVERY']['verdict'] == 'pass', (by['REQ-NO-FALSE-ALARM'], by['REQ-RECOVERY'])
 e = by['REQ-LAT-END-TO-END']
-assert e['verdict'] == 'fail' and abs(e['robustness'] - (50 - e['measured'])) < 1e-9, e
+assert e['verdict'] == 'pass' and abs(e['robustness'] - (50 - e['measured'])) < 1e-9, e
 print(len(rs), 'verdicts; REQ-CAM-LOSS', c['robustness'], c['unit'], c['clause'])
 " "$WORK/cam.json" 2>&1) && pass "$signs" || fail "check --json: $signs"
 

@@ -22,8 +22,8 @@ section "a log: camera loss on the perceptive trot"
 "$T" run "$SRC/scenarios/faults/camera_dropout.yaml" --quiet --record "$WORK/cam.mcap" >/dev/null || fail "run"
 "$T" report "$WORK/cam.mcap" --requirements "$REQ" -o "$WORK/cam.html" >"$WORK/out.txt" 2>"$WORK/err.txt"
 rc=$?
-# FAIL: the end-to-end budget (79 ms against 50; tests/cli/check.sh); the report still exits 0.
-[ "$rc" -eq 0 ] && grep -q "^report: $WORK/cam.html (verdict FAIL" "$WORK/out.txt" && pass "exit 0, the path and the verdict printed" ||
+# PASS: every criterion and every exercised requirement (the end-to-end budget too; tests/cli/check.sh).
+[ "$rc" -eq 0 ] && grep -q "^report: $WORK/cam.html (verdict PASS" "$WORK/out.txt" && pass "exit 0, the path and the verdict printed" ||
   fail "exit $rc: $(cat "$WORK/out.txt" "$WORK/err.txt")" "$T report cam.mcap --requirements $REQ -o cam.html"
 H=$WORK/cam.html
 grep -qE "<code>REQ-CAM-LOSS</code>.*</td><td class='pass'>pass</td><td class='num'>0\.45[0-9]* s</td><td class='num'>0\.600 s" "$H" &&
@@ -35,8 +35,9 @@ n_img=$(grep -o "<img [^>]*src='data:image/png;base64," "$H" | wc -l)
 [ "$n_img" -ge 4 ] && pass "$n_img inline views of the robot (onset, transitions, end)" || fail "$n_img inline views, expected ≥ 4"
 grep -q "<image href='data:image/png;base64," "$H" && pass "the elevation map under the footholds" || fail "no map image"
 grep -q "<svg class='plot'" "$H" && grep -q "<svg class='timeline'" "$H" && pass "plots and the timeline as inline SVG" || fail "no inline SVG"
-grep -qE "<td>mpc</td><td class='num'>350</td><td class='num'>10\.00</td><td class='num'>7\.50 / 7\.50</td><td class='num'>10\.0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>[0-9.]+ / [0-9.]+</td>" "$H" &&
-  pass "latency budget: mpc 350 releases, period 10 ms, modelled 7.5 ms against 10 ms, measured compute" || fail "mpc latency row: $(grep -o "<td>mpc</td>[^\n]\{0,300\}" "$H" | head -c 300)"
+# Modelled latency drawn per release from 5-10 ms: its median near 7.5, its max at most 10 ms.
+grep -qE "<td>mpc</td><td class='num'>350</td><td class='num'>10\.00</td><td class='num'>7\.[0-9]+ / (9\.[0-9]+|10\.00)</td><td class='num'>10\.0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>[0-9.]+ / [0-9.]+</td>" "$H" &&
+  pass "latency budget: mpc 350 releases, period 10 ms, modelled 5-10 ms (median 7.x) against 10 ms, no overrun skip, measured compute" || fail "mpc latency row: $(grep -o "<td>mpc</td>[^\n]\{0,300\}" "$H" | head -c 300)"
 if grep -qiE "(src|href)=['\"]?(https?:)?//|url\((https?:)?//|<link |@import" "$H"; then fail "the page refers to something outside itself"; else pass "self-contained: nothing fetched"; fi
 
 section "opened in headless Chromium"

@@ -227,18 +227,27 @@ TEST(Faults, TimingFaultsChangeTheMpcReleasesInTheTaskEvents) {
                       false, mpc),
         1000 * kMillisecond);
   std::vector<Time> starts;
+  std::uint64_t skipped = 0;
   for (const auto& [rec, ev] : r.capture.on<TaskEvent>("/engine/task_events")) {
     if (ev.task() != "mpc") continue;
     const Time t = ev.start_ns();
     starts.push_back(t);
-    EXPECT_EQ(ev.latency_ns(), t >= 300 * kMillisecond && t < 400 * kMillisecond ? 30 * kMillisecond
-                               : t >= 700 * kMillisecond && t < 900 * kMillisecond ? 15 * kMillisecond
-                                                                                  : 7500 * kMicrosecond)
-        << t;
+    skipped += ev.overrun_skips();
+    if (t >= 300 * kMillisecond && t < 400 * kMillisecond) {
+      EXPECT_EQ(ev.latency_ns(), 30 * kMillisecond) << t;
+    } else {
+      // The nominal draw from 5-10 ms; doubled under the load.
+      const Time k = t >= 700 * kMillisecond && t < 900 * kMillisecond ? 2 : 1;
+      EXPECT_GE(ev.latency_ns(), k * 5 * kMillisecond) << t;
+      EXPECT_LE(ev.latency_ns(), k * 10 * kMillisecond) << t;
+    }
     EXPECT_FALSE(t >= 500 * kMillisecond && t < 600 * kMillisecond) << "skipped release ran at " << t;
   }
-  // 100 Hz, ten skipped, the loaded 0.2 s at 50 Hz: 100 - 10 - 10 releases in the first second.
-  EXPECT_EQ(starts.size(), 80u);
+  // 100 Hz at phase 2 ms. The 30 ms overruns run at 302, 332, 362 and 392 ms and drop
+  // the 8 releases that come while one is in flight (the last until 422 ms); ten
+  // skipped by mpc_skip; the loaded 0.2 s at 50 Hz: 100 - 8 - 10 - 10 in the first second.
+  EXPECT_EQ(skipped, 8u);
+  EXPECT_EQ(starts.size(), 72u);
   // Late policies are visible 30 ms after their start.
   for (const auto& [rec, p] : r.capture.on<MpcPolicy>("/mpc/policy"))
     if (rec->publish_time >= 300 * kMillisecond && rec->publish_time < 400 * kMillisecond) {
@@ -319,14 +328,15 @@ TEST(Faults, MotionBlurSmearsDepthAndInvalidatesMixedSurfaces) {
 
 TEST(Faults, ReleaseJitterDelaysEachReleaseBySeededAmountsWithinItsBound) {
   const std::string mpc = "{type: mpc, gait: trot, gait_cycle: 0.8, kp: 20, kd: 1.5}";
-  const std::string plan = "[{type: release_jitter, target: mpc, start: 0.3, duration: 0.5, parameters: {max_ms: 4}}]";
+  // A constant nominal 5 ms, so the fault's delay reads off each release (and 5 + 4 ms stays inside the period).
+  const std::string plan = "[{type: release_jitter, target: mpc, start: 0.3, duration: 0.5, parameters: {max_ms: 4}}]\ntiming: {mpc: {latency_ms: 5}}";
   FaultRun r(standScenario(plan, false, mpc), 1000 * kMillisecond), again(standScenario(plan, false, mpc), 1000 * kMillisecond);
   std::vector<Time> extra;
   for (const auto& [rec, ev] : r.capture.on<TaskEvent>("/engine/task_events"))
     if (ev.task() == "mpc" && ev.start_ns() >= 300 * kMillisecond && ev.start_ns() < 800 * kMillisecond) {
-      extra.push_back(ev.latency_ns() - 7500 * kMicrosecond);
+      extra.push_back(ev.latency_ns() - 5 * kMillisecond);
     } else if (ev.task() == "mpc") {
-      EXPECT_EQ(ev.latency_ns(), 7500 * kMicrosecond);
+      EXPECT_EQ(ev.latency_ns(), 5 * kMillisecond);
     }
   ASSERT_EQ(extra.size(), 50u);
   Time lo = extra[0], hi = extra[0];
@@ -339,7 +349,7 @@ TEST(Faults, ReleaseJitterDelaysEachReleaseBySeededAmountsWithinItsBound) {
   for (const auto& [rec, ev] : again.capture.on<TaskEvent>("/engine/task_events"))
     if (ev.task() == "mpc" && ev.start_ns() >= 300 * kMillisecond && ev.start_ns() < 800 * kMillisecond) {
       ASSERT_LT(i, extra.size());
-      EXPECT_EQ(ev.latency_ns() - 7500 * kMicrosecond, extra[i++]);
+      EXPECT_EQ(ev.latency_ns() - 5 * kMillisecond, extra[i++]);
     }
 }
 
@@ -432,10 +442,13 @@ TEST(Faults, AfterAMapFrameJumpTheFootholdsMoveContinuouslyWhereTheBlendIsOn) {
   EXPECT_EQ(b0, b1);  // the same run until the jump
   ASSERT_GT(b0, 0.0);
   // Taken at once, the jump moves a foothold by about its size in one cycle
-  // (over twice what they move on their own: 2.2 cm); blended (τ 0.5 s), no
-  // more than the footholds move on their own.
+  // (over twice what they move on their own: 2.2 cm); blended (τ 0.5 s), a
+  // policy 10 ms later moves the frame by at most (1 - e^(-0.01/0.5)) of the
+  // jump: 1 mm of the 5 cm, and 0.3 mm of the 2° at a foot 0.4 m out, on top
+  // of what the footholds move on their own.
   EXPECT_GT(a0, 0.05);
   EXPECT_GT(a0, 2.0 * b0);
-  EXPECT_LE(a1, b1);
+  const double per_policy = (1.0 - std::exp(-0.01 / 0.5)) * (0.05 + 0.4 * 2.0 * M_PI / 180.0);
+  EXPECT_LE(a1, b1 + per_policy);
   EXPECT_FALSE(f1);
 }

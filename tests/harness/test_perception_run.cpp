@@ -2,6 +2,8 @@
 // trunk → elevation map with the ESTIMATED pose → steppability, planes, SDF, at
 // 20 Hz, published at start + latency; and its answers to bad input.
 #include <gtest/gtest.h>
+
+#include <set>
 #include <xxhash.h>
 
 #include <algorithm>
@@ -66,10 +68,17 @@ TEST(PerceptionRun, PublishesWholeUpdatesAtTwentyHertzAfterTheModelledLatency) {
   ASSERT_EQ(snaps.size(), 20u) << "seed=" << s.seed;  // 0, 50, .., 950 ms
   ASSERT_EQ(maps.size(), 5u);                         // every map_every = 4th
   EXPECT_EQ(c.by_topic.at("/sensors/depth/front").size(), 20u);
+  // Released 8 ms after each frame (the point cloud's longest latency), visible after a latency
+  // drawn from the seed's measured range (elevation map 10-15 ms + analysis 5-8 ms), not a constant.
+  std::set<Time> latencies;
   for (std::size_t i = 0; i < snaps.size(); ++i) {
-    EXPECT_EQ(snaps[i].publish_time, static_cast<Time>(i) * 50 * kMillisecond);
-    EXPECT_EQ(snaps[i].log_time - snaps[i].publish_time, 19 * kMillisecond);  // the seed budget table's 12.5 + 6.5 ms
+    EXPECT_EQ(snaps[i].publish_time, 8 * kMillisecond + static_cast<Time>(i) * 50 * kMillisecond);
+    const Time latency = snaps[i].log_time - snaps[i].publish_time;
+    EXPECT_GE(latency, 15 * kMillisecond);
+    EXPECT_LE(latency, 23 * kMillisecond);
+    latencies.insert(latency);
   }
+  EXPECT_GT(latencies.size(), 10u);
   // The planes for Foxglove: every update replaces the scene, one entity per
   // plane with its boundary and each convex region as a loop.
   const auto& scenes = c.by_topic.at("/perception/planes");

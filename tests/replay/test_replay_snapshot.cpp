@@ -145,9 +145,13 @@ TEST_F(Cli, PerceptionSummaryAndLayerExport) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_NE(line.find("# layer=elevation channel=/perception/map log_time_ns=219000000 rows=100 cols=100 cell_x=0.04"),
-            std::string::npos)
-      << line;  // the grid of update 4 (200 ms), visible at 219 ms
+  // The grid of update 4, released at 208 ms (phase 8 ms), visible 15-23 ms later (the modelled latency).
+  const std::string prefix = "# layer=elevation channel=/perception/map log_time_ns=";
+  ASSERT_EQ(line.rfind(prefix, 0), 0u) << line;
+  const long long visible = std::stoll(line.substr(prefix.size()));
+  EXPECT_GE(visible, 223000000) << line;
+  EXPECT_LE(visible, 231000000) << line;
+  EXPECT_NE(line.find(" rows=100 cols=100 cell_x=0.04"), std::string::npos) << line;
   int rows = 0, finite = 0;
   while (std::getline(in, line)) {
     ++rows;

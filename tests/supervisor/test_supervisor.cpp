@@ -191,7 +191,9 @@ TEST(Supervisor, NonConvergedSolvesHoldThePreviousPolicy) {
   const SupervisorState* fb = r.states.first("MPC_FALLBACK");
   ASSERT_TRUE(fb) << where(r.states);
   EXPECT_EQ(fb->trigger(), "mpc_nonconverged");
-  EXPECT_LE(fb->since_ns() - 3 * kSecond, 30 * kMillisecond);  // the third solve in a row (100 Hz)
+  // The third solve in a row: released 22 ms after the onset (100 Hz, phase 2 ms), its
+  // status at most 10 ms later (the modelled latency's maximum), seen at the next 2.5 ms tick.
+  EXPECT_LE(fb->since_ns() - 3 * kSecond, 34500 * kMicrosecond);
   EXPECT_TRUE(fb->hold_policy());
   ASSERT_TRUE(r.states.first("NOMINAL", 3500 * kMillisecond)) << where(r.states);
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
