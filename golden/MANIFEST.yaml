@@ -4,10 +4,10 @@ goldens:
   - scenario: scenarios/stand.yaml
     log: stand.mcap
     seed: 1
-    hash: "905a263d04ad16eb54385a7eecfb4e9b"
+    hash: "176c86fc36ecc68f5506c85a3c291e2a"
     messages: 24601
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -44,10 +44,10 @@ goldens:
   - scenario: scenarios/stand_slope15.yaml
     log: stand_slope15.mcap
     seed: 2
-    hash: "77af3f3709345621472d94a24b81366a"
+    hash: "aa642f901dec046e6a9fa4f49d46b4cd"
     messages: 21001
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -84,10 +84,10 @@ goldens:
   - scenario: scenarios/drop_settle.yaml
     log: drop_settle.mcap
     seed: 3
-    hash: "e27759117ebeef2f6352c9f3249506de"
+    hash: "6637aa7e58d51b1230b192b918b6a079"
     messages: 8415
-    reason: "log format 2: the hash chain is recomputed from what a log holds (per-window, per-channel digests in every checkpoint, 100 ms windows); every golden is thinned to the supervisor, command, safety and fault channels (the rest kept as checkpoint digests; terrace golden materialize re-records the full log), so a regeneration adds little to the history"
-    commit: 6bc4a516b84e36ccebfd005554fa1a8339e9afe6
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -125,10 +125,10 @@ goldens:
     log: trot_in_place.mcap
     seed: 11
     duration: 5
-    hash: "5f71c1f431a42c871f437e9c2102313c"
-    messages: 20062
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "46f54aae3ca949ef08c4a18d051a08a3"
+    messages: 20061
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -166,10 +166,10 @@ goldens:
     log: trot_flat.mcap
     seed: 12
     duration: 5
-    hash: "782737a5f952f78e30ded1e7514c150a"
-    messages: 20064
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "1c95a4078a369dfbf64e6d686058761a"
+    messages: 20061
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -207,10 +207,10 @@ goldens:
     log: turn_in_place.mcap
     seed: 13
     duration: 5
-    hash: "639920887966ad9872fc35896a9551c2"
-    messages: 20063
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "80663ea31f4895738b82b8efb8a44727"
+    messages: 20061
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -247,10 +247,10 @@ goldens:
   - scenario: scenarios/velocity_steps.yaml
     log: velocity_steps.mcap
     seed: 14
-    hash: "b408c58157dcbe62851f81b2bcbdcbcf"
-    messages: 20065
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "87197a713b64da37568cf145166a49c3"
+    messages: 20064
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -288,10 +288,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "74eedec6adea27b713167156079ffcad"
-    messages: 20064
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "7f56bb80e18fc394f62d795f51698499"
+    messages: 20061
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -329,10 +329,10 @@ goldens:
     log: perceive_step.mcap
     seed: 21
     duration: 1
-    hash: "f9451bb57b0795be1f52bd20f785e41f"
-    messages: 4087
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "9c803043daba78467b238d53ab53b6b4"
+    messages: 4083
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -370,10 +370,10 @@ goldens:
     log: perceive_slope.mcap
     seed: 22
     duration: 1
-    hash: "bb722385cbbabe159aab862b77b02384"
-    messages: 4087
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "e7ea4ddf633599f17a91af3dee222d39"
+    messages: 4083
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -411,10 +411,10 @@ goldens:
     log: perceive_gap.mcap
     seed: 23
     duration: 1
-    hash: "ee90e3e52e6fdbdf102643219e2df78f"
-    messages: 4087
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "3cafffa31346a642cb62da5080108d2b"
+    messages: 4084
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -451,10 +451,10 @@ goldens:
   - scenario: scenarios/courses/stairs_10.yaml
     log: stairs_10.mcap
     seed: 101
-    hash: "12e21298f258354df83e29bd3e89778f"
-    messages: 65907
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "ffa7d55ef9ab519c653ce016aaf2aa82"
+    messages: 65910
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -491,10 +491,10 @@ goldens:
   - scenario: scenarios/courses/gap_25.yaml
     log: gap_25.mcap
     seed: 104
-    hash: "d54d16cfff17e89336f75f953ffa91d3"
+    hash: "043b13313f880b8295ff68763dc5fee3"
     messages: 49415
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -531,10 +531,10 @@ goldens:
   - scenario: scenarios/courses/stepping_stones.yaml
     log: stepping_stones.mcap
     seed: 105
-    hash: "a6c38908688e5a5e82acecb1e82dd40a"
-    messages: 57658
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "c9fb6abb17e58d9349189ac609775970"
+    messages: 57656
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -572,10 +572,10 @@ goldens:
     log: fault_camera_dropout.mcap
     seed: 301
     duration: 3.5
-    hash: "d6b9cb22f8fe881912a78eba8ad4636f"
-    messages: 14343
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "86cbb3507135855430a43578d7631de5"
+    messages: 14341
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -613,10 +613,10 @@ goldens:
     log: fault_contact_false.mcap
     seed: 313
     duration: 3.5
-    hash: "37f39c0c3484ef7211ff56069a8fd42c"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "3b60953a80de38473262c835c3a2fd42"
+    messages: 14034
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -654,10 +654,10 @@ goldens:
     log: fault_contact_missing.mcap
     seed: 314
     duration: 3.5
-    hash: "a79015bdcf16c82f431771cb03b5c120"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "6eadf52ce35fbebdd416aad50c86733b"
+    messages: 14035
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -695,10 +695,10 @@ goldens:
     log: fault_cpu_load.mcap
     seed: 319
     duration: 3.5
-    hash: "0a903a8776b44e29dca5ac97b43a7aef"
-    messages: 12955
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "0e8f713db19c8a6ef6c97b2c1adfa8aa"
+    messages: 12956
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -736,10 +736,10 @@ goldens:
     log: fault_dead_joint.mcap
     seed: 323
     duration: 3.5
-    hash: "bf532cda611ddc558e53c17edee6e34d"
-    messages: 14277
-    reason: "actuator_fault (issue 29): the supervisor reports the dead / weak drive and limits the speed to 0.2 m/s"
-    commit: 661b706e49abb76dc44545cafdd88f4844f303de
+    hash: "69ba5a382452ff39ae7343de3aff1e3d"
+    messages: 14273
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -751,7 +751,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "not loaded"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -777,10 +777,10 @@ goldens:
     log: fault_depth_noise.mcap
     seed: 302
     duration: 3.5
-    hash: "ccf493d2f19344184bc7bb9a164e2d8d"
-    messages: 14389
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "2c93d1e417e0a869ac4b8599197848e7"
+    messages: 14388
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -818,10 +818,10 @@ goldens:
     log: fault_encoder_noise.mcap
     seed: 311
     duration: 3.5
-    hash: "64cfea1c748ce8ccd3aeac2ea92f329c"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "6ad8152f19549a9085c8f3d2f91a2092"
+    messages: 14034
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -859,10 +859,10 @@ goldens:
     log: fault_encoder_stuck.mcap
     seed: 312
     duration: 3.5
-    hash: "6ed530cd861629f178aa2c2b7c51a33a"
-    messages: 14036
-    reason: "encoder_frozen (issue 29): the supervisor reports the frozen LF_KFE encoder and limits the speed to 0.2 m/s"
-    commit: c70740c81d50870649df64b958936bcbf915f115
+    hash: "5851de1726eb64fc396519b3c10f01e3"
+    messages: 14033
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -874,7 +874,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "not loaded"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -900,10 +900,10 @@ goldens:
     log: fault_estimator_drift.mcap
     seed: 315
     duration: 3.5
-    hash: "c2ac29aafce034758a658935d9bc81c2"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "687e0c1509e0a870a5ace32766b9a9d2"
+    messages: 14035
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -941,10 +941,10 @@ goldens:
     log: fault_friction_change.mcap
     seed: 324
     duration: 3.5
-    hash: "984269a08f67de07985fa7e21a1ff1af"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "c7e7051a60d003cb7f779a40726a4870"
+    messages: 14035
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -982,10 +982,10 @@ goldens:
     log: fault_imu_bias.mcap
     seed: 308
     duration: 3.5
-    hash: "7ed4af2e41375c94a694baa7232cee42"
-    messages: 14037
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "a36427f651aa0989569b7c775c669002"
+    messages: 14036
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1023,10 +1023,10 @@ goldens:
     log: fault_imu_drift.mcap
     seed: 309
     duration: 3.5
-    hash: "894c9406e0ab357e274d8de98fad5ab7"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "43934fb90345c94ac7d7262f03dd33a1"
+    messages: 14034
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1064,10 +1064,10 @@ goldens:
     log: fault_imu_noise.mcap
     seed: 310
     duration: 3.5
-    hash: "8b4c6b91a8204cddf6dc818e67a71564"
+    hash: "aa57b11af67fe84cfac47523cc5912b3"
     messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1105,10 +1105,10 @@ goldens:
     log: fault_motion_blur.mcap
     seed: 304
     duration: 3.5
-    hash: "7d8dea149490cc02ad2766e7c3587c75"
-    messages: 14389
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "330b965eb043fbae71b491d8c9bb8322"
+    messages: 14388
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1146,10 +1146,10 @@ goldens:
     log: fault_mpc_nonconvergence.mcap
     seed: 318
     duration: 3.5
-    hash: "b5ad3a7c43e505d512f339366be9450d"
+    hash: "d31a7bfcb3b0a33a73a5b628cd68dedf"
     messages: 14049
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1187,10 +1187,10 @@ goldens:
     log: fault_mpc_overrun.mcap
     seed: 316
     duration: 3.5
-    hash: "9074bbf42d19b5f2847166ae8ded2b39"
-    messages: 14038
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "7ecea97c90f6fc343b7ee87eed393e62"
+    messages: 13797
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1228,10 +1228,10 @@ goldens:
     log: fault_mpc_skip.mcap
     seed: 317
     duration: 3.5
-    hash: "081e6cf1811bca4b0a000906ab904d3b"
+    hash: "28e1e2532405141713968f2dc84e91d6"
     messages: 13947
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1269,10 +1269,10 @@ goldens:
     log: fault_payload.mcap
     seed: 325
     duration: 3.5
-    hash: "e11de53e32196e4223bc78e003257425"
+    hash: "831f63bbbfc9e3a42ef7cdb095905958"
     messages: 14037
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1310,10 +1310,10 @@ goldens:
     log: fault_perception_overrun.mcap
     seed: 307
     duration: 3.5
-    hash: "ded5f2fa21a53b2cf24a77130a965b4d"
-    messages: 14390
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "69d4140654fa3bae76d7c085b9d84dea"
+    messages: 14335
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1351,10 +1351,10 @@ goldens:
     log: fault_push.mcap
     seed: 300
     duration: 3.5
-    hash: "bc8533323f8e479ba2ec8eb4d46724f7"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "f59f0af74ecca743743eec4c971e7b09"
+    messages: 14035
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1392,10 +1392,10 @@ goldens:
     log: fault_release_jitter.mcap
     seed: 320
     duration: 3.5
-    hash: "2df0881dcedfc6a091a33f8d422ad4af"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "c9827c3d3f65af0e0bd4a771ad53091a"
+    messages: 12700
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1433,10 +1433,10 @@ goldens:
     log: fault_sensor_delay.mcap
     seed: 306
     duration: 3.5
-    hash: "7752505ba5285e91734ed9c2e6eceba9"
-    messages: 14389
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "cd399d62fa44c30db99a9b6ec518219f"
+    messages: 14385
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1474,10 +1474,10 @@ goldens:
     log: fault_stale_image.mcap
     seed: 305
     duration: 3.5
-    hash: "d68ea15484f7f9c4f0b25bbbdab47591"
-    messages: 14391
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "66cb8d6d7a4db9bfcf01868cddca78c9"
+    messages: 14389
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1515,10 +1515,10 @@ goldens:
     log: fault_sunlight_holes.mcap
     seed: 303
     duration: 3.5
-    hash: "41cef43dba539e6601ce3f989e7e9a6f"
-    messages: 14389
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "1ae05aaa5cc083baac19e093c9e13e8d"
+    messages: 14386
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1556,10 +1556,10 @@ goldens:
     log: fault_torque_limit.mcap
     seed: 321
     duration: 3.5
-    hash: "1a99e9f5d991b14116f195a6f6991a5d"
-    messages: 14036
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "cf6a9b28cc1362c8eafd0ae690c37101"
+    messages: 14034
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1597,10 +1597,10 @@ goldens:
     log: fault_weak_joint.mcap
     seed: 322
     duration: 3.5
-    hash: "1dd579ac2f455f968c29bc694d39203c"
-    messages: 14114
-    reason: "actuator_fault (issue 29): the supervisor reports the dead / weak drive and limits the speed to 0.2 m/s"
-    commit: 661b706e49abb76dc44545cafdd88f4844f303de
+    hash: "002f4861844bcc82ddf2203d44404c55"
+    messages: 14123
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1612,7 +1612,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "not loaded"
+      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1638,10 +1638,10 @@ goldens:
     log: fault_map_frame_jump.mcap
     seed: 326
     duration: 3.5
-    hash: "25d9601b7f6a2cb8ca31bf41548f4f41"
-    messages: 14424
-    reason: "WbcDiagnostics.policy_t0 and SupervisorState.tracked_policy_age_s (the supervisor judges a policy's expiry by the one the motion tracker holds, issue 29): every MPC golden's /control/wbc_status digests and /supervisor/state bytes change; fault_mpc_nonconvergence's behaviour changes (the solve is cut short, the shifted previous plan published)"
-    commit: 785aa6533d9bc51bab304264d8a4d669bf0f2dec
+    hash: "dd1758d31bdb99a31db6512e381fa258"
+    messages: 14422
+    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
+    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
