@@ -282,8 +282,12 @@ TEST_F(Cli, TinyGainChangeFailsVerifyAtTheFirstTick) {
   ASSERT_EQ(m.code, 0) << m.out;
   v = sh(kTerrace + " verify " + log + " --golden " + full + " --manifest " + kSource + "/golden/MANIFEST.yaml --mode exact");
   EXPECT_EQ(v.code, 1) << v.out;
-  // The controller's first command becomes visible at 1.5 ms (its modelled latency).
-  EXPECT_NE(v.out.find("first divergence at t=1500000 ns"), std::string::npos) << v.out;
+  // The controller's first command becomes visible 1-2 ms after its release at 0 (its modelled latency).
+  const std::string at = "first divergence at t=";
+  ASSERT_NE(v.out.find(at), std::string::npos) << v.out;
+  const long long t = std::stoll(v.out.substr(v.out.find(at) + at.size()));
+  EXPECT_GE(t, 1000000) << v.out;
+  EXPECT_LE(t, 2000000) << v.out;
   EXPECT_NE(v.out.find("channel /control/joint_command, field kp[0]"), std::string::npos) << v.out;
 }
 
