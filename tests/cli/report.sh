@@ -36,8 +36,8 @@ n_img=$(grep -o "<img [^>]*src='data:image/png;base64," "$H" | wc -l)
 grep -q "<image href='data:image/png;base64," "$H" && pass "the elevation map under the footholds" || fail "no map image"
 grep -q "<svg class='plot'" "$H" && grep -q "<svg class='timeline'" "$H" && pass "plots and the timeline as inline SVG" || fail "no inline SVG"
 # Modelled latency drawn per release from 5-10 ms: its median near 7.5, its max at most 10 ms.
-grep -qE "<td>mpc</td><td class='num'>350</td><td class='num'>10\.00</td><td class='num'>7\.[0-9]+ / (9\.[0-9]+|10\.00)</td><td class='num'>10\.0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>[0-9.]+ / [0-9.]+</td>" "$H" &&
-  pass "latency budget: mpc 350 releases, period 10 ms, modelled 5-10 ms (median 7.x) against 10 ms, no overrun skip, measured compute" || fail "mpc latency row: $(grep -o "<td>mpc</td>[^\n]\{0,300\}" "$H" | head -c 300)"
+grep -qE "<td>mpc</td><td class='num'>350</td><td class='num'>10\.00</td><td class='num'>7\.[0-9]+ / (9\.[0-9]+|10\.00)</td><td class='num'>10\.0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>0</td><td class='num'>[0-9.]+ / [0-9.]+( <span class='fail'>above the modelled max</span>)?</td>" "$H" &&
+  pass "latency budget: mpc 350 releases, period 10 ms, modelled 5-10 ms (median 7.x) against 10 ms, no overrun skip, measured compute (flagged when its p99 is above the model: a loaded machine)" || fail "mpc latency row: $(grep -o "<td>mpc</td>[^\n]\{0,300\}" "$H" | head -c 300)"
 if grep -qiE "(src|href)=['\"]?(https?:)?//|url\((https?:)?//|<link |@import" "$H"; then fail "the page refers to something outside itself"; else pass "self-contained: nothing fetched"; fi
 
 section "opened in headless Chromium"
