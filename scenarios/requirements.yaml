@@ -104,6 +104,27 @@ requirements:
     text: WHEN any single sensor fault without a detection clause of its own is injected (depth noise, sunlight holes, motion blur, sensor delay, IMU bias / noise / drift, encoder noise, a stuck encoder, a camera lost), the robot SHALL NOT fall.
     when: {fault: [depth_noise, sunlight_holes, motion_blur, sensor_delay, imu_bias, imu_noise, imu_drift, encoder_noise, encoder_stuck, camera_dropout]}
     no_fall: true
+  - id: REQ-COMPUTE-LOAD
+    # The bound: half the map timeout (1 s), so the slow-down starts before a map
+    # coming late would turn the robot blind; the detector judges a task's last 10
+    # outputs, 0.5 s at perception's 20 Hz. Below 1.6x a stretched release stays
+    # within the 1.5 periods the detector allows and the drawn latencies mostly
+    # within the schedule's range: judged by REQ-TIMING-NO-FALL alone.
+    text: WHEN the CPU is loaded (a task's period and compute stretched 1.6x or more), the supervisor SHALL report compute_slow within 0.5 s and limit the speed to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
+    when: {fault: cpu_load, min_duration: 0.5, parameters: {factor: {min: 1.6}}}
+    conditions: [compute_slow]
+    within: 0.5
+    speed: {max: 0.3, within: 1.5}
+    no_fall: true
+  - id: REQ-COMPUTE-JITTER
+    # Outputs later than the schedule's largest latency plus one supervisor tick: a
+    # jitter of 10 ms or more makes 3 of a task's 10 outputs that late within 0.5 s
+    # (perception's 15-23 ms leaves the least room). The bound as REQ-COMPUTE-LOAD's.
+    text: WHEN a task's releases jitter by 10 ms or more, the supervisor SHALL report compute_slow within 0.5 s and the robot SHALL NOT fall.
+    when: {fault: release_jitter, min_duration: 0.5, parameters: {max_ms: {min: 10}}}
+    conditions: [compute_slow]
+    within: 0.5
+    no_fall: true
   - id: REQ-TIMING-NO-FALL
     text: WHEN any single timing fault is injected (CPU load, release jitter, MPC or perception overrun, skipped MPC cycles, non-convergence), the robot SHALL NOT fall.
     when: {fault: [cpu_load, release_jitter, mpc_overrun, mpc_skip, mpc_nonconvergence, perception_overrun]}

@@ -87,6 +87,7 @@ void Bus::deliverUpTo(Time t) {
 void Bus::deliver(TopicId id, const std::string& bytes, Time start, Time visible) {
   Slot& s = slots_.at(id - 1);
   s.latest_time = visible;
+  s.latest_start = start;
   ++s.count;
   if (sink_ && topic(id).recorded) sink_->record(id, visible, start, bytes);
   if (!topic(id).type) return;  // pass-through topic (replay of a type this build does not know)
@@ -117,12 +118,12 @@ namespace {
 struct SlotImage {
   bool has_latest = false;  // pass-through topics never have one
   std::string latest;
-  Time latest_time = -1;
+  Time latest_time = -1, latest_start = -1;
   std::uint64_t count = 0;
   std::vector<std::string> history;  // oldest first
   template <class A, class S>
   static void fields(A& a, S& s) {
-    a(s.has_latest, s.latest, s.latest_time, s.count, s.history);
+    a(s.has_latest, s.latest, s.latest_time, s.latest_start, s.count, s.history);
   }
 };
 
@@ -154,6 +155,7 @@ void Bus::fields(A& a, S& bus) {
       image.has_latest = s.latest != nullptr;
       if (s.latest) image.latest = serializeDeterministic(*s.latest);
       image.latest_time = s.latest_time;
+      image.latest_start = s.latest_start;
       image.count = s.count;
       for (const auto& m : s.history) image.history.push_back(serializeDeterministic(*m));
     }
@@ -164,6 +166,7 @@ void Bus::fields(A& a, S& bus) {
         throw ArchiveError("snapshot: more history on " + topic.name + " than this build keeps");
       s.latest = image.has_latest ? decode(topic, image.latest, "message") : nullptr;
       s.latest_time = image.latest_time;
+      s.latest_start = image.latest_start;
       s.count = image.count;
       s.history.clear();
       for (const std::string& m : image.history) s.history.push_back(decode(topic, m, "history"));

@@ -72,6 +72,8 @@ class Bus {
     return static_cast<const T*>(slot(id).latest.get());
   }
   std::uint64_t deliveredCount(TopicId id) const { return slot(id).count; }
+  // The publish time (its task's release) of the newest delivered message; -1 none.
+  Time latestPublishTime(TopicId id) const { return slot(id).latest_start; }
 
   // Keep the newest `depth` delivered messages of `id` as well (snapshot
   // state), for a reader that needs the value at an earlier time — the
@@ -98,6 +100,7 @@ class Bus {
   struct Slot {
     std::unique_ptr<google::protobuf::Message> latest;
     Time latest_time = -1;
+    Time latest_start = -1;
     std::uint64_t count = 0;
     std::size_t history_depth = 0;
     std::deque<std::unique_ptr<google::protobuf::Message>> history;  // oldest first

@@ -112,6 +112,15 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.joints = topics_.joint_state;
     st.joint_command = topics_.joint_command;
     for (int j = 0; j < kNumJoints; ++j) st.effort.push_back(model.actuated(j).effort);
+    // The outputs whose timing the supervisor judges against the deployed schedule (compute_slow).
+    const Timing& tm = scenario.timing;
+    const auto timed = [&](TopicId topic, const TaskTiming& t) {
+      if (topic) st.timed.push_back({topic, periodFromRate(t.rate_hz), t.latency.max()});
+    };
+    timed(topics_.estimate, tm.estimator);
+    timed(topics_.perception_output, tm.perception);
+    timed(topics_.policy, tm.mpc);
+    timed(topics_.joint_command, tm.controller);
     st.state = topics_.supervisor_state;
     st.decision = topics_.supervisor_command;
     supervisor_ = std::make_unique<Supervisor>(scenario.supervisor, st, periodFromRate(scenario.timing.controller.rate_hz),

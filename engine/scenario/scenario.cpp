@@ -534,6 +534,9 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.actuator_residual_share = v.number("actuator_residual_share", c.actuator_residual_share, 0.0, 1.0);
     c.actuator_fault_speed = v.number("actuator_fault_speed", c.actuator_fault_speed, 0.0, 10.0);
     c.actuator_clear_s = v.number("actuator_clear_s", c.actuator_clear_s, 0.0, 3600.0);
+    c.compute_window = static_cast<int>(v.number("compute_window", c.compute_window, 1, 31));
+    c.compute_slow_outputs = static_cast<int>(v.number("compute_slow_outputs", c.compute_slow_outputs, 1, c.compute_window));
+    c.compute_slow_speed = v.number("compute_slow_speed", c.compute_slow_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

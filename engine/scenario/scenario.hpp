@@ -85,6 +85,9 @@ struct SupervisorConfig {
   double actuator_clear_s = 0.5;       // [s] a drive found off is trusted again after following its law this long
   double actuator_fault_speed = 0.2;   // [m/s] while a drive is off its law
   double encoder_frozen_speed = 0.2;   // [m/s] while an encoder is frozen: its leg's kinematics are wrong, worse than a distrusted contact (0.3); MPC_FALLBACK's
+  int compute_window = 10;             // a task's last outputs judged for compute_slow
+  int compute_slow_outputs = 3;        // ... this many of them late or after a stretched release → compute_slow
+  double compute_slow_speed = 0.3;     // [m/s] while compute is slow: the policies and maps come later than the schedule allows
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

@@ -1,6 +1,7 @@
 #include "engine/supervisor/supervisor.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -71,6 +72,38 @@ void Supervisor::watchEncoders(const JointState& js) {
     }
     m_.joint_position[j] = q, m_.joint_velocity[j] = qd;
   }
+}
+
+// Each timed stream's newest output: late when delivered more than the largest
+// modelled latency (and the tick that notices it) after its release, or when
+// its release came more than 1.5 periods after the previous one. Seen at the
+// supervisor's ticks: a stream faster than them is judged on what it shows.
+void Supervisor::watchTiming(const Bus& bus, Time now) {
+  const std::size_t n = t_.timed.size();
+  if (m_.timed_seen.size() != n) {
+    m_.timed_seen.assign(n, 0), m_.timed_release.assign(n, -1), m_.timed_slow_since.assign(n, -1);
+    m_.timed_slow_bits.assign(n, 0);
+  }
+  const std::uint32_t window = (1u << c_.compute_window) - 1u;
+  for (std::size_t i = 0; i < n; ++i) {
+    const TimedStream& ts = t_.timed[i];
+    if (bus.deliveredCount(ts.topic) <= m_.timed_seen[i]) continue;
+    m_.timed_seen[i] = bus.deliveredCount(ts.topic);
+    const Time release = bus.latestPublishTime(ts.topic);
+    const bool late = now - release > ts.max_latency + period_;
+    const bool stretched = m_.timed_release[i] >= 0 && 2 * (release - m_.timed_release[i]) > 3 * ts.period;
+    m_.timed_release[i] = release;
+    m_.timed_slow_bits[i] = ((m_.timed_slow_bits[i] << 1) | ((late || stretched) ? 1u : 0u)) & window;
+    if (m_.timed_slow_bits[i] == 0) m_.timed_slow_since[i] = -1;
+    else if (m_.timed_slow_since[i] < 0) m_.timed_slow_since[i] = release;
+  }
+}
+
+std::optional<Time> Supervisor::slowStream() const {
+  std::optional<Time> onset;
+  for (std::size_t i = 0; i < m_.timed_slow_bits.size(); ++i)
+    if (std::popcount(m_.timed_slow_bits[i]) >= c_.compute_slow_outputs) keepEarliest(onset, m_.timed_slow_since[i]);
+  return onset;
 }
 
 // The drive's measured torque against the law it was sent, evaluated at the
@@ -145,6 +178,7 @@ void Supervisor::step(TaskContext& ctx) {
     }
     watchDrives(js, t_.joint_command ? bus.latest<JointCommand>(t_.joint_command) : nullptr);
   }
+  watchTiming(bus, now);
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -181,6 +215,8 @@ void Supervisor::step(TaskContext& ctx) {
     active.push_back({conditionName(ConditionId::kCameraDegraded), Degraded::kNominal, *silent, c_.camera_degraded_speed});
   if (const std::optional<Time> drive = faultyDrive())
     active.push_back({conditionName(ConditionId::kActuatorFault), Degraded::kNominal, *drive, c_.actuator_fault_speed});
+  if (const std::optional<Time> slow = slowStream())
+    active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
   if (const std::optional<Time> frozen = frozenEncoder())
     active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
   if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});

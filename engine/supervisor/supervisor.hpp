@@ -20,6 +20,10 @@
 //   actuator_fault   a drive's measured torque off the impedance law it was sent (clamped at its effort) by more than
 //                    max(actuator_residual_nm, actuator_residual_share × expected) for actuator_fault_samples, held until it
 //                    follows its law again for actuator_clear_s (a weak drive is off only while asked for much) → (state kept) speed ≤ actuator_fault_speed
+//   compute_slow     of a task's last compute_window outputs (the estimator's, perception's, the MPC's, the
+//                    controller's), compute_slow_outputs or more came later after their release than the deployed
+//                    timing's largest latency allows (plus one supervisor tick), or after a release interval
+//                    over 1.5 periods (a stretched or dropped release) → (state kept) speed ≤ compute_slow_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -41,6 +45,14 @@
 
 namespace terrace {
 
+// A task's output stream the supervisor times (compute_slow), by each message's
+// publish time (its task's release) and when it was delivered.
+struct TimedStream {
+  TopicId topic = 0;
+  Time period = 0;       // the task's nominal period
+  Time max_latency = 0;  // the largest latency the deployed timing model draws
+};
+
 struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
   TopicId perception = 0;          // /perception/snapshot
@@ -50,6 +62,7 @@ struct SupervisorTopics {
   TopicId joints = 0;              // /sensors/joint_state: frozen encoders, the drives' measured torques
   TopicId joint_command = 0;       // /control/joint_command: the impedance law each drive was sent
   std::vector<double> effort;      // each joint's effort limit [N m] (the URDF's); empty: no actuator check
+  std::vector<TimedStream> timed;  // the tasks' outputs compute_slow watches
   TopicId command = 0;             // /command/base (reset)
   TopicId state = 0;               // out: /supervisor/state
   TopicId decision = 0;            // out: /supervisor/command (internal)
@@ -78,6 +91,12 @@ struct SupervisorMemory {
   std::vector<std::uint32_t> residual_count, agree_count;  // samples in a row off / on its law
   std::vector<Time> residual_since;
   std::vector<Time> drive_faulty_since;  // a drive found off (latched until it agrees again for actuator_clear_s); -1 none
+  // Per timed stream: messages seen, the newest's release, the last outputs'
+  // lateness (bit k: the k-th newest was slow) and the release of the first
+  // slow output while any is in the window.
+  std::vector<std::uint64_t> timed_seen;
+  std::vector<Time> timed_release, timed_slow_since;
+  std::vector<std::uint32_t> timed_slow_bits;
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -90,7 +109,8 @@ struct SupervisorMemory {
     a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
       s.newest_update, s.newest_fused, s.newest_per_camera, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
-      s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.first_nonconverged, s.statuses_seen,
+      s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
+      s.timed_slow_since, s.timed_slow_bits, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
@@ -109,6 +129,8 @@ class Supervisor {
  private:
   void watchEncoders(const JointState& js);
   void watchDrives(const JointState& js, const JointCommand* cmd);
+  void watchTiming(const Bus& bus, Time now);
+  std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is
   std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is
   SupervisorConfig c_;

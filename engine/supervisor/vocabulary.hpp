@@ -27,11 +27,12 @@ enum class ConditionId {
   kContactImplausible,
   kCameraDegraded,
   kEncoderFrozen,
-  kActuatorFault
+  kActuatorFault,
+  kComputeSlow
 };
-inline constexpr std::array<std::string_view, 11> kConditionNames = {
+inline constexpr std::array<std::string_view, 12> kConditionNames = {
     "camera_lost",     "map_stale",   "perception_late",     "policy_late",     "mpc_nonconverged", "perception_lost",
-    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault"};
+    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -244,3 +244,23 @@ TEST(Supervisor, RepeatedMpcFailureStopsStandsAndWaitsForAReset) {
   EXPECT_EQ(reset->since_ns(), 7 * kSecond);
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
+
+TEST(Supervisor, SlowComputeIsReportedFromTheOutputsTimesBeforeAPolicyIsLate) {
+  // REQ-COMPUTE-LOAD and REQ-COMPUTE-JITTER: a task's outputs against the deployed schedule,
+  // read off their publish and delivery times. 0.5 s: half the map timeout.
+  const Time onset = 3 * kSecond, bound = 500 * kMillisecond;
+  const char* cases[] = {"{type: cpu_load, target: perception, start: 3, duration: 1, parameters: {factor: 1.6}}",
+                         "{type: cpu_load, target: estimator, start: 3, duration: 1, parameters: {factor: 2}}",
+                         "{type: release_jitter, target: perception, start: 3, duration: 1, parameters: {max_ms: 10}}",
+                         "{type: release_jitter, target: controller, start: 3, duration: 1, parameters: {max_ms: 10}}"};
+  for (const char* fault : cases) {
+    Closed r(trot(std::string("[") + fault + "]", true), 4500 * kMillisecond);
+    const SupervisorState* early = r.states.firstWith("compute_slow");
+    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
+    const SupervisorState* first = r.states.firstWith("compute_slow", onset);
+    ASSERT_TRUE(first) << fault << " " << where(r.states);
+    EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
+    EXPECT_FALSE(r.states.first("MPC_FALLBACK", onset)) << fault << ": slow, not yet late";
+    EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
+  }
+}
