@@ -695,10 +695,10 @@ goldens:
     log: fault_cpu_load.mcap
     seed: 319
     duration: 3.5
-    hash: "0e8f713db19c8a6ef6c97b2c1adfa8aa"
+    hash: "5482c28762866314398cde967e99a60b"
     messages: 12956
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor's compute_slow detector: CPU load, release jitter and overruns now slow the robot to 0.3 m/s from the outputs' timing"
+    commit: 292a840f33ba3a535b9c20945f7fa345bfbcc462
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -710,7 +710,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1187,10 +1187,10 @@ goldens:
     log: fault_mpc_overrun.mcap
     seed: 316
     duration: 3.5
-    hash: "7ecea97c90f6fc343b7ee87eed393e62"
+    hash: "051014876e12e14eeaaaa67048da031a"
     messages: 13797
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor's compute_slow detector: CPU load, release jitter and overruns now slow the robot to 0.3 m/s from the outputs' timing"
+    commit: 292a840f33ba3a535b9c20945f7fa345bfbcc462
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1202,7 +1202,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1310,10 +1310,10 @@ goldens:
     log: fault_perception_overrun.mcap
     seed: 307
     duration: 3.5
-    hash: "69d4140654fa3bae76d7c085b9d84dea"
+    hash: "a6a5f6b4df30c4892d5d06fc99f89508"
     messages: 14335
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor's compute_slow detector: CPU load, release jitter and overruns now slow the robot to 0.3 m/s from the outputs' timing"
+    commit: 292a840f33ba3a535b9c20945f7fa345bfbcc462
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1392,10 +1392,10 @@ goldens:
     log: fault_release_jitter.mcap
     seed: 320
     duration: 3.5
-    hash: "c9827c3d3f65af0e0bd4a771ad53091a"
+    hash: "379e3ad706ea27d733b6dd07aa4a4c88"
     messages: 12700
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor's compute_slow detector: CPU load, release jitter and overruns now slow the robot to 0.3 m/s from the outputs' timing"
+    commit: 292a840f33ba3a535b9c20945f7fa345bfbcc462
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
