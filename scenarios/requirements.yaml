@@ -125,6 +125,17 @@ requirements:
     conditions: [compute_slow]
     within: 0.5
     no_fall: true
+  - id: REQ-PAYLOAD
+    # The supervisor averages the feet's normal forces over a trot cycle (0.8 s) and
+    # flags more than 5 kg above the robot's 38.8 kg; the nominal courses read within
+    # ±3.3 kg (slopes and stairs move it), so 9 kg is always seen. 1 s: the hazard, drives
+    # driven to their limit by the extra weight, builds over strides, not steps.
+    text: WHEN a payload of 9 kg or more is carried for more than 1 s, the supervisor SHALL report payload within 1 s and limit the speed to 0.3 m/s within 1.5 s, and the robot SHALL NOT fall.
+    when: {fault: payload, min_duration: 1.0, parameters: {mass: {min: 9}}}
+    conditions: [payload]
+    within: 1.0
+    speed: {max: 0.3, within: 1.5}
+    no_fall: true
   - id: REQ-TIMING-NO-FALL
     text: WHEN any single timing fault is injected (CPU load, release jitter, MPC or perception overrun, skipped MPC cycles, non-convergence), the robot SHALL NOT fall.
     when: {fault: [cpu_load, release_jitter, mpc_overrun, mpc_skip, mpc_nonconvergence, perception_overrun]}

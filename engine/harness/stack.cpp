@@ -111,6 +111,8 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.wbc = topics_.wbc_status;
     st.joints = topics_.joint_state;
     st.joint_command = topics_.joint_command;
+    st.contacts = topics_.foot_contact;
+    st.mass = model.total_mass;
     for (int j = 0; j < kNumJoints; ++j) st.effort.push_back(model.actuated(j).effort);
     // The outputs whose timing the supervisor judges against the deployed schedule (compute_slow).
     const Timing& tm = scenario.timing;

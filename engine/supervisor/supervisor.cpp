@@ -15,6 +15,7 @@ namespace terrace {
 namespace {
 
 constexpr Time kReportEvery = 50 * kMillisecond;
+constexpr double kGravityAccel = 9.81;  // [m/s²] the simulator's (engine/sim)
 
 // A condition and its effects: the speed limit it sets (infinite: none) and
 // whether it takes the perceptive terms away.
@@ -106,6 +107,33 @@ std::optional<Time> Supervisor::slowStream() const {
   return onset;
 }
 
+// The load on the feet: each new /sensors/foot_contact's summed normal force
+// into a ring of payload_window_s at the supervisor's rate; over a gait cycle
+// the trunk's vertical acceleration averages out, so the mean is the weight
+// carried. Summed in ring order from the oldest each tick: the same bits on
+// every run.
+std::optional<Time> Supervisor::watchLoad(const Bus& bus) {
+  if (!t_.contacts || !(t_.mass > 0.0)) return std::nullopt;
+  const std::size_t n = static_cast<std::size_t>(std::max<Time>(1, fromSeconds(c_.payload_window_s) / period_));
+  if (m_.force_ring.size() != n) m_.force_ring.assign(n, 0.0f), m_.force_next = 0;
+  if (bus.deliveredCount(t_.contacts) > m_.contacts_seen) {
+    m_.contacts_seen = bus.deliveredCount(t_.contacts);
+    const FootContact& fc = *bus.latest<FootContact>(t_.contacts);
+    float sum = 0.0f;
+    for (int l = 0; l < fc.normal_force_size(); ++l) sum += fc.normal_force(l);
+    m_.force_ring[m_.force_next++ % n] = sum;
+    if (m_.force_next >= n) {
+      double total = 0.0;
+      for (std::size_t k = 0; k < n; ++k) total += m_.force_ring[(m_.force_next + k) % n];
+      const double carried = total / static_cast<double>(n) / kGravityAccel - t_.mass;
+      if (carried <= 0.5 * c_.payload_kg) m_.load_rising_since = -1;
+      else if (m_.load_rising_since < 0) m_.load_rising_since = bus.now();
+      m_.payload_since = carried > c_.payload_kg ? m_.load_rising_since : -1;
+    }
+  }
+  return m_.payload_since >= 0 ? std::optional<Time>(m_.payload_since) : std::nullopt;
+}
+
 // The drive's measured torque against the law it was sent, evaluated at the
 // measured joint (the drive evaluates it a physics step earlier: kp q̇ dt,
 // under 1 N m) and clamped at its effort: a weak, dead or torque-limited drive
@@ -179,6 +207,7 @@ void Supervisor::step(TaskContext& ctx) {
     watchDrives(js, t_.joint_command ? bus.latest<JointCommand>(t_.joint_command) : nullptr);
   }
   watchTiming(bus, now);
+  const std::optional<Time> payload = watchLoad(bus);
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -215,6 +244,7 @@ void Supervisor::step(TaskContext& ctx) {
     active.push_back({conditionName(ConditionId::kCameraDegraded), Degraded::kNominal, *silent, c_.camera_degraded_speed});
   if (const std::optional<Time> drive = faultyDrive())
     active.push_back({conditionName(ConditionId::kActuatorFault), Degraded::kNominal, *drive, c_.actuator_fault_speed});
+  if (payload) active.push_back({conditionName(ConditionId::kPayload), Degraded::kNominal, *payload, c_.payload_speed});
   if (const std::optional<Time> slow = slowStream())
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
   if (const std::optional<Time> frozen = frozenEncoder())

@@ -24,6 +24,9 @@
 //                    controller's), compute_slow_outputs or more came later after their release than the deployed
 //                    timing's largest latency allows (plus one supervisor tick), or after a release interval
 //                    over 1.5 periods (a stretched or dropped release) → (state kept) speed ≤ compute_slow_speed
+//   payload          the feet's measured normal forces over payload_window_s (a gait cycle: the trunk's vertical
+//                    acceleration averages out) carry more than payload_kg above the robot's own weight
+//                    → (state kept) speed ≤ payload_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -61,6 +64,8 @@ struct SupervisorTopics {
   TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
   TopicId joints = 0;              // /sensors/joint_state: frozen encoders, the drives' measured torques
   TopicId joint_command = 0;       // /control/joint_command: the impedance law each drive was sent
+  TopicId contacts = 0;            // /sensors/foot_contact: the feet's normal forces (payload)
+  double mass = 0.0;               // the robot's own mass [kg] (the URDF's)
   std::vector<double> effort;      // each joint's effort limit [N m] (the URDF's); empty: no actuator check
   std::vector<TimedStream> timed;  // the tasks' outputs compute_slow watches
   TopicId command = 0;             // /command/base (reset)
@@ -97,6 +102,13 @@ struct SupervisorMemory {
   std::vector<std::uint64_t> timed_seen;
   std::vector<Time> timed_release, timed_slow_since;
   std::vector<std::uint32_t> timed_slow_bits;
+  // The feet's summed normal force over the last payload window (a ring, the
+  // newest at force_next - 1) and when the load first rose above half the limit.
+  std::uint64_t contacts_seen = 0;
+  std::vector<float> force_ring;
+  std::uint64_t force_next = 0;
+  Time load_rising_since = -1;
+  Time payload_since = -1;  // the payload condition's onset while it holds, else -1
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -110,7 +122,7 @@ struct SupervisorMemory {
       s.newest_update, s.newest_fused, s.newest_per_camera, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
       s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
-      s.timed_slow_since, s.timed_slow_bits, s.first_nonconverged, s.statuses_seen,
+      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
@@ -131,6 +143,7 @@ class Supervisor {
   void watchDrives(const JointState& js, const JointCommand* cmd);
   void watchTiming(const Bus& bus, Time now);
   std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
+  std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is
   std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is
   SupervisorConfig c_;

@@ -28,11 +28,12 @@ enum class ConditionId {
   kCameraDegraded,
   kEncoderFrozen,
   kActuatorFault,
-  kComputeSlow
+  kComputeSlow,
+  kPayload
 };
-inline constexpr std::array<std::string_view, 12> kConditionNames = {
+inline constexpr std::array<std::string_view, 13> kConditionNames = {
     "camera_lost",     "map_stale",   "perception_late",     "policy_late",     "mpc_nonconverged", "perception_lost",
-    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow"};
+    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow", "payload"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -264,3 +264,17 @@ TEST(Supervisor, SlowComputeIsReportedFromTheOutputsTimesBeforeAPolicyIsLate) {
     EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
   }
 }
+
+TEST(Supervisor, APayloadIsWeighedFromTheFeetsNormalForces) {
+  // REQ-PAYLOAD: 10 kg from 3 s on the blind trot, flagged within 1 s; none before it.
+  const Time onset = 3 * kSecond;
+  Closed r(trot("[{type: payload, start: 3, duration: 2, parameters: {mass: 10, offset: [0.1, 0, 0]}}]", false), 5 * kSecond);
+  const SupervisorState* early = r.states.firstWith("payload");
+  EXPECT_TRUE(early && early->stamp_ns() >= onset) << "a false alarm before the onset, or none: " << where(r.states);
+  const SupervisorState* first = r.states.firstWith("payload", onset);
+  ASSERT_TRUE(first) << where(r.states);
+  EXPECT_LE(first->stamp_ns() - onset, kSecond);
+  ASSERT_FALSE(r.states.trace.empty());
+  EXPECT_LE(r.states.trace.back().speed_limit(), 0.3 + 1e-9);  // at 5 s, with the payload still on
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
