@@ -1269,10 +1269,10 @@ goldens:
     log: fault_payload.mcap
     seed: 325
     duration: 3.5
-    hash: "831f63bbbfc9e3a42ef7cdb095905958"
-    messages: 14037
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    hash: "b5fe26621c5d29c4a259e98ecdd8580d"
+    messages: 14038
+    reason: "the supervisor's payload detector: the carried 10 kg is weighed from the feet's normal forces and slows the robot to 0.3 m/s"
+    commit: 2b5a2c29ae267ce36b2bba9f436e8a1df75ef9ab
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1284,7 +1284,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
