@@ -136,6 +136,28 @@ requirements:
     within: 1.0
     speed: {max: 0.3, within: 1.5}
     no_fall: true
+  # The estimator's normalized innovations, averaged with a 0.25 s time constant, read
+  # 0.03-0.15 on the courses and are flagged above 0.3 (sensors_inconsistent). 1 s: the
+  # MPC's horizon, so the robot slows before a plan made from an estimate the filter no
+  # longer trusts runs out. The sizes: the smallest of each type this detector sees.
+  - id: REQ-ENCODER-NOISE
+    text: WHEN the encoders are noisy by 0.01 rad or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
+    when: {fault: encoder_noise, min_duration: 1.0, parameters: {stddev: {min: 0.01}}}
+    conditions: [sensors_inconsistent]
+    within: 1.0
+    no_fall: true
+  - id: REQ-GYRO-NOISE
+    text: WHEN the gyro is noisy by 0.1 rad/s or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
+    when: {fault: imu_noise, target: gyro, min_duration: 1.0, parameters: {stddev: {min: 0.1}}}
+    conditions: [sensors_inconsistent]
+    within: 1.0
+    no_fall: true
+  - id: REQ-IMU-DELAY
+    text: WHEN the IMU's readings are delayed by 50 ms or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
+    when: {fault: sensor_delay, target: imu, min_duration: 1.0, parameters: {delay_ms: {min: 50}}}
+    conditions: [sensors_inconsistent]
+    within: 1.0
+    no_fall: true
   - id: REQ-TIMING-NO-FALL
     text: WHEN any single timing fault is injected (CPU load, release jitter, MPC or perception overrun, skipped MPC cycles, non-convergence), the robot SHALL NOT fall.
     when: {fault: [cpu_load, release_jitter, mpc_overrun, mpc_skip, mpc_nonconvergence, perception_overrun]}

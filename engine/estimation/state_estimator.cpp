@@ -325,12 +325,28 @@ void StateEstimator::update(const Mat3& R, const std::array<Vec3, kNumLegs>& r, 
     ++s.rejected_inputs;
     return;
   }
+  watchConsistency(y.dot(llt.solve(y)) / m);
   const MatK K = llt.solve(HP).transpose();  // P H^T S^-1 (P, S symmetric)
   s.x += K * y;
   // Joseph form: P = (I - K H) P (I - K H)^T + K Rn K^T.
   const Mat18 A = Mat18::Identity() - K * H;
   s.P = A * s.P * A.transpose() + K * noise.asDiagonal() * K.transpose();
   symmetrise(s.P);
+}
+
+// The innovations' consistency: the normalized innovation squared per
+// measurement (E = 1 for a filter whose noise matches; this one's is set
+// conservatively and reads 0.03-0.15 on the courses) averaged with time
+// constant nis_time_constant_s. A sensor that disagrees with the others —
+// rate gyro noise or delay, encoder noise — drives it up.
+void StateEstimator::watchConsistency(double nis_per_row) {
+  EstimatorState& s = state_;
+  if (!std::isfinite(nis_per_row)) return;
+  const double alpha = std::min(1.0, config_.nominal_dt / config_.nis_time_constant_s);
+  s.nis_average += alpha * (nis_per_row - s.nis_average);
+  if (s.nis_average <= 0.5 * config_.nis_limit) s.nis_rising_since = -1;
+  else if (s.nis_rising_since < 0) s.nis_rising_since = s.last_stamp;
+  s.sensors_inconsistent_since = s.nis_average > config_.nis_limit ? s.nis_rising_since : -1;
 }
 
 void StateEstimator::anchor(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<bool, kNumLegs>& leg_ok) {
@@ -372,6 +388,10 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
       since = since < 0 ? s.distrusted_since[leg] : std::min(since, s.distrusted_since[leg]);
     }
   if (since >= 0) e.set_contact_distrusted_since_ns(since);
+  if (s.sensors_inconsistent_since >= 0) {  // absent otherwise: a nominal estimate's bytes are what they were
+    e.set_sensors_inconsistent(true);
+    e.set_sensors_inconsistent_since_ns(s.sensors_inconsistent_since);
+  }
   for (int i = 0; i < 3; ++i) {
     const bool known = s.initialised && (i < 2 || s.anchored);
     const double sd = known ? std::sqrt(std::max(0.0, s.P(kP + i, kP + i))) : config_.unknown_stddev;

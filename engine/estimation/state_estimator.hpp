@@ -100,6 +100,12 @@ struct EstimatorConfig {
   double contact_gate = 30.0;                // chi² (3 dof) of a stance leg's velocity innovation: beyond, not fused
   int contact_inconsistent_limit = 8;        // gated samples in a row → the switch is stuck on (20 ms at 400 Hz)
   double contact_absent_s = 1.0;             // [s] no contact that long, two other legs down → stuck off
+  // Consistency: the normalized innovation squared per measurement, averaged
+  // (time constant), above the limit → the sensors disagree (ten times the
+  // nominal 0.03; the courses read at most 0.15).
+  double nis_time_constant_s = 0.25;         // [s]
+  double nis_limit = 0.3;
+  double nominal_dt = 0.0025;                // [s] the update period the average's time constant assumes (400 Hz)
 };
 
 struct EstimatorState {
@@ -131,11 +137,16 @@ struct EstimatorState {
   std::uint64_t rejected_inputs = 0;     // non-finite / implausible samples skipped
   std::uint64_t rolled_back = 0;         // cycles whose result was not finite
   std::uint64_t gated = 0;               // stance-leg velocities not fused (contact_gate)
+  // Consistency (watchConsistency): the averaged NIS per measurement, when it
+  // rose above half the limit, and the onset while it is above the limit (-1 none).
+  double nis_average = 0.0;
+  Time nis_rising_since = -1, sensors_inconsistent_since = -1;
   template <class A, class S>
   static void fields(A& a, S& s) {
     a(s.initialised, s.anchored, s.last_stamp, s.last_joint_stamp, s.x, s.P, s.have_imu, s.orientation, s.gyro,
       s.specific_force, s.have_joints, s.q, s.qd, s.contact, s.contact_since, s.last_contact, s.inconsistent,
-      s.inconsistent_since, s.stuck_on, s.stuck_off, s.distrusted_since, s.cycles, s.rejected_inputs, s.rolled_back, s.gated);
+      s.inconsistent_since, s.stuck_on, s.stuck_off, s.distrusted_since, s.cycles, s.rejected_inputs, s.rolled_back, s.gated,
+      s.nis_average, s.nis_rising_since, s.sensors_inconsistent_since);
   }
 };
 
@@ -173,6 +184,7 @@ class StateEstimator {
   // The switch readings in, the contact the filter believes out (plausibility above).
   void readContact(const FootContact& contact);
   // Gate each stance leg's odometry velocity; distrust a switch gated too long.
+  void watchConsistency(double nis_per_row);
   void gateLegVelocities(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
                          std::array<bool, kNumLegs>& velocity_ok);
   // Leg odometry's measured base velocity from leg `leg` (world).

@@ -540,6 +540,7 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.payload_window_s = v.number("payload_window_s", c.payload_window_s, 0.01, 10.0);
     c.payload_kg = v.number("payload_kg", c.payload_kg, 0.0, 1e4);
     c.payload_speed = v.number("payload_speed", c.payload_speed, 0.0, 10.0);
+    c.inconsistent_speed = v.number("inconsistent_speed", c.inconsistent_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

@@ -91,6 +91,7 @@ struct SupervisorConfig {
   double payload_window_s = 0.8;       // [s] the feet's normal forces averaged (a trot cycle)
   double payload_kg = 5.0;             // [kg] carried above the robot's own mass → payload (nominal courses read within ±3.3 kg)
   double payload_speed = 0.3;          // [m/s] while carrying a payload: the drives have less torque left
+  double inconsistent_speed = 0.3;     // [m/s] while the estimator's sensors disagree (its state is less sure)
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

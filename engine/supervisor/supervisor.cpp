@@ -262,6 +262,8 @@ void Supervisor::step(TaskContext& ctx) {
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
     active.push_back({conditionName(ConditionId::kMpcFailing), Degraded::kSafeStop, m_.fallback_since});
 
+  if (est && est->sensors_inconsistent())
+    active.push_back({conditionName(ConditionId::kSensorsInconsistent), Degraded::kNominal, est->sensors_inconsistent_since_ns(), c_.inconsistent_speed});
   if (est && est->contact_distrusted())
     active.push_back({conditionName(ConditionId::kContactImplausible), Degraded::kNominal, est->contact_distrusted_since_ns(), c_.contact_speed});
 

@@ -27,6 +27,8 @@
 //   payload          the feet's measured normal forces over payload_window_s (a gait cycle: the trunk's vertical
 //                    acceleration averages out) carry more than payload_kg above the robot's own weight
 //                    → (state kept) speed ≤ payload_speed
+//   sensors_inconsistent  the estimator's innovations inconsistent (a sensor disagrees with the others)
+//                    → (state kept) speed ≤ inconsistent_speed
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP

@@ -29,11 +29,13 @@ enum class ConditionId {
   kEncoderFrozen,
   kActuatorFault,
   kComputeSlow,
-  kPayload
+  kPayload,
+  kSensorsInconsistent
 };
-inline constexpr std::array<std::string_view, 13> kConditionNames = {
+inline constexpr std::array<std::string_view, 14> kConditionNames = {
     "camera_lost",     "map_stale",   "perception_late",     "policy_late",     "mpc_nonconverged", "perception_lost",
-    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow", "payload"};
+    "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow", "payload",
+    "sensors_inconsistent"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

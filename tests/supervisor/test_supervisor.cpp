@@ -278,3 +278,21 @@ TEST(Supervisor, APayloadIsWeighedFromTheFeetsNormalForces) {
   EXPECT_LE(r.states.trace.back().speed_limit(), 0.3 + 1e-9);  // at 5 s, with the payload still on
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
 }
+
+TEST(Supervisor, SensorsThatDisagreeWithTheOthersAreReportedFromTheEstimatorsInnovations) {
+  // REQ-ENCODER-NOISE, REQ-GYRO-NOISE, REQ-IMU-DELAY: the estimator's averaged normalized
+  // innovations above their limit, within 1 s (the MPC's horizon); none before the onset.
+  const Time onset = 3 * kSecond;
+  const char* cases[] = {"{type: encoder_noise, start: 3, duration: 1.5, parameters: {stddev: 0.01}}",
+                         "{type: imu_noise, target: gyro, start: 3, duration: 1.5, parameters: {stddev: 0.1}}",
+                         "{type: sensor_delay, target: imu, start: 3, duration: 1.5, parameters: {delay_ms: 50}}"};
+  for (const char* fault : cases) {
+    Closed r(trot(std::string("[") + fault + "]", false), 4500 * kMillisecond);
+    const SupervisorState* early = r.states.firstWith("sensors_inconsistent");
+    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
+    const SupervisorState* first = r.states.firstWith("sensors_inconsistent", onset);
+    ASSERT_TRUE(first) << fault << " " << where(r.states);
+    EXPECT_LE(first->stamp_ns() - onset, kSecond) << fault;
+    EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
+  }
+}
