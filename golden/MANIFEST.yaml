@@ -900,10 +900,10 @@ goldens:
     log: fault_estimator_drift.mcap
     seed: 315
     duration: 3.5
-    hash: "687e0c1509e0a870a5ace32766b9a9d2"
+    hash: "71dd48bc9c9d189556e4b331754c96fa"
     messages: 14035
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the estimator's consistency monitor: the drifting heading makes its innovations inconsistent (sensors_inconsistent), and the supervisor slows to 0.3 m/s"
+    commit: cb8e8277580b4f3f354f11ef311e066cf414c1a4
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -915,7 +915,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
