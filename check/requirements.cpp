@@ -422,10 +422,12 @@ RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const st
   }
   if (s.statuses.empty() || s.commands.empty())
     throw RequirementError(log_path + ": no /mpc/status or /control/joint_command (" + r.id + " traces an image to the joint command)");
-  // What excuses a command: a timing fault on a task of the chain, or a camera fault.
-  const auto excused = [&](Time t) {
+  // What excuses an image's chain from its capture to the command: a timing fault on a task
+  // of the chain, or a camera fault, acting at any time between them (a dropped rate
+  // carries the lag past the window's end).
+  const auto excused = [&](Time capture, Time t) {
     for (const Window& w : s.windows) {
-      if (t < w.start || t >= w.endOr(s.end + 1)) continue;
+      if (t < w.start || capture >= w.endOr(s.end + 1)) continue;
       const FaultTypeSpec* spec = findFaultType(w.type);
       if (!spec) continue;
       if (std::string(spec->kind) == "timing") return true;
@@ -461,7 +463,7 @@ RequirementResult checkEndToEnd(const Requirement& r, const Signals& s, const st
     if (capture < 0 || capture == last_capture) continue;  // no image, or not the first command on this image
     if (capture < first_perceptive) continue;
     last_capture = capture;
-    if (excused(t_c)) {
+    if (excused(capture, t_c)) {
       ++excused_count;
       continue;
     }

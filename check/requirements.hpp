@@ -27,8 +27,9 @@
 //    release (/perception/snapshot with images_used > 0). Commands of a blind
 //    MPC use no image, and images taken before the first perceptive solve
 //    (the warm-up, while the MPC waits for its map) are not judged; under a
-//    timing fault on the chain's tasks or a camera
-//    fault the budget is the fault's reaction requirement's, not this one's.
+//    timing fault on the chain's tasks or a camera fault acting at any time
+//    from the capture to the command the budget is the fault's reaction
+//    requirement's, not this one's.
 //  * no false alarm: no_false_alarm: {after: s, ignore: [condition, ...]} —
 //    every report from `after` to the first fault's onset (the whole run
 //    without faults) is NOMINAL with no condition active.
