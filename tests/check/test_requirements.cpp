@@ -284,10 +284,10 @@ TEST(Requirements, ATimingFaultExcusesOnlyItsOwnTasksBudget) {
 
 TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
   try {
-    requirements("  - {id: A, when: {fault: imu_bias}, states: [BLIND], within: 1}\n");
+    requirements("  - {id: A, when: {fault: push}, states: [BLIND], within: 1}\n");
     ADD_FAILURE() << "accepted a state for a fault nothing detects";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects imu_bias"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects push"), std::string::npos) << e.what();
   }
 }
 
