@@ -11,12 +11,6 @@
 namespace terrace {
 namespace {
 
-std::string value(const KeyValues& kv, const std::string& key) {
-  for (const auto& [k, v] : kv)
-    if (k == key) return v;
-  return "";
-}
-
 // A YAML scalar that reads back as the same string.
 std::string quoted(const std::string& s) {
   std::string out = "'";
@@ -50,19 +44,19 @@ Calibration calibrate(const std::vector<std::string>& logs, const std::vector<st
       throw CalibrateError(3, e.what());
     }
     if (!log->complete()) throw CalibrateError(3, log->problem().describe(path));
-    const KeyValues* prof = log->metadata("terrace.profile");
-    if (!prof) throw CalibrateError(2, path + ": no terrace.profile record (a log from `terrace run` has one)");
+    if (!log->metadata("terrace.profile")) throw CalibrateError(2, path + ": no terrace.profile record (a log from `terrace run` has one)");
+    const auto profiled = [&](const std::string& key) { return log->metadataValue("terrace.profile", key); };
     std::vector<double> p;
-    if (!parseNumberList(value(*prof, "quantile_p"), p) ||
+    if (!parseNumberList(profiled("quantile_p"), p) ||
         !std::equal(p.begin(), p.end(), kProfileQuantiles.begin(), kProfileQuantiles.end()))
       throw CalibrateError(2, path + ": terrace.profile has no quantiles at this build's quantile_p (recorded by an older terrace)");
     c.sources.push_back({path, log->hash(), log->metadataValue("terrace.fingerprint", "cpu_model"),
                          log->metadataValue("terrace.run", "scenario_path")});
     for (const std::string& task : tasks) {
-      const std::string count = value(*prof, task + ".count");
+      const std::string count = profiled(task + ".count");
       std::vector<double> q;
       if (count.empty() || count == "0") continue;
-      if (!parseNumberList(value(*prof, task + ".quantiles_ms"), q) || q.size() != kProfileQuantiles.size())
+      if (!parseNumberList(profiled(task + ".quantiles_ms"), q) || q.size() != kProfileQuantiles.size())
         throw CalibrateError(2, path + ": terrace.profile: " + task + ".quantiles_ms is not " + std::to_string(kProfileQuantiles.size()) + " numbers");
       const std::uint64_t n = std::stoull(count);
       Pool& pool = pools[task];

@@ -605,11 +605,9 @@ std::string latencySection(const LogFile& log, const Data& d, const std::vector<
   for (const Requirement& r : reqs)
     if (r.kind == RequirementKind::kBudget) budget[r.task] = r.max_latency_ms;
   const KeyValues* prof = log.metadata("terrace.profile");
-  const auto profiled = [&](const std::string& key) -> double {
-    if (prof)
-      for (const auto& [k, v] : *prof)
-        if (k == key) return std::atof(v.c_str());
-    return NAN;
+  const auto profiled = [&](const std::string& key) {
+    const std::string v = log.metadataValue("terrace.profile", key);
+    return v.empty() ? NAN : std::atof(v.c_str());
   };
   o << "<table><tr><th>task</th><th>releases</th><th>period [ms]</th><th>modelled latency median / max [ms]</th><th>budget [ms]</th>"
        "<th>deadline misses</th><th>overrun skips</th><th>forced failures</th><th>measured compute median / p99 [ms]</th></tr>";

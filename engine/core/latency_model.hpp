@@ -29,7 +29,6 @@ class LatencyModel {
   Time min() const { return knots_.front().second; }
   Time max() const { return knots_.back().second; }
   bool isConstant() const { return min() == max(); }
-  const std::vector<std::pair<double, Time>>& knots() const { return knots_; }
 
  private:
   std::vector<std::pair<double, Time>> knots_{{0.0, 0}};

@@ -7,6 +7,14 @@
 #include "engine/core/number_text.hpp"
 
 namespace terrace {
+namespace {
+
+// The sample at rank floor(p n) of sorted samples (the last for p = 1).
+double nearestRank(const std::vector<double>& sorted, double p) {
+  return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(p * static_cast<double>(sorted.size())))];
+}
+
+}  // namespace
 
 std::string numberList(const std::vector<double>& v) {
   std::string out;
@@ -47,13 +55,13 @@ std::vector<TimingStats> Profiler::stats() const {
     for (double x : v) s.total_ms += x;
     if (!v.empty()) {
       std::sort(v.begin(), v.end());
-      s.median_ms = v[v.size() / 2];
-      s.p99_ms = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
+      s.median_ms = nearestRank(v, 0.5);
+      s.p99_ms = nearestRank(v, 0.99);
       // The quantiles leave out the first release, which pays one-time set-up (the
       // GL context, first allocations): a latency model drawn from them would repeat it.
       std::vector<double> steady(samples_[i].begin() + (samples_[i].size() > 1 ? 1 : 0), samples_[i].end());
       std::sort(steady.begin(), steady.end());
-      for (double p : kProfileQuantiles) s.quantiles_ms.push_back(steady[std::min(steady.size() - 1, static_cast<std::size_t>(p * static_cast<double>(steady.size())))]);
+      for (double p : kProfileQuantiles) s.quantiles_ms.push_back(nearestRank(steady, p));
     }
     out.push_back(s);
   }

@@ -81,6 +81,16 @@ std::string where(const States& s) {
   return "trace:" + out;
 }
 
+// A detector's verdict on one run: no report names `condition` before the
+// fault's onset, and the first one at or after it comes within `bound`.
+void expectDetected(const States& states, const char* condition, Time onset, Time bound, const std::string& fault) {
+  const SupervisorState* early = states.firstWith(condition);
+  EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
+  const SupervisorState* first = states.firstWith(condition, onset);
+  ASSERT_TRUE(first) << fault << ": no " << condition << " " << where(states);
+  EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
+}
+
 }  // namespace
 
 TEST(Supervisor, NoFalseAlarmWhileTrotting) {
@@ -178,11 +188,7 @@ TEST(Supervisor, ADriveOffItsImpedanceLawIsReported) {
       {"{type: weak_joint, target: LF_KFE, start: 3, duration: 1, parameters: {gain: 0.5}}", 500 * kMillisecond}};  // REQ-DRIVE-WEAK's
   for (const auto& [fault, bound] : cases) {
     Closed r(trot(std::string("[") + fault + "]", false), 4500 * kMillisecond);
-    const SupervisorState* early = r.states.firstWith("actuator_fault");
-    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
-    const SupervisorState* first = r.states.firstWith("actuator_fault", onset);
-    ASSERT_TRUE(first) << fault << " " << where(r.states);
-    EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
+    expectDetected(r.states, "actuator_fault", onset, bound, fault);
   }
 }
 
@@ -255,11 +261,7 @@ TEST(Supervisor, SlowComputeIsReportedFromTheOutputsTimesBeforeAPolicyIsLate) {
                          "{type: release_jitter, target: controller, start: 3, duration: 1, parameters: {max_ms: 10}}"};
   for (const char* fault : cases) {
     Closed r(trot(std::string("[") + fault + "]", true), 4500 * kMillisecond);
-    const SupervisorState* early = r.states.firstWith("compute_slow");
-    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
-    const SupervisorState* first = r.states.firstWith("compute_slow", onset);
-    ASSERT_TRUE(first) << fault << " " << where(r.states);
-    EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
+    expectDetected(r.states, "compute_slow", onset, bound, fault);
     EXPECT_FALSE(r.states.first("MPC_FALLBACK", onset)) << fault << ": slow, not yet late";
     EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
   }
@@ -269,11 +271,7 @@ TEST(Supervisor, APayloadIsWeighedFromTheFeetsNormalForces) {
   // REQ-PAYLOAD: 10 kg from 3 s on the blind trot, flagged within 1 s; none before it.
   const Time onset = 3 * kSecond;
   Closed r(trot("[{type: payload, start: 3, duration: 2, parameters: {mass: 10, offset: [0.1, 0, 0]}}]", false), 5 * kSecond);
-  const SupervisorState* early = r.states.firstWith("payload");
-  EXPECT_TRUE(early && early->stamp_ns() >= onset) << "a false alarm before the onset, or none: " << where(r.states);
-  const SupervisorState* first = r.states.firstWith("payload", onset);
-  ASSERT_TRUE(first) << where(r.states);
-  EXPECT_LE(first->stamp_ns() - onset, kSecond);
+  expectDetected(r.states, "payload", onset, kSecond, "a 10 kg payload");
   ASSERT_FALSE(r.states.trace.empty());
   EXPECT_LE(r.states.trace.back().speed_limit(), 0.3 + 1e-9);  // at 5 s, with the payload still on
   EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
@@ -288,11 +286,7 @@ TEST(Supervisor, SensorsThatDisagreeWithTheOthersAreReportedFromTheEstimatorsInn
                          "{type: sensor_delay, target: imu, start: 3, duration: 1.5, parameters: {delay_ms: 50}}"};
   for (const char* fault : cases) {
     Closed r(trot(std::string("[") + fault + "]", false), 4500 * kMillisecond);
-    const SupervisorState* early = r.states.firstWith("sensors_inconsistent");
-    EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
-    const SupervisorState* first = r.states.firstWith("sensors_inconsistent", onset);
-    ASSERT_TRUE(first) << fault << " " << where(r.states);
-    EXPECT_LE(first->stamp_ns() - onset, kSecond) << fault;
+    expectDetected(r.states, "sensors_inconsistent", onset, kSecond, fault);
     EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
   }
 }
