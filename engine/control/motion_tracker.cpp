@@ -32,6 +32,9 @@ MotionTracker::MotionTracker(const RobotModel& model, const ControllerConfig& co
 JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const EstimatedState& est, const JointState& joints,
                                   const FootContact* contact, WbcDiagnostics& status) {
   const double tg = toSeconds(t);
+  // The policy's stop, if it plans one: the MRT's contacts are the MPC's.
+  schedule_.setStance(policy.has_stance_from() ? policy.stance_from() : Gait::kNever,
+                      policy.has_stance_until() ? policy.stance_until() : Gait::kNever);
   schedule_.update(tg, measuredContact(contact, est, schedule_, tg));
   StateVector x;
   InputVector u;

@@ -104,6 +104,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     SupervisorTopics st;
     st.depth = topics_.depth;
     st.perception = topics_.perception_output;
+    st.terrain = topics_.terrain;
     st.policy = topics_.policy;
     st.status = topics_.mpc_status;
     st.estimate = topics_.estimate;
@@ -162,6 +163,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
   if (supervisor_) {
     std::vector<TopicId> reads = t.depth;
     if (t.perception_output) reads.push_back(t.perception_output);
+    if (t.terrain) reads.push_back(t.terrain);
     reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = taskSpec("supervisor", tm.controller, scenario.seed, true);
@@ -225,6 +227,7 @@ Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
   // The supervisor's speed limit (on the planar speed, the yaw rate scaled with it) and perceptive weight.
   BaseCommand asked = cmd ? *cmd : BaseCommand{};
   double weight = 1.0;
+  bool stop = false;
   if (const SupervisorCommand* sc = topics_.supervisor_command ? bus.latest<SupervisorCommand>(topics_.supervisor_command) : nullptr) {
     const double v = std::hypot(asked.vx(), asked.vy());
     if (sc->speed_limit() >= 0.0 && v > sc->speed_limit()) {
@@ -234,14 +237,15 @@ Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
       asked.set_yaw_rate(asked.yaw_rate() * k);
     }
     weight = sc->perceptive_weight();
+    stop = sc->stop();
   }
   std::optional<FootContact> touch;
   if (contact) touch = *contact;
-  return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, weight](TaskContext& out) {
+  return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, weight, stop](TaskContext& out) {
     MpcPolicy policy;
     MpcStatus status;
     // A forced failure (mpc_nonconvergence) cuts the solve short: the solver's own failing state, published as is.
-    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight, out.forcedFailure())) return;
+    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight, out.forcedFailure(), stop)) return;
     if (policy.nodes() > 0) out.publish(topics_.policy, policy);
     out.publish(topics_.mpc_status, status);
   };

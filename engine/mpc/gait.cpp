@@ -38,6 +38,7 @@ double Gait::swingProgress(int leg, double t) const {
   if (touch_down[leg] <= lift_off[leg]) return -1.0;
   const double p = phase(t);
   if (p < lift_off[leg] || p >= touch_down[leg]) return -1.0;
+  if (cancelled((std::floor(t / cycle) + lift_off[leg]) * cycle)) return -1.0;
   return (p - lift_off[leg]) / (touch_down[leg] - lift_off[leg]);
 }
 
@@ -46,7 +47,7 @@ std::vector<Gait::Window> Gait::swings(int leg, double from, double to) const {
   if (touch_down[leg] <= lift_off[leg]) return out;
   for (double k = std::floor(from / cycle) - 1; k * cycle < to + cycle; ++k) {
     const Window w{(k + lift_off[leg]) * cycle, (k + touch_down[leg]) * cycle};
-    if (w.touch_down > from && w.lift_off < to) out.push_back(w);
+    if (w.touch_down > from && w.lift_off < to && !cancelled(w.lift_off)) out.push_back(w);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 // swings during one window [lift_off, touch_down) of the phase (in [0, 1)).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ struct Gait {
   double cycle = 0.8;  // [s]
   std::array<double, kNumLegs> lift_off{0, 0, 0, 0};    // phase at which the leg leaves the ground
   std::array<double, kNumLegs> touch_down{0, 0, 0, 0};  // equal to lift_off: never swings
+  // A stop (MpcPolicy.stance_from/until): no swing lifts off in [stance_from,
+  // stance_until) — every leg stays down. Infinite: none.
+  static constexpr double kNever = std::numeric_limits<double>::infinity();
+  double stance_from = kNever, stance_until = kNever;
 
   static Gait stance();
   static Gait trot(double cycle = 0.8);  // LF+RH swing in the first half, RF+LH in the second
@@ -32,6 +37,9 @@ struct Gait {
     double lift_off, touch_down;
   };
   std::vector<Window> swings(int leg, double from, double to) const;
+  // The swing lifting off at `lift_off` [s] falls in the stop (to 1 ns: the
+  // window's times and the stop's come from different sums).
+  bool cancelled(double lift_off) const { return lift_off >= stance_from - 1e-9 && lift_off < stance_until - 1e-9; }
 };
 
 // Touch-down from measurement (seed §67.5).
@@ -78,12 +86,14 @@ class ContactSchedule {
   // The leg's current swing ended early / is running late (at the last update).
   bool early(int leg) const;
   bool late(int leg) const;
+  // A stop in stance (Gait::stance_from/until); both infinite: none.
+  void setStance(double from, double until) { gait_.stance_from = from, gait_.stance_until = until; }
 
   // Snapshot state (engine/core/archive.hpp).
   template <class A, class S>
   static void fields(A& a, S& s) {
     a.tag("contact_schedule");
-    a(s.legs_);
+    a(s.legs_, s.gait_.stance_from, s.gait_.stance_until);
   }
 
  private:

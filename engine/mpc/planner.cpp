@@ -147,9 +147,34 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
   heading_.reach = config.heading_hold;
 }
 
+// A stop begins when every swing in progress has touched down (none lifts off
+// from then on) and ends at the gait's first lift-off after it is released, so
+// that no swing starts part-way through its window.
+void MpcPlanner::updateStop(double tg, bool stop) {
+  const Gait& g = schedule_.gait();
+  const bool stopping = std::isfinite(g.stance_from) && !std::isfinite(g.stance_until);
+  if (std::isfinite(g.stance_until) && tg >= g.stance_until) schedule_.setStance(Gait::kNever, Gait::kNever);
+  if (stop && !stopping) {
+    double from = tg;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (const Gait::Window& w : schedule_.swings(leg, tg, tg))
+        if (w.lift_off <= tg) from = std::max(from, w.touch_down);
+    schedule_.setStance(from, Gait::kNever);
+  } else if (!stop && stopping) {
+    Gait free = g;
+    free.stance_from = Gait::kNever;
+    const double after = std::max(tg, g.stance_from);
+    double until = Gait::kNever;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      for (const Gait::Window& w : free.swings(leg, after, after + free.cycle))
+        if (w.lift_off >= after) until = std::min(until, w.lift_off);
+    schedule_.setStance(std::isfinite(until) ? g.stance_from : Gait::kNever, until);
+  }
+}
+
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                       const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status,
-                      double perceptive_scale, bool cut_short) {
+                      double perceptive_scale, bool cut_short, bool stop) {
   const double weight = perceptive_weight_ * perceptive_scale;
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
@@ -187,6 +212,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
     }
   }
   const double tg = toSeconds(t);
+  updateStop(tg, stop);
   schedule_.update(tg, measuredContact(contact, est, schedule_, tg));
   const StateVector x = mpcState(params_, est, joints);
   // The trunk's own velocity (the command's point), in the heading frame.
@@ -242,6 +268,8 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   if (view)
     for (const Eigen::Vector3d& nrm : sqp_.contactNormals())
       for (int i = 0; i < 3; ++i) policy.add_contact_normal(nrm(i));
+  if (std::isfinite(schedule_.gait().stance_from)) policy.set_stance_from(schedule_.gait().stance_from);
+  if (std::isfinite(schedule_.gait().stance_until)) policy.set_stance_until(schedule_.gait().stance_until);
   return true;
 }
 

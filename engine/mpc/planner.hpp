@@ -95,8 +95,11 @@ class MpcPlanner {
   // perception snapshot (null: none yet, or no perception).
   // `contact`: the newest foot contact reading (touch-down from measurement).
   // perceptive_scale in [0, 1] (the supervisor's ramp) multiplies the perceptive weight.
+  // stop (the supervisor's): the swings in progress end and no leg lifts off
+  // again until stop is released (then the gait resumes at its next lift-off).
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
-            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0, bool cut_short = false);
+            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0, bool cut_short = false,
+            bool stop = false);
   const ModelParams& params() const { return params_; }
   // The SQP's per-node loops over two threads (SqpSolver::setSplitNodes).
   void setSplitNodes(bool split) { sqp_.setSplitNodes(split); }
@@ -109,8 +112,9 @@ class MpcPlanner {
   }
 
  private:
+  void updateStop(double tg, bool stop);
   ModelParams params_;
-  ContactSchedule schedule_;
+  ContactSchedule schedule_;  // with the stop in stance, if one is asked (saved with it)
   TrackingIntegral integral_;
   HeadingHold heading_;
   double dt_;

@@ -546,6 +546,10 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);
     c.weight_ramp = v.number("weight_ramp", c.weight_ramp, 1e-3, 1000.0);
     c.stand_after_s = v.number("stand_after_s", c.stand_after_s, 0.0, 3600.0);
+    c.blind_relief_m = v.number("blind_relief_m", c.blind_relief_m, 0.0, 10.0);
+    c.relief_ahead_m = v.number("relief_ahead_m", c.relief_ahead_m, 0.0, 20.0);
+    c.relief_behind_m = v.number("relief_behind_m", c.relief_behind_m, 0.0, 20.0);
+    c.relief_side_m = v.number("relief_side_m", c.relief_side_m, 0.0, 20.0);
     v.finish();
   }
   if (f.has("faults")) s.faults = parseFaults(f, s.perception);

@@ -95,6 +95,13 @@ struct SupervisorConfig {
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long
+  // The known map's relief (highest less lowest ground) over a rectangle
+  // relief_behind_m behind to relief_ahead_m ahead of the trunk, ± relief_side_m
+  // (the feet and the stopping distance): at most blind_relief_m (a third of the
+  // blind swing's 8 cm apex), a stale map lets the MPC run blind; above, or
+  // unknown, the robot stops on the frozen map and SAFE_STOP keeps it.
+  double blind_relief_m = 0.03;
+  double relief_ahead_m = 1.0, relief_behind_m = 0.5, relief_side_m = 0.35;
 };
 
 struct ControllerConfig {

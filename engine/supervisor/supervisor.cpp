@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "engine/core/archive.hpp"
+#include "engine/geometry/grid.hpp"
+#include "engine/geometry/map_frame.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
 
 namespace terrace {
@@ -183,6 +185,38 @@ std::optional<Time> Supervisor::frozenEncoder() const {
   return onset;
 }
 
+// The highest less the lowest ground of the map the MPC uses over the
+// rectangle around the estimated trunk (relief_*), sampled at the map's
+// resolution in the trunk's heading frame; a sample off the map or on a cell
+// never seen makes it unknown.
+double Supervisor::knownRelief(const Bus& bus, const EstimatedState* est) const {
+  constexpr double kUnknown = std::numeric_limits<double>::infinity();
+  const TerrainMap* m = t_.terrain ? bus.latest<TerrainMap>(t_.terrain) : nullptr;
+  if (!m || !est || est->base_position_size() != 3 || est->base_orientation_size() != 4 || m->origin_size() != 2 ||
+      !(m->resolution() > 0.0) || m->size() < 2 || static_cast<std::size_t>(m->height_size()) != static_cast<std::size_t>(m->size()) * m->size())
+    return kUnknown;
+  const GridGeometry grid{m->size(), m->resolution(), Eigen::Vector2d(m->origin(0), m->origin(1))};
+  const MapFrame frame = m->map_frame_size() == 4 ? MapFrame{m->map_frame(0), m->map_frame(1), m->map_frame(2), m->map_frame(3)} : MapFrame{};
+  const double w = est->base_orientation(0), x = est->base_orientation(1), y = est->base_orientation(2), z = est->base_orientation(3);
+  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  const Eigen::Vector2d base(est->base_position(0), est->base_position(1)), ahead(std::cos(yaw), std::sin(yaw)), left(-ahead.y(), ahead.x());
+  const int n_along = static_cast<int>(std::ceil((c_.relief_ahead_m + c_.relief_behind_m) / grid.resolution));
+  const int n_side = static_cast<int>(std::ceil(2.0 * c_.relief_side_m / grid.resolution));
+  double lo = kUnknown, hi = -kUnknown;
+  for (int i = 0; i <= n_along; ++i)
+    for (int j = 0; j <= n_side; ++j) {
+      const double a = -c_.relief_behind_m + (c_.relief_ahead_m + c_.relief_behind_m) * i / std::max(1, n_along);
+      const double b = -c_.relief_side_m + 2.0 * c_.relief_side_m * j / std::max(1, n_side);
+      const Eigen::Vector2d p = frame.toMap(base + a * ahead + b * left);
+      int row = 0, col = 0;
+      if (!grid.cellOf(p.x(), p.y(), row, col)) return kUnknown;
+      const float h = m->height(row * grid.size + col);
+      if (!std::isfinite(h)) return kUnknown;
+      lo = std::min<double>(lo, h), hi = std::max<double>(hi, h);
+    }
+  return hi - lo;
+}
+
 void Supervisor::step(TaskContext& ctx) {
   const Bus& bus = ctx.bus();
   const Time now = ctx.now();
@@ -249,7 +283,15 @@ void Supervisor::step(TaskContext& ctx) {
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
   if (const std::optional<Time> frozen = frozenEncoder())
     active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
-  if (t_.perception && map_age > c_.map_timeout_s) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
+  // Flat known ground (or a stack without perception): blind is safe there.
+  const bool map_stale = t_.perception && map_age > c_.map_timeout_s;
+  const bool lost = cameras && camera_age > c_.perception_lost_s;
+  const double relief = t_.perception ? knownRelief(bus, est) : 0.0;
+  const bool flat = relief <= c_.blind_relief_m;
+  if (map_stale) {
+    if (flat) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
+    else active.push_back({conditionName(ConditionId::kMapStale), Degraded::kMapFrozen, m_.newest_fused, 0.0});
+  }
   if (t_.perception && perception_age > c_.perception_timeout_s)
     active.push_back({conditionName(ConditionId::kPerceptionLate), Degraded::kSdfStale, m_.newest_update});
   if (policy && policy_age > c_.policy_timeout_s) active.push_back({conditionName(ConditionId::kPolicyLate), Degraded::kMpcFallback, policy_t0, c_.fallback_speed});
@@ -258,7 +300,7 @@ void Supervisor::step(TaskContext& ctx) {
   const bool mpc_trouble = nonconverged || (policy && policy_age > c_.policy_timeout_s);
   if (!mpc_trouble) m_.fallback_since = -1;
   else if (m_.fallback_since < 0) m_.fallback_since = now;
-  if (cameras && camera_age > c_.perception_lost_s) active.push_back({conditionName(ConditionId::kPerceptionLost), Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), true});
+  if (lost) active.push_back({conditionName(ConditionId::kPerceptionLost), Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), flat});
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
     active.push_back({conditionName(ConditionId::kMpcFailing), Degraded::kSafeStop, m_.fallback_since});
 
@@ -296,7 +338,7 @@ void Supervisor::step(TaskContext& ctx) {
   // Effects: the strictest limit of the active conditions, ramped.
   const bool safe_stop = m_.state == Degraded::kSafeStop;
   double limit = std::numeric_limits<double>::infinity();
-  bool blind = safe_stop;
+  bool blind = safe_stop && flat;
   for (const Condition& c : active) {
     limit = std::min(limit, c.speed_limit);
     blind = blind || c.blind;
@@ -319,13 +361,16 @@ void Supervisor::step(TaskContext& ctx) {
   const WbcDiagnostics* tracked = t_.wbc ? bus.latest<WbcDiagnostics>(t_.wbc) : nullptr;
   const Time tracked_t0 = nonconverged && tracked ? fromSeconds(tracked->policy_t0()) : policy_t0;
   const bool expired = policy && now - tracked_t0 > horizon_;
-  const bool stand = expired || (safe_stop && m_.stopped_since >= 0 && toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
+  // Stopped in SAFE_STOP: the standing controller where the ground is flat or the MPC is failing; on steps the MPC's stance.
+  const bool stand = expired || (safe_stop && (flat || mpc_trouble) && m_.stopped_since >= 0 &&
+                                 toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
 
   SupervisorCommand decision;
   decision.set_speed_limit(m_.speed_limit);
   decision.set_perceptive_weight(m_.weight);
   decision.set_hold_policy(nonconverged);
   decision.set_stand(stand);
+  decision.set_stop(m_.speed_limit == 0.0);
   ctx.publish(t_.decision, decision);
 
   if (!transition && m_.last_report >= 0 && now - m_.last_report < kReportEvery) return;
@@ -349,6 +394,7 @@ void Supervisor::step(TaskContext& ctx) {
   s.set_policy_age_s(policy_age);
   s.set_tracked_policy_age_s(policy ? toSeconds(now - tracked_t0) : 0.0);
   s.set_nonconverged_streak(m_.streak);
+  if (t_.perception && (map_stale || lost || safe_stop)) s.set_terrain_relief_m(relief);
   ctx.publish(t_.state, s);
 }
 

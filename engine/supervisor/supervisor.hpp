@@ -7,7 +7,9 @@
 //
 // Conditions, each with its onset measured as the last good sample:
 //   camera_lost      no depth image from any camera for > camera_timeout_s   → MAP_FROZEN, speed ≤ frozen_speed
-//   map_stale        no perception update fused an image for > map_timeout_s → BLIND, perceptive weight → 0, speed ≤ blind_speed
+//   map_stale        no perception update fused an image for > map_timeout_s → where the known map under and ahead of the
+//                    robot is flat (relief ≤ blind_relief_m): BLIND, perceptive weight → 0, speed ≤ blind_speed;
+//                    elsewhere (or unknown): MAP_FROZEN with the speed → 0, the frozen map kept, the MPC stopping in stance
 //   perception_late  no perception update for > perception_timeout_s        → SDF_STALE (the MPC keeps the previous SDF)
 //   policy_late      newest policy older than policy_timeout_s               → MPC_FALLBACK, speed ≤ fallback_speed
 //   mpc_nonconverged nonconverged_limit solves in a row not converged        → MPC_FALLBACK, the MRT holds its last converged policy
@@ -29,6 +31,11 @@
 //                    → (state kept) speed ≤ payload_speed
 //   sensors_inconsistent  the estimator's innovations inconsistent (a sensor disagrees with the others)
 //                    → (state kept) speed ≤ inconsistent_speed
+// A speed limit at 0 asks the MPC to stop: its swings end and the feet stay on
+// their footholds (SupervisorCommand.stop). SAFE_STOP takes the perceptive
+// terms away and hands over to the standing controller only on flat known
+// ground or when the MPC itself fails; on steps the MPC holds the stance on the
+// frozen map.
 // The state is the most severe active condition's (NOMINAL < SDF_STALE <
 // MAP_FROZEN < BLIND < MPC_FALLBACK < SAFE_STOP); a more severe one is taken
 // at once, a milder one once it has held for recover_after_s. SAFE_STOP
@@ -61,6 +68,7 @@ struct TimedStream {
 struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
   TopicId perception = 0;          // /perception/snapshot
+  TopicId terrain = 0;             // /perception/terrain (internal): the map the MPC uses, its relief
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
   TopicId estimate = 0;            // /estimation/state (contact plausibility)
   TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
@@ -148,6 +156,7 @@ class Supervisor {
   std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is
   std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is
+  double knownRelief(const Bus& bus, const EstimatedState* est) const;  // +inf: unknown
   SupervisorConfig c_;
   SupervisorTopics t_;
   Time period_, horizon_;
