@@ -572,10 +572,10 @@ goldens:
     log: fault_camera_dropout.mcap
     seed: 301
     duration: 3.5
-    hash: "86cbb3507135855430a43578d7631de5"
+    hash: "d51f06a1cad88dd52953feb721c0f52a"
     messages: 14341
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor state reports terrain_relief_m while map_stale acts (flat here: BLIND as before, the states unchanged)"
+    commit: 108b11ee6d47f1873edfe896b59aef6150996ebe
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1187,10 +1187,10 @@ goldens:
     log: fault_mpc_overrun.mcap
     seed: 316
     duration: 3.5
-    hash: "051014876e12e14eeaaaa67048da031a"
+    hash: "2d8578a89d9198f34c03737230d87447"
     messages: 13797
-    reason: "the supervisor's compute_slow detector: CPU load, release jitter and overruns now slow the robot to 0.3 m/s from the outputs' timing"
-    commit: 292a840f33ba3a535b9c20945f7fa345bfbcc462
+    reason: "SAFE_STOP's speed limit at 0 now stops the MPC in a four-foot stance (SupervisorCommand.stop) before the standing controller takes over, instead of trotting in place"
+    commit: 108b11ee6d47f1873edfe896b59aef6150996ebe
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1474,10 +1474,10 @@ goldens:
     log: fault_stale_image.mcap
     seed: 305
     duration: 3.5
-    hash: "66cb8d6d7a4db9bfcf01868cddca78c9"
+    hash: "6e5a90889ea63d704a442645868571b1"
     messages: 14389
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the supervisor state reports terrain_relief_m while map_stale acts (flat here: BLIND as before, the states unchanged)"
+    commit: 108b11ee6d47f1873edfe896b59aef6150996ebe
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
