@@ -128,6 +128,9 @@ terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)
 terrace_test(test_world SOURCES tests/sim/test_world.cpp LIBS terrace_harness)
 terrace_test(test_faults SOURCES tests/faults/test_faults.cpp LIBS terrace_harness)
 terrace_test(test_supervisor SOURCES tests/supervisor/test_supervisor.cpp LIBS terrace_harness)
+# Camera loss on the stairs and the stones, judged from the ground truth (the gcc build's: the
+# sanitizers run the stop in stance in the fault_mpc_overrun golden).
+terrace_test(test_degraded_on_steps ARITHMETIC SOURCES tests/supervisor/test_degraded_on_steps.cpp LIBS terrace_harness)
 # Verification across builds whose numbers differ (the x87 variant is gcc's): the gcc build's.
 terrace_test(test_cross_build ARITHMETIC SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
 if(TARGET test_cross_build)

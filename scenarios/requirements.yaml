@@ -22,9 +22,11 @@ requirements:
     speed: {max: 0.3, within: 1.5}
     no_fall: true
   - id: REQ-MAP-STALE
-    text: WHEN no image reaches the map for more than 1 s, the supervisor SHALL run the MPC blind (BLIND) within 1.1 s.
+    # Blind only where the known map under and ahead of the robot is flat (relief ≤ blind_relief_m,
+    # 3 cm): elsewhere the robot stops on the frozen map (MAP_FROZEN, speed → 0; tests/supervisor/test_degraded_on_steps.cpp).
+    text: WHEN no image reaches the map for more than 1 s, the supervisor SHALL report map_stale within 1.1 s, running the MPC blind where the known terrain under and ahead of the robot is flat and stopping on the frozen map elsewhere, and the robot SHALL NOT fall.
     when: {fault: camera_dropout, target: all, min_duration: 1.0}
-    states: [BLIND, SAFE_STOP]
+    conditions: [map_stale]
     within: 1.1
     no_fall: true
   - id: REQ-STALE-IMAGE
