@@ -187,8 +187,8 @@ std::optional<Time> Supervisor::frozenEncoder() const {
 
 // The highest less the lowest ground of the map the MPC uses over the
 // rectangle around the estimated trunk (relief_*), sampled at the map's
-// resolution in the trunk's heading frame; a sample off the map or on a cell
-// never seen makes it unknown.
+// resolution in the trunk's heading frame; a sample off the map, or ahead of
+// the trunk on a cell not steppable, makes it unknown (+inf).
 double Supervisor::knownRelief(const Bus& bus, const EstimatedState* est) const {
   constexpr double kUnknown = std::numeric_limits<double>::infinity();
   const TerrainMap* m = t_.terrain ? bus.latest<TerrainMap>(t_.terrain) : nullptr;
@@ -210,8 +210,13 @@ double Supervisor::knownRelief(const Bus& bus, const EstimatedState* est) const 
       const Eigen::Vector2d p = frame.toMap(base + a * ahead + b * left);
       int row = 0, col = 0;
       if (!grid.cellOf(p.x(), p.y(), row, col)) return kUnknown;
-      const float h = m->height(row * grid.size + col);
+      const int cell = row * grid.size + col;
+      const float h = m->height(cell);
       if (!std::isfinite(h)) return kUnknown;
+      // Ahead, where a blind robot would step next: a cell not steppable (a gap, an edge — the filled
+      // height hides a gap) or never seen (also not steppable) is no ground to walk blind. Behind and
+      // under the trunk the feet stand on what the cameras may never have seen.
+      if (a >= 0.0 && cell < m->sdf_size() && !(m->sdf(cell) > 0.0f)) return kUnknown;
       lo = std::min<double>(lo, h), hi = std::max<double>(hi, h);
     }
   return hi - lo;
