@@ -131,6 +131,8 @@ terrace_test(test_supervisor SOURCES tests/supervisor/test_supervisor.cpp LIBS t
 # Camera loss on the stairs and the stones, judged from the ground truth (the gcc build's: the
 # sanitizers run the stop in stance in the fault_mpc_overrun golden).
 terrace_test(test_degraded_on_steps ARITHMETIC SOURCES tests/supervisor/test_degraded_on_steps.cpp LIBS terrace_harness)
+# depth_degraded on synthetic images and in closed loop (the sanitizers run it in the depth fault goldens).
+terrace_test(test_depth_quality ARITHMETIC SOURCES tests/supervisor/test_depth_quality.cpp LIBS terrace_harness terrace_supervisor)
 # Verification across builds whose numbers differ (the x87 variant is gcc's): the gcc build's.
 terrace_test(test_cross_build ARITHMETIC SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
 if(TARGET test_cross_build)

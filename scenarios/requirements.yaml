@@ -142,6 +142,28 @@ requirements:
   # 0.03-0.15 on the courses and are flagged above 0.3 (sensors_inconsistent). 1 s: the
   # MPC's horizon, so the robot slows before a plan made from an estimate the filter no
   # longer trusts runs out. The sizes: the smallest of each type this detector sees.
+  # The depth images' own quality (engine/supervisor/image_quality.hpp): 3 bad images of a
+  # camera's last 5 (20 Hz: 0.1-0.2 s). 0.5 s: half the map's staleness timeout, so the
+  # perceptive MPC has fused at most 10 such images per camera before the speed comes down.
+  - id: REQ-DEPTH-NOISE
+    text: WHEN a camera's depth noise reaches 0.01 z² or more (5x the model's) for more than 0.5 s, the supervisor SHALL report depth_degraded within 0.5 s, and the robot SHALL NOT fall.
+    when: {fault: depth_noise, min_duration: 0.5, parameters: {stddev_per_m2: {min: 0.01}}}
+    conditions: [depth_degraded]
+    within: 0.5
+    no_fall: true
+  - id: REQ-SUNLIGHT-HOLES
+    # 20 patches of 8 px take 14-16 % of a 212 x 120 image (the courses' cameras), twice the nominal 6 % that goes dark between frames.
+    text: WHEN sunlight blinds a camera in 20 or more patches of 8 px or more for more than 0.5 s, the supervisor SHALL report depth_degraded within 0.5 s, and the robot SHALL NOT fall.
+    when: {fault: sunlight_holes, min_duration: 0.5, parameters: {patches: {min: 20}, radius_px: {min: 8}}}
+    conditions: [depth_degraded]
+    within: 0.5
+    no_fall: true
+  - id: REQ-MOTION-BLUR
+    text: WHEN a camera's depth is smeared over 7 px or more for more than 0.5 s, the supervisor SHALL report depth_degraded within 0.5 s, and the robot SHALL NOT fall.
+    when: {fault: motion_blur, min_duration: 0.5, parameters: {length_px: {min: 7}}}
+    conditions: [depth_degraded]
+    within: 0.5
+    no_fall: true
   - id: REQ-ENCODER-NOISE
     text: WHEN the encoders are noisy by 0.01 rad or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
     when: {fault: encoder_noise, min_duration: 1.0, parameters: {stddev: {min: 0.01}}}

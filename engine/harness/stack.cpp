@@ -103,6 +103,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     tracker_ = std::make_unique<MotionTracker>(model, config_, planner_->params());
     SupervisorTopics st;
     st.depth = topics_.depth;
+    for (const CameraSpec& c : scenario.perception.cameras) st.depth_noise.push_back(c.noise_stddev_per_m2);
     st.perception = topics_.perception_output;
     st.terrain = topics_.terrain;
     st.policy = topics_.policy;

@@ -541,6 +541,12 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.payload_kg = v.number("payload_kg", c.payload_kg, 0.0, 1e4);
     c.payload_speed = v.number("payload_speed", c.payload_speed, 0.0, 10.0);
     c.inconsistent_speed = v.number("inconsistent_speed", c.inconsistent_speed, 0.0, 10.0);
+    c.depth_noisy_factor = v.number("depth_noisy_factor", c.depth_noisy_factor, 1.0, 1e3);
+    c.depth_smooth_factor = v.number("depth_smooth_factor", c.depth_smooth_factor, 0.0, 1.0);
+    c.depth_holes_share = v.number("depth_holes_share", c.depth_holes_share, 0.0, 1.0);
+    c.depth_window = static_cast<int>(v.number("depth_window", c.depth_window, 1, 31));
+    c.depth_bad_images = static_cast<int>(v.number("depth_bad_images", c.depth_bad_images, 1, c.depth_window));
+    c.depth_degraded_speed = v.number("depth_degraded_speed", c.depth_degraded_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

@@ -92,6 +92,16 @@ struct SupervisorConfig {
   double payload_kg = 5.0;             // [kg] carried above the robot's own mass → payload (nominal courses read within ±3.3 kg)
   double payload_speed = 0.3;          // [m/s] while carrying a payload: the drives have less torque left
   double inconsistent_speed = 0.3;     // [m/s] while the estimator's sensors disagree (its state is less sure)
+  // depth_degraded (engine/supervisor/image_quality.hpp): an image is bad when its
+  // roughness is over depth_noisy_factor or under depth_smooth_factor times the
+  // camera's noise model (3.0 σ), or when depth_holes_share of its pixels went dark
+  // since the camera's previous image; a camera is degraded when depth_bad_images of
+  // its last depth_window images were bad.
+  double depth_noisy_factor = 3.0;     // the noise's σ about 3x the model's (nominal: 1.0-1.1x)
+  double depth_smooth_factor = 0.65;   // the courses read ≥ 1.0x; a 7 px blur 0.56x
+  double depth_holes_share = 0.08;     // nominal ≤ 0.062 (stairs_18), 12 patches of 6 px: 0.12-0.16
+  int depth_window = 5, depth_bad_images = 3;
+  double depth_degraded_speed = 0.3;   // [m/s] while a camera's depth is degraded: the map it feeds is less sure
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

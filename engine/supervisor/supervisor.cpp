@@ -11,6 +11,7 @@
 #include "engine/geometry/grid.hpp"
 #include "engine/geometry/map_frame.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
+#include "engine/supervisor/image_quality.hpp"
 
 namespace terrace {
 
@@ -100,6 +101,28 @@ void Supervisor::watchTiming(const Bus& bus, Time now) {
     if (m_.timed_slow_bits[i] == 0) m_.timed_slow_since[i] = -1;
     else if (m_.timed_slow_since[i] < 0) m_.timed_slow_since[i] = release;
   }
+}
+
+void Supervisor::watchImage(std::size_t camera, const foxglove::RawImage& img, Time stamp) {
+  const std::size_t n = t_.depth.size();
+  if (m_.image_bad_bits.size() != n) m_.image_valid.assign(n, {}), m_.image_bad_bits.assign(n, 0), m_.image_bad_since.assign(n, -1);
+  const ImageQuality q = judgeDepthImage(img, m_.image_valid[camera]);
+  const double sigma = camera < t_.depth_noise.size() ? t_.depth_noise[camera] : 0.0;
+  const double floor = kRoughnessPerSigma * sigma;
+  const bool rough = sigma > 0.0 && (q.roughness > c_.depth_noisy_factor * floor || q.roughness < c_.depth_smooth_factor * floor);
+  const bool bad = rough || q.new_holes > c_.depth_holes_share;
+  const std::uint32_t window = (1u << c_.depth_window) - 1u;
+  std::uint32_t& bits = m_.image_bad_bits[camera];
+  bits = ((bits << 1) | (bad ? 1u : 0u)) & window;
+  if (bits == 0) m_.image_bad_since[camera] = -1;
+  else if (m_.image_bad_since[camera] < 0) m_.image_bad_since[camera] = stamp;
+}
+
+std::optional<Time> Supervisor::degradedCamera() const {
+  std::optional<Time> onset;
+  for (std::size_t i = 0; i < m_.image_bad_bits.size(); ++i)
+    if (std::popcount(m_.image_bad_bits[i]) >= c_.depth_bad_images) keepEarliest(onset, m_.image_bad_since[i]);
+  return onset;
 }
 
 std::optional<Time> Supervisor::slowStream() const {
@@ -232,6 +255,7 @@ void Supervisor::step(TaskContext& ctx) {
   for (std::size_t i = 0; i < t_.depth.size(); ++i)
     if (const auto* img = bus.latest<foxglove::RawImage>(t_.depth[i])) {
       const Time stamp = img->timestamp().seconds() * kSecond + img->timestamp().nanos();
+      if (stamp > m_.newest_per_camera[i]) watchImage(i, *img, stamp);  // an old frame again is camera_degraded's
       m_.newest_per_camera[i] = std::max<Time>(m_.newest_per_camera[i], stamp);
       m_.newest_image = std::max<Time>(m_.newest_image, stamp);
     }
@@ -286,6 +310,8 @@ void Supervisor::step(TaskContext& ctx) {
   if (payload) active.push_back({conditionName(ConditionId::kPayload), Degraded::kNominal, *payload, c_.payload_speed});
   if (const std::optional<Time> slow = slowStream())
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
+  if (const std::optional<Time> depth = degradedCamera())
+    active.push_back({conditionName(ConditionId::kDepthDegraded), Degraded::kNominal, *depth, c_.depth_degraded_speed});
   if (const std::optional<Time> frozen = frozenEncoder())
     active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
   // Flat known ground (or a stack without perception): blind is safe there.

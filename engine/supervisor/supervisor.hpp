@@ -31,6 +31,8 @@
 //                    → (state kept) speed ≤ payload_speed
 //   sensors_inconsistent  the estimator's innovations inconsistent (a sensor disagrees with the others)
 //                    → (state kept) speed ≤ inconsistent_speed
+//   depth_degraded   depth_bad_images of a camera's last depth_window images too rough (noise), too smooth
+//                    (blur) or newly dark in patches (sunlight), image_quality.hpp → (state kept) speed ≤ depth_degraded_speed
 // A speed limit at 0 asks the MPC to stop: its swings end and the feet stay on
 // their footholds (SupervisorCommand.stop). SAFE_STOP takes the perceptive
 // terms away and hands over to the standing controller only on flat known
@@ -53,6 +55,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "engine/scenario/scenario.hpp"
+#include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/supervisor/vocabulary.hpp"
 
 namespace terrace {
@@ -67,6 +70,7 @@ struct TimedStream {
 
 struct SupervisorTopics {
   std::vector<TopicId> depth;      // the cameras' images (empty: no perception)
+  std::vector<double> depth_noise; // each camera's noise model σ (σ z² per pixel) [1/m]; ≤ 0: its roughness not judged
   TopicId perception = 0;          // /perception/snapshot
   TopicId terrain = 0;             // /perception/terrain (internal): the map the MPC uses, its relief
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
@@ -93,6 +97,11 @@ struct SupervisorMemory {
   Time stopped_since = -1;       // SAFE_STOP with the speed limit at 0
   Time newest_image = -1, newest_update = -1, newest_fused = -1;
   std::vector<Time> newest_per_camera;  // each camera's newest image stamp (t_.depth's order)
+  // Per camera: its previous image's valid pixels, its last images' verdicts
+  // (bit k: the k-th newest was bad) and the first bad one's stamp in the window.
+  std::vector<std::vector<std::uint8_t>> image_valid;
+  std::vector<std::uint32_t> image_bad_bits;
+  std::vector<Time> image_bad_since;
   // Each joint's last reading, how many in a row repeated it bit for bit (and
   // the first repeat's stamp), and its drive torque's range over the repeats.
   std::uint64_t joint_states_seen = 0;
@@ -129,7 +138,7 @@ struct SupervisorMemory {
   static void fields(A& a, S& s) {
     a.tag("supervisor");
     a(s.state, s.previous, s.trigger, s.since, s.onset, s.milder_since, s.fallback_since, s.stopped_since, s.newest_image,
-      s.newest_update, s.newest_fused, s.newest_per_camera, s.joint_states_seen, s.joint_position, s.joint_velocity,
+      s.newest_update, s.newest_fused, s.newest_per_camera, s.image_valid, s.image_bad_bits, s.image_bad_since, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
       s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
       s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.first_nonconverged, s.statuses_seen,
@@ -152,6 +161,8 @@ class Supervisor {
   void watchEncoders(const JointState& js);
   void watchDrives(const JointState& js, const JointCommand* cmd);
   void watchTiming(const Bus& bus, Time now);
+  void watchImage(std::size_t camera, const foxglove::RawImage& img, Time stamp);
+  std::optional<Time> degradedCamera() const;  // the onset of the earliest degraded camera's bad images, if one is
   std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
   std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is

@@ -1,5 +1,5 @@
 # Fault scenario (issue 11, docs/FAULTS.md): depth_noise on the perceptive trot.
-# ten times the depth noise: the map absorbs it, no state change.
+# Ten times the depth noise: depth_degraded 0.15 s after the onset (REQ-DEPTH-NOISE), speed ≤ 0.3 m/s; the map absorbs it.
 # A short golden (golden/fault_depth_noise.mcap: the supervisor state, fault events and
 # safety layer in full, the rest as digests) keeps the state trace bit for bit;
 #   terrace run scenarios/faults/depth_noise.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml

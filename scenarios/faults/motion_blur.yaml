@@ -1,5 +1,5 @@
 # Fault scenario (issue 11, docs/FAULTS.md): motion_blur on the perceptive trot.
-# depth smeared down the image, edges invalid.
+# Depth smeared down the image, edges invalid: the roughness falls to 0.56 of the noise floor, depth_degraded (REQ-MOTION-BLUR), speed ≤ 0.3 m/s.
 # A short golden (golden/fault_motion_blur.mcap: the supervisor state, fault events and
 # safety layer in full, the rest as digests) keeps the state trace bit for bit;
 #   terrace run scenarios/faults/motion_blur.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml

@@ -1,5 +1,5 @@
 # Fault scenario (issue 11, docs/FAULTS.md): sunlight_holes on the perceptive trot.
-# invalid patches in every image: the map keeps its cells.
+# Invalid patches in every image (12-16 % of the pixels newly dark each frame): depth_degraded, speed ≤ 0.3 m/s; the map keeps its cells.
 # A short golden (golden/fault_sunlight_holes.mcap: the supervisor state, fault events and
 # safety layer in full, the rest as digests) keeps the state trace bit for bit;
 #   terrace run scenarios/faults/sunlight_holes.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml

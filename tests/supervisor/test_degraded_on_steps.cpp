@@ -6,14 +6,14 @@
 // foot down and wholly on one face of the true terrain — not from a hash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "engine/harness/simulation.hpp"
 #include "engine/robot/kinematics.hpp"
+#include "tests/supervisor/closed_loop.hpp"
 
 using namespace terrace;
+using namespace terrace::testing;
 
 namespace {
 
@@ -22,59 +22,20 @@ constexpr double kFootRadius = 0.03;  // the URDF's foot spheres
 // radius about its centre (most of the sphere's footprint on the face).
 constexpr double kFaceMargin = 0.02;
 
-struct SupervisorTrace : RecordSink {
-  TopicId id = 0;
-  SupervisorState last;
-  bool stood_down = false;  // the standing controller took over (it would leave the MPC's footholds)
-  void declare(TopicId i, const Topic& t) override {
-    if (t.name == "/supervisor/state") id = i;
-  }
-  void record(TopicId i, Time, Time, const std::string& bytes) override {
-    if (i != id) return;
-    last.ParseFromString(bytes);
-    stood_down = stood_down || last.stand();
-  }
-};
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The course with every camera lost from `onset` for 6 s, run to `until`.
-struct CameraLoss {
-  Scenario scenario;
-  RobotModel model;
-  SupervisorTrace trace;
-  std::unique_ptr<Simulation> sim;
-  CameraLoss(const std::string& course, double onset, Time until) {
-    const std::string path = std::string(TERRACE_SOURCE_DIR) + "/scenarios/courses/" + course + ".yaml";
-    std::string text = readFile(path);
-    const std::string none = "faults: []";
-    const std::size_t at = text.find(none);
-    if (at == std::string::npos) throw std::runtime_error(path + ": no 'faults: []' to replace");
-    text.replace(at, none.size(), "faults: [{type: camera_dropout, target: all, start: " + std::to_string(onset) + ", duration: 6.0}]");
-    scenario = parseScenario(path, text);
-    model = loadRobotModel(scenario.robot);
-    sim = std::make_unique<Simulation>(scenario, model);
-    sim->bus().setSink(&trace);
-    sim->runUntil(until);
-  }
-};
-
 void expectStoppedOnFootholds(const std::string& course, double onset) {
   const std::string repro = course + " with camera_dropout from " + std::to_string(onset) + " s";
-  CameraLoss r(course, onset, fromSeconds(onset + 4.5));
+  Closed r(courseWithFaults(course, "[{type: camera_dropout, target: all, start: " + std::to_string(onset) + ", duration: 6.0}]"),
+           fromSeconds(onset + 4.5));
   const RunMonitor& m = r.sim->monitor();
   ASSERT_FALSE(m.fell) << repro << ": " << m.fell_reason;
-  const SupervisorState& s = r.trace.last;
+  ASSERT_FALSE(r.states.trace.empty()) << repro;
+  const SupervisorState& s = r.states.trace.back();
+  const bool stood_down = std::any_of(r.states.trace.begin(), r.states.trace.end(), [](const SupervisorState& x) { return x.stand(); });
   EXPECT_EQ(s.state(), "SAFE_STOP") << repro;
   EXPECT_EQ(s.speed_limit(), 0.0) << repro;
   EXPECT_EQ(s.perceptive_weight(), 1.0) << repro << ": the frozen map is kept on steps";
   EXPECT_GT(s.terrain_relief_m(), 0.03) << repro << ": the known terrain is not flat";
-  EXPECT_FALSE(r.trace.stood_down) << repro << ": the MPC holds the stance on steps, not the standing controller";
+  EXPECT_FALSE(stood_down) << repro << ": the MPC holds the stance on steps, not the standing controller";
 
   const World& w = r.sim->world();
   const BaseState base = w.base();

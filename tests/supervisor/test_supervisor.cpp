@@ -8,44 +8,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/harness/simulation.hpp"
+#include "tests/supervisor/closed_loop.hpp"
 
 using namespace terrace;
+using namespace terrace::testing;
 
 namespace {
-
-const std::string kRobot = std::string(TERRACE_SOURCE_DIR) + "/scenarios/robots/quadruped.urdf";
-
-struct States : RecordSink {
-  TopicId id = 0;
-  std::vector<SupervisorState> trace;
-  void declare(TopicId i, const Topic& t) override {
-    if (t.name == "/supervisor/state") id = i;
-  }
-  void record(TopicId i, Time, Time, const std::string& bytes) override {
-    if (i != id) return;
-    trace.emplace_back();
-    trace.back().ParseFromString(bytes);
-  }
-  // The first report in `state` at or after `from`, or null.
-  const SupervisorState* first(const std::string& state, Time from = 0) const {
-    for (const SupervisorState& s : trace)
-      if (s.state() == state && s.stamp_ns() >= from) return &s;
-    return nullptr;
-  }
-  // The first report with `condition` active at or after `from`, or null.
-  const SupervisorState* firstWith(const std::string& condition, Time from = 0) const;
-};
-
-bool has(const SupervisorState& s, const std::string& condition) {
-  return std::find(s.conditions().begin(), s.conditions().end(), condition) != s.conditions().end();
-}
-
-const SupervisorState* States::firstWith(const std::string& condition, Time from) const {
-  for (const SupervisorState& s : trace)
-    if (s.stamp_ns() >= from && has(s, condition)) return &s;
-  return nullptr;
-}
 
 // Trot at 0.5 m/s on flat ground, the MPC stack; `perceptive`: two small cameras feeding it.
 std::string trot(const std::string& faults, bool perceptive, const std::string& extra_commands = "") {
@@ -59,36 +27,6 @@ std::string trot(const std::string& faults, bool perceptive, const std::string& 
       << "    - {name: rear, position: [-0.32, 0, 0], rpy_deg: [0, 30, 180], width: 64, height: 48}\n";
   s << "faults: " << faults << "\n";
   return s.str();
-}
-
-struct Closed {
-  Scenario scenario;
-  RobotModel model;
-  States states;
-  std::unique_ptr<Simulation> sim;
-  Closed(const std::string& text, Time until) : scenario(parseScenario("inline.yaml", text)), model(loadRobotModel(scenario.robot)) {
-    sim = std::make_unique<Simulation>(scenario, model);
-    sim->bus().setSink(&states);
-    sim->runUntil(until);
-  }
-};
-
-std::string where(const States& s) {
-  std::string out;
-  std::string last;
-  for (const SupervisorState& x : s.trace)
-    if (x.state() != last) out += " " + std::to_string(x.stamp_ns() * 1e-9) + " " + (last = x.state());
-  return "trace:" + out;
-}
-
-// A detector's verdict on one run: no report names `condition` before the
-// fault's onset, and the first one at or after it comes within `bound`.
-void expectDetected(const States& states, const char* condition, Time onset, Time bound, const std::string& fault) {
-  const SupervisorState* early = states.firstWith(condition);
-  EXPECT_TRUE(!early || early->stamp_ns() >= onset) << fault << ": a false alarm before the onset";
-  const SupervisorState* first = states.firstWith(condition, onset);
-  ASSERT_TRUE(first) << fault << ": no " << condition << " " << where(states);
-  EXPECT_LE(first->stamp_ns() - onset, bound) << fault;
 }
 
 }  // namespace
