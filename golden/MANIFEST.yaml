@@ -777,10 +777,10 @@ goldens:
     log: fault_depth_noise.mcap
     seed: 302
     duration: 3.5
-    hash: "2c93d1e417e0a869ac4b8599197848e7"
+    hash: "d860c467a573c3d13f082eaa369d05ea"
     messages: 14388
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "depth_degraded: the supervisor now reports the depth fault from the images (0.15 s after the onset) and limits the speed to 0.3 m/s"
+    commit: 9149577cffffb7ebe8fb58ea9e9873838155d17f
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1105,10 +1105,10 @@ goldens:
     log: fault_motion_blur.mcap
     seed: 304
     duration: 3.5
-    hash: "330b965eb043fbae71b491d8c9bb8322"
+    hash: "dfa3f30863c1a423cbc04c180a02384c"
     messages: 14388
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "depth_degraded: the supervisor now reports the depth fault from the images (0.15 s after the onset) and limits the speed to 0.3 m/s"
+    commit: 9149577cffffb7ebe8fb58ea9e9873838155d17f
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1515,10 +1515,10 @@ goldens:
     log: fault_sunlight_holes.mcap
     seed: 303
     duration: 3.5
-    hash: "1ae05aaa5cc083baac19e093c9e13e8d"
+    hash: "6e8eeffffe2575bbefa5cf22c0c71d81"
     messages: 14386
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "depth_degraded: the supervisor now reports the depth fault from the images (0.15 s after the onset) and limits the speed to 0.3 m/s"
+    commit: 9149577cffffb7ebe8fb58ea9e9873838155d17f
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
