@@ -80,7 +80,7 @@ inline const std::vector<FaultTypeSpec>& faultTypes() {
        "the IMU's attitude output drifts in yaw from the onset (a heading the estimator cannot correct)", {"sensors_inconsistent"}},
       {"map_frame_jump", "estimation", FaultTarget::kBase, "base",
        {{"offset", 3, 0.0, -0.5, 0.5, "m, world", 0.0}, {"yaw_deg", 1, 0.0, -20.0, 20.0, "°", 0.0}},
-       "the localization's map-to-odom transform jumps by the offset and yaw for the fault's duration, as after a loop closure"},
+       "the localization's map-to-odom transform jumps by the offset and yaw for the fault's duration, as after a loop closure", {"map_relocalized"}},
       {"mpc_overrun", "timing", FaultTarget::kMpc, "mpc", {{"latency_ms", 1, 30.0, 0.0, 5000.0, "ms"}},
        "the MPC's modelled latency (late policies)", {"policy_late", "mpc_failing"}},
       {"mpc_skip", "timing", FaultTarget::kMpc, "mpc", {}, "every MPC release in the window skipped", {"policy_late", "mpc_failing"}},

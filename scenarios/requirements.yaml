@@ -164,6 +164,15 @@ requirements:
     conditions: [depth_degraded]
     within: 0.5
     no_fall: true
+  - id: REQ-MAP-JUMP
+    # The localization's map frame moving by 1 cm or 0.25 degrees between two of its 10 Hz
+    # messages (engine/supervisor map_relocalized). 0.2 s: two messages, within the first of
+    # the MPC's 0.5 s blend time constants toward the moved frame.
+    text: WHEN the localization's map frame jumps (1 cm or 0.25 degrees or more), the supervisor SHALL report map_relocalized within 0.2 s, and the robot SHALL NOT fall.
+    when: {fault: map_frame_jump, min_duration: 0.2}
+    conditions: [map_relocalized]
+    within: 0.2
+    no_fall: true
   - id: REQ-ENCODER-NOISE
     text: WHEN the encoders are noisy by 0.01 rad or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
     when: {fault: encoder_noise, min_duration: 1.0, parameters: {stddev: {min: 0.01}}}

@@ -106,6 +106,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     for (const CameraSpec& c : scenario.perception.cameras) st.depth_noise.push_back(c.noise_stddev_per_m2);
     st.perception = topics_.perception_output;
     st.terrain = topics_.terrain;
+    st.map_frame = topics_.map_frame;
     st.policy = topics_.policy;
     st.status = topics_.mpc_status;
     st.estimate = topics_.estimate;
@@ -165,6 +166,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     std::vector<TopicId> reads = t.depth;
     if (t.perception_output) reads.push_back(t.perception_output);
     if (t.terrain) reads.push_back(t.terrain);
+    if (t.map_frame) reads.push_back(t.map_frame);
     reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = taskSpec("supervisor", tm.controller, scenario.seed, true);

@@ -547,6 +547,10 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.depth_window = static_cast<int>(v.number("depth_window", c.depth_window, 1, 31));
     c.depth_bad_images = static_cast<int>(v.number("depth_bad_images", c.depth_bad_images, 1, c.depth_window));
     c.depth_degraded_speed = v.number("depth_degraded_speed", c.depth_degraded_speed, 0.0, 10.0);
+    c.map_jump_m = v.number("map_jump_m", c.map_jump_m, 0.0, 100.0);
+    c.map_jump_deg = v.number("map_jump_deg", c.map_jump_deg, 0.0, 180.0);
+    c.map_jump_hold_s = v.number("map_jump_hold_s", c.map_jump_hold_s, 0.0, 3600.0);
+    c.map_jump_speed = v.number("map_jump_speed", c.map_jump_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

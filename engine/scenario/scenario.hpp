@@ -102,6 +102,11 @@ struct SupervisorConfig {
   double depth_holes_share = 0.08;     // nominal ≤ 0.062 (stairs_18), 12 patches of 6 px: 0.12-0.16
   int depth_window = 5, depth_bad_images = 3;
   double depth_degraded_speed = 0.3;   // [m/s] while a camera's depth is degraded: the map it feeds is less sure
+  // map_relocalized: the localization's map frame moved between two of its
+  // messages by more than map_jump_m or map_jump_deg (a loop closure, a jump):
+  // held map_jump_hold_s, three time constants of the MPC's map-frame blend.
+  double map_jump_m = 0.01, map_jump_deg = 0.25, map_jump_hold_s = 1.5;
+  double map_jump_speed = 0.3;         // [m/s] while the MPC's map frame blends toward the moved one
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

@@ -125,6 +125,27 @@ std::optional<Time> Supervisor::degradedCamera() const {
   return onset;
 }
 
+// A jump between two of the localization's frames; the onset is the last
+// frame before it (its last good sample).
+std::optional<Time> Supervisor::watchMapFrame(const Bus& bus, Time now) {
+  if (t_.map_frame && bus.deliveredCount(t_.map_frame) > m_.frames_seen) {
+    m_.frames_seen = bus.deliveredCount(t_.map_frame);
+    const LocalizationFrame& f = *bus.latest<LocalizationFrame>(t_.map_frame);
+    if (f.translation_size() == 3) {
+      const std::vector<double> frame = {f.translation(0), f.translation(1), f.translation(2), f.yaw()};
+      if (m_.map_frame.size() == 4) {
+        const double moved = std::hypot(frame[0] - m_.map_frame[0], frame[1] - m_.map_frame[1], frame[2] - m_.map_frame[2]);
+        const double turned = std::fabs(std::remainder(frame[3] - m_.map_frame[3], 2 * M_PI)) * 180.0 / M_PI;
+        if (moved > c_.map_jump_m || turned > c_.map_jump_deg) m_.jump_seen = now, m_.jump_onset = m_.map_frame_stamp;
+      }
+      m_.map_frame = frame;
+      m_.map_frame_stamp = f.stamp_ns();
+    }
+  }
+  if (m_.jump_seen >= 0 && toSeconds(now - m_.jump_seen) <= c_.map_jump_hold_s) return m_.jump_onset;
+  return std::nullopt;
+}
+
 std::optional<Time> Supervisor::slowStream() const {
   std::optional<Time> onset;
   for (std::size_t i = 0; i < m_.timed_slow_bits.size(); ++i)
@@ -271,6 +292,7 @@ void Supervisor::step(TaskContext& ctx) {
   }
   watchTiming(bus, now);
   const std::optional<Time> payload = watchLoad(bus);
+  const std::optional<Time> relocalized = watchMapFrame(bus, now);
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -310,6 +332,7 @@ void Supervisor::step(TaskContext& ctx) {
   if (payload) active.push_back({conditionName(ConditionId::kPayload), Degraded::kNominal, *payload, c_.payload_speed});
   if (const std::optional<Time> slow = slowStream())
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
+  if (relocalized) active.push_back({conditionName(ConditionId::kMapRelocalized), Degraded::kNominal, *relocalized, c_.map_jump_speed});
   if (const std::optional<Time> depth = degradedCamera())
     active.push_back({conditionName(ConditionId::kDepthDegraded), Degraded::kNominal, *depth, c_.depth_degraded_speed});
   if (const std::optional<Time> frozen = frozenEncoder())

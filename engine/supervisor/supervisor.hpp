@@ -33,6 +33,8 @@
 //                    → (state kept) speed ≤ inconsistent_speed
 //   depth_degraded   depth_bad_images of a camera's last depth_window images too rough (noise), too smooth
 //                    (blur) or newly dark in patches (sunlight), image_quality.hpp → (state kept) speed ≤ depth_degraded_speed
+//   map_relocalized  the localization's map frame moved by more than map_jump_m / map_jump_deg between two of its
+//                    messages, for map_jump_hold_s after (the MPC blends toward it) → (state kept) speed ≤ map_jump_speed
 // A speed limit at 0 asks the MPC to stop: its swings end and the feet stay on
 // their footholds (SupervisorCommand.stop). SAFE_STOP takes the perceptive
 // terms away and hands over to the standing controller only on flat known
@@ -73,6 +75,7 @@ struct SupervisorTopics {
   std::vector<double> depth_noise; // each camera's noise model σ (σ z² per pixel) [1/m]; ≤ 0: its roughness not judged
   TopicId perception = 0;          // /perception/snapshot
   TopicId terrain = 0;             // /perception/terrain (internal): the map the MPC uses, its relief
+  TopicId map_frame = 0;           // /localization/map_frame (where published): its jumps
   TopicId policy = 0, status = 0;  // /mpc/policy, /mpc/status
   TopicId estimate = 0;            // /estimation/state (contact plausibility)
   TopicId wbc = 0;                 // /control/wbc_status: the policy the motion tracker follows
@@ -128,6 +131,11 @@ struct SupervisorMemory {
   std::uint64_t force_next = 0;
   Time load_rising_since = -1;
   Time payload_since = -1;  // the payload condition's onset while it holds, else -1
+  // The localization's last map frame (x, y, z, yaw; empty before the first),
+  // its stamp, and the last jump: when it was seen and the frame before it.
+  std::uint64_t frames_seen = 0;
+  std::vector<double> map_frame;
+  Time map_frame_stamp = -1, jump_seen = -1, jump_onset = -1;
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -141,7 +149,7 @@ struct SupervisorMemory {
       s.newest_update, s.newest_fused, s.newest_per_camera, s.image_valid, s.image_bad_bits, s.image_bad_since, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
       s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
-      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.first_nonconverged, s.statuses_seen,
+      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.frames_seen, s.map_frame, s.map_frame_stamp, s.jump_seen, s.jump_onset, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
@@ -162,7 +170,8 @@ class Supervisor {
   void watchDrives(const JointState& js, const JointCommand* cmd);
   void watchTiming(const Bus& bus, Time now);
   void watchImage(std::size_t camera, const foxglove::RawImage& img, Time stamp);
-  std::optional<Time> degradedCamera() const;  // the onset of the earliest degraded camera's bad images, if one is
+  std::optional<Time> degradedCamera() const;
+  std::optional<Time> watchMapFrame(const Bus& bus, Time now);  // the onset of a recent jump, if one is  // the onset of the earliest degraded camera's bad images, if one is
   std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
   std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is

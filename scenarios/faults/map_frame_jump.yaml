@@ -1,5 +1,5 @@
 # Fault scenario (issue 11, docs/FAULTS.md): map_frame_jump on the perceptive trot.
-# the localization's map frame jumps 5 cm forward, 5 cm up and 2° (a loop closure): the MPC's view of the map blends to it (τ 0.5 s), the footholds move continuously.
+# The localization's map frame jumps 5 cm forward, 5 cm up and 2° (a loop closure): map_relocalized at once, speed ≤ 0.3 m/s for 1.5 s; the MPC's view of the map blends to it (τ 0.5 s), the footholds move continuously.
 # A short golden (golden/fault_map_frame_jump.mcap: the supervisor state, fault events and
 # safety layer in full, the rest as digests) keeps the state trace bit for bit;
 #   terrace run scenarios/faults/map_frame_jump.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml

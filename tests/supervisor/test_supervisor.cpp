@@ -228,3 +228,25 @@ TEST(Supervisor, SensorsThatDisagreeWithTheOthersAreReportedFromTheEstimatorsInn
     EXPECT_FALSE(r.sim->monitor().fell) << fault << ": " << r.sim->monitor().fell_reason;
   }
 }
+
+TEST(Supervisor, AJumpOfTheLocalizationsMapFrameIsReportedAndHeld) {
+  // REQ-MAP-JUMP: the map frame jumps 5 cm and 2° at 3 s → map_relocalized within 0.2 s, held 1.5 s
+  // after the jump (the MPC's blend), speed ≤ 0.3 m/s; a localization that never moves raises nothing.
+  Closed r(trot("[{type: map_frame_jump, start: 3, duration: 5, parameters: {offset: [0.05, 0, 0], yaw_deg: 2}}]", true), 5 * kSecond);
+  expectDetected(r.states, "map_relocalized", 3 * kSecond, 200 * kMillisecond, "map_frame_jump on flat ground");
+  const SupervisorState* cleared = nullptr;
+  for (const SupervisorState& s : r.states.trace)
+    if (s.stamp_ns() > 3 * kSecond && !has(s, "map_relocalized") && !cleared) cleared = &s;
+  ASSERT_TRUE(cleared) << where(r.states);
+  EXPECT_GE(cleared->stamp_ns() - 3 * kSecond, 1500 * kMillisecond);
+  EXPECT_LE(cleared->stamp_ns() - 3 * kSecond, 1600 * kMillisecond);
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+
+  Closed still(trot("[{type: map_frame_jump, start: 3, duration: 5, parameters: {offset: [0, 0, 0], yaw_deg: 0}}]", true), 5 * kSecond);
+  EXPECT_FALSE(still.states.firstWith("map_relocalized")) << "a localization that does not move";
+
+  Closed stairs(courseWithFaults("stairs_10", "[{type: map_frame_jump, start: 4, duration: 3, parameters: {offset: [0.03, 0.02, 0], yaw_deg: 1}}]"),
+                5 * kSecond);
+  expectDetected(stairs.states, "map_relocalized", 4 * kSecond, 200 * kMillisecond, "map_frame_jump on stairs_10");
+  EXPECT_FALSE(stairs.sim->monitor().fell) << stairs.sim->monitor().fell_reason;
+}
