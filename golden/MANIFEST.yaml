@@ -1638,10 +1638,10 @@ goldens:
     log: fault_map_frame_jump.mcap
     seed: 326
     duration: 3.5
-    hash: "dd1758d31bdb99a31db6512e381fa258"
+    hash: "fa1b2ac3e60e4708ecba64584900ccf7"
     messages: 14422
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "map_relocalized: the supervisor reports the map frame's jump and limits the speed to 0.3 m/s for 1.5 s"
+    commit: 29bad025e16120d23d66093f659ad89bb39507ec
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
