@@ -120,16 +120,21 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
           Requirement::ParameterRange pr;
           std::string name = it->first.Scalar();
           const std::string pkey = key + ".when.parameters." + name;
-          if (const std::size_t open = name.find('['); open != std::string::npos && name.back() == ']') {
+          const bool norm = name.size() > 2 && name.front() == '|' && name.back() == '|';
+          if (norm) name = name.substr(1, name.size() - 2);
+          if (const std::size_t open = name.find('['); !norm && open != std::string::npos && name.back() == ']') {
             pr.element = static_cast<std::size_t>(std::atoi(name.substr(open + 1).c_str()));
             name = name.substr(0, open);
           }
           pr.name = name;
-          // Every listed type must have the parameter.
+          // Every listed type must have the parameter (a norm: with the same size in each).
           for (const std::string& type : r.faults) {
             bool found = false;
             for (const FaultParamSpec& spec : findFaultType(type)->params)
-              found = found || (spec.name == name && pr.element < static_cast<std::size_t>(spec.size));
+              if (spec.name == name && pr.element < static_cast<std::size_t>(spec.size)) {
+                found = found || !norm || pr.norm == 0 || pr.norm == static_cast<std::size_t>(spec.size);
+                if (norm) pr.norm = static_cast<std::size_t>(spec.size);
+              }
             if (!found) ps.fail(it->first, pkey, "fault " + type + " has no parameter " + it->first.Scalar());
           }
           ps.has(it->first.Scalar());
@@ -533,7 +538,12 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
     if (r.parameters.empty()) return true;
     if (w.index >= s.faults.size() || s.faults[w.index].type != w.type) return false;
     for (const Requirement::ParameterRange& p : r.parameters) {
-      const double v = s.faults[w.index].param(p.name, p.element);
+      double v = s.faults[w.index].param(p.name, p.element);
+      if (p.norm) {
+        double sq = 0.0;
+        for (std::size_t k = 0; k < p.norm; ++k) sq += s.faults[w.index].param(p.name, k) * s.faults[w.index].param(p.name, k);
+        v = std::sqrt(sq);
+      }
       if (v < p.lo || v > p.hi || (p.lo_open && v == p.lo) || (p.hi_open && v == p.hi)) return false;
     }
     return true;
@@ -632,7 +642,7 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
     std::string range;
     for (const Requirement::ParameterRange& p : r.parameters) {
       range += range.empty() ? " with " : " and ";
-      range += p.name + (p.element ? "[" + std::to_string(p.element) + "]" : "");
+      range += p.norm ? "|" + p.name + "|" : p.name + (p.element ? "[" + std::to_string(p.element) + "]" : "");
       if (p.lo > -1e300) range += (p.lo_open ? " > " : " ≥ ") + number(p.lo);
       if (p.hi < 1e300) range += (p.lo > -1e300 ? "," : "") + std::string(p.hi_open ? " < " : " ≤ ") + number(p.hi);
     }

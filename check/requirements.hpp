@@ -66,6 +66,7 @@ struct Requirement {
   struct ParameterRange {
     std::string name;
     std::size_t element = 0;
+    std::size_t norm = 0;  // > 0 (written |name|): the Euclidean norm of the parameter's `norm` elements
     double lo = -1e300, hi = 1e300;
     bool lo_open = false, hi_open = false;
   };

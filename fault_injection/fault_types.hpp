@@ -50,7 +50,7 @@ struct FaultTypeSpec {
 inline const std::vector<FaultTypeSpec>& faultTypes() {
   static const std::vector<FaultTypeSpec> types = {
       {"push", "environment", FaultTarget::kBase, "base", {{"force", 3, 0.0, -1e4, 1e4, "N, world", 0.0}},
-       "a constant force on the trunk"},
+       "a constant force on the trunk", {"pushed"}},
       {"camera_dropout", "sensor", FaultTarget::kCamera, "all", {}, "no images from the camera(s)", {"camera_lost", "camera_degraded", "map_stale", "perception_lost"}},
       {"depth_noise", "sensor", FaultTarget::kCamera, "all", {{"stddev_per_m2", 1, 0.01, 0.0, 1.0, "m/m²", 0.0}},
        "extra depth noise, σ = k·z² (stereo), on every valid pixel", {"depth_degraded"}},

@@ -173,6 +173,15 @@ requirements:
     conditions: [map_relocalized]
     within: 0.2
     no_fall: true
+  - id: REQ-PUSH
+    # The external force the supervisor observes (wrench_observer.hpp), low-passed over 0.1 s
+    # above 65 N: 100 N reads 65 N 0.105 s after the onset. 0.25 s: within the 0.4 s half gait
+    # cycle in which the stance feet must take the push (the next touch-down moves the footholds).
+    text: WHEN the trunk is pushed with 100 N or more for 0.2 s or more, the supervisor SHALL report pushed within 0.25 s, and the robot SHALL NOT fall.
+    when: {fault: push, min_duration: 0.2, parameters: {"|force|": {min: 100}}}
+    conditions: [pushed]
+    within: 0.25
+    no_fall: true
   - id: REQ-ENCODER-NOISE
     text: WHEN the encoders are noisy by 0.01 rad or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
     when: {fault: encoder_noise, min_duration: 1.0, parameters: {stddev: {min: 0.01}}}

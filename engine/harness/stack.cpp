@@ -115,6 +115,8 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     st.joints = topics_.joint_state;
     st.joint_command = topics_.joint_command;
     st.contacts = topics_.foot_contact;
+    st.imu = topics_.imu;
+    st.model = &model;
     st.mass = model.total_mass;
     for (int j = 0; j < kNumJoints; ++j) st.effort.push_back(model.actuated(j).effort);
     // The outputs whose timing the supervisor judges against the deployed schedule (compute_slow).
@@ -167,7 +169,7 @@ Stack::Stack(const RobotModel& model, const Scenario& scenario, const StackTopic
     if (t.perception_output) reads.push_back(t.perception_output);
     if (t.terrain) reads.push_back(t.terrain);
     if (t.map_frame) reads.push_back(t.map_frame);
-    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command});
+    reads.insert(reads.end(), {t.policy, t.mpc_status, t.command, t.estimate, t.wbc_status, t.joint_state, t.joint_command, t.foot_contact, t.imu});
     // At the controller's rate, zero latency: the MPC and the MRT after it see this tick's decision.
     TaskSpec spec = taskSpec("supervisor", tm.controller, scenario.seed, true);
     spec.latency = 0;

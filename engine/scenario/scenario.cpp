@@ -551,6 +551,9 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.map_jump_deg = v.number("map_jump_deg", c.map_jump_deg, 0.0, 180.0);
     c.map_jump_hold_s = v.number("map_jump_hold_s", c.map_jump_hold_s, 0.0, 3600.0);
     c.map_jump_speed = v.number("map_jump_speed", c.map_jump_speed, 0.0, 10.0);
+    c.push_force_n = v.number("push_force_n", c.push_force_n, 0.0, 1e5);
+    c.push_tau_s = v.number("push_tau_s", c.push_tau_s, 1e-3, 10.0);
+    c.push_speed = v.number("push_speed", c.push_speed, 0.0, 10.0);
     c.blind_speed = v.number("blind_speed", c.blind_speed, 0.0, 10.0);
     c.fallback_speed = v.number("fallback_speed", c.fallback_speed, 0.0, 10.0);
     c.speed_ramp = v.number("speed_ramp", c.speed_ramp, 1e-3, 100.0);

@@ -107,6 +107,11 @@ struct SupervisorConfig {
   // held map_jump_hold_s, three time constants of the MPC's map-frame blend.
   double map_jump_m = 0.01, map_jump_deg = 0.25, map_jump_hold_s = 1.5;
   double map_jump_speed = 0.3;         // [m/s] while the MPC's map frame blends toward the moved one
+  // pushed (engine/supervisor/wrench_observer.hpp): the external force's
+  // horizontal part, low-passed with push_tau_s, above push_force_n (the
+  // courses read ≤ 54 N; 100 N for 0.2 s reads 86 N).
+  double push_force_n = 65.0, push_tau_s = 0.1;
+  double push_speed = 0.3;             // [m/s] while pushed
   double speed_ramp = 0.5;             // [m/s²]
   double weight_ramp = 2.0;            // [1/s]: 1 → 0 in 0.5 s
   double stand_after_s = 1.0;          // SAFE_STOP: stand once stopped this long

@@ -1,3 +1,3 @@
-add_library(terrace_supervisor STATIC supervisor.cpp image_quality.cpp)
+add_library(terrace_supervisor STATIC supervisor.cpp image_quality.cpp wrench_observer.cpp)
 target_include_directories(terrace_supervisor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(terrace_supervisor PUBLIC terrace_core terrace_msgs terrace_scenario PRIVATE terrace_control terrace_geometry)
+target_link_libraries(terrace_supervisor PUBLIC terrace_core terrace_msgs terrace_scenario PRIVATE terrace_control terrace_geometry terrace_robot)

@@ -12,6 +12,7 @@
 #include "engine/geometry/map_frame.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/supervisor/image_quality.hpp"
+#include "engine/supervisor/wrench_observer.hpp"
 
 namespace terrace {
 
@@ -123,6 +124,25 @@ std::optional<Time> Supervisor::degradedCamera() const {
   for (std::size_t i = 0; i < m_.image_bad_bits.size(); ++i)
     if (std::popcount(m_.image_bad_bits[i]) >= c_.depth_bad_images) keepEarliest(onset, m_.image_bad_since[i]);
   return onset;
+}
+
+// The external force at each new joint state (the torques the observer
+// reads), low-passed; the onset is when it first rose above half the limit.
+std::optional<Time> Supervisor::watchPush(const Bus& bus, Time now) {
+  if (t_.model && t_.imu && t_.joints && bus.deliveredCount(t_.joints) > m_.pushes_seen) {
+    m_.pushes_seen = bus.deliveredCount(t_.joints);
+    const ImuReading* imu = bus.latest<ImuReading>(t_.imu);
+    Eigen::Vector3d f;
+    if (imu && externalForce(*t_.model, *imu, *bus.latest<JointState>(t_.joints), f)) {
+      const double k = 1.0 - std::exp(-toSeconds(period_) / c_.push_tau_s);
+      for (int i = 0; i < 2; ++i) m_.push_force[i] += k * (f[i] - m_.push_force[i]);
+      const double horizontal = std::hypot(m_.push_force[0], m_.push_force[1]);
+      if (horizontal <= 0.5 * c_.push_force_n) m_.push_rising_since = -1;
+      else if (m_.push_rising_since < 0) m_.push_rising_since = now;
+      m_.push_since = horizontal > c_.push_force_n ? m_.push_rising_since : -1;
+    }
+  }
+  return m_.push_since >= 0 ? std::optional<Time>(m_.push_since) : std::nullopt;
 }
 
 // A jump between two of the localization's frames; the onset is the last
@@ -293,6 +313,7 @@ void Supervisor::step(TaskContext& ctx) {
   watchTiming(bus, now);
   const std::optional<Time> payload = watchLoad(bus);
   const std::optional<Time> relocalized = watchMapFrame(bus, now);
+  const std::optional<Time> pushed = watchPush(bus, now);
   if (t_.perception)
     if (const auto* p = bus.latest<PerceptionOutput>(t_.perception)) {
       m_.newest_update = std::max<Time>(m_.newest_update, p->stamp_ns());
@@ -332,6 +353,7 @@ void Supervisor::step(TaskContext& ctx) {
   if (payload) active.push_back({conditionName(ConditionId::kPayload), Degraded::kNominal, *payload, c_.payload_speed});
   if (const std::optional<Time> slow = slowStream())
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
+  if (pushed) active.push_back({conditionName(ConditionId::kPushed), Degraded::kNominal, *pushed, c_.push_speed});
   if (relocalized) active.push_back({conditionName(ConditionId::kMapRelocalized), Degraded::kNominal, *relocalized, c_.map_jump_speed});
   if (const std::optional<Time> depth = degradedCamera())
     active.push_back({conditionName(ConditionId::kDepthDegraded), Degraded::kNominal, *depth, c_.depth_degraded_speed});

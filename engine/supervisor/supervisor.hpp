@@ -33,6 +33,8 @@
 //                    → (state kept) speed ≤ inconsistent_speed
 //   depth_degraded   depth_bad_images of a camera's last depth_window images too rough (noise), too smooth
 //                    (blur) or newly dark in patches (sunlight), image_quality.hpp → (state kept) speed ≤ depth_degraded_speed
+//   pushed           the external force on the trunk (wrench_observer.hpp: the IMU's specific force against the legs'
+//                    measured torques), horizontal, low-passed over push_tau_s, above push_force_n → (state kept) speed ≤ push_speed
 //   map_relocalized  the localization's map frame moved by more than map_jump_m / map_jump_deg between two of its
 //                    messages, for map_jump_hold_s after (the MPC blends toward it) → (state kept) speed ≤ map_jump_speed
 // A speed limit at 0 asks the MPC to stop: its swings end and the feet stay on
@@ -47,6 +49,7 @@
 // command with `reset`. A policy past its horizon puts the standing controller
 // in charge in any state. Speed limit and weight ramp (speed_ramp,
 // weight_ramp): no step in what the MPC is asked.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -56,6 +59,7 @@
 #include "engine/control/drive_gains.hpp"
 #include "engine/core/engine.hpp"
 #include "engine/msgs/terrace_msgs.pb.h"
+#include "engine/robot/robot_model.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/supervisor/vocabulary.hpp"
@@ -82,6 +86,8 @@ struct SupervisorTopics {
   TopicId joints = 0;              // /sensors/joint_state: frozen encoders, the drives' measured torques
   TopicId joint_command = 0;       // /control/joint_command: the impedance law each drive was sent
   TopicId contacts = 0;            // /sensors/foot_contact: the feet's normal forces (payload)
+  TopicId imu = 0;                 // /sensors/imu: the specific force and attitude (pushed)
+  const RobotModel* model = nullptr;  // the URDF's kinematics and masses (pushed); null: no push check
   double mass = 0.0;               // the robot's own mass [kg] (the URDF's)
   std::vector<double> effort;      // each joint's effort limit [N m] (the URDF's); empty: no actuator check
   std::vector<TimedStream> timed;  // the tasks' outputs compute_slow watches
@@ -131,6 +137,11 @@ struct SupervisorMemory {
   std::uint64_t force_next = 0;
   Time load_rising_since = -1;
   Time payload_since = -1;  // the payload condition's onset while it holds, else -1
+  // The external force's horizontal part, low-passed (push_tau_s), and when it
+  // rose above half push_force_n (the onset) and whether it is above it now.
+  std::uint64_t pushes_seen = 0;
+  std::array<double, 2> push_force{0.0, 0.0};
+  Time push_rising_since = -1, push_since = -1;
   // The localization's last map frame (x, y, z, yaw; empty before the first),
   // its stamp, and the last jump: when it was seen and the frame before it.
   std::uint64_t frames_seen = 0;
@@ -149,7 +160,7 @@ struct SupervisorMemory {
       s.newest_update, s.newest_fused, s.newest_per_camera, s.image_valid, s.image_bad_bits, s.image_bad_since, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
       s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
-      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.frames_seen, s.map_frame, s.map_frame_stamp, s.jump_seen, s.jump_onset, s.first_nonconverged, s.statuses_seen,
+      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.pushes_seen, s.push_force, s.push_rising_since, s.push_since, s.frames_seen, s.map_frame, s.map_frame_stamp, s.jump_seen, s.jump_onset, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };
@@ -171,7 +182,8 @@ class Supervisor {
   void watchTiming(const Bus& bus, Time now);
   void watchImage(std::size_t camera, const foxglove::RawImage& img, Time stamp);
   std::optional<Time> degradedCamera() const;
-  std::optional<Time> watchMapFrame(const Bus& bus, Time now);  // the onset of a recent jump, if one is  // the onset of the earliest degraded camera's bad images, if one is
+  std::optional<Time> watchMapFrame(const Bus& bus, Time now);
+  std::optional<Time> watchPush(const Bus& bus, Time now);  // the onset of a push, if one acts  // the onset of a recent jump, if one is  // the onset of the earliest degraded camera's bad images, if one is
   std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
   std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is

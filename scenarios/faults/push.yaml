@@ -1,5 +1,5 @@
 # Fault scenario (issue 11, docs/FAULTS.md): push on the blind trot.
-# a 80 N side push for 0.3 s: recovered, no supervisor state.
+# An 80 N side push for 0.3 s: pushed 0.2 s after the onset (the observer reads 69 N of it), recovered.
 # A short golden (golden/fault_push.mcap: the supervisor state, fault events and
 # safety layer in full, the rest as digests) keeps the state trace bit for bit;
 #   terrace run scenarios/faults/push.yaml --record out.mcap && terrace check out.mcap --requirements scenarios/requirements.yaml

@@ -284,10 +284,10 @@ TEST(Requirements, ATimingFaultExcusesOnlyItsOwnTasksBudget) {
 
 TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
   try {
-    requirements("  - {id: A, when: {fault: push}, states: [BLIND], within: 1}\n");
+    requirements("  - {id: A, when: {fault: friction_change}, states: [BLIND], within: 1}\n");
     ADD_FAILURE() << "accepted a state for a fault nothing detects";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects push"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects friction_change"), std::string::npos) << e.what();
   }
 }
 
@@ -322,6 +322,30 @@ faults:
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("requirements[0].when.parameters.latency_ms: fault mpc_skip has no parameter latency_ms"), std::string::npos) << e.what();
   }
+}
+
+TEST(Requirements, AVectorParametersNormJudgesItsMagnitude) {
+  SyntheticLog l;
+  l.scenario_text = R"(name: synthetic
+robot: robot.urdf
+duration: 4
+terrain: {features: [{type: plane}]}
+faults:
+  - {type: push, start: 1, duration: 0.3, parameters: {force: [-60, 50, 0]}}
+  - {type: push, start: 2, duration: 0.3, parameters: {force: [-80, -90, 0]}}
+)";
+  l.fault("push", "base", 1.0, 1.3, 0);
+  l.fault("push", "base", 2.0, 2.3, 1);
+  l.states(0.0, 2.1, "NOMINAL");  // the 78 N push is never seen
+  l.states(2.1, 2.4, "NOMINAL", "", {"pushed"});
+  l.states(2.4, 4.0, "NOMINAL");
+  const auto log = l.write(tmp("norm.mcap"), 4.0);
+  // |force| of the second is 120.4 N: judged alone (-80 and -90 would each fail a min of 100 on an element).
+  const RequirementResult r = checked(*log, "  - {id: A, when: {fault: push, parameters: {'|force|': {min: 100}}}, conditions: [pushed], within: 0.25}\n");
+  EXPECT_EQ(r.verdict, Verdict::kPass) << r.detail;
+  EXPECT_NE(r.detail.find("1 fault window(s)"), std::string::npos) << r.detail;
+  EXPECT_EQ(checked(*log, "  - {id: B, when: {fault: push, parameters: {'|force|': {min: 130}}}, conditions: [pushed], within: 0.25}\n").detail,
+            "no push fault with |force| ≥ 130 in the log");
 }
 
 TEST(Requirements, EndToEndTracesAnImageToTheFirstJointCommandOnIt) {

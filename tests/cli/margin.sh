@@ -79,7 +79,7 @@ rc=$?
 [ $rc -eq 0 ] && [ "$(wc -l <stiff/margins.jsonl)" -eq 1 ] && [ -z "$(tail -c 1 stiff/margins.jsonl | tr -d '\n')" ] &&
   pass "resumed over a torn last line: the line dropped, the margin kept, nothing run again" || fail "torn margins.jsonl: exit $rc, $(cat again.out)"
 "$T" fmea stiff >fmea.out 2>&1
-grep -qE '^\| push \| environment \| none: no detector \|.*\| push_stand: parameters.force\[1\] holds at [0-9.]+, fails at [0-9.]+ \|' fmea.out &&
+grep -qE '^\| push \| environment \| pushed \|.*\| push_stand: parameters.force\[1\] holds at [0-9.]+, fails at [0-9.]+ \|' fmea.out &&
   pass "fmea: the push row carries the margin measured on it" || fail "fmea margins: $(grep '^| push' fmea.out)"
 "$T" campaign compare stiff stiff >same.out 2>&1
 rc=$?

@@ -250,3 +250,17 @@ TEST(Supervisor, AJumpOfTheLocalizationsMapFrameIsReportedAndHeld) {
   expectDetected(stairs.states, "map_relocalized", 4 * kSecond, 200 * kMillisecond, "map_frame_jump on stairs_10");
   EXPECT_FALSE(stairs.sim->monitor().fell) << stairs.sim->monitor().fell_reason;
 }
+
+TEST(Supervisor, APushIsSeenFromTheIMUAgainstTheLegsTorques) {
+  // REQ-PUSH: 120 N sideways for 0.3 s at 3 s → pushed within 0.25 s, cleared after, never before; on
+  // flat ground and on the 10 cm stairs (the observer's nominal residual there is the largest but one).
+  Closed r(trot("[{type: push, start: 3, duration: 0.3, parameters: {force: [0, 120, 0]}}]", false), 4500 * kMillisecond);
+  expectDetected(r.states, "pushed", 3 * kSecond, 250 * kMillisecond, "push on flat ground");
+  EXPECT_FALSE(has(r.states.trace.back(), "pushed")) << "still pushed 1.2 s after the push ended";
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+
+  Closed stairs(courseWithFaults("stairs_10", "[{type: push, start: 4.5, duration: 0.3, parameters: {force: [-70, 90, 0]}}]"),
+                5500 * kMillisecond);
+  expectDetected(stairs.states, "pushed", 4500 * kMillisecond, 250 * kMillisecond, "push on stairs_10");
+  EXPECT_FALSE(stairs.sim->monitor().fell) << stairs.sim->monitor().fell_reason;
+}
