@@ -254,6 +254,7 @@ struct Signals {
   Limits limits;  // the stored scenario's fall thresholds
   std::vector<FaultSpec> faults;  // the stored scenario's plan, drawn from the run's seed
   bool has_scenario = false;
+  bool supervised = true;  // false: the stored scenario's stack has no supervisor (not the mpc controller)
 };
 
 // `trace`: also what an end-to-end budget follows (every depth image's stamp, the
@@ -290,6 +291,7 @@ Signals readSignals(const LogFile& log, bool trace) {
       s.limits = scenario.limits;
       s.faults = scenario.faults;
       s.has_scenario = true;
+      s.supervised = scenario.controller.type == "mpc";
     } catch (const std::exception&) {
       // A scenario this build cannot parse keeps the default thresholds (and no parameters to judge by).
     }
@@ -554,6 +556,12 @@ RequirementResult checkReaction(const Requirement& r, const Signals& s, const st
   if (!r.parameters.empty() && !s.has_scenario && std::any_of(s.windows.begin(), s.windows.end(), [&](const Window& w) { return contains(r.faults, w.type); }))
     throw RequirementError(log_path + ": " + r.id + " judges by the fault's parameters, and the log's scenario cannot be read to know them");
   const bool detects = !r.states.empty() || !r.conditions.empty();
+  if ((detects || r.recovery_within >= 0) && !s.supervised) {
+    // The supervisor's reactions are the mpc stack's: a standing controller's run has none to judge.
+    res.verdict = Verdict::kNotExercised;
+    res.detail = "the log's controller has no supervisor (" + r.id + " judges the mpc stack's reactions)";
+    return res;
+  }
   if ((detects || r.recovery_within >= 0) && s.states.empty() && std::any_of(s.windows.begin(), s.windows.end(), matches))
     throw RequirementError(log_path + ": no /supervisor/state channel (a run of the mpc stack is needed for " + r.id + ")");
   if (r.max_speed >= 0 && s.truth.empty() && std::any_of(s.windows.begin(), s.windows.end(), matches))

@@ -297,6 +297,7 @@ TEST(Requirements, WhenParametersJudgeOnlyTheFaultsInTheirRange) {
 robot: robot.urdf
 duration: 4
 terrain: {features: [{type: plane}]}
+controller: {type: mpc}
 faults:
   - {type: mpc_overrun, start: 1, duration: 0.5, parameters: {latency_ms: 12}}
   - {type: mpc_overrun, start: 2, duration: 0.5, parameters: {latency_ms: 30}}
@@ -330,6 +331,7 @@ TEST(Requirements, AVectorParametersNormJudgesItsMagnitude) {
 robot: robot.urdf
 duration: 4
 terrain: {features: [{type: plane}]}
+controller: {type: mpc}
 faults:
   - {type: push, start: 1, duration: 0.3, parameters: {force: [-60, 50, 0]}}
   - {type: push, start: 2, duration: 0.3, parameters: {force: [-80, -90, 0]}}
