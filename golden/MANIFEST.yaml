@@ -288,10 +288,10 @@ goldens:
     log: push_recovery.mcap
     seed: 15
     duration: 5
-    hash: "7f56bb80e18fc394f62d795f51698499"
+    hash: "4eeb7c561940866aef935bd56aba7340"
     messages: 20061
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "pushed: the supervisor observes the external force and limits the speed to 0.3 m/s while it acts"
+    commit: 11cb808dae3a4449c1c37bd7a0cfd15aa9788f0b
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1351,10 +1351,10 @@ goldens:
     log: fault_push.mcap
     seed: 300
     duration: 3.5
-    hash: "f59f0af74ecca743743eec4c971e7b09"
+    hash: "fdcfdfffbe523465a584458b6a983890"
     messages: 14035
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "pushed: the supervisor observes the external force and limits the speed to 0.3 m/s while it acts"
+    commit: 11cb808dae3a4449c1c37bd7a0cfd15aa9788f0b
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1366,7 +1366,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
