@@ -45,7 +45,8 @@ foxglove::RawImage wall(double z0, double sigma, int blur, int patches, std::uin
   }
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int p = 0; p < patches; ++p) {
-    const double cx = u(rng) * kW, cy = u(rng) * kH;
+    const double cx = u(rng) * kW;
+    const double cy = u(rng) * kH;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x)
         if ((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) <= 64.0) z[y * kW + x] = 0.0;
