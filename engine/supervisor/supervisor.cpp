@@ -48,6 +48,22 @@ std::optional<Time> silentCamera(Time now, const std::vector<Time>& newest, doub
   return oldest;
 }
 
+// A run of verdicts (bit k: the k-th newest was bad, `window` kept) with the
+// newest shifted in; `since`: the first bad one's time while any is kept.
+void shiftVerdict(std::uint32_t& bits, Time& since, bool bad, Time t, int window) {
+  bits = ((bits << 1) | (bad ? 1u : 0u)) & ((1u << window) - 1u);
+  if (bits == 0) since = -1;
+  else if (since < 0) since = t;
+}
+
+// The earliest `since` of the runs with at least `count` bad verdicts kept.
+std::optional<Time> earliestRun(const std::vector<std::uint32_t>& bits, const std::vector<Time>& since, int count) {
+  std::optional<Time> onset;
+  for (std::size_t i = 0; i < bits.size(); ++i)
+    if (std::popcount(bits[i]) >= count) keepEarliest(onset, since[i]);
+  return onset;
+}
+
 // v moved toward target by at most step.
 double toward(double v, double target, double step) { return v < target ? std::min(target, v + step) : std::max(target, v - step); }
 
@@ -89,7 +105,6 @@ void Supervisor::watchTiming(const Bus& bus, Time now) {
     m_.timed_seen.assign(n, 0), m_.timed_release.assign(n, -1), m_.timed_slow_since.assign(n, -1);
     m_.timed_slow_bits.assign(n, 0);
   }
-  const std::uint32_t window = (1u << c_.compute_window) - 1u;
   for (std::size_t i = 0; i < n; ++i) {
     const TimedStream& ts = t_.timed[i];
     if (bus.deliveredCount(ts.topic) <= m_.timed_seen[i]) continue;
@@ -98,9 +113,7 @@ void Supervisor::watchTiming(const Bus& bus, Time now) {
     const bool late = now - release > ts.max_latency + period_;
     const bool stretched = m_.timed_release[i] >= 0 && 2 * (release - m_.timed_release[i]) > 3 * ts.period;
     m_.timed_release[i] = release;
-    m_.timed_slow_bits[i] = ((m_.timed_slow_bits[i] << 1) | ((late || stretched) ? 1u : 0u)) & window;
-    if (m_.timed_slow_bits[i] == 0) m_.timed_slow_since[i] = -1;
-    else if (m_.timed_slow_since[i] < 0) m_.timed_slow_since[i] = release;
+    shiftVerdict(m_.timed_slow_bits[i], m_.timed_slow_since[i], late || stretched, release, c_.compute_window);
   }
 }
 
@@ -112,18 +125,7 @@ void Supervisor::watchImage(std::size_t camera, const foxglove::RawImage& img, T
   const double floor = kRoughnessPerSigma * sigma;
   const bool rough = sigma > 0.0 && (q.roughness > c_.depth_noisy_factor * floor || q.roughness < c_.depth_smooth_factor * floor);
   const bool bad = rough || q.new_holes > c_.depth_holes_share;
-  const std::uint32_t window = (1u << c_.depth_window) - 1u;
-  std::uint32_t& bits = m_.image_bad_bits[camera];
-  bits = ((bits << 1) | (bad ? 1u : 0u)) & window;
-  if (bits == 0) m_.image_bad_since[camera] = -1;
-  else if (m_.image_bad_since[camera] < 0) m_.image_bad_since[camera] = stamp;
-}
-
-std::optional<Time> Supervisor::degradedCamera() const {
-  std::optional<Time> onset;
-  for (std::size_t i = 0; i < m_.image_bad_bits.size(); ++i)
-    if (std::popcount(m_.image_bad_bits[i]) >= c_.depth_bad_images) keepEarliest(onset, m_.image_bad_since[i]);
-  return onset;
+  shiftVerdict(m_.image_bad_bits[camera], m_.image_bad_since[camera], bad, stamp, c_.depth_window);
 }
 
 // The external force at each new joint state (the torques the observer
@@ -166,12 +168,6 @@ std::optional<Time> Supervisor::watchMapFrame(const Bus& bus, Time now) {
   return std::nullopt;
 }
 
-std::optional<Time> Supervisor::slowStream() const {
-  std::optional<Time> onset;
-  for (std::size_t i = 0; i < m_.timed_slow_bits.size(); ++i)
-    if (std::popcount(m_.timed_slow_bits[i]) >= c_.compute_slow_outputs) keepEarliest(onset, m_.timed_slow_since[i]);
-  return onset;
-}
 
 // The load on the feet: each new /sensors/foot_contact's summed normal force
 // into a ring of payload_window_s at the supervisor's rate; over a gait cycle
@@ -351,21 +347,26 @@ void Supervisor::step(TaskContext& ctx) {
   if (const std::optional<Time> drive = faultyDrive())
     active.push_back({conditionName(ConditionId::kActuatorFault), Degraded::kNominal, *drive, c_.actuator_fault_speed});
   if (payload) active.push_back({conditionName(ConditionId::kPayload), Degraded::kNominal, *payload, c_.payload_speed});
-  if (const std::optional<Time> slow = slowStream())
+  if (const std::optional<Time> slow = earliestRun(m_.timed_slow_bits, m_.timed_slow_since, c_.compute_slow_outputs))
     active.push_back({conditionName(ConditionId::kComputeSlow), Degraded::kNominal, *slow, c_.compute_slow_speed});
   if (pushed) active.push_back({conditionName(ConditionId::kPushed), Degraded::kNominal, *pushed, c_.push_speed});
   if (relocalized) active.push_back({conditionName(ConditionId::kMapRelocalized), Degraded::kNominal, *relocalized, c_.map_jump_speed});
-  if (const std::optional<Time> depth = degradedCamera())
+  if (const std::optional<Time> depth = earliestRun(m_.image_bad_bits, m_.image_bad_since, c_.depth_bad_images))
     active.push_back({conditionName(ConditionId::kDepthDegraded), Degraded::kNominal, *depth, c_.depth_degraded_speed});
   if (const std::optional<Time> frozen = frozenEncoder())
     active.push_back({conditionName(ConditionId::kEncoderFrozen), Degraded::kNominal, *frozen, c_.encoder_frozen_speed});
   // Flat known ground (or a stack without perception): blind is safe there.
   const bool map_stale = t_.perception && map_age > c_.map_timeout_s;
   const bool lost = cameras && camera_age > c_.perception_lost_s;
-  const double relief = t_.perception ? knownRelief(bus, est) : 0.0;
-  const bool flat = relief <= c_.blind_relief_m;
+  // The relief is read only where it decides something (a stale map, a lost one, SAFE_STOP): not every tick.
+  std::optional<double> relief_read;
+  const auto relief = [&] {
+    if (!relief_read) relief_read = t_.perception ? knownRelief(bus, est) : 0.0;
+    return *relief_read;
+  };
+  const auto flat = [&] { return relief() <= c_.blind_relief_m; };
   if (map_stale) {
-    if (flat) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
+    if (flat()) active.push_back({conditionName(ConditionId::kMapStale), Degraded::kBlind, m_.newest_fused, c_.blind_speed, true});
     else active.push_back({conditionName(ConditionId::kMapStale), Degraded::kMapFrozen, m_.newest_fused, 0.0});
   }
   if (t_.perception && perception_age > c_.perception_timeout_s)
@@ -376,7 +377,7 @@ void Supervisor::step(TaskContext& ctx) {
   const bool mpc_trouble = nonconverged || (policy && policy_age > c_.policy_timeout_s);
   if (!mpc_trouble) m_.fallback_since = -1;
   else if (m_.fallback_since < 0) m_.fallback_since = now;
-  if (lost) active.push_back({conditionName(ConditionId::kPerceptionLost), Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), flat});
+  if (lost) active.push_back({conditionName(ConditionId::kPerceptionLost), Degraded::kSafeStop, m_.newest_image, std::numeric_limits<double>::infinity(), flat()});
   if (m_.fallback_since >= 0 && toSeconds(now - m_.fallback_since) > c_.fallback_limit_s)
     active.push_back({conditionName(ConditionId::kMpcFailing), Degraded::kSafeStop, m_.fallback_since});
 
@@ -414,7 +415,7 @@ void Supervisor::step(TaskContext& ctx) {
   // Effects: the strictest limit of the active conditions, ramped.
   const bool safe_stop = m_.state == Degraded::kSafeStop;
   double limit = std::numeric_limits<double>::infinity();
-  bool blind = safe_stop && flat;
+  bool blind = safe_stop && flat();
   for (const Condition& c : active) {
     limit = std::min(limit, c.speed_limit);
     blind = blind || c.blind;
@@ -438,7 +439,7 @@ void Supervisor::step(TaskContext& ctx) {
   const Time tracked_t0 = nonconverged && tracked ? fromSeconds(tracked->policy_t0()) : policy_t0;
   const bool expired = policy && now - tracked_t0 > horizon_;
   // Stopped in SAFE_STOP: the standing controller where the ground is flat or the MPC is failing; on steps the MPC's stance.
-  const bool stand = expired || (safe_stop && (flat || mpc_trouble) && m_.stopped_since >= 0 &&
+  const bool stand = expired || (safe_stop && (mpc_trouble || flat()) && m_.stopped_since >= 0 &&
                                  toSeconds(now - m_.stopped_since) >= c_.stand_after_s);
 
   SupervisorCommand decision;
@@ -470,7 +471,7 @@ void Supervisor::step(TaskContext& ctx) {
   s.set_policy_age_s(policy_age);
   s.set_tracked_policy_age_s(policy ? toSeconds(now - tracked_t0) : 0.0);
   s.set_nonconverged_streak(m_.streak);
-  if (t_.perception && (map_stale || lost || safe_stop)) s.set_terrain_relief_m(relief);
+  if (t_.perception && (map_stale || lost || safe_stop)) s.set_terrain_relief_m(relief());
   ctx.publish(t_.state, s);
 }
 

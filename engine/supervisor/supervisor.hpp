@@ -181,10 +181,8 @@ class Supervisor {
   void watchDrives(const JointState& js, const JointCommand* cmd);
   void watchTiming(const Bus& bus, Time now);
   void watchImage(std::size_t camera, const foxglove::RawImage& img, Time stamp);
-  std::optional<Time> degradedCamera() const;
   std::optional<Time> watchMapFrame(const Bus& bus, Time now);
   std::optional<Time> watchPush(const Bus& bus, Time now);  // the onset of a push, if one acts  // the onset of a recent jump, if one is  // the onset of the earliest degraded camera's bad images, if one is
-  std::optional<Time> slowStream() const;  // the onset of the earliest slow stream, if one is
   std::optional<Time> watchLoad(const Bus& bus);  // the onset of a payload, if one is carried
   std::optional<Time> faultyDrive() const;  // the onset of the longest-off drive, if one is
   std::optional<Time> frozenEncoder() const;  // the onset of the longest-frozen encoder, if one is

@@ -160,6 +160,11 @@ std::unique_ptr<LogFile> cameraLossLog(const std::string& trigger = "camera_lost
   return l.write(tmp("camera_loss_" + trigger + ".mcap"), 4.0);
 }
 
+// A stored scenario of the mpc stack with these fault plan lines (YAML).
+std::string syntheticScenario(const std::string& faults) {
+  return "name: synthetic\nrobot: robot.urdf\nduration: 4\nterrain: {features: [{type: plane}]}\ncontroller: {type: mpc}\nfaults:\n" + faults;
+}
+
 }  // namespace
 
 TEST(Requirements, DetectionRobustnessIsTheTimeLeftBeforeTheBound) {
@@ -293,15 +298,9 @@ TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
 
 TEST(Requirements, WhenParametersJudgeOnlyTheFaultsInTheirRange) {
   SyntheticLog l;
-  l.scenario_text = R"(name: synthetic
-robot: robot.urdf
-duration: 4
-terrain: {features: [{type: plane}]}
-controller: {type: mpc}
-faults:
-  - {type: mpc_overrun, start: 1, duration: 0.5, parameters: {latency_ms: 12}}
+  l.scenario_text = syntheticScenario(R"(  - {type: mpc_overrun, start: 1, duration: 0.5, parameters: {latency_ms: 12}}
   - {type: mpc_overrun, start: 2, duration: 0.5, parameters: {latency_ms: 30}}
-)";
+)");
   l.fault("mpc_overrun", "mpc", 1.0, 1.5, 0);
   l.fault("mpc_overrun", "mpc", 2.0, 2.5, 1);
   l.states(0.0, 2.02, "NOMINAL");  // the 12 ms overrun is never late: nothing to detect
@@ -327,15 +326,9 @@ faults:
 
 TEST(Requirements, AVectorParametersNormJudgesItsMagnitude) {
   SyntheticLog l;
-  l.scenario_text = R"(name: synthetic
-robot: robot.urdf
-duration: 4
-terrain: {features: [{type: plane}]}
-controller: {type: mpc}
-faults:
-  - {type: push, start: 1, duration: 0.3, parameters: {force: [-60, 50, 0]}}
+  l.scenario_text = syntheticScenario(R"(  - {type: push, start: 1, duration: 0.3, parameters: {force: [-60, 50, 0]}}
   - {type: push, start: 2, duration: 0.3, parameters: {force: [-80, -90, 0]}}
-)";
+)");
   l.fault("push", "base", 1.0, 1.3, 0);
   l.fault("push", "base", 2.0, 2.3, 1);
   l.states(0.0, 2.1, "NOMINAL");  // the 78 N push is never seen
