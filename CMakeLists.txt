@@ -47,13 +47,14 @@ find_package(yaml-cpp REQUIRED)
 enable_testing()
 find_package(GTest REQUIRED)
 
-# terrace_test(NAME [ARITHMETIC] SOURCES... LIBS ...): one gtest binary registered with ctest.
-# ARITHMETIC: what it judges is numbers (dynamics, model derivatives, locomotion
-# figures), which the gcc build judges; the sanitizer build does not build it
-# (its code runs under the sanitizers in every golden scenario there).
+# terrace_test(NAME [GCC_ONLY] SOURCES... LIBS ...): one gtest binary registered with ctest.
+# GCC_ONLY: what it judges no sanitizer changes (numbers: dynamics, model derivatives,
+# locomotion figures; closed-loop behaviour: the state machine's detections), so the gcc
+# build judges it; the sanitizer build does not build it (its code runs under the
+# sanitizers in every golden scenario there).
 function(terrace_test name)
-  cmake_parse_arguments(T "ARITHMETIC" "" "SOURCES;LIBS" ${ARGN})
-  if(T_ARITHMETIC AND TERRACE_SANITIZE)
+  cmake_parse_arguments(T "GCC_ONLY" "" "SOURCES;LIBS" ${ARGN})
+  if(T_GCC_ONLY AND TERRACE_SANITIZE)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
@@ -118,23 +119,26 @@ add_subdirectory(engine/scenario)
 add_subdirectory(tests/cli)
 terrace_test(test_simulation SOURCES tests/harness/test_simulation.cpp LIBS terrace_harness PkgConfig::XXHASH)
 terrace_test(test_criteria SOURCES tests/harness/test_criteria.cpp LIBS terrace_harness)
-terrace_test(test_locomotion ARITHMETIC SOURCES tests/harness/test_locomotion.cpp LIBS terrace_harness)
+terrace_test(test_locomotion GCC_ONLY SOURCES tests/harness/test_locomotion.cpp LIBS terrace_harness)
 # The courses' tracking and stairs are judged in the gcc build; the sanitizers run
 # every perceptive term up and down the stairs in the stairs_10 golden.
-terrace_test(test_courses ARITHMETIC SOURCES tests/harness/test_courses.cpp LIBS terrace_harness)
+terrace_test(test_courses GCC_ONLY SOURCES tests/harness/test_courses.cpp LIBS terrace_harness)
 terrace_test(test_perception_run SOURCES tests/harness/test_perception_run.cpp LIBS terrace_harness PkgConfig::XXHASH)
 terrace_test(test_core SOURCES tests/core/test_core.cpp LIBS terrace_core)
 terrace_test(test_robot SOURCES tests/robot/test_robot.cpp LIBS terrace_robot)
 terrace_test(test_world SOURCES tests/sim/test_world.cpp LIBS terrace_harness)
 terrace_test(test_faults SOURCES tests/faults/test_faults.cpp LIBS terrace_harness)
-terrace_test(test_supervisor SOURCES tests/supervisor/test_supervisor.cpp LIBS terrace_harness)
+# The state machine in closed loop, judged in the gcc build: the sanitizers run every
+# detector and reaction in its fault golden (golden_logs), so here they would add 2 minutes
+# of ASan time and no code path.
+terrace_test(test_supervisor GCC_ONLY SOURCES tests/supervisor/test_supervisor.cpp LIBS terrace_harness)
 # Camera loss on the stairs and the stones, judged from the ground truth (the gcc build's: the
 # sanitizers run the stop in stance in the fault_mpc_overrun golden).
-terrace_test(test_degraded_on_steps ARITHMETIC SOURCES tests/supervisor/test_degraded_on_steps.cpp LIBS terrace_harness)
+terrace_test(test_degraded_on_steps GCC_ONLY SOURCES tests/supervisor/test_degraded_on_steps.cpp LIBS terrace_harness)
 # depth_degraded on synthetic images and in closed loop (the sanitizers run it in the depth fault goldens).
-terrace_test(test_depth_quality ARITHMETIC SOURCES tests/supervisor/test_depth_quality.cpp LIBS terrace_harness terrace_supervisor)
+terrace_test(test_depth_quality GCC_ONLY SOURCES tests/supervisor/test_depth_quality.cpp LIBS terrace_harness terrace_supervisor)
 # Verification across builds whose numbers differ (the x87 variant is gcc's): the gcc build's.
-terrace_test(test_cross_build ARITHMETIC SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
+terrace_test(test_cross_build GCC_ONLY SOURCES tests/logs/test_cross_build.cpp LIBS terrace_harness terrace_logs)
 if(TARGET test_cross_build)
   add_dependencies(test_cross_build terrace)
   if(TARGET terrace_x87)
