@@ -176,7 +176,8 @@ std::vector<Requirement> loadRequirements(const std::string& path) {
             if (std::find(r.triggers.begin(), r.triggers.end(), c) == r.triggers.end()) r.triggers.push_back(c);
         if (r.triggers.empty())
           f.fail(f.node("states"), key + ".states",
-                 "no supervisor condition detects " + r.faults.front() + " (fault_types.hpp detected_by): name the one that answers it with `trigger: [...]`");
+                 (r.faults.empty() ? std::string("no fault named (when.fault)") : "no supervisor condition detects " + r.faults.front() + " (fault_types.hpp detected_by)") +
+                     ": name the condition that answers it with `trigger: [...]`");
       }
       if (f.has("speed")) {
         YamlFields v(path, f.node("speed"), key + ".speed");

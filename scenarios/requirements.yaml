@@ -182,6 +182,16 @@ requirements:
     conditions: [pushed]
     within: 0.25
     no_fall: true
+  - id: REQ-SLIP
+    # The estimator reports a loaded stance foot that slides for 0.1 s (slip_samples). On
+    # ground that gives 0.05 or less, the trot's first stance after the onset slides: 0.4 s
+    # (a stance phase) + 0.1 s + one report (0.05 s) = 0.55 s. Without a reaction the trot
+    # falls 1.4-1.9 s after such a drop (μ 0.03-0.05, fault_friction_change's scenario).
+    text: WHEN the ground's friction coefficient drops to 0.05 or less for 0.5 s or more, the supervisor SHALL report slipping within 0.6 s, and the robot SHALL NOT fall.
+    when: {fault: friction_change, min_duration: 0.5, parameters: {mu: {max: 0.05}}}
+    conditions: [slipping]
+    within: 0.6
+    no_fall: true
   - id: REQ-ENCODER-NOISE
     text: WHEN the encoders are noisy by 0.01 rad or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.
     when: {fault: encoder_noise, min_duration: 1.0, parameters: {stddev: {min: 0.01}}}
@@ -193,6 +203,16 @@ requirements:
     when: {fault: imu_noise, target: gyro, min_duration: 1.0, parameters: {stddev: {min: 0.1}}}
     conditions: [sensors_inconsistent]
     within: 1.0
+    no_fall: true
+  - id: REQ-GYRO-DRIFT
+    # A gyro bias of 1 rad/s (roll) fells the trot without a reaction, 0.6 rad/s does not
+    # (fault_imu_bias's scenario, 3 s): detected before the drift reaches half of what it
+    # survives, 0.3 rad/s, which at 0.1 rad/s² is 3 s. The estimator's consistency test
+    # sees a bias of about 0.25 rad/s (the NIS averaged over 0.25 s).
+    text: WHEN the gyro drifts at 0.1 rad/s² or more for 3 s or more, the supervisor SHALL report sensors_inconsistent within 3 s, and the robot SHALL NOT fall.
+    when: {fault: imu_drift, target: gyro, min_duration: 3.0, parameters: {"|rate|": {min: 0.1}}}
+    conditions: [sensors_inconsistent]
+    within: 3.0
     no_fall: true
   - id: REQ-IMU-DELAY
     text: WHEN the IMU's readings are delayed by 50 ms or more for more than 1 s, the supervisor SHALL report sensors_inconsistent within 1 s, and the robot SHALL NOT fall.

@@ -65,6 +65,7 @@ JointCommand MotionTracker::track(Time t, const MpcPolicy& policy, const Estimat
   }
   ref.joint_position = x.segment<12>(sx::q);
   ref.joint_velocity = u.segment<12>(su::qd);
+  if (policy.has_friction_scale()) ref.friction_scale = policy.friction_scale();
 
   const WbcOutput out = wbc_.compute(robotState(est, joints), ref);
   status.Clear();

@@ -129,7 +129,7 @@ EstimatedState StateEstimator::step(Time t, const ImuReading* imu, const JointSt
     }
     std::array<bool, kNumLegs> vel_ok{};
     for (int leg = 0; leg < kNumLegs; ++leg) vel_ok[leg] = leg_vel_fresh[leg] && s.contact[leg];
-    gateLegVelocities(R, r, roll, vel_ok);
+    gateLegVelocities(R, r, roll, leg_vel_fresh, vel_ok);
     update(R, r, roll, leg_pos_fresh, vel_ok);
     if (!s.anchored) {
       std::array<bool, kNumLegs> settled{};
@@ -157,20 +157,24 @@ void StateEstimator::readContact(const FootContact& contact) {
   const Time stamp = contact.stamp_ns();
   int down = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) down += contact.contact(leg) ? 1 : 0;
+  const bool forces = contact.normal_force_size() == kNumLegs;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const bool reads = contact.contact(leg);
+    const float force = forces ? contact.normal_force(leg) : 0.0f;  // no load cell: a moving foot is the switch's fault
+    s.normal_force[leg] = std::isfinite(force) ? force : 0.0f;
     if (reads) {
       s.last_contact[leg] = stamp;
       s.stuck_off[leg] = false;
     } else {
       s.stuck_on[leg] = false;
+      s.slipping[leg] = false, s.slipping_since[leg] = -1, s.slide[leg] = 0, s.unloaded[leg] = 0;  // lifted off: the slide is over
       s.inconsistent[leg] = 0;
       if (!s.stuck_off[leg] && s.last_contact[leg] >= 0 && down >= 2 && toSeconds(stamp - s.last_contact[leg]) > config_.contact_absent_s) {
         s.stuck_off[leg] = true;
         s.distrusted_since[leg] = s.last_contact[leg];
       }
     }
-    s.contact[leg] = reads && !s.stuck_on[leg];
+    s.contact[leg] = reads && !s.stuck_on[leg] && !s.slipping[leg];
     if (!s.contact[leg]) s.contact_since[leg] = -1;
     else if (s.contact_since[leg] < 0) s.contact_since[leg] = stamp;
   }
@@ -183,28 +187,48 @@ Vec3 StateEstimator::legVelocity(int leg, const Mat3& R, const std::array<Vec3, 
 }
 
 void StateEstimator::gateLegVelocities(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
-                                       std::array<bool, kNumLegs>& velocity_ok) {
+                                       const std::array<bool, kNumLegs>& fresh, std::array<bool, kNumLegs>& velocity_ok) {
   EstimatorState& s = state_;
   if (!config_.use_leg_odometry) return;
   const double var = config_.leg_odometry_stddev * config_.leg_odometry_stddev;
   const Mat3 S = s.P.block<3, 3>(kV, kV) + var * Mat3::Identity();
   const Eigen::LLT<Mat3> llt(S);
   if (llt.info() != Eigen::Success) return;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (!velocity_ok[leg]) continue;
+  const auto moves = [&](int leg) {
     const Vec3 y = legVelocity(leg, R, r, roll) - s.x.segment<3>(kV);
-    if (!(y.dot(llt.solve(y)) > config_.contact_gate)) {
+    return y.dot(llt.solve(y)) > config_.contact_gate;
+  };
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    // A sliding foot that has come to rest (contact_inconsistent_limit samples in a row) stands again.
+    if (s.slipping[leg] && fresh[leg]) {
+      s.still[leg] = moves(leg) ? 0 : s.still[leg] + 1;
+      if (s.still[leg] >= config_.contact_inconsistent_limit) {
+        s.slipping[leg] = false, s.slipping_since[leg] = -1, s.inconsistent[leg] = 0;
+        s.contact[leg] = true, s.contact_since[leg] = s.last_stamp;  // the switch reads contact (a lift-off ends the slide)
+      }
+    }
+    if (!velocity_ok[leg]) continue;
+    s.unloaded[leg] = s.normal_force[leg] > config_.loaded_force_n ? 0 : s.unloaded[leg] + 1;
+    const bool gated = moves(leg);
+    // Slide evidence: gated samples count up, samples inside the gate down (a slide's momentary stops do not restart it).
+    if (gated && s.slide[leg]++ == 0) s.slide_since[leg] = s.last_stamp;
+    if (!gated && s.slide[leg] > 0) --s.slide[leg];
+    if (!gated) {
       s.inconsistent[leg] = 0;
       continue;
     }
     velocity_ok[leg] = false;
     ++s.gated;
     if (s.inconsistent[leg]++ == 0) s.inconsistent_since[leg] = s.last_stamp;
-    if (s.inconsistent[leg] >= config_.contact_inconsistent_limit) {
-      s.stuck_on[leg] = true;  // a swing leg to the filter from now on
+    const int limit = config_.contact_inconsistent_limit;
+    const bool stuck = s.inconsistent[leg] >= limit && s.unloaded[leg] >= limit;         // moving and bearing nothing: in the air
+    const bool sliding = s.slide[leg] >= config_.slip_samples && s.unloaded[leg] < limit;  // moving on the ground
+    if (stuck || sliding) {
+      (sliding ? s.slipping[leg] : s.stuck_on[leg]) = true;  // a swing leg to the filter from now on
+      (sliding ? s.slipping_since[leg] : s.distrusted_since[leg]) = sliding ? s.slide_since[leg] : s.inconsistent_since[leg];
+      s.still[leg] = 0, s.slide[leg] = 0;
       s.contact[leg] = false;
       s.contact_since[leg] = -1;
-      s.distrusted_since[leg] = s.inconsistent_since[leg];
     }
   }
 }
@@ -388,6 +412,13 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
       since = since < 0 ? s.distrusted_since[leg] : std::min(since, s.distrusted_since[leg]);
     }
   if (since >= 0) e.set_contact_distrusted_since_ns(since);
+  Time slip_since = -1;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    if (s.slipping[leg]) {  // absent otherwise, as below
+      e.set_feet_slipping(e.feet_slipping() | (1u << leg));
+      slip_since = slip_since < 0 ? s.slipping_since[leg] : std::min(slip_since, s.slipping_since[leg]);
+    }
+  if (slip_since >= 0) e.set_slipping_since_ns(slip_since);
   if (s.sensors_inconsistent_since >= 0) {  // absent otherwise: a nominal estimate's bytes are what they were
     e.set_sensors_inconsistent(true);
     e.set_sensors_inconsistent_since_ns(s.sensors_inconsistent_since);

@@ -47,6 +47,13 @@
 // legs carry the robot is distrusted as stuck off (the filter already treats
 // the leg as swinging) until it reads contact. Both are reported in
 // /estimation/state with the time the readings stopped making sense.
+// A switch is distrusted only if its foot's load cell has also read nothing
+// (loaded_force_n) for those samples: a gated foot that touches the ground is
+// no switch fault, it slides. slip_samples gated samples (less those inside
+// the gate: a slide's momentary stops) while it touches — longer than a scuff
+// at an early touch-down, which the stance that follows stops — report it
+// slipping, a swing leg to the filter until it lifts off or rests again
+// (contact_inconsistent_limit samples in a row inside the gate).
 //
 // Robustness: non-finite or implausible inputs are skipped (last good IMU
 // orientation / gyro / specific force are held, a leg with a non-finite joint
@@ -98,7 +105,12 @@ struct EstimatorConfig {
   double max_dt = 0.05;                      // [s]: longer gaps are integrated as this
   double unknown_stddev = 1.0e3;             // [m]: position_stddev of an unknown coordinate
   double contact_gate = 30.0;                // chi² (3 dof) of a stance leg's velocity innovation: beyond, not fused
-  int contact_inconsistent_limit = 8;        // gated samples in a row → the switch is stuck on (20 ms at 400 Hz)
+  int contact_inconsistent_limit = 8;        // gated samples in a row of a foot unloaded as long → the switch is stuck on (20 ms at 400 Hz)
+  // A foot whose load cell reads more than this touches the ground: its switch
+  // is right, and if it moves it slides (a scuff at an early touch-down, a slip).
+  // A foot in the air reads 0.
+  double loaded_force_n = 2.0;               // [N]
+  int slip_samples = 40;                     // gated samples (less those inside the gate) of a foot on the ground → slipping (0.1 s at 400 Hz)
   double contact_absent_s = 1.0;             // [s] no contact that long, two other legs down → stuck off
   // Consistency: the normalized innovation squared per measurement, averaged
   // (time constant), above the limit → the sensors disagree (ten times the
@@ -132,6 +144,16 @@ struct EstimatorState {
   std::array<Time, kNumLegs> inconsistent_since{-1, -1, -1, -1};
   std::array<bool, kNumLegs> stuck_on{}, stuck_off{};
   std::array<Time, kNumLegs> distrusted_since{-1, -1, -1, -1};
+  // Slip: each foot's last measured normal force, and a loaded foot found
+  // sliding (a swing leg to the filter until it lifts off) with the onset.
+  std::array<float, kNumLegs> normal_force{};
+  std::array<bool, kNumLegs> slipping{};
+  std::array<Time, kNumLegs> slipping_since{-1, -1, -1, -1};
+  std::array<int, kNumLegs> still{};  // a sliding foot's samples in a row at rest
+  // A stance foot's samples in a row unloaded, and its slide evidence: gated
+  // samples less samples inside the gate, since the first of them.
+  std::array<int, kNumLegs> unloaded{}, slide{};
+  std::array<Time, kNumLegs> slide_since{-1, -1, -1, -1};
   // Diagnostics.
   std::uint64_t cycles = 0;
   std::uint64_t rejected_inputs = 0;     // non-finite / implausible samples skipped
@@ -145,7 +167,7 @@ struct EstimatorState {
   static void fields(A& a, S& s) {
     a(s.initialised, s.anchored, s.last_stamp, s.last_joint_stamp, s.x, s.P, s.have_imu, s.orientation, s.gyro,
       s.specific_force, s.have_joints, s.q, s.qd, s.contact, s.contact_since, s.last_contact, s.inconsistent,
-      s.inconsistent_since, s.stuck_on, s.stuck_off, s.distrusted_since, s.cycles, s.rejected_inputs, s.rolled_back, s.gated,
+      s.inconsistent_since, s.stuck_on, s.stuck_off, s.distrusted_since, s.normal_force, s.slipping, s.slipping_since, s.still, s.unloaded, s.slide, s.slide_since, s.cycles, s.rejected_inputs, s.rolled_back, s.gated,
       s.nis_average, s.nis_rising_since, s.sensors_inconsistent_since);
   }
 };
@@ -183,10 +205,13 @@ class StateEstimator {
               const std::array<bool, kNumLegs>& leg_ok, const std::array<bool, kNumLegs>& velocity_ok);
   // The switch readings in, the contact the filter believes out (plausibility above).
   void readContact(const FootContact& contact);
-  // Gate each stance leg's odometry velocity; distrust a switch gated too long.
+  // The averaged NIS per measurement against its limit (sensors_inconsistent).
   void watchConsistency(double nis_per_row);
+  // Gate each stance leg's odometry velocity; a leg gated too long has a stuck
+  // switch (unloaded) or slides (loaded); a sliding foot with fresh joint
+  // velocities stands again once it rests.
   void gateLegVelocities(const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll,
-                         std::array<bool, kNumLegs>& velocity_ok);
+                         const std::array<bool, kNumLegs>& fresh, std::array<bool, kNumLegs>& velocity_ok);
   // Leg odometry's measured base velocity from leg `leg` (world).
   Vec3 legVelocity(int leg, const Mat3& R, const std::array<Vec3, kNumLegs>& r, const std::array<Vec3, kNumLegs>& roll) const;
   // World-frame velocity of each foot centre from rolling (zero when config.rolling_feet is off).

@@ -231,8 +231,7 @@ Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
   }
   // The supervisor's speed limit (on the planar speed, the yaw rate scaled with it) and perceptive weight.
   BaseCommand asked = cmd ? *cmd : BaseCommand{};
-  double weight = 1.0;
-  bool stop = false;
+  PlanDirectives directives;
   if (const SupervisorCommand* sc = topics_.supervisor_command ? bus.latest<SupervisorCommand>(topics_.supervisor_command) : nullptr) {
     const double v = std::hypot(asked.vx(), asked.vy());
     if (sc->speed_limit() >= 0.0 && v > sc->speed_limit()) {
@@ -241,16 +240,18 @@ Engine::TaskFn Stack::prepareMpc(TaskContext& ctx) {
       asked.set_vy(asked.vy() * k);
       asked.set_yaw_rate(asked.yaw_rate() * k);
     }
-    weight = sc->perceptive_weight();
-    stop = sc->stop();
+    directives.perceptive_scale = sc->perceptive_weight();
+    directives.stop = sc->stop();
+    if (sc->friction_scale() > 0.0) directives.friction_scale = sc->friction_scale();
   }
   std::optional<FootContact> touch;
   if (contact) touch = *contact;
-  return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, weight, stop](TaskContext& out) {
+  return [this, est = *est, js = *js, touch = std::move(touch), asked, terrain = mpc_terrain_, directives](TaskContext& out) mutable {
     MpcPolicy policy;
     MpcStatus status;
     // A forced failure (mpc_nonconvergence) cuts the solve short: the solver's own failing state, published as is.
-    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, weight, out.forcedFailure(), stop)) return;
+    directives.cut_short = out.forcedFailure();
+    if (!planner_->plan(out.now(), est, js, touch ? &*touch : nullptr, asked, terrain.get(), policy, status, directives)) return;
     if (policy.nodes() > 0) out.publish(topics_.policy, policy);
     out.publish(topics_.mpc_status, status);
   };

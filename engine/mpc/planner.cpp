@@ -142,7 +142,8 @@ MpcPlanner::MpcPlanner(const RobotModel& model, const ControllerConfig& config, 
         return s;
       }(), standingJoints(model, kNominalHeight)),
       perceptive_weight_(perceptive_weight),
-      map_frame_blend_s_(config.map_frame_blend_s) {
+      map_frame_blend_s_(config.map_frame_blend_s),
+      friction_(config.friction) {
   integral_.k_i = config.tracking_integral;
   heading_.reach = config.heading_hold;
 }
@@ -174,8 +175,8 @@ void MpcPlanner::updateStop(double tg, bool stop) {
 
 bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact,
                       const BaseCommand& cmd, const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status,
-                      double perceptive_scale, bool cut_short, bool stop) {
-  const double weight = perceptive_weight_ * perceptive_scale;
+                      const PlanDirectives& directives) {
+  const double weight = perceptive_weight_ * directives.perceptive_scale;
   if (est.base_position_size() != 3 || joints.position_size() != kNumJoints || est.position_stddev_size() < 3 ||
       !(est.position_stddev(2) < 1.0))
     return false;
@@ -212,7 +213,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
     }
   }
   const double tg = toSeconds(t);
-  updateStop(tg, stop);
+  updateStop(tg, directives.stop);
   schedule_.update(tg, measuredContact(contact, est, schedule_, tg));
   const StateVector x = mpcState(params_, est, joints);
   // The trunk's own velocity (the command's point), in the heading frame.
@@ -221,7 +222,8 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
   heading_.apply(tg, x(sx::theta), c);
   integral_.apply(tg, c_yaw * vx_w + s_yaw * vy_w, -s_yaw * vx_w + c_yaw * vy_w, x(sx::w + 2),
                   view && !levelAround(*view, x, integral_.level_tolerance), c);
-  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, weight, cut_short);
+  sqp_.setFriction(friction_ * directives.friction_scale);
+  const SqpStatus st = sqp_.iterate(tg, x, c, schedule_, view, weight, directives.cut_short);
   if (!st.converged) ++nonconverged_;
   status.Clear();
   status.set_converged(st.converged);
@@ -270,6 +272,7 @@ bool MpcPlanner::plan(Time t, const EstimatedState& est, const JointState& joint
       for (int i = 0; i < 3; ++i) policy.add_contact_normal(nrm(i));
   if (std::isfinite(schedule_.gait().stance_from)) policy.set_stance_from(schedule_.gait().stance_from);
   if (std::isfinite(schedule_.gait().stance_until)) policy.set_stance_until(schedule_.gait().stance_until);
+  if (directives.friction_scale != 1.0) policy.set_friction_scale(directives.friction_scale);
   return true;
 }
 

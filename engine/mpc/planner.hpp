@@ -83,6 +83,16 @@ struct HeadingHold {
   }
 };
 
+// What a solve is asked beside the command: the supervisor's decisions and a forced failure.
+struct PlanDirectives {
+  double perceptive_scale = 1.0;  // in [0, 1] (the supervisor's ramp): multiplies the perceptive weight
+  bool cut_short = false;         // the solve runs out of its trials (the mpc_nonconvergence fault)
+  // The swings in progress end and no leg lifts off again until stop is
+  // released (then the gait resumes at its next lift-off).
+  bool stop = false;
+  double friction_scale = 1.0;    // in (0, 1]: the friction cone's μ as a share of the configured one
+};
+
 class MpcPlanner {
  public:
   // perceptive_weight: the weight of the perceptive terms when a terrain map is
@@ -94,12 +104,9 @@ class MpcPlanner {
   // so the MRT keeps the last good one. `terrain`: the newest complete
   // perception snapshot (null: none yet, or no perception).
   // `contact`: the newest foot contact reading (touch-down from measurement).
-  // perceptive_scale in [0, 1] (the supervisor's ramp) multiplies the perceptive weight.
-  // stop (the supervisor's): the swings in progress end and no leg lifts off
-  // again until stop is released (then the gait resumes at its next lift-off).
+  // `directives`: what the supervisor (and a forced failure) ask of this solve.
   bool plan(Time t, const EstimatedState& est, const JointState& joints, const FootContact* contact, const BaseCommand& cmd,
-            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, double perceptive_scale = 1.0, bool cut_short = false,
-            bool stop = false);
+            const TerrainMap* terrain, MpcPolicy& policy, MpcStatus& status, const PlanDirectives& directives = {});
   const ModelParams& params() const { return params_; }
   // The SQP's per-node loops over two threads (SqpSolver::setSplitNodes).
   void setSplitNodes(bool split) { sqp_.setSplitNodes(split); }
@@ -128,6 +135,7 @@ class MpcPlanner {
     Time since = -1;
   } map_frame_;
   double map_frame_blend_s_;
+  double friction_;  // the configured μ (controller.friction); each solve's is a share of it
   std::shared_ptr<const PerceivedTerrain> framed_;  // terrain_ seen through map_frame_ (derived)
   // The solver's view of the terrain message of that stamp (derived from the
   // message, so not snapshot state: rebuilt after a load).

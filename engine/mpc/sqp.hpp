@@ -170,6 +170,8 @@ class SqpSolver {
   // Split the per-node loops (linearisation, line-search evaluation) over two
   // threads: the same bits, sooner when a second core is free.
   void setSplitNodes(bool split) { nodes_.setSplit(split); }
+  // The friction cone's μ for the next iterations (the supervisor lowers it while a foot slips).
+  void setFriction(double mu) { s_.friction = mu; }
   // One real-time iteration at gait time t0 from the measured state, against
   // `terrain` (null: blind) with the perceptive terms at `perceptive_weight`.
   // `cut_short`: the solve runs out of its line-search trials before the

@@ -525,6 +525,9 @@ Scenario parseDocument(const std::string& path, const YAML::Node& root, const Lo
     c.recover_after_s = v.number("recover_after_s", c.recover_after_s, 0.0, 3600.0);
     c.frozen_speed = v.number("frozen_speed", c.frozen_speed, 0.0, 10.0);
     c.contact_speed = v.number("contact_speed", c.contact_speed, 0.0, 10.0);
+    c.slip_speed = v.number("slip_speed", c.slip_speed, 0.0, 10.0);
+    c.slip_friction_scale = v.number("slip_friction_scale", c.slip_friction_scale, 0.05, 1.0);
+    c.slip_hold_s = v.number("slip_hold_s", c.slip_hold_s, 0.0, 3600.0);
     c.camera_degraded_speed = v.number("camera_degraded_speed", c.camera_degraded_speed, 0.0, 10.0);
     c.encoder_frozen_samples = static_cast<int>(v.number("encoder_frozen_samples", c.encoder_frozen_samples, 2, 100000));
     c.encoder_frozen_torque_nm = v.number("encoder_frozen_torque_nm", c.encoder_frozen_torque_nm, 0.0, 1e4);

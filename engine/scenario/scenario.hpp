@@ -76,6 +76,12 @@ struct SupervisorConfig {
   double recover_after_s = 0.2;        // hysteresis: a milder state only after this long
   double frozen_speed = 0.3, blind_speed = 0.3, fallback_speed = 0.2;  // [m/s] limits
   double contact_speed = 0.3;          // [m/s] while a contact switch is distrusted (the estimator's plausibility)
+  double slip_speed = 0.3;             // [m/s] while a foot slides on the ground (the estimator's slip verdict)
+  // The ground is more slippery than the MPC and the WBC assume: their friction
+  // coefficient at this share from a slip until slip_hold_s after the last one.
+  // 0.2 of the configured 0.6: a trot at 0.5 m/s does not slip on μ = 0.15 (its
+  // peak traction ratio is below), so a slip says the ground gives less.
+  double slip_friction_scale = 0.2, slip_hold_s = 3.0;
   double camera_degraded_speed = 0.3;  // [m/s] while one camera is silent (camera_timeout_s) and another still sees
   int encoder_frozen_samples = 8;      // joint readings in a row repeated bit for bit (20 ms at 400 Hz) → encoder_frozen
   double encoder_frozen_torque_nm = 0.05;  // ... while the drive's measured torque moved by more (5 torque resolutions)

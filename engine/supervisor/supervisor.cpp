@@ -385,6 +385,12 @@ void Supervisor::step(TaskContext& ctx) {
     active.push_back({conditionName(ConditionId::kSensorsInconsistent), Degraded::kNominal, est->sensors_inconsistent_since_ns(), c_.inconsistent_speed});
   if (est && est->contact_distrusted())
     active.push_back({conditionName(ConditionId::kContactImplausible), Degraded::kNominal, est->contact_distrusted_since_ns(), c_.contact_speed});
+  if (est && est->feet_slipping()) {
+    active.push_back({conditionName(ConditionId::kSlipping), Degraded::kNominal, est->slipping_since_ns(), c_.slip_speed});
+    m_.last_slip = now;
+  }
+  const bool slippery = m_.last_slip >= 0 && toSeconds(now - m_.last_slip) <= c_.slip_hold_s;
+  const double friction_scale = slippery ? c_.slip_friction_scale : 1.0;
 
   Condition wanted{"recovered", Degraded::kNominal, -1};
   for (const Condition& c : active)
@@ -448,6 +454,7 @@ void Supervisor::step(TaskContext& ctx) {
   decision.set_hold_policy(nonconverged);
   decision.set_stand(stand);
   decision.set_stop(m_.speed_limit == 0.0);
+  decision.set_friction_scale(friction_scale);
   ctx.publish(t_.decision, decision);
 
   if (!transition && m_.last_report >= 0 && now - m_.last_report < kReportEvery) return;
@@ -472,6 +479,7 @@ void Supervisor::step(TaskContext& ctx) {
   s.set_tracked_policy_age_s(policy ? toSeconds(now - tracked_t0) : 0.0);
   s.set_nonconverged_streak(m_.streak);
   if (t_.perception && (map_stale || lost || safe_stop)) s.set_terrain_relief_m(relief());
+  if (slippery) s.set_friction_scale(friction_scale);
   ctx.publish(t_.state, s);
 }
 

@@ -16,6 +16,9 @@
 //   perception_lost  no depth image for > perception_lost_s                  → SAFE_STOP
 //   mpc_failing      MPC_FALLBACK for > fallback_limit_s                     → SAFE_STOP
 //   contact_implausible  the estimator distrusts a contact switch             → (state kept) speed ≤ contact_speed
+//   slipping         the estimator finds a foot sliding while its load cell reads weight → (state kept) speed ≤ slip_speed,
+//                    and the MPC and the WBC plan with slip_friction_scale of their friction coefficient until
+//                    slip_hold_s after the last slide
 //   camera_degraded  one camera (not every one) silent for > camera_timeout_s → (state kept: the others still feed the map) speed ≤ camera_degraded_speed
 //   encoder_frozen   a joint's position and velocity readings repeat bit for bit for encoder_frozen_samples
 //                    while its drive's measured torque changes by > encoder_frozen_torque_nm → (state kept) speed ≤ encoder_frozen_speed
@@ -147,6 +150,7 @@ struct SupervisorMemory {
   std::uint64_t frames_seen = 0;
   std::vector<double> map_frame;
   Time map_frame_stamp = -1, jump_seen = -1, jump_onset = -1;
+  Time last_slip = -1;           // the last tick a foot was slipping
   Time first_nonconverged = -1;  // of the current streak
   std::uint64_t statuses_seen = 0, commands_seen = 0;
   std::uint32_t streak = 0;
@@ -160,7 +164,7 @@ struct SupervisorMemory {
       s.newest_update, s.newest_fused, s.newest_per_camera, s.image_valid, s.image_bad_bits, s.image_bad_since, s.joint_states_seen, s.joint_position, s.joint_velocity,
       s.frozen_torque_lo, s.frozen_torque_hi, s.frozen_count, s.frozen_since, s.joint_commands_seen, s.gains,
       s.residual_count, s.agree_count, s.residual_since, s.drive_faulty_since, s.timed_seen, s.timed_release,
-      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.pushes_seen, s.push_force, s.push_rising_since, s.push_since, s.frames_seen, s.map_frame, s.map_frame_stamp, s.jump_seen, s.jump_onset, s.first_nonconverged, s.statuses_seen,
+      s.timed_slow_since, s.timed_slow_bits, s.contacts_seen, s.force_ring, s.force_next, s.load_rising_since, s.payload_since, s.pushes_seen, s.push_force, s.push_rising_since, s.push_since, s.frames_seen, s.map_frame, s.map_frame_stamp, s.jump_seen, s.jump_onset, s.last_slip, s.first_nonconverged, s.statuses_seen,
       s.commands_seen, s.streak, s.speed_limit, s.weight, s.last_report);
   }
 };

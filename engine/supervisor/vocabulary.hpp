@@ -33,12 +33,13 @@ enum class ConditionId {
   kSensorsInconsistent,
   kDepthDegraded,
   kMapRelocalized,
-  kPushed
+  kPushed,
+  kSlipping
 };
-inline constexpr std::array<std::string_view, 17> kConditionNames = {
+inline constexpr std::array<std::string_view, 18> kConditionNames = {
     "camera_lost",     "map_stale",   "perception_late",     "policy_late",     "mpc_nonconverged", "perception_lost",
     "mpc_failing",     "contact_implausible", "camera_degraded", "encoder_frozen", "actuator_fault", "compute_slow", "payload",
-    "sensors_inconsistent", "depth_degraded", "map_relocalized", "pushed"};
+    "sensors_inconsistent", "depth_degraded", "map_relocalized", "pushed", "slipping"};
 constexpr const char* conditionName(ConditionId c) { return kConditionNames[static_cast<std::size_t>(c)].data(); }
 
 }  // namespace terrace

@@ -276,7 +276,7 @@ WbcOutput WholeBodyController::compute(const RobotState& measured, const WbcRefe
   // The inner pyramid of the cone |λ_t| ≤ μ λ·n about the contact normal n:
   // |λ·t_i| ≤ (μ/√2) λ·n on two orthogonal tangents (so |λ_t| ≤ μ λ·n holds
   // at the pyramid's corners too), and λ·n ≥ f_min.
-  const double mu = config_.friction / std::sqrt(2.0);
+  const double mu = config_.friction * ref.friction_scale / std::sqrt(2.0);
   for (int k = 0; k < ns; ++k) {
     const int c = kNv + 3 * k, r = 5 * k;
     const Eigen::Vector3d& nrm = ref.contact_normal[legs[k]];

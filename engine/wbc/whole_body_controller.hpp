@@ -68,6 +68,7 @@ struct WbcReference {  // what the MPC plan asks for at this instant (world fram
                                                        Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};  // unit
   JointVector joint_position = JointVector::Zero();            // for the joint posture task
   JointVector joint_velocity = JointVector::Zero();
+  double friction_scale = 1.0;  // the pyramid's μ as a share of the configured one (the plan's)
 };
 
 struct WbcConfig {

@@ -11,6 +11,7 @@
 
 #include "check/requirements.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "fault_injection/fault_types.hpp"
 #include "engine/msgs/foxglove/RawImage.pb.h"
 #include "engine/msgs/terrace_msgs.pb.h"
 #include "logs/log_file.hpp"
@@ -287,13 +288,20 @@ TEST(Requirements, ATimingFaultExcusesOnlyItsOwnTasksBudget) {
   EXPECT_NE(perception.detail.find("10 under a timing fault on perception not judged"), std::string::npos) << perception.detail;
 }
 
-TEST(Requirements, AStateWithoutADetectorForTheFaultIsRefused) {
-  try {
-    requirements("  - {id: A, when: {fault: friction_change}, states: [BLIND], within: 1}\n");
-    ADD_FAILURE() << "accepted a state for a fault nothing detects";
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("requirements[0].states: no supervisor condition detects friction_change"), std::string::npos) << e.what();
+TEST(Requirements, AStateAnswersAFaultOnlyWithTheConditionsThatDetectIt) {
+  // Every fault type has a detector (fault_types.hpp): a state named for it is
+  // judged on the reports whose trigger is one of them, and a requirement can
+  // name others explicitly.
+  for (const FaultTypeSpec& t : faultTypes()) {
+    const std::vector<Requirement> r =
+        requirements(std::string("  - {id: A, when: {fault: ") + t.type + "}, states: [MPC_FALLBACK], within: 1}\n");
+    ASSERT_EQ(r.size(), 1u);
+    ASSERT_FALSE(t.detected_by.empty()) << t.type << " has no detector";
+    EXPECT_EQ(r[0].triggers, std::vector<std::string>(t.detected_by.begin(), t.detected_by.end())) << t.type;
   }
+  const std::vector<Requirement> named =
+      requirements("  - {id: A, when: {fault: friction_change}, states: [MPC_FALLBACK], trigger: [policy_late], within: 1}\n");
+  EXPECT_EQ(named[0].triggers, std::vector<std::string>{"policy_late"});
 }
 
 TEST(Requirements, WhenParametersJudgeOnlyTheFaultsInTheirRange) {

@@ -377,3 +377,40 @@ TEST_F(Estimation, SurvivesBadInputsAndRecovers) {
   EXPECT_LT(worst_vel, 0.05);
   EXPECT_LT(worst_during, 0.05);
 }
+
+// A stance foot whose leg odometry says it moves: with its load cell reading
+// weight it slides (slipping, the switch trusted), with the load cell reading
+// nothing its switch is wrong (stuck on); a slide that stops stands again.
+TEST_F(Estimation, AMovingLoadedFootSlipsAnUnloadedOneHasAStuckSwitch) {
+  const Scenario s = loadScenario(scenarioPath("stand.yaml"));
+  const int k_from = 1200, k_to = 1280;  // 3 s to 3.2 s: 0.2 s of motion
+  for (const bool loaded : {true, false}) {
+    StateEstimator est(*model_);
+    StepFn step = [&](int k, Time t, const ImuReading* i, const JointState* j, const FootContact* c) {
+      if (k < k_from || k >= k_to || !j || !c) return est.step(t, i, j, c);
+      JointState moving = *j;
+      moving.set_velocity(1, moving.velocity(1) + 1.5f);  // LF_HFE: the foot 0.4 m/s along the ground
+      FootContact reads = *c;
+      if (!loaded) reads.set_normal_force(0, 0.0f);
+      return est.step(t, i, &moving, &reads);
+    };
+    const std::vector<Sample> v = run(s, *model_, step, 4 * kSecond);
+    ASSERT_TRUE(v[k_from - 1].est.contact_distrusted() == 0 && v[k_from - 1].est.feet_slipping() == 0);
+    const EstimatedState& during = v[k_to - 1].est;
+    const Time onset = k_from * kTick;
+    if (loaded) {
+      EXPECT_EQ(during.feet_slipping(), 1u) << "LF slides";
+      EXPECT_EQ(during.contact_distrusted(), 0u) << "its switch is right";
+      EXPECT_NEAR(static_cast<double>(during.slipping_since_ns()), static_cast<double>(onset), 2.0 * kTick);
+      // Reported once the slide lasted slip_samples (0.1 s), not at the first sample.
+      EXPECT_EQ(v[k_from + est.config().slip_samples - 3].est.feet_slipping(), 0u);
+      EXPECT_EQ(v[k_to + 20].est.feet_slipping(), 0u) << "at rest again 50 ms after the slide";
+      EXPECT_TRUE(v[k_to + 20].est.foot_contact(0));
+    } else {
+      EXPECT_EQ(during.contact_distrusted(), 1u) << "a moving foot that bears nothing: the switch is stuck on";
+      EXPECT_EQ(during.feet_slipping(), 0u);
+    }
+    // The other legs still carry the estimate.
+    for (const Sample& smp : v) ASSERT_LT(velError(smp).norm(), 0.1) << "t=" << toSeconds(smp.t) << " loaded=" << loaded;
+  }
+}

@@ -264,3 +264,46 @@ TEST(Supervisor, APushIsSeenFromTheIMUAgainstTheLegsTorques) {
   expectDetected(stairs.states, "pushed", 4500 * kMillisecond, 250 * kMillisecond, "push on stairs_10");
   EXPECT_FALSE(stairs.sim->monitor().fell) << stairs.sim->monitor().fell_reason;
 }
+
+TEST(Supervisor, AScuffAtAnEarlyTouchDownIsNoFault) {
+  // The seed course (reporting seed 123): at 1.58 s the right front foot meets the first step's
+  // edge 30 ms before its touch-down and slides along it, loaded with 20-29 N. A foot that bears
+  // weight has a switch that is right: no contact_implausible, and too short for slipping.
+  Scenario s = courseWithFaults("seed_course", "[]");
+  s.seed = 123;
+  Closed r(std::move(s), 2200 * kMillisecond);
+  for (const SupervisorState& st : r.states.trace) {
+    ASSERT_EQ(st.state(), "NOMINAL") << where(r.states);
+    ASSERT_EQ(st.conditions_size(), 0) << "t=" << st.stamp_ns() * 1e-9 << ": " << st.conditions(0);
+  }
+}
+
+TEST(Supervisor, AFootSlidingOnIceIsReportedAndTheFrictionLowered) {
+  // REQ-SLIP: the ground's friction drops to 0.05 at 3 s → slipping within 0.6 s (the next stance
+  // slides), the MPC and the WBC plan with a fifth of their friction coefficient until 3 s after the
+  // last slide, speed ≤ 0.3 m/s; on the ground's own 0.8 nothing slides.
+  Closed r(trot("[{type: friction_change, start: 3, duration: 2, parameters: {mu: 0.05}}]", false), 9 * kSecond);
+  expectDetected(r.states, "slipping", 3 * kSecond, 600 * kMillisecond, "friction 0.05 on flat ground");
+  const SupervisorState* lowered = nullptr;
+  const SupervisorState* restored = nullptr;
+  for (const SupervisorState& s : r.states.trace) {
+    if (s.has_friction_scale() && !lowered) lowered = &s;
+    if (lowered && !s.has_friction_scale() && !restored) restored = &s;
+  }
+  ASSERT_TRUE(lowered) << where(r.states);
+  EXPECT_EQ(lowered->friction_scale(), 0.2);
+  EXPECT_FALSE(r.states.firstWith("slipping", 5500 * kMillisecond)) << "back on 0.8: nothing slides";
+  ASSERT_TRUE(restored) << "the friction coefficient restored 3 s after the last slide";
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason << " (reproduce: seed 5)";
+
+  Closed dry(trot("[{type: friction_change, start: 3, duration: 2, parameters: {mu: 0.8}}]", false), 5 * kSecond);
+  EXPECT_FALSE(dry.states.firstWith("slipping")) << where(dry.states);
+}
+
+TEST(Supervisor, AGyroThatDriftsIsSeenBeforeItsBiasIsAHazard) {
+  // REQ-GYRO-DRIFT: the roll rate drifts at 0.1 rad/s² from 3 s → sensors_inconsistent within 3 s
+  // (the bias then 0.3 rad/s, half of what the trot survives), never before.
+  Closed r(trot("[{type: imu_drift, target: gyro, start: 3, duration: 4, parameters: {rate: [0.1, 0, 0]}}]", false), 6500 * kMillisecond);
+  expectDetected(r.states, "sensors_inconsistent", 3 * kSecond, 3 * kSecond, "gyro drift 0.1 rad/s² (roll)");
+  EXPECT_FALSE(r.sim->monitor().fell) << r.sim->monitor().fell_reason;
+}
