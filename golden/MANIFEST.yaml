@@ -736,10 +736,10 @@ goldens:
     log: fault_dead_joint.mcap
     seed: 323
     duration: 3.5
-    hash: "69ba5a382452ff39ae7343de3aff1e3d"
+    hash: "5702151bb69648f4df76864f77269d70"
     messages: 14273
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the estimator tells a sliding foot (its load cell reads a force) from a stuck switch: in these faults a loaded foot that moved had its switch distrusted (contact_implausible); now it is sliding (slipping, mpc_skip), or nothing (a slide shorter than 0.1 s), and a slide lowers the friction the MPC and the WBC plan with"
+    commit: ae2e36f22fd6448ef728692175d1b3ce7c71a796
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -751,7 +751,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -859,10 +859,10 @@ goldens:
     log: fault_encoder_stuck.mcap
     seed: 312
     duration: 3.5
-    hash: "5851de1726eb64fc396519b3c10f01e3"
+    hash: "7093f733ec715c387437c3a311e4fb73"
     messages: 14033
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the estimator tells a sliding foot (its load cell reads a force) from a stuck switch: in these faults a loaded foot that moved had its switch distrusted (contact_implausible); now it is sliding (slipping, mpc_skip), or nothing (a slide shorter than 0.1 s), and a slide lowers the friction the MPC and the WBC plan with"
+    commit: ae2e36f22fd6448ef728692175d1b3ce7c71a796
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -874,7 +874,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1146,10 +1146,10 @@ goldens:
     log: fault_mpc_nonconvergence.mcap
     seed: 318
     duration: 3.5
-    hash: "d31a7bfcb3b0a33a73a5b628cd68dedf"
+    hash: "72d00d24439bd417b96c30254b76aea6"
     messages: 14049
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    reason: "the estimator tells a sliding foot (its load cell reads a force) from a stuck switch: in these faults a loaded foot that moved had its switch distrusted (contact_implausible); now it is sliding (slipping, mpc_skip), or nothing (a slide shorter than 0.1 s), and a slide lowers the friction the MPC and the WBC plan with"
+    commit: ae2e36f22fd6448ef728692175d1b3ce7c71a796
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1161,7 +1161,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1228,10 +1228,10 @@ goldens:
     log: fault_mpc_skip.mcap
     seed: 317
     duration: 3.5
-    hash: "28e1e2532405141713968f2dc84e91d6"
-    messages: 13947
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    hash: "192235da473107a3999a9b17b3dd185b"
+    messages: 13951
+    reason: "the estimator tells a sliding foot (its load cell reads a force) from a stuck switch: in these faults a loaded foot that moved had its switch distrusted (contact_implausible); now it is sliding (slipping, mpc_skip), or nothing (a slide shorter than 0.1 s), and a slide lowers the friction the MPC and the WBC plan with"
+    commit: ae2e36f22fd6448ef728692175d1b3ce7c71a796
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1243,7 +1243,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
@@ -1597,10 +1597,10 @@ goldens:
     log: fault_weak_joint.mcap
     seed: 322
     duration: 3.5
-    hash: "002f4861844bcc82ddf2203d44404c55"
-    messages: 14123
-    reason: "timing model: latencies drawn per release from the seed's measured ranges, distinct camera/perception/MPC phases, overruns skip releases (every golden's task events and what follows from them change)"
-    commit: 23c4c40b3da86f5bcca26d70a530cd9240943489
+    hash: "3f573b4fd679fe197c581e5838fdaada"
+    messages: 14122
+    reason: "the estimator tells a sliding foot (its load cell reads a force) from a stuck switch: in these faults a loaded foot that moved had its switch distrusted (contact_implausible); now it is sliding (slipping, mpc_skip), or nothing (a slide shorter than 0.1 s), and a slide lowers the friction the MPC and the WBC plan with"
+    commit: ae2e36f22fd6448ef728692175d1b3ce7c71a796
     digest_only: [/engine/*, /sensors/*, /control/joint_command, /control/wbc_status, /estimation/*, /mpc/*, /perception/*, /sim/*, /localization/*]
     platform:
       compiler: "GNU 12.2.0"
@@ -1612,7 +1612,7 @@ goldens:
       opencv: "4.6.0"
       ceres: "2.1.0"
       sundials: "6.4.1"
-      mesa: "4.5 (Compatibility Profile) Mesa 22.3.6; llvmpipe (LLVM 15.0.6, 256 bits)"
+      mesa: "not loaded"
       protobuf: "3.21.12"
       yaml-cpp: "0.7.0"
       zstd: "1.5.4"
