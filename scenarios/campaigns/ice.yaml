@@ -12,12 +12,12 @@ duration: 6
 requirements: ../requirements.yaml
 judge: requirements
 variants:
-  reaction_0.2: {}
-  reaction_0.5: {supervisor.slip_friction_scale: 0.5}
+  scale_020: {}
+  scale_050: {supervisor.slip_friction_scale: 0.5}
   no_reaction: {supervisor.slip_friction_scale: 1}
 fault_plans:
-  mu_0.03: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.03}}]
-  mu_0.05: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.05}}]
-  mu_0.07: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.07}}]
-  mu_0.1: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.1}}]
-  mu_0.15: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.15}}]
+  mu_003: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.03}}]
+  mu_005: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.05}}]
+  mu_007: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.07}}]
+  mu_010: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.1}}]
+  mu_015: [{type: friction_change, start: 1.5, duration: 3, parameters: {mu: 0.15}}]
