@@ -286,9 +286,9 @@ kept=$(python3 -c "import sys; a, b = set(sys.argv[1].split()), set(sys.argv[2].
 "$T" fmea dout --requirements "$SRC/scenarios/requirements.yaml" >fmea.out 2>&1
 rc=$?
 rows=$(grep -c '^| [a-z_]* | [a-z]* | ' fmea.out)
-[ $rc -eq 0 ] && [ "$rows" -eq 27 ] && grep -q '^| friction_change | environment | none: no detector |' fmea.out &&
+[ $rc -eq 0 ] && [ "$rows" -eq 27 ] && grep -q '^| friction_change | environment | slipping |' fmea.out && ! grep -q 'none: no detector' fmea.out &&
   grep -qE '^\| mpc_skip \| timing \| policy_late, mpc_failing \| .* \| 4 \| ' fmea.out && grep -q '^diagnostic coverage: ' fmea.out &&
-  pass "fmea: one row per fault type (27), those without a detector named; mpc_skip in 4 cases; $(grep '^diagnostic' fmea.out)" || fail "fmea: exit $rc, $(cat fmea.out)"
+  pass "fmea: one row per fault type (27), each with its detector (friction_change: slipping); mpc_skip in 4 cases; $(grep '^diagnostic' fmea.out)" || fail "fmea: exit $rc, $(cat fmea.out)"
 "$T" fmea dout --json | python3 -c "
 import json, sys
 f = json.load(sys.stdin)

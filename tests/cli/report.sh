@@ -70,8 +70,9 @@ seeds: [1]
 duration: 3
 fault_plans:
   none: []
-  # two dead knees on a diagonal: one alone the supervisor's slow-down (actuator_fault) now survives
-  dead_knee: {faults: [{type: dead_joint, target: LF_KFE, start: 1.0, duration: 2.0}, {type: dead_joint, target: RH_KFE, start: 1.0, duration: 2.0}]}
+  # three dead knees: one alone the supervisor's slow-down (actuator_fault) survives, and two on a
+  # diagonal since the estimator keeps a loaded collapsing leg (a slide, not a stuck switch)
+  dead_knee: {faults: [{type: dead_joint, target: LF_KFE, start: 1.0, duration: 2.0}, {type: dead_joint, target: RH_KFE, start: 1.0, duration: 2.0}, {type: dead_joint, target: RF_KFE, start: 1.0, duration: 2.0}]}
 YAML
 "$T" campaign camp/c.yaml -o camp/out -j 2 >/dev/null 2>&1
 "$T" report camp/out -o camp/report.html >"$WORK/camp.txt" 2>&1
