@@ -30,7 +30,7 @@ test-gcc: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 test-clang: clang-build
-	@echo "== clang ASan+UBSan build: the suite (less the arithmetic and tool tests), goldens bit for bit"
+	@echo "== clang ASan+UBSan build: the suite (less the GCC_ONLY tests), goldens bit for bit"
 	@. tests/sanitizer/env.sh && cd $(CLANG_BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # `make test`: the gcc Release build (the one that makes the goldens) and the
