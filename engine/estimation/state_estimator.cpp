@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <vector>
 
@@ -31,6 +33,18 @@ Mat3 rotation(const Eigen::Vector4d& wxyz) {
 template <class M>
 void symmetrise(M& P) {
   P = (0.5 * (P + P.transpose())).eval();
+}
+
+// The legs flagged, as a mask (bit l: leg l), and the earliest of their onsets (-1: none).
+std::uint32_t flaggedLegs(const std::array<bool, kNumLegs>& flag, const std::array<Time, kNumLegs>& since, Time& earliest) {
+  std::uint32_t mask = 0;
+  earliest = -1;
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    if (flag[leg]) {
+      mask |= 1u << leg;
+      earliest = earliest < 0 ? since[leg] : std::min(earliest, since[leg]);
+    }
+  return mask;
 }
 
 }  // namespace
@@ -405,20 +419,14 @@ EstimatedState StateEstimator::output(Time t, const std::array<Vec3, kNumLegs>& 
     for (int i = 0; i < 3; ++i) e.add_foot_position(clean(f[i]));
   }
   for (int leg = 0; leg < kNumLegs; ++leg) e.add_foot_contact(s.contact[leg]);
+  // Absent unless set, as below.
+  std::array<bool, kNumLegs> distrusted{};
+  for (int leg = 0; leg < kNumLegs; ++leg) distrusted[leg] = s.stuck_on[leg] || s.stuck_off[leg];
   Time since = -1;
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    if (s.stuck_on[leg] || s.stuck_off[leg]) {
-      e.set_contact_distrusted(e.contact_distrusted() | (1u << leg));
-      since = since < 0 ? s.distrusted_since[leg] : std::min(since, s.distrusted_since[leg]);
-    }
+  e.set_contact_distrusted(flaggedLegs(distrusted, s.distrusted_since, since));
   if (since >= 0) e.set_contact_distrusted_since_ns(since);
-  Time slip_since = -1;
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    if (s.slipping[leg]) {  // absent otherwise, as below
-      e.set_feet_slipping(e.feet_slipping() | (1u << leg));
-      slip_since = slip_since < 0 ? s.slipping_since[leg] : std::min(slip_since, s.slipping_since[leg]);
-    }
-  if (slip_since >= 0) e.set_slipping_since_ns(slip_since);
+  e.set_feet_slipping(flaggedLegs(s.slipping, s.slipping_since, since));
+  if (since >= 0) e.set_slipping_since_ns(since);
   if (s.sensors_inconsistent_since >= 0) {  // absent otherwise: a nominal estimate's bytes are what they were
     e.set_sensors_inconsistent(true);
     e.set_sensors_inconsistent_since_ns(s.sensors_inconsistent_since);
